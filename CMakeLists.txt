@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.16)
+project(nonobtuse VERSION 0.1.0 LANGUAGES CXX)
+
+# nonobtuse: a header-only CGAL-style package. The library target only carries
+# include paths and dependencies; the executables and tests below use it.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# CGAL warns when Release flags are missing; we keep the usual -O2/-O3 from CMake.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+
+option(NONOBTUSE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(NONOBTUSE_BUILD_TESTS "Build the Catch2 test suite" ON)
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(Boost REQUIRED)
+
+add_library(nonobtuse INTERFACE)
+target_include_directories(nonobtuse INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(nonobtuse INTERFACE CGAL::CGAL Boost::boost)
+target_compile_features(nonobtuse INTERFACE cxx_std_17)
+
+# Warnings for our own targets (not exported with the interface library).
+add_library(nonobtuse_warnings INTERFACE)
+target_compile_options(nonobtuse_warnings INTERFACE -Wall -Wextra)
+if(NONOBTUSE_SANITIZE)
+  target_compile_options(nonobtuse_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(nonobtuse_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# One object library with the CGAL-heavy precompiled header, shared by every
+# executable, keeps a clean build light on two cores.
+add_library(nonobtuse_pch OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/scripts/pch_anchor.cpp)
+target_link_libraries(nonobtuse_pch PUBLIC nonobtuse nonobtuse_warnings)
+target_precompile_headers(nonobtuse_pch PUBLIC
+  <CGAL/Exact_predicates_exact_constructions_kernel.h>
+  <CGAL/Gmpq.h>
+  <CGAL/Polygon_with_holes_2.h>
+  <vector> <string> <map> <unordered_map> <iostream> <sstream>)
+
+function(nonobtuse_executable name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE nonobtuse nonobtuse_warnings)
+  target_precompile_headers(${name} REUSE_FROM nonobtuse_pch)
+endfunction()
+
+add_subdirectory(examples)
+add_subdirectory(benchmark)
+
+if(NONOBTUSE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+
+install(DIRECTORY include/nonobtuse DESTINATION include)

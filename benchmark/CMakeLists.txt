@@ -1,0 +1,6 @@
+# Benchmarks print ratios against CGAL run in the same process; never run by CI.
+foreach(b validate_large)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${b}.cpp)
+    nonobtuse_executable(bench-${b} ${b}.cpp)
+  endif()
+endforeach()

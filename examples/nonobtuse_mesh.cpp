@@ -1,0 +1,144 @@
+// nonobtuse-mesh: read a polygonal domain (.poly or WKT), build the balanced
+// quadtree of Verbrugge, Panangaden and Pucella, print its statistics and
+// draw it. (Meshing of the leaves comes with the leaf-case library.)
+#include <nonobtuse/Errors.h>
+#include <nonobtuse/Polygonal_domain_2.h>
+#include <nonobtuse/Quadtree_2.h>
+#include <nonobtuse/io/read_domain.h>
+#include <nonobtuse/io/write_poly.h>
+#include <nonobtuse/io/write_svg_quadtree.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string>
+
+namespace {
+
+const char* usage =
+    "usage: nonobtuse-mesh DOMAIN [options]\n"
+    "  DOMAIN                 Triangle .poly or WKT (.wkt) polygon(s) with holes; numbers read exactly\n"
+    "  --precision B          snap every vertex to the 2^-B grid of the root square\n"
+    "                         (needed for non-dyadic input such as decimal 0.1)\n"
+    "  --max-depth D          quadtree depth limit (default 48, at most 62)\n"
+    "  --svg FILE.svg         picture of the domain over the quadtree (default: quadtree.svg)\n"
+    "  --stats FILE.json      statistics as JSON\n"
+    "  --write-domain F.poly  the domain actually used (after snapping), exact, with its root square\n"
+    "  --quiet                no statistics on stdout\n"
+    "  --help                 this text\n";
+
+int parse_int(const std::string& flag, const char* v) {
+  char* end = nullptr;
+  const long x = std::strtol(v, &end, 10);
+  if (end == v || *end != '\0') throw nonobtuse::Error(flag + " expects an integer, got '" + v + "'");
+  return int(x);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace nonobtuse;
+  std::string input, svg = "quadtree.svg", stats_file, domain_out;
+  Domain_options opt;
+  bool quiet = false;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto value = [&]() -> const char* {
+        if (i + 1 >= argc) throw Error(a + " needs a value");
+        return argv[++i];
+      };
+      if (a == "--help" || a == "-h") {
+        std::cout << usage;
+        return 0;
+      } else if (a == "--precision") opt.precision = parse_int(a, value());
+      else if (a == "--max-depth") opt.max_depth = parse_int(a, value());
+      else if (a == "--svg") svg = value();
+      else if (a == "--stats") stats_file = value();
+      else if (a == "--write-domain") domain_out = value();
+      else if (a == "--quiet") quiet = true;
+      else if (!a.empty() && a[0] == '-') throw Error("unknown option " + a + "\n" + usage);
+      else if (input.empty()) input = a;
+      else throw Error("more than one DOMAIN given: " + input + " and " + a);
+    }
+    if (input.empty()) throw Error(std::string("no DOMAIN given\n") + usage);
+
+    const auto t0 = std::chrono::steady_clock::now();
+    const Raw_domain raw = read_domain_file(input);
+    const auto t1 = std::chrono::steady_clock::now();
+    const Polygonal_domain_2<> domain(raw, opt);
+    const auto t2 = std::chrono::steady_clock::now();
+    const Quadtree_2 qt(domain);
+    const auto t3 = std::chrono::steady_clock::now();
+    auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+
+    const Grid_frame& f = domain.frame();
+    const Quadtree_statistics& s = qt.statistics();
+    const Snap_report& snap = domain.snap_report();
+    if (!quiet) {
+      std::cout << "domain        " << input << ": " << domain.polygons().size() << " polygon(s), "
+                << domain.grid().rings.size() << " ring(s), " << domain.number_of_vertices() << " vertices\n";
+      std::cout << "root square   corner (" << f.x0() << ", " << f.y0() << "), side 2^" << f.side_exponent() << "\n";
+      if (snap.snapped)
+        std::cout << "snapped       to 2^-" << snap.precision << " of the root side: " << snap.moved_vertices
+                  << " vertices moved, largest displacement " << to_decimal_string(snap.max_displacement) << " ("
+                  << snap.worst_vertex << ")\n";
+      std::cout << "vertex depth  " << domain.grid().vertex_depth << "\n";
+      std::cout << "quadtree      " << s.leaves << " leaves, max depth " << s.max_depth << "\n";
+      std::cout << "  interior " << s.interior << ", exterior " << s.exterior << ", boundary " << s.boundary
+                << " (one-edge " << s.one_edge << ", separate-edges " << s.separate_edges << ", two-edge "
+                << s.two_edge << ")\n";
+      std::cout << "  splits: vertex " << s.vertex_splits << ", edge " << s.edge_splits << ", balance "
+                << s.balance_splits << "\n";
+      std::cout << "  leaves per level:";
+      for (std::size_t l = 0; l < s.leaves_per_level.size(); ++l)
+        if (s.leaves_per_level[l]) std::cout << ' ' << l << ':' << s.leaves_per_level[l];
+      std::cout << "\n";
+      std::cout << "time          read " << ms(t0, t1) << " ms, validate " << ms(t1, t2) << " ms, quadtree "
+                << ms(t2, t3) << " ms (conditions " << s.build_ms << ", balance " << s.balance_ms << ")\n";
+    }
+    if (!svg.empty()) {
+      std::ofstream os(svg);
+      if (!os) throw Error("cannot write " + svg);
+      write_svg(os, qt);
+      if (!quiet) std::cout << "wrote         " << svg << "\n";
+    }
+    if (!domain_out.empty()) {
+      std::ofstream os(domain_out);
+      if (!os) throw Error("cannot write " + domain_out);
+      std::vector<std::string> comments = {
+          "domain used by nonobtuse-mesh for " + input,
+          "root square: corner (" + to_string(f.x0()) + ", " + to_string(f.y0()) + "), side 2^" +
+              std::to_string(f.side_exponent()),
+          "rings oriented: outer counter-clockwise, holes clockwise"};
+      if (snap.snapped) comments.push_back("snapped to 2^-" + std::to_string(snap.precision) + " of the root side");
+      write_poly(os, domain.rational_rings(), raw.hole_points, comments);
+      if (!quiet) std::cout << "wrote         " << domain_out << "\n";
+    }
+    if (!stats_file.empty()) {
+      std::ofstream os(stats_file);
+      if (!os) throw Error("cannot write " + stats_file);
+      os << "{\n  \"domain\": \"" << input << "\",\n  \"vertices\": " << domain.number_of_vertices()
+         << ",\n  \"rings\": " << domain.grid().rings.size() << ",\n  \"root_corner\": [\"" << f.x0() << "\", \""
+         << f.y0() << "\"],\n  \"root_side_exponent\": " << f.side_exponent()
+         << ",\n  \"precision\": " << (snap.snapped ? std::to_string(snap.precision) : std::string("null"))
+         << ",\n  \"max_displacement\": \"" << snap.max_displacement << "\",\n  \"leaves\": " << s.leaves
+         << ",\n  \"max_depth\": " << s.max_depth << ",\n  \"interior\": " << s.interior
+         << ",\n  \"exterior\": " << s.exterior << ",\n  \"boundary\": " << s.boundary
+         << ",\n  \"one_edge\": " << s.one_edge << ",\n  \"separate_edges\": " << s.separate_edges
+         << ",\n  \"two_edge\": " << s.two_edge << ",\n  \"leaves_per_level\": [";
+      for (std::size_t l = 0; l < s.leaves_per_level.size(); ++l) os << (l ? ", " : "") << s.leaves_per_level[l];
+      os << "],\n  \"time_ms\": {\"read\": " << ms(t0, t1) << ", \"validate\": " << ms(t1, t2)
+         << ", \"quadtree\": " << ms(t2, t3) << "}\n}\n";
+    }
+  } catch (const Error& e) {
+    std::cerr << "nonobtuse-mesh: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "nonobtuse-mesh: internal error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,134 @@
+// Exact segment-versus-quad geometry on the integer grid.
+//
+// Open versus closed sets decide termination (doc/quadtree.md): an edge
+// "properly intersects" a quad when it meets the OPEN square. An edge from a
+// corner into the quad does; an edge along a side, or touching only a corner,
+// does not. The tests are separating-axis tests with exact integer signs.
+#ifndef NONOBTUSE_INTERNAL_QUADTREE_SEGMENT_BOX_H
+#define NONOBTUSE_INTERNAL_QUADTREE_SEGMENT_BOX_H
+
+#include <nonobtuse/internal/input/rational.h>
+#include <nonobtuse/internal/quadtree/cell.h>
+
+#include <algorithm>
+#include <vector>
+
+namespace nonobtuse {
+namespace internal {
+
+/// Signs of the four corners of c with respect to the line through p and q.
+inline void corner_signs(const Cell& c, Grid_point p, Grid_point q, int& plus, int& minus) {
+  plus = minus = 0;
+  for (int k = 0; k < 4; ++k) {
+    const int o = orientation(p, q, c.corner(k));
+    plus += o > 0;
+    minus += o < 0;
+  }
+}
+
+/// Does the closed segment pq meet the open square of c?
+inline bool meets_open_box(const Cell& c, Grid_point p, Grid_point q) {
+  if (std::max(p.x, q.x) <= c.xmin() || std::min(p.x, q.x) >= c.xmax()) return false;
+  if (std::max(p.y, q.y) <= c.ymin() || std::min(p.y, q.y) >= c.ymax()) return false;
+  int plus, minus;
+  corner_signs(c, p, q, plus, minus);
+  return plus > 0 && minus > 0;
+}
+
+/// Does the closed segment pq meet the closed square of c?
+inline bool meets_closed_box(const Cell& c, Grid_point p, Grid_point q) {
+  if (std::max(p.x, q.x) < c.xmin() || std::min(p.x, q.x) > c.xmax()) return false;
+  if (std::max(p.y, q.y) < c.ymin() || std::min(p.y, q.y) > c.ymax()) return false;
+  int plus, minus;
+  corner_signs(c, p, q, plus, minus);
+  return !(plus == 4 || minus == 4);
+}
+
+/// An exact point in grid units (rational: crossings of edges with quad sides).
+using Grid_rational_point = Rational_point;
+
+inline Grid_rational_point to_rational_point(Grid_point p) { return {Rational(p.x), Rational(p.y)}; }
+
+/// The part of segment pq inside the closed square, as parameters
+/// 0 <= t0 <= t1 <= 1 along p -> q (Liang-Barsky, exact). Returns false if empty.
+inline bool clip_parameters(const Cell& c, Grid_point p, Grid_point q, Rational& t0, Rational& t1) {
+  t0 = 0;
+  t1 = 1;
+  const std::int64_t d[2] = {q.x - p.x, q.y - p.y};
+  const std::int64_t s[2] = {p.x, p.y};
+  const std::int64_t lo[2] = {c.xmin(), c.ymin()}, hi[2] = {c.xmax(), c.ymax()};
+  for (int a = 0; a < 2; ++a) {
+    if (d[a] == 0) {
+      if (s[a] < lo[a] || s[a] > hi[a]) return false;
+      continue;
+    }
+    Rational ta = ratio(lo[a] - s[a], d[a]), tb = ratio(hi[a] - s[a], d[a]);
+    if (ta > tb) std::swap(ta, tb);
+    if (ta > t0) t0 = ta;
+    if (tb < t1) t1 = tb;
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+inline Grid_rational_point point_at(Grid_point p, Grid_point q, const Rational& t) {
+  return {Rational(p.x) + t * Rational(q.x - p.x), Rational(p.y) + t * Rational(q.y - p.y)};
+}
+
+/// Counter-clockwise border parameter of a point on the border of c, in
+/// [0, 4 * size): side k covers [k * size, (k + 1) * size].
+inline Rational border_parameter(const Cell& c, const Grid_rational_point& b) {
+  const Rational L(c.size());
+  if (b.y == Rational(c.ymin()) && b.x < Rational(c.xmax())) return b.x - Rational(c.xmin());
+  if (b.x == Rational(c.xmax()) && b.y < Rational(c.ymax())) return L + (b.y - Rational(c.ymin()));
+  if (b.y == Rational(c.ymax()) && b.x > Rational(c.xmin())) return 2 * L + (Rational(c.xmax()) - b.x);
+  return 3 * L + (Rational(c.ymax()) - b.y);
+}
+
+/// Where the closed segment pq meets the border of c: up to a few contact
+/// pieces, each a point or a stretch along a side, given by its first point in
+/// counter-clockwise order from `from_param` (all we need for the exterior walk).
+struct Border_contact {
+  Rational param;            ///< counter-clockwise border parameter of the first point
+  Grid_rational_point point; ///< that point
+};
+
+inline void border_contacts(const Cell& c, Grid_point p, Grid_point q, std::vector<Border_contact>& out) {
+  for (int k = 0; k < 4; ++k) {
+    const Grid_point a = c.corner(k), b = c.corner(k + 1);
+    const int op = orientation(a, b, p), oq = orientation(a, b, q);
+    if (op == 0 && oq == 0) {
+      // Collinear with the side: every point of the overlap is a contact; the
+      // walk only needs the ends of the overlap.
+      Rational t0, t1;
+      if (!clip_parameters(c, p, q, t0, t1)) continue;
+      const Grid_rational_point e0 = point_at(p, q, t0), e1 = point_at(p, q, t1);
+      out.push_back({border_parameter(c, e0), e0});
+      out.push_back({border_parameter(c, e1), e1});
+      continue;
+    }
+    if (op != 0 && op == oq) continue;
+    // One crossing point with the side line; keep it if it lies on the side.
+    Grid_rational_point x;
+    if (op == 0) x = to_rational_point(p);
+    else if (oq == 0) x = to_rational_point(q);
+    else {
+      const bool horizontal = (a.y == b.y);
+      if (horizontal) {
+        const Rational t = ratio(a.y - p.y, q.y - p.y);
+        x = point_at(p, q, t);
+      } else {
+        const Rational t = ratio(a.x - p.x, q.x - p.x);
+        x = point_at(p, q, t);
+      }
+    }
+    const Rational lx(std::min(a.x, b.x)), hx(std::max(a.x, b.x)), ly(std::min(a.y, b.y)), hy(std::max(a.y, b.y));
+    if (x.x < lx || x.x > hx || x.y < ly || x.y > hy) continue;
+    out.push_back({border_parameter(c, x), x});
+  }
+}
+
+}  // namespace internal
+}  // namespace nonobtuse
+
+#endif

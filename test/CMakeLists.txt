@@ -1,0 +1,40 @@
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+# One Catch2 main shared by a few test executables (not one per file): keeps
+# the build light on two cores.
+add_library(nonobtuse_catch_main OBJECT catch_main.cpp)
+target_link_libraries(nonobtuse_catch_main PUBLIC Catch2::Catch2)
+
+# Where the shared domains live; tests read them in place.
+get_filename_component(NONOBTUSE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
+set(NONOBTUSE_SHARED_DIR "${NONOBTUSE_SHARED_DIR}" CACHE PATH "Folder holding domains/ (the project's shared data)")
+
+function(nonobtuse_test name)
+  set(sources)
+  foreach(f ${ARGN})
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
+      list(APPEND sources ${f})
+    endif()
+  endforeach()
+  add_executable(${name} ${sources} $<TARGET_OBJECTS:nonobtuse_catch_main>)
+  target_link_libraries(${name} PRIVATE nonobtuse nonobtuse_warnings Catch2::Catch2)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    NONOBTUSE_SHARED_DIR="${NONOBTUSE_SHARED_DIR}"
+    NONOBTUSE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_precompile_headers(${name} REUSE_FROM nonobtuse_pch)
+  # Test cases tagged [slow] get the CTest label "slow"; the default run skips them.
+  catch_discover_tests(${name} TEST_SPEC "~[slow]" PROPERTIES LABELS "fast")
+  catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_PREFIX "slow:" PROPERTIES LABELS "slow")
+  add_dependencies(nonobtuse_tests ${name})
+endfunction()
+
+add_custom_target(nonobtuse_tests)
+
+nonobtuse_test(test_io
+  test_exact_number.cpp test_read_poly.cpp test_read_wkt.cpp test_write_poly.cpp)
+nonobtuse_test(test_validation test_validation.cpp)
+nonobtuse_test(test_domain test_domain.cpp test_random_domains.cpp)
+nonobtuse_test(test_quadtree
+  test_cells.cpp test_quadtree_conditions.cpp test_exterior.cpp test_quadtree_domains.cpp)
