@@ -10,9 +10,15 @@ target_link_libraries(nonobtuse_catch_main PUBLIC Catch2::Catch2)
 get_filename_component(NONOBTUSE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
 set(NONOBTUSE_SHARED_DIR "${NONOBTUSE_SHARED_DIR}" CACHE PATH "Folder holding domains/ (the project's shared data)")
 
+# nonobtuse_test(name [SLOW] sources...): SLOW if some test cases are tagged [slow].
 function(nonobtuse_test name)
   set(sources)
+  set(has_slow OFF)
   foreach(f ${ARGN})
+    if(f STREQUAL "SLOW")
+      set(has_slow ON)
+      continue()
+    endif()
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
       list(APPEND sources ${f})
     endif()
@@ -26,7 +32,9 @@ function(nonobtuse_test name)
   target_precompile_headers(${name} REUSE_FROM nonobtuse_pch)
   # Test cases tagged [slow] get the CTest label "slow"; the default run skips them.
   catch_discover_tests(${name} TEST_SPEC "~[slow]" PROPERTIES LABELS "fast")
-  catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_PREFIX "slow:" PROPERTIES LABELS "slow")
+  if(has_slow)
+    catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_PREFIX "slow:" PROPERTIES LABELS "slow")
+  endif()
   add_dependencies(nonobtuse_tests ${name})
 endfunction()
 
@@ -34,7 +42,7 @@ add_custom_target(nonobtuse_tests)
 
 nonobtuse_test(test_io
   test_exact_number.cpp test_read_poly.cpp test_read_wkt.cpp test_write_poly.cpp)
-nonobtuse_test(test_validation test_validation.cpp)
+nonobtuse_test(test_validation SLOW test_validation.cpp)
 nonobtuse_test(test_domain test_domain.cpp test_random_domains.cpp)
-nonobtuse_test(test_quadtree
+nonobtuse_test(test_quadtree SLOW
   test_cells.cpp test_quadtree_conditions.cpp test_exterior.cpp test_quadtree_domains.cpp)

@@ -1,0 +1,74 @@
+// Paper section 4, Theorem 1 generalised (doc/exterior.md): children are
+// classified from the parent's border alone, with several rings, contacts at
+// corners and along sides, the anchor on the curve, and no contact at all.
+#include "support/make_domain.h"
+#include "support/quadtree_checks.h"
+
+#include <nonobtuse/Polygonal_domain_2.h>
+#include <nonobtuse/Quadtree_2.h>
+
+#include <catch2/catch.hpp>
+
+using namespace nonobtuse;
+
+namespace {
+void check_domain(const Raw_domain& raw, std::size_t min_exterior = 0) {
+  const Polygonal_domain_2<> domain(raw);
+  const Quadtree_2 qt(domain);
+  const auto r = test::check_quadtree(qt);
+  INFO(r.why);
+  CHECK(r.ok);
+  CHECK(qt.statistics().exterior >= min_exterior);
+}
+}  // namespace
+
+TEST_CASE("section 4: a domain equal to the root square is one interior leaf", "[exterior]") {
+  const Polygonal_domain_2<> domain(test::make_domain({{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}));
+  const Quadtree_2 qt(domain);
+  REQUIRE(qt.statistics().leaves == 1);
+  CHECK(qt.node(Quadtree_2::root()).cls == Quad_class::interior);
+}
+
+TEST_CASE("section 4: a hole strictly inside one quad (no contact on its border) carries the border class down",
+          "[exterior]") {
+  // The hole [9,10]x[9,10] lies strictly inside the level-2 quad [8,16]^2 of
+  // the root [0,32]^2 (corner of the first-level split far away).
+  check_domain(test::make_domain({{{0, 0}, {32, 0}, {32, 32}, {0, 32}}, {{9, 9}, {9, 10}, {10, 10}, {10, 9}}}), 1);
+  // Same with the outer ring clockwise and the hole counter-clockwise.
+  check_domain(test::make_domain({{{0, 0}, {0, 32}, {32, 32}, {32, 0}}, {{9, 9}, {10, 9}, {10, 10}, {9, 10}}}), 1);
+}
+
+TEST_CASE("section 4: contacts through corners and along sides", "[exterior]") {
+  // A diamond whose vertices sit on quad corners and midpoints: edges pass
+  // exactly through corners of many quads.
+  // Extra collinear vertices at (8,8) and (24,24) force level-2 quads whose
+  // corner touches the curve: [0,8]^2 is exterior, touching it at (8,8) only.
+  check_domain(test::make_domain({{{16, 0}, {32, 16}, {24, 24}, {16, 32}, {0, 16}, {8, 8}}}), 2);
+  // An L-shape with edges along grid lines and a diagonal notch.
+  check_domain(test::make_domain({{{0, 0}, {32, 0}, {32, 8}, {16, 8}, {8, 16}, {8, 32}, {0, 32}}}), 4);
+  // Two polygons, one an island inside the other's hole, all touching grid lines.
+  check_domain(test::make_domain({{{0, 0}, {32, 0}, {32, 32}, {0, 32}}, {{8, 8}, {24, 8}, {24, 24}, {8, 24}}}), 1);
+  Raw_domain island = test::make_domain({{{0, 0}, {32, 0}, {32, 32}, {0, 32}}, {{8, 8}, {24, 8}, {24, 24}, {8, 24}},
+                                         {{12, 12}, {20, 12}, {20, 20}, {12, 20}}},
+                                        false);
+  island.hole_points.push_back({Rational(10), Rational(10)});
+  check_domain(island, 4);
+}
+
+TEST_CASE("section 4: the anchor on the curve: a child next to a vertex at the parent's corner", "[exterior]") {
+  // A triangle with its vertices at quad corners; children whose anchor is a
+  // vertex are classified from the domain sector at that vertex.
+  // The collinear vertex (16,0) forces the root to split.
+  const Raw_domain raw = test::make_domain({{{0, 0}, {16, 0}, {32, 0}, {0, 32}}});
+  const Polygonal_domain_2<> domain(raw);
+  const Quadtree_2 qt(domain);
+  const auto r = test::check_quadtree(qt);
+  INFO(r.why);
+  CHECK(r.ok);
+  REQUIRE(!qt.node(Quadtree_2::root()).is_leaf());
+  // The upper-right quadrant of the root lies beyond the hypotenuse: exterior.
+  const std::int32_t ur = qt.node(Quadtree_2::root()).first_child + 3;
+  CHECK(qt.node(ur).cls == Quad_class::exterior);
+  const std::int32_t ll = qt.node(Quadtree_2::root()).first_child + 0;
+  CHECK(qt.node(ll).cls == Quad_class::interior);
+}
