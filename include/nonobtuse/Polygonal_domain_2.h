@@ -100,9 +100,11 @@ class Polygonal_domain_2 {
   }
 
   template <class It>
-  static void add_ring(Raw_domain& raw, It begin, It end, Raw_ring::Role role, const std::string& name) {
+  static void add_ring(Raw_domain& raw, It begin, It end, Raw_ring::Role role, const std::string& name,
+                       int polygon = -1) {
     Raw_ring ring;
     ring.role = role;
+    ring.polygon = polygon;
     std::size_t i = 0;
     for (It it = begin; it != end; ++it, ++i) {
       ring.points.push_back(rational(*it));
@@ -114,16 +116,16 @@ class Polygonal_domain_2 {
   static void add(Raw_domain& raw, const CGAL::Polygon_with_holes_2<Kernel>& pwh, std::size_t k) {
     const std::string name = "polygon " + std::to_string(k);
     add_ring(raw, pwh.outer_boundary().vertices_begin(), pwh.outer_boundary().vertices_end(), Raw_ring::Role::outer,
-             name + " outer ring");
+             name + " outer ring", int(k));
     std::size_t h = 0;
     for (auto it = pwh.holes_begin(); it != pwh.holes_end(); ++it, ++h)
       add_ring(raw, it->vertices_begin(), it->vertices_end(), Raw_ring::Role::hole,
-               name + " hole " + std::to_string(h));
+               name + " hole " + std::to_string(h), int(k));
   }
 
   static void add(Raw_domain& raw, const CGAL::Polygon_2<Kernel>& poly, std::size_t k) {
     add_ring(raw, poly.vertices_begin(), poly.vertices_end(), Raw_ring::Role::outer,
-             "polygon " + std::to_string(k) + " outer ring");
+             "polygon " + std::to_string(k) + " outer ring", int(k));
   }
 
   void init(const Raw_domain& raw, const Domain_options& opt) {

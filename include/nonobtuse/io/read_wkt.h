@@ -122,6 +122,7 @@ class Wkt_parser {
     for (std::size_t r = 1;; ++r) {
       domain.rings.push_back(ring(name + " ring " + std::to_string(r)));
       domain.rings.back().role = (r == 1) ? Raw_ring::Role::outer : Raw_ring::Role::hole;
+      domain.rings.back().polygon = int(polygon_number);
       if (!separator("ring")) break;
     }
   }

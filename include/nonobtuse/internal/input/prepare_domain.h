@@ -155,25 +155,27 @@ inline Prepared_domain prepare_domain(const Raw_domain& raw, const Domain_option
 
   // Roles: declared roles must agree with the nesting; hole points must mark holes.
   const std::size_t n_rings = rings.size();
-  std::vector<int> declared_outer(n_rings, -1);  // for declared holes: index of their outer ring
-  {
-    int current_outer = -1;
-    for (std::size_t r = 0; r < n_rings; ++r) {
-      const auto role = raw.rings[r].role;
-      if (role == Raw_ring::Role::outer) current_outer = int(r);
-      if (role == Raw_ring::Role::hole) {
-        if (current_outer < 0) throw Domain_error(where + "hole ring " + std::to_string(r) + " has no outer ring before it");
-        declared_outer[r] = current_outer;
-      }
+  // A declared hole must lie inside an odd number of rings; if it names its
+  // polygon, directly inside that polygon's outer ring.
+  std::vector<int> outer_of_polygon;
+  for (std::size_t r = 0; r < n_rings; ++r)
+    if (raw.rings[r].role == Raw_ring::Role::outer && raw.rings[r].polygon >= 0) {
+      const std::size_t p = std::size_t(raw.rings[r].polygon);
+      if (outer_of_polygon.size() <= p) outer_of_polygon.resize(p + 1, -1);
+      outer_of_polygon[p] = int(r);
     }
-  }
   for (std::size_t r = 0; r < n_rings; ++r) {
-    const auto role = raw.rings[r].role;
+    const Raw_ring& ring = raw.rings[r];
     const bool hole_by_nesting = nesting.depth[r] % 2 == 1;
-    if (role == Raw_ring::Role::hole && nesting.parent[r] != declared_outer[r])
-      throw Domain_error(where + "hole ring " + std::to_string(r) + " (first vertex " + label(r, 0) +
-                         ") is not inside its outer ring " + std::to_string(declared_outer[r]));
-    if (role == Raw_ring::Role::outer && hole_by_nesting)
+    if (ring.role == Raw_ring::Role::hole) {
+      int own = -1;
+      if (ring.polygon >= 0 && std::size_t(ring.polygon) < outer_of_polygon.size())
+        own = outer_of_polygon[std::size_t(ring.polygon)];
+      if (!hole_by_nesting || (own >= 0 && nesting.parent[r] != own))
+        throw Domain_error(where + "hole ring " + std::to_string(r) + " (first vertex " + label(r, 0) +
+                           ") is not inside its outer ring" + (own >= 0 ? " " + std::to_string(own) : std::string()));
+    }
+    if (ring.role == Raw_ring::Role::outer && hole_by_nesting)
       throw Domain_error(where + "outer ring " + std::to_string(r) + " (first vertex " + label(r, 0) +
                          ") lies inside ring " + std::to_string(nesting.parent[r]) +
                          " without being in a hole: polygons must be disjoint");

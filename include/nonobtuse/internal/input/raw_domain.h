@@ -19,6 +19,9 @@ struct Raw_ring {
   std::vector<std::string> labels;
   /// How the ring was declared: unknown (nesting decides), outer, or hole.
   enum class Role { unknown, outer, hole } role = Role::unknown;
+  /// For declared roles: which polygon the ring belongs to (a hole must lie
+  /// directly inside the outer ring of its own polygon); -1 if not declared.
+  int polygon = -1;
 };
 
 struct Raw_domain {
