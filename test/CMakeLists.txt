@@ -46,3 +46,7 @@ nonobtuse_test(test_validation SLOW test_validation.cpp)
 nonobtuse_test(test_domain test_domain.cpp test_random_domains.cpp)
 nonobtuse_test(test_quadtree SLOW
   test_cells.cpp test_quadtree_conditions.cpp test_exterior.cpp test_quadtree_domains.cpp)
+nonobtuse_test(test_cases SLOW
+  test_cases_interior.cpp test_cases_BL.cpp test_cases_BR_AR.cpp test_cases_opposite.cpp test_cases_two_edge.cpp
+  test_leaf_dispatch.cpp)
+nonobtuse_test(test_mesh test_mesh_domains.cpp test_mesh_checker.cpp test_formats.cpp)

@@ -1,0 +1,171 @@
+// Leaves in the paper's 2x2 frame, where its lemmas are stated.
+//
+// The quad is [0,2]^2. Paper labels (section 5.2, figure 5): corners c1..c4
+// clockwise from the lower left, midpoints m1..m4 clockwise from the left
+// side, centre a:
+//
+//      c2 (0,2) ---- m2 (1,2) ---- c3 (2,2)
+//        |                           |
+//      m1 (0,1)      a (1,1)       m3 (2,1)
+//        |                           |
+//      c1 (0,0) ---- m4 (1,0) ---- c4 (2,0)
+//
+// A leaf's triangulation may put vertices on the quad's sides only at its
+// corners, at the points its neighbours put there (midpoints for balanced
+// leaves, any number for two-edge leaves) and where input edges cross; it may
+// add points inside the quad and on input edges. The region boundaries below
+// encode exactly that for the tiling check: quad-side pieces are fixed,
+// input-edge pieces free.
+#ifndef NONOBTUSE_INTERNAL_CASES_CANONICAL_LEAF_H
+#define NONOBTUSE_INTERNAL_CASES_CANONICAL_LEAF_H
+
+#include <nonobtuse/internal/mesh/check_tiling.h>
+#include <nonobtuse/internal/mesh/exact_triangle.h>
+
+#include <algorithm>
+#include <array>
+#include <string>
+#include <vector>
+
+namespace nonobtuse {
+namespace internal {
+namespace cases {
+
+using Point = Rational_point;
+
+inline Point pt(long x, long y) { return {Rational(x), Rational(y)}; }
+inline Point pt(const Rational& x, const Rational& y) { return {x, y}; }
+
+// Paper labels in the 2x2 frame.
+inline Point c1() { return pt(0, 0); }
+inline Point c2() { return pt(0, 2); }
+inline Point c3() { return pt(2, 2); }
+inline Point c4() { return pt(2, 0); }
+inline Point m1() { return pt(0, 1); }
+inline Point m2() { return pt(1, 2); }
+inline Point m3() { return pt(2, 1); }
+inline Point m4() { return pt(1, 0); }
+inline Point center() { return pt(1, 1); }
+
+/// Paper order of the midpoints: m1 left, m2 top, m3 right, m4 bottom.
+inline Point midpoint(int i) {
+  switch (i) {
+    case 0: return m1();
+    case 1: return m2();
+    case 2: return m3();
+    default: return m4();
+  }
+}
+
+/// A balanced leaf crossed by one input edge (cases 1a/1b, sections 5.2-5.3).
+/// The chord runs e1 -> e2 through the open square with the domain on its LEFT;
+/// e1 and e2 are on the border of [0,2]^2. `midpoint[i]` says whether midpoint
+/// m(i+1) is a vertex; flags of midpoints outside the closed region (or equal
+/// to e1/e2) are false.
+struct One_edge_leaf {
+  Point e1, e2;
+  std::array<bool, 4> midpoint{{false, false, false, false}};
+};
+
+/// A two-edge leaf (Definition 1, section 5.5) in canonical position: the
+/// edges meet at c2 = (0,2); the domain is the wedge between c2 -> e1 and
+/// c2 -> e2 (counter-clockwise: c2, e1, ..., e2). e1 lies on the bottom side;
+/// e2 on the bottom side right of e1 (5.5.1) or on the right side (5.5.2,
+/// c4 included). `side_points` are the required points strictly inside the
+/// wedge's border stretch from e1 to e2 (bottom side, then right side), in
+/// that order; any number of them, at any dyadic depth.
+struct Two_edge_leaf {
+  Point e1, e2;
+  std::vector<Point> side_points;
+};
+
+/// What a case function returns: the paper's case name (e.g. "BL-2.6b") and
+/// the triangles, counter-clockwise.
+struct Case_result {
+  std::string name;
+  std::vector<Exact_triangle> triangles;
+};
+
+/// Counter-clockwise border parameter of a point of the border of [0,2]^2, in
+/// [0, 8): bottom [0,2], right [2,4], top [4,6], left [6,8].
+inline Rational border_param(const Point& p) {
+  if (p.y == 0 && p.x < 2) return p.x;
+  if (p.x == 2 && p.y < 2) return 2 + p.y;
+  if (p.y == 2 && p.x > 0) return 4 + (2 - p.x);
+  return 6 + (2 - p.y);
+}
+
+inline bool on_border(const Point& p) {
+  return ((p.x == 0 || p.x == 2) && p.y >= 0 && p.y <= 2) || ((p.y == 0 || p.y == 2) && p.x >= 0 && p.x <= 2);
+}
+
+/// The fixed border stretch from a to b (counter-clockwise), split at the
+/// corners and at the given extra points that lie strictly inside it.
+inline void border_stretch(const Point& a, const Point& b, const std::vector<Point>& extra,
+                           std::vector<Boundary_segment>& out) {
+  const Rational ta = border_param(a);
+  Rational tb = border_param(b);
+  if (tb <= ta) tb += 8;
+  std::vector<std::pair<Rational, Point>> pts;
+  auto add = [&](const Point& p) {
+    Rational t = border_param(p);
+    if (t <= ta) t += 8;
+    if (t < tb) pts.push_back({t, p});
+  };
+  for (const Point& c : {c1(), c4(), c3(), c2()}) add(c);
+  for (const Point& p : extra) add(p);
+  std::sort(pts.begin(), pts.end(), [](const auto& u, const auto& v) { return u.first < v.first; });
+  pts.erase(std::unique(pts.begin(), pts.end(), [](const auto& u, const auto& v) { return u.first == v.first; }),
+            pts.end());
+  Point at = a;
+  for (const auto& [t, p] : pts) {
+    out.push_back({at, p, false});
+    at = p;
+  }
+  out.push_back({at, b, false});
+}
+
+/// Region of a one-edge leaf: the chord (free) and the border from e2 back to e1 (fixed).
+inline std::vector<Boundary_segment> region_boundary(const One_edge_leaf& leaf) {
+  std::vector<Boundary_segment> out;
+  out.push_back({leaf.e1, leaf.e2, true});
+  std::vector<Point> mids;
+  for (int i = 0; i < 4; ++i)
+    if (leaf.midpoint[std::size_t(i)]) mids.push_back(midpoint(i));
+  border_stretch(leaf.e2, leaf.e1, mids, out);
+  return out;
+}
+
+/// Region of a two-edge leaf: edges c2 -> e1 and e2 -> c2 (free), border from e1 to e2 (fixed).
+inline std::vector<Boundary_segment> region_boundary(const Two_edge_leaf& leaf) {
+  std::vector<Boundary_segment> out;
+  out.push_back({c2(), leaf.e1, true});
+  border_stretch(leaf.e1, leaf.e2, leaf.side_points, out);
+  out.push_back({leaf.e2, c2(), true});
+  return out;
+}
+
+/// The exact verdict on a case's output: every triangle counter-clockwise and
+/// non-obtuse, and the triangles tile the region exactly.
+template <class Leaf>
+Tiling_result check_case(const Leaf& leaf, const Case_result& r) {
+  Tiling_result out;
+  for (const auto& t : r.triangles) {
+    const Triangle_verdict v = check_triangle(t);
+    if (v != Triangle_verdict::ok) {
+      out.ok = false;
+      out.why = r.name + ": triangle " + to_string(t.v[0]) + " " + to_string(t.v[1]) + " " + to_string(t.v[2]) +
+                (v == Triangle_verdict::obtuse ? " is obtuse" : " is not counter-clockwise with positive area");
+      return out;
+    }
+  }
+  out = check_tiling(r.triangles, region_boundary(leaf));
+  if (!out.ok) out.why = r.name + ": " + out.why;
+  return out;
+}
+
+}  // namespace cases
+}  // namespace internal
+}  // namespace nonobtuse
+
+#endif

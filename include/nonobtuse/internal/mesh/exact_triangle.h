@@ -1,0 +1,61 @@
+// Exact triangle predicates: orientation and the right/obtuse decision by
+// dot-product signs (no angle is ever computed, no tolerance exists).
+#ifndef NONOBTUSE_INTERNAL_MESH_EXACT_TRIANGLE_H
+#define NONOBTUSE_INTERNAL_MESH_EXACT_TRIANGLE_H
+
+#include <nonobtuse/internal/input/rational.h>
+
+#include <array>
+
+namespace nonobtuse {
+
+/// A mesh triangle with exact vertices, counter-clockwise.
+struct Exact_triangle {
+  std::array<Rational_point, 3> v;
+  /// Set by constructions that make a right angle on purpose (a perpendicular
+  /// foot, an axis-parallel corner), so verification can report it; the check
+  /// itself never trusts the flag.
+  bool right_by_construction = false;
+};
+
+namespace internal {
+
+inline Rational cross(const Rational_point& o, const Rational_point& a, const Rational_point& b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+inline Rational dot(const Rational_point& o, const Rational_point& a, const Rational_point& b) {
+  return (a.x - o.x) * (b.x - o.x) + (a.y - o.y) * (b.y - o.y);
+}
+
+inline int sign(const Rational& r) { return r > 0 ? 1 : (r < 0 ? -1 : 0); }
+
+/// Orientation of (a, b, c): +1 counter-clockwise.
+inline int orientation(const Rational_point& a, const Rational_point& b, const Rational_point& c) {
+  return sign(cross(a, b, c));
+}
+
+/// Angle at vertex o of triangle (o, a, b): -1 acute, 0 right, +1 obtuse (sign of -dot).
+inline int angle_kind(const Rational_point& o, const Rational_point& a, const Rational_point& b) {
+  return -sign(dot(o, a, b));
+}
+
+enum class Triangle_verdict { ok, not_ccw, obtuse };
+
+/// Counter-clockwise with positive area and no angle above 90 degrees.
+inline Triangle_verdict check_triangle(const Exact_triangle& t, int* right_angles = nullptr) {
+  if (orientation(t.v[0], t.v[1], t.v[2]) <= 0) return Triangle_verdict::not_ccw;
+  int rights = 0;
+  for (int i = 0; i < 3; ++i) {
+    const int k = angle_kind(t.v[std::size_t(i)], t.v[std::size_t((i + 1) % 3)], t.v[std::size_t((i + 2) % 3)]);
+    if (k > 0) return Triangle_verdict::obtuse;
+    rights += k == 0;
+  }
+  if (right_angles) *right_angles = rights;
+  return Triangle_verdict::ok;
+}
+
+}  // namespace internal
+}  // namespace nonobtuse
+
+#endif
