@@ -91,7 +91,8 @@ class Polygonal_domain_2 {
   }
   /// Kernel point of a grid point (exact).
   Point_2 to_point(Grid_point g) const {
-    return Point_2(FT(prepared_.frame.world_x(g.x)), FT(prepared_.frame.world_y(g.y)));
+    return Point_2(internal::from_rational<FT>(prepared_.frame.world_x(g.x)),
+                   internal::from_rational<FT>(prepared_.frame.world_y(g.y)));
   }
 
  private:

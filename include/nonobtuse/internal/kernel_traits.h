@@ -6,6 +6,7 @@
 #include <nonobtuse/internal/input/rational.h>
 
 #include <CGAL/Algebraic_structure_traits.h>
+#include <CGAL/Gmpq.h>
 #include <CGAL/Lazy_exact_nt.h>
 #include <CGAL/NT_converter.h>
 
@@ -31,10 +32,22 @@ void assert_exact_kernel() {
 }
 
 inline Rational to_rational(const Rational& r) { return r; }
+inline Rational to_rational(const CGAL::Gmpq& q) { return Rational(q.mpq()); }
 inline Rational to_rational(double d) { return Rational(d); }  // exact: a double is dyadic
 template <class ET>
 Rational to_rational(const CGAL::Lazy_exact_nt<ET>& x) {
   return CGAL::NT_converter<ET, Rational>()(CGAL::exact(x));
+}
+
+/// A kernel field number from an exact rational (CGAL::Gmpq has no
+/// constructor from mpq_class, every other exact field type used here has).
+template <class FT>
+FT from_rational(const Rational& r) {
+  return FT(r);
+}
+template <>
+inline CGAL::Gmpq from_rational<CGAL::Gmpq>(const Rational& r) {
+  return CGAL::Gmpq(r.get_mpq_t());
 }
 
 }  // namespace internal

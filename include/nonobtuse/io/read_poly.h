@@ -138,6 +138,7 @@ inline Raw_domain read_poly(std::istream& is, const std::string& source_name) {
   internal::Poly_record_reader in(is, source_name);
   Raw_domain domain;
   domain.source = source_name;
+  domain.hole_points_mark_holes = true;  // Triangle semantics
 
   in.expect("the vertex header \"nvertices dim nattributes nmarkers\"");
   in.require_fields(1, 4, "vertex header");

@@ -182,7 +182,7 @@ inline Prepared_domain prepare_domain(const Raw_domain& raw, const Domain_option
   }
   const bool roles_by_nesting = std::all_of(raw.rings.begin(), raw.rings.end(),
                                             [](const Raw_ring& r) { return r.role == Raw_ring::Role::unknown; });
-  if (roles_by_nesting) {
+  if (roles_by_nesting && raw.hole_points_mark_holes) {
     // Triangle semantics: each nested ring is a hole only if a hole point marks it.
     std::vector<int> marked(n_rings, 0);
     for (const auto& hp : raw.hole_points) {

@@ -28,6 +28,10 @@ struct Raw_domain {
   std::vector<Raw_ring> rings;
   /// Triangle .poly hole points: each must lie inside a ring that nesting makes a hole.
   std::vector<Rational_point> hole_points;
+  /// Triangle semantics (.poly): a nested ring is a hole only if a hole point
+  /// marks it, else it is an internal interface (an error here). Otherwise
+  /// rings without declared roles are holes or outer rings by nesting parity.
+  bool hole_points_mark_holes = false;
   /// File name (or "<string>") for messages.
   std::string source;
 };
