@@ -1,5 +1,12 @@
-# The command-line tool: reads a domain, builds the quadtree, writes SVG and statistics.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/nonobtuse_mesh.cpp)
-  nonobtuse_executable(nonobtuse-mesh nonobtuse_mesh.cpp)
-  install(TARGETS nonobtuse-mesh DESTINATION bin)
+# Command-line tools: nonobtuse-mesh (the mesher) and nonobtuse-check (re-checks a mesh file).
+foreach(tool nonobtuse_mesh nonobtuse_check)
+  string(REPLACE "_" "-" exe ${tool})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}.cpp)
+    nonobtuse_executable(${exe} ${tool}.cpp)
+    install(TARGETS ${exe} DESTINATION bin)
+  endif()
+endforeach()
+# The case atlas: one SVG per leaf case, drawn by the library (doc/cases/).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/case_atlas.cpp)
+  nonobtuse_executable(case-atlas case_atlas.cpp)
 endif()

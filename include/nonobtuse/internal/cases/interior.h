@@ -1,0 +1,68 @@
+// Section 5.1: interior quads. Beyond the corners only the side midpoints a
+// balanced neighbour put there can be vertices; up to the square's symmetries
+// there are six configurations (0, 1, 2 adjacent, 2 opposite, 3, 4 midpoints).
+//
+// Without midpoints: two right isosceles triangles across the diagonal c1c3.
+// With midpoints: a fan from the centre a. A triangle (a, corner, midpoint)
+// has its right angle at the midpoint (a lies on the perpendicular to the
+// side there); a triangle (a, c_i, c_i+1) across a side without midpoint has
+// its right angle at a and 45 degrees at the corners. Every point is a
+// corner, midpoint or centre: dyadic, so interior quads stay on the integer
+// grid and never need a rational construction.
+#ifndef NONOBTUSE_INTERNAL_CASES_INTERIOR_H
+#define NONOBTUSE_INTERNAL_CASES_INTERIOR_H
+
+#include <nonobtuse/internal/cases/canonical_leaf.h>
+
+#include <array>
+#include <string>
+
+namespace nonobtuse {
+namespace internal {
+namespace cases {
+
+/// Case name by the midpoint set (paper order m1..m4), counted up to symmetry.
+inline std::string interior_case_name(const std::array<bool, 4>& m) {
+  const int n = int(m[0]) + int(m[1]) + int(m[2]) + int(m[3]);
+  if (n == 2) return (m[0] == m[2]) ? "interior-2o" : "interior-2a";
+  return "interior-" + std::to_string(n);
+}
+
+/// Border points counter-clockwise from c1: c1, m4, c4, m3, c3, m2, c2, m1 (present ones).
+inline std::vector<Point> interior_border(const std::array<bool, 4>& m) {
+  std::vector<Point> b{c1()};
+  if (m[3]) b.push_back(m4());
+  b.push_back(c4());
+  if (m[2]) b.push_back(m3());
+  b.push_back(c3());
+  if (m[1]) b.push_back(m2());
+  b.push_back(c2());
+  if (m[0]) b.push_back(m1());
+  return b;
+}
+
+/// Section 5.1, figure 4: the six interior configurations.
+inline Case_result triangulate_interior(const std::array<bool, 4>& midpoints) {
+  Case_result r;
+  r.name = interior_case_name(midpoints);
+  if (!midpoints[0] && !midpoints[1] && !midpoints[2] && !midpoints[3]) {
+    r.triangles.push_back({{c1(), c4(), c3()}, true});
+    r.triangles.push_back({{c1(), c3(), c2()}, true});
+    return r;
+  }
+  const std::vector<Point> b = interior_border(midpoints);
+  for (std::size_t i = 0; i < b.size(); ++i) r.triangles.push_back({{center(), b[i], b[(i + 1) % b.size()]}, true});
+  return r;
+}
+
+/// One representative per interior configuration, for the case atlas.
+inline std::vector<std::array<bool, 4>> atlas_examples_interior() {
+  return {{{false, false, false, false}}, {{true, false, false, false}}, {{true, true, false, false}},
+          {{true, false, true, false}},   {{true, true, true, false}},   {{true, true, true, true}}};
+}
+
+}  // namespace cases
+}  // namespace internal
+}  // namespace nonobtuse
+
+#endif

@@ -1,0 +1,89 @@
+// Section 5.1: interior quads, all 16 midpoint configurations, checked
+// exactly (non-obtuse, counter-clockwise, exact tiling with the quad sides
+// split only at corners and present midpoints), and the square's symmetries.
+#include <nonobtuse/internal/cases/interior.h>
+#include <nonobtuse/internal/cases/square_symmetry.h>
+
+#include <catch2/catch.hpp>
+
+#include <set>
+
+using namespace nonobtuse;
+using namespace nonobtuse::internal::cases;
+
+namespace {
+nonobtuse::Tiling_result check_interior(const std::array<bool, 4>& m, const Case_result& r) {
+  std::vector<Boundary_segment> b;
+  std::vector<Point> mids;
+  for (int i = 0; i < 4; ++i)
+    if (m[std::size_t(i)]) mids.push_back(midpoint(i));
+  border_stretch(c1(), c1(), mids, b);
+  for (const auto& t : r.triangles)
+    if (nonobtuse::internal::check_triangle(t) != nonobtuse::internal::Triangle_verdict::ok) {
+      nonobtuse::Tiling_result bad;
+      bad.ok = false;
+      bad.why = "bad triangle";
+      return bad;
+    }
+  return nonobtuse::internal::check_tiling(r.triangles, b);
+}
+}  // namespace
+
+TEST_CASE("section 5.1: every midpoint configuration of an interior quad is tiled by non-obtuse triangles",
+          "[cases][interior]") {
+  std::set<std::string> names;
+  for (int mask = 0; mask < 16; ++mask) {
+    const std::array<bool, 4> m{{bool(mask & 1), bool(mask & 2), bool(mask & 4), bool(mask & 8)}};
+    const Case_result r = triangulate_interior(m);
+    INFO("mask " << mask << " case " << r.name);
+    const auto t = check_interior(m, r);
+    INFO(t.why);
+    REQUIRE(t.ok);
+    names.insert(r.name);
+    for (const auto& tri : r.triangles) {
+      CHECK(tri.right_by_construction);
+      for (const auto& v : tri.v) {  // dyadic: the integer path
+        CHECK(v.x.get_den() == 1);
+        CHECK(v.y.get_den() == 1);
+      }
+    }
+  }
+  CHECK(names.size() == 6);  // the six configurations of figure 4
+}
+
+TEST_CASE("section 5.1: the checker rejects a fan that ignores a midpoint", "[cases][interior]") {
+  const std::array<bool, 4> with_m4{{false, false, false, true}};
+  const Case_result plain = triangulate_interior({{false, false, false, false}});
+  CHECK_FALSE(check_interior(with_m4, plain).ok);  // m4 left hanging: the neighbour's vertex is not matched
+  const Case_result fan = triangulate_interior(with_m4);
+  CHECK_FALSE(check_interior({{false, false, false, false}}, fan).ok);  // a vertex where the neighbour has none
+}
+
+TEST_CASE("square symmetries: the eight maps are exact, invertible, and keep triangles counter-clockwise",
+          "[cases][symmetry]") {
+  std::vector<Square_symmetry> all;
+  for (int k = 0; k < 4; ++k) {
+    all.push_back(Square_symmetry::rotation(k));
+    all.push_back(Square_symmetry::diagonal_reflection().after(Square_symmetry::rotation(k)));
+  }
+  std::set<std::array<int, 4>> distinct;
+  for (const auto& s : all) {
+    distinct.insert({s.a, s.b, s.c, s.d});
+    const Point p = pt(ratio(1, 3), ratio(7, 5));
+    CHECK(s.inverse()(s(p)) == p);
+    for (int mask = 0; mask < 16; ++mask) {
+      const std::array<bool, 4> m{{bool(mask & 1), bool(mask & 2), bool(mask & 4), bool(mask & 8)}};
+      Case_result r = triangulate_interior(s.inverse()(m));
+      s.apply(r);  // the image of a valid tiling of s^-1(m) is a valid tiling of m
+      const auto t = check_interior(m, r);
+      INFO(t.why);
+      REQUIRE(t.ok);
+    }
+  }
+  CHECK(distinct.size() == 8);
+  CHECK(Square_symmetry::rotation(1)(c1()) == c4());
+  CHECK(Square_symmetry::antidiagonal_reflection()(c2()) == c2());
+  CHECK(Square_symmetry::antidiagonal_reflection()(m3()) == m4());
+  CHECK(Square_symmetry::diagonal_reflection().reverses_orientation());
+  CHECK_FALSE(Square_symmetry::rotation(3).reverses_orientation());
+}
