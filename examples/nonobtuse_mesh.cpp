@@ -1,10 +1,14 @@
 // nonobtuse-mesh: read a polygonal domain (.poly or WKT), build the balanced
-// quadtree of Verbrugge, Panangaden and Pucella, print its statistics and
-// draw it. (Meshing of the leaves comes with the leaf-case library.)
+// quadtree of Verbrugge, Panangaden and Pucella, triangulate every leaf with
+// no angle above 90 degrees, check the mesh exactly, print statistics and
+// write the outputs chosen by the extensions of -o.
 #include <nonobtuse/Errors.h>
 #include <nonobtuse/Polygonal_domain_2.h>
 #include <nonobtuse/Quadtree_2.h>
+#include <nonobtuse/Quadtree_mesher_2.h>
 #include <nonobtuse/io/read_domain.h>
+#include <nonobtuse/io/write_off.h>
+#include <nonobtuse/io/write_svg_mesh.h>
 #include <nonobtuse/io/write_poly.h>
 #include <nonobtuse/io/write_svg_quadtree.h>
 
@@ -23,7 +27,11 @@ const char* usage =
     "  --precision B          snap every vertex to the 2^-B grid of the root square\n"
     "                         (needed for non-dyadic input such as decimal 0.1)\n"
     "  --max-depth D          quadtree depth limit (default 48, at most 62)\n"
-    "  --svg FILE.svg         picture of the domain over the quadtree (default: quadtree.svg)\n"
+    "  -o FILE                write the mesh; the extension chooses the format: .eoff (exact OFF,\n"
+    "                         p/q coordinates), .off (doubles), .svg (picture); may be repeated\n"
+    "  --no-verify            skip the exact per-leaf and whole-mesh checks (on by default)\n"
+    "  --quadtree-only        build and draw the quadtree, do not triangulate\n"
+    "  --svg FILE.svg         picture of the domain over the quadtree (default: quadtree.svg; \"\" for none)\n"
     "  --stats FILE.json      statistics as JSON\n"
     "  --write-domain F.poly  the domain actually used (after snapping), exact, with its root square\n"
     "  --quiet                no statistics on stdout\n"
@@ -42,7 +50,9 @@ int main(int argc, char** argv) {
   using namespace nonobtuse;
   std::string input, svg = "quadtree.svg", stats_file, domain_out;
   Domain_options opt;
-  bool quiet = false;
+  Mesher_options mopt;
+  std::vector<std::string> outputs;
+  bool quiet = false, quadtree_only = false;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
@@ -56,6 +66,10 @@ int main(int argc, char** argv) {
       } else if (a == "--precision") opt.precision = parse_int(a, value());
       else if (a == "--max-depth") opt.max_depth = parse_int(a, value());
       else if (a == "--svg") svg = value();
+      else if (a == "-o") outputs.push_back(value());
+      else if (a == "--no-verify") mopt.verify = false;
+      else if (a == "--verify") mopt.verify = true;
+      else if (a == "--quadtree-only") quadtree_only = true;
       else if (a == "--stats") stats_file = value();
       else if (a == "--write-domain") domain_out = value();
       else if (a == "--quiet") quiet = true;
@@ -70,7 +84,11 @@ int main(int argc, char** argv) {
     const auto t1 = std::chrono::steady_clock::now();
     const Polygonal_domain_2<> domain(raw, opt);
     const auto t2 = std::chrono::steady_clock::now();
-    const Quadtree_2 qt(domain);
+    std::unique_ptr<Quadtree_2> own_qt;
+    std::unique_ptr<Quadtree_mesher_2> mesher;
+    if (quadtree_only) own_qt = std::make_unique<Quadtree_2>(domain);
+    else mesher = std::make_unique<Quadtree_mesher_2>(domain, mopt);
+    const Quadtree_2& qt = quadtree_only ? *own_qt : mesher->quadtree();
     const auto t3 = std::chrono::steady_clock::now();
     auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
 
@@ -96,8 +114,35 @@ int main(int argc, char** argv) {
       for (std::size_t l = 0; l < s.leaves_per_level.size(); ++l)
         if (s.leaves_per_level[l]) std::cout << ' ' << l << ':' << s.leaves_per_level[l];
       std::cout << "\n";
+      if (mesher) {
+        const Mesh_statistics& m = mesher->statistics();
+        std::cout << "mesh          " << m.vertices << " vertices, " << m.triangles << " triangles (" << m.right_triangles
+                  << " right), angles " << m.min_angle << " .. " << m.max_angle << " degrees"
+                  << (mopt.verify ? ", checked exactly: no angle above 90" : ", NOT verified") << "\n";
+        std::cout << "  fallbacks " << m.fallbacks << ", non-double vertices " << m.non_double_vertices
+                  << ", obtuse after rounding to doubles " << m.obtuse_after_rounding << "\n";
+        std::cout << "  leaves per case:";
+        for (const auto& [name, count] : m.cases) std::cout << ' ' << name << ':' << count;
+        std::cout << "\n";
+      }
       std::cout << "time          read " << ms(t0, t1) << " ms, validate " << ms(t1, t2) << " ms, quadtree "
-                << ms(t2, t3) << " ms (conditions " << s.build_ms << ", balance " << s.balance_ms << ")\n";
+                << ms(t2, t3) << " ms (conditions " << s.build_ms << ", balance " << s.balance_ms << ")";
+      if (mesher)
+        std::cout << ", of which triangulate " << mesher->statistics().triangulate_ms << " ms, assemble "
+                  << mesher->statistics().assemble_ms << " ms, verify " << mesher->statistics().verify_ms << " ms";
+      std::cout << "\n";
+    }
+    for (const std::string& out : outputs) {
+      if (!mesher) throw Error("-o needs a mesh: drop --quadtree-only");
+      const auto dot = out.rfind('.');
+      const std::string ext = dot == std::string::npos ? "" : out.substr(dot);
+      std::ofstream os(out);
+      if (!os) throw Error("cannot write " + out);
+      if (ext == ".eoff") write_eoff(os, mesher->mesh());
+      else if (ext == ".off") write_off(os, mesher->mesh());
+      else if (ext == ".svg") write_svg(os, mesher->mesh(), mesher->rings());
+      else throw Error("unknown output format '" + ext + "' for " + out + " (use .eoff, .off or .svg)");
+      if (!quiet) std::cout << "wrote         " << out << "\n";
     }
     if (!svg.empty()) {
       std::ofstream os(svg);
@@ -120,7 +165,7 @@ int main(int argc, char** argv) {
     if (!stats_file.empty()) {
       std::ofstream os(stats_file);
       if (!os) throw Error("cannot write " + stats_file);
-      os << "{\n  \"domain\": \"" << input << "\",\n  \"vertices\": " << domain.number_of_vertices()
+      os << "{\n  \"domain\": \"" << input << "\",\n  \"domain_vertices\": " << domain.number_of_vertices()
          << ",\n  \"rings\": " << domain.grid().rings.size() << ",\n  \"root_corner\": [\"" << f.x0() << "\", \""
          << f.y0() << "\"],\n  \"root_side_exponent\": " << f.side_exponent()
          << ",\n  \"precision\": " << (snap.snapped ? std::to_string(snap.precision) : std::string("null"))
@@ -128,7 +173,24 @@ int main(int argc, char** argv) {
          << ",\n  \"max_depth\": " << s.max_depth << ",\n  \"interior\": " << s.interior
          << ",\n  \"exterior\": " << s.exterior << ",\n  \"boundary\": " << s.boundary
          << ",\n  \"one_edge\": " << s.one_edge << ",\n  \"separate_edges\": " << s.separate_edges
-         << ",\n  \"two_edge\": " << s.two_edge << ",\n  \"leaves_per_level\": [";
+         << ",\n  \"two_edge\": " << s.two_edge << ",\n";
+      if (mesher) {
+        const Mesh_statistics& m = mesher->statistics();
+        os << "  \"vertices\": " << m.vertices << ",\n  \"triangles\": " << m.triangles
+           << ",\n  \"right_triangles\": " << m.right_triangles << ",\n  \"min_angle\": " << m.min_angle
+           << ",\n  \"max_angle\": " << m.max_angle << ",\n  \"fallbacks\": " << m.fallbacks
+           << ",\n  \"non_double_vertices\": " << m.non_double_vertices
+           << ",\n  \"obtuse_after_rounding\": " << m.obtuse_after_rounding << ",\n  \"verified\": "
+           << (mopt.verify ? "true" : "false") << ",\n  \"cases\": {";
+        bool first = true;
+        for (const auto& [name, count] : m.cases) {
+          os << (first ? "" : ", ") << "\"" << name << "\": " << count;
+          first = false;
+        }
+        os << "},\n  \"time_ms_mesh\": {\"triangulate\": " << m.triangulate_ms << ", \"assemble\": " << m.assemble_ms
+           << ", \"verify\": " << m.verify_ms << "},\n";
+      }
+      os << "  \"leaves_per_level\": [";
       for (std::size_t l = 0; l < s.leaves_per_level.size(); ++l) os << (l ? ", " : "") << s.leaves_per_level[l];
       os << "],\n  \"time_ms\": {\"read\": " << ms(t0, t1) << ", \"validate\": " << ms(t1, t2)
          << ", \"quadtree\": " << ms(t2, t3) << "}\n}\n";
