@@ -543,14 +543,14 @@ TEST_CASE("domain: doubles through CGAL::Epeck points are exact dyadic input", "
     CHECK(same_cycle_any_direction(d.rational_rings()[1],
                                    {P(R(1, 4), R(1, 4)), P(R(1, 4), R(5, 8)), P(R(3, 4), R(5, 8)), P(R(3, 4), R(1, 4))}));
   }
-  SECTION("0.1 as a double is dyadic of depth 55: exact with max depth 62, a depth error at 48") {
+  SECTION("0.1 as a double is dyadic of depth 55: exact with max depth 61, a depth error at 48") {
     CGAL::Polygon_2<Epeck> poly;
     poly.push_back(Epeck::Point_2(0.0, 0.0));
     poly.push_back(Epeck::Point_2(1.0, 0.0));
     poly.push_back(Epeck::Point_2(1.0, 1.0));
     poly.push_back(Epeck::Point_2(0.1, 1.0));
     Domain_options deep;
-    deep.max_depth = 62;
+    deep.max_depth = 61;
     const Domain d(poly, deep);
     CHECK(d.grid().vertex_depth == 55);
     const Rational tenth(0.1);

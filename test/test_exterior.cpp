@@ -72,3 +72,23 @@ TEST_CASE("section 4: the anchor on the curve: a child next to a vertex at the p
   const std::int32_t ll = qt.node(Quadtree_2::root()).first_child + 0;
   CHECK(qt.node(ll).cls == Quad_class::interior);
 }
+
+TEST_CASE("section 4: the anchor test at the deepest supported level (61)", "[exterior]") {
+  // A vertex 2^-61 from the root corner forces quads of level 61, whose
+  // anchors lie on the curve; the sector direction must point into the child.
+  Raw_domain raw;
+  raw.source = "deep";
+  Raw_ring r;
+  const Rational tiny = internal::power_of_two(-61);
+  r.points = {{Rational(0), Rational(0)}, {tiny, Rational(0)}, {Rational(1), ratio(1, 2)}, {Rational(0), Rational(1)}};
+  r.labels = {"v0", "v1", "v2", "v3"};
+  raw.rings.push_back(r);
+  Domain_options opt;
+  opt.max_depth = max_supported_depth;
+  const Polygonal_domain_2<> domain(raw, opt);
+  const Quadtree_2 qt(domain);
+  CHECK(qt.statistics().max_depth == 61);
+  const auto res = test::check_quadtree(qt);
+  INFO(res.why);
+  CHECK(res.ok);
+}

@@ -314,7 +314,7 @@ class Quadtree_2 {
       }
     }
     throw Depth_limit_error("depth limit " + std::to_string(max_depth_) + " reached at " + describe_cell(q.cell) +
-                            ": " + what + " (raise --max-depth, at most " + std::to_string(grid_bits) + ")");
+                            ": " + what + " (raise --max-depth, at most " + std::to_string(max_supported_depth) + ")");
   }
 
   void split(std::int32_t n) {

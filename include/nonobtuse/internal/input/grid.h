@@ -4,8 +4,8 @@
 // input vertex (after the dyadic check or snapping) and every quad corner down
 // to depth grid_bits is an integer point of that grid, so the quadtree needs
 // no kernel at all for its cells, and orientation tests of grid points are
-// exact in 128-bit integers: coordinates are below 2^62, differences below
-// 2^63, products below 2^126.
+// exact in 128-bit integers: coordinates are in [0, 2^62], differences at most
+// 2^62 in magnitude, determinants below 2^126.
 #ifndef NONOBTUSE_INTERNAL_INPUT_GRID_H
 #define NONOBTUSE_INTERNAL_INPUT_GRID_H
 
@@ -17,6 +17,9 @@ namespace nonobtuse {
 /// Number of bits of the integer grid; also the hard upper bound of the quadtree depth.
 constexpr int grid_bits = 62;
 constexpr std::int64_t grid_size = std::int64_t(1) << grid_bits;
+/// Deepest supported quadtree level: one below the grid, so every quad has
+/// its centre and side midpoints on the grid.
+constexpr int max_supported_depth = grid_bits - 1;
 
 using Int128 = __int128;
 

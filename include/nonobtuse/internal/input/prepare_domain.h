@@ -24,7 +24,7 @@ constexpr int default_max_depth = 48;
 struct Domain_options {
   /// Snap every vertex to the 2^-precision grid of the root square (see Grid_frame::snap_relative).
   std::optional<int> precision;
-  /// Depth limit of the quadtree (<= grid_bits); vertices needing more are an error.
+  /// Depth limit of the quadtree (<= max_supported_depth = 61); vertices needing more are an error.
   int max_depth = default_max_depth;
 };
 
@@ -74,8 +74,9 @@ inline std::string describe_world(const Rational_point& p) { return to_decimal_s
 inline Prepared_domain prepare_domain(const Raw_domain& raw, const Domain_options& opt) {
   const std::string where = raw.source.empty() ? std::string() : raw.source + ": ";
   if (raw.rings.empty()) throw Domain_error(where + "the domain has no rings");
-  if (opt.max_depth < 1 || opt.max_depth > grid_bits)
-    throw Domain_error("max depth " + std::to_string(opt.max_depth) + " is outside 1.." + std::to_string(grid_bits));
+  if (opt.max_depth < 1 || opt.max_depth > max_supported_depth)
+    throw Domain_error("max depth " + std::to_string(opt.max_depth) + " is outside 1.." +
+                       std::to_string(max_supported_depth));
   if (opt.precision && (*opt.precision < 1 || *opt.precision > opt.max_depth))
     throw Domain_error("precision " + std::to_string(*opt.precision) + " is outside 1..max depth (" +
                        std::to_string(opt.max_depth) + ")");
@@ -135,7 +136,7 @@ inline Prepared_domain prepare_domain(const Raw_domain& raw, const Domain_option
         if (need > opt.max_depth)
           throw Depth_limit_error(where + label(r, i) + " needs quadtree depth " + std::to_string(need) +
                                   " to sit on a quad corner, above the depth limit " + std::to_string(opt.max_depth) +
-                                  "; raise --max-depth (at most " + std::to_string(grid_bits) +
+                                  "; raise --max-depth (at most " + std::to_string(max_supported_depth) +
                                   ") or snap with --precision");
         vertex_depth = std::max(vertex_depth, int(need));
         g = {Grid_frame::grid_of_relative(rx), Grid_frame::grid_of_relative(ry)};

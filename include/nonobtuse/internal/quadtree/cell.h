@@ -38,7 +38,7 @@ struct Cell {
       default: return {xmin(), ymax()};
     }
   }
-  /// Twice the centre, to stay on the grid at the deepest level.
+  /// The centre: a grid point for every level up to max_supported_depth (size >= 2).
   Grid_point center() const { return {xmin() + size() / 2, ymin() + size() / 2}; }
 
   /// Child index: bit 0 = right half, bit 1 = upper half.

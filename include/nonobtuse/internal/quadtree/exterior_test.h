@@ -36,11 +36,6 @@ namespace nonobtuse {
 
 namespace internal {
 
-inline std::int64_t cross(Grid_point a, Grid_point b) {
-  // Only used on small direction vectors (unit or diagonal), no overflow.
-  return a.x * b.y - a.y * b.x;
-}
-
 inline int cross_sign(Grid_point a, Grid_point b) {
   const Int128 d = Int128(a.x) * b.y - Int128(a.y) * b.x;
   return (d > 0) - (d < 0);
@@ -131,8 +126,9 @@ inline Quad_class non_boundary_child_class(const Cell& P, Quad_class P_border_cl
     }
   }
   if (anchor_on_curve) {
-    const Grid_point c = Q.center();
-    const Grid_point d{c.x > a.x ? 1 : -1, c.y > a.y ? 1 : -1};
+    // Into Q along its diagonal, towards the corner opposite the anchor.
+    const Grid_point o = Q.corner((anchor + 2) & 3);
+    const Grid_point d{o.x > a.x ? 1 : -1, o.y > a.y ? 1 : -1};
     return direction_in_domain_at(g, P_edges, to_rational_point(a), d) ? Quad_class::interior : Quad_class::exterior;
   }
   return border_point_class(P, P_border_class, g, P_edges, anchor);

@@ -85,9 +85,9 @@ inline Rational border_parameter(const Cell& c, const Grid_rational_point& b) {
   return 3 * L + (Rational(c.ymax()) - b.y);
 }
 
-/// Where the closed segment pq meets the border of c: up to a few contact
-/// pieces, each a point or a stretch along a side, given by its first point in
-/// counter-clockwise order from `from_param` (all we need for the exterior walk).
+/// Where the closed segment pq meets the border of c: crossing points, and
+/// for a stretch along a side both of its ends (the exterior walk only needs
+/// the first contact it meets, which is always one of these points).
 struct Border_contact {
   Rational param;            ///< counter-clockwise border parameter of the first point
   Grid_rational_point point; ///< that point
