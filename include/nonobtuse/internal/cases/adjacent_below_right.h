@@ -1,0 +1,349 @@
+// Section 5.2.2: Below Right intersections (paper figure 11, lost; rebuilt
+// from the text and checked exhaustively in test/test_cases_BR_AR.cpp).
+//
+// Canonical position: the chord joins L = (0, y) on the left side and
+// B = (x, 0) on the bottom side, with 0 < y <= 1 < x < 2 (entry at m1 counts
+// as below). Writing e1 = L and e2 = B as the paper does:
+//  * leaf.e1 == L, leaf.e2 == B: the domain is the big side (pentagon
+//    e1 e2 c4 c3 c2), cases BR-*. Midpoints that can be present: m1 (only if
+//    y < 1), m2, m3. The index k.j of BR-k.j is k = number of midpoints and j
+//    = the rank of the midpoint set in lexicographic order of the paper's
+//    midpoint numbers: 1.1 = {m1}, 1.2 = {m2}, 1.3 = {m3}, 2.1 = {m1,m2},
+//    2.2 = {m1,m3}, 2.3 = {m2,m3}, 3 = {m1,m2,m3}. (Derived from the text:
+//    BR-1.1 measures |m1 b|, BR-1.2 uses m2 c3, BR-1.3 uses e2 m3 and e1 c2,
+//    BR-2.1 uses m1 m2 and m2 c3, BR-2.3 uses e2 m3 and e1 c2, BR-2.2 "is a
+//    trivial modification of BR-1.3".)
+//  * leaf.e1 == B, leaf.e2 == L: the domain is the corner triangle L c1 B,
+//    cases BR'-0 (no midpoint) and BR'-1 (m4).
+//
+// Every point is an exact rational; all thresholds are exact polynomial sign
+// tests (derivations in doc/cases_BR_AR.md). The helpers in namespace br_ar
+// are shared with adjacent_above_right.h.
+#ifndef NONOBTUSE_INTERNAL_CASES_ADJACENT_BELOW_RIGHT_H
+#define NONOBTUSE_INTERNAL_CASES_ADJACENT_BELOW_RIGHT_H
+
+#include <nonobtuse/Errors.h>
+#include <nonobtuse/internal/cases/canonical_leaf.h>
+
+#include <string>
+#include <vector>
+
+namespace nonobtuse {
+namespace internal {
+namespace cases {
+namespace br_ar {
+
+inline Exact_triangle tri(const Point& a, const Point& b, const Point& c, bool right = false) {
+  return Exact_triangle{{{a, b, c}}, right};
+}
+
+/// Foot of the perpendicular from p on the line ab: a + t (b - a),
+/// t = dot(p - a, b - a) / |b - a|^2 (rational).
+inline Point foot(const Point& p, const Point& a, const Point& b) {
+  const Rational dx = b.x - a.x, dy = b.y - a.y;
+  const Rational t = ((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy);
+  return {a.x + t * dx, a.y + t * dy};
+}
+
+/// The point of the line ab with abscissa x (ab not vertical).
+inline Point on_line_at_x(const Point& a, const Point& b, const Rational& x) {
+  const Rational t = (x - a.x) / (b.x - a.x);
+  return {x, a.y + t * (b.y - a.y)};
+}
+
+/// Note 1: triangle (a, b, o) with a, b on the chord (o on its left). If the
+/// angle at o is obtuse, split it by the perpendicular from o, whose foot lies
+/// strictly inside ab because the angles at a and b are then acute. Returns
+/// true if it split.
+inline bool note1(std::vector<Exact_triangle>& out, const Point& a, const Point& b, const Point& o,
+                  bool right_at_a_or_b = false) {
+  if (angle_kind(o, a, b) <= 0) {
+    out.push_back(br_ar::tri(a, b, o, right_at_a_or_b));
+    return false;
+  }
+  const Point f = foot(o, a, b);
+  out.push_back(br_ar::tri(a, f, o, true));
+  out.push_back(br_ar::tri(f, b, o, true));
+  return true;
+}
+
+/// The dyadic k / 2^n with the smallest n and then the smallest k such that
+/// k / 2^n >= lo and fits(k / 2^n). Requires that fits() holds on a
+/// non-empty interval [lo, hi] with lo < hi (then the search ends: n never
+/// exceeds log2(1 / (hi - lo)) + 1).
+template <class Fits>
+Rational simplest_dyadic_from(const Rational& lo, Fits fits) {
+  Rational scale(1);
+  for (;;) {
+    // k = ceil(lo * 2^n)
+    const Rational s = lo * scale;
+    mpz_class k = s.get_num() / s.get_den();  // truncation; lo >= 0 here
+    if (Rational(k) < s) k += 1;
+    const Rational cand = Rational(k) / scale;
+    if (fits(cand)) return cand;
+    scale *= 2;
+  }
+}
+
+}  // namespace br_ar
+
+// ---------------------------------------------------------------------------
+// Big side (domain left of e1 = (0, y) -> e2 = (x, 0)), 0 < y <= 1 < x < 2.
+
+/// Exact BR-0 split. Angle c3 e2 e1 is non-obtuse iff
+/// dot(c3 - e2, e1 - e2) = 2y - x(2 - x) >= 0.
+inline bool BR_0_angle_c3_e2_e1_not_obtuse(const Rational& y, const Rational& x) { return 2 * y >= x * (2 - x); }
+
+/// BR-0a (paper: "If angle c3 e2 e1 is acute ... e1 must lie outside
+/// Disk(e2, c3), and so is in acute position to e2 c3"). Used when the angle
+/// is NOT OBTUSE (a right angle at e2 is allowed; with it the text's BR-0b
+/// would put b on e1 and emit zero-area triangles). Angle at c3:
+/// 2(2 - x) + 2(2 - y) > 0; at e1: 2x - y(2 - y) > 0.
+inline Case_result triangulate_BR_0a(const Point& e1, const Point& e2) {
+  return {"BR-0a", {br_ar::tri(e1, e2, c3()), br_ar::tri(e2, c4(), c3(), true), br_ar::tri(e1, c3(), c2(), true)}};
+}
+
+/// BR-0b (paper: "b is located as the intersection of a perpendicular to
+/// c3 e2 extended from e2 and a horizontal extended from e1 ... b will be in
+/// acute position to c2 c3. Point p is then located as per note 1.")
+/// b = (x - 2y / (2 - x), y); b.x > 0 exactly when the angle c3 e2 e1 is
+/// obtuse, and y < x(2 - x) / 2 <= 1/2 keeps b below the horizontal bisector.
+/// The angle e1 b e2 is always obtuse (dot = -b.x * 2y / (2 - x) < 0), so p is
+/// the foot of b on the chord.
+inline Case_result triangulate_BR_0b(const Point& e1, const Point& e2) {
+  const Rational& y = e1.y;
+  const Rational& x = e2.x;
+  const Point b{x - 2 * y / (2 - x), y};
+  Case_result r{"BR-0b", {}};
+  br_ar::note1(r.triangles, e1, e2, b);
+  r.triangles.push_back(br_ar::tri(e2, c4(), c3(), true));
+  r.triangles.push_back(br_ar::tri(e2, c3(), b, true));  // right at e2 by construction
+  r.triangles.push_back(br_ar::tri(b, c3(), c2()));
+  r.triangles.push_back(br_ar::tri(e1, b, c2(), true));  // right at e1 (b on e1's horizontal)
+  return r;
+}
+
+/// BR-1.1, midpoint m1 (paper: "b is located as the intersection of a
+/// perpendicular to e1 e2 extended out from e1 and the horizontal bisector
+/// ... By lemma 1, |m1 b| <= 1/(4x) ... <= 1/4"; Lemma 1 in the rectangle
+/// between e1's level and y = 1). b = ((1 - y) y / x, 1). Triangle
+/// (e2, b, c3): angle at b has dot (x - b.x)(2 - b.x) - 1 >= (3/4)(7/4) - 1 > 0.
+inline Case_result triangulate_BR_1_1(const Point& e1, const Point& e2) {
+  const Rational& y = e1.y;
+  const Rational& x = e2.x;
+  const Point b{(1 - y) * y / x, Rational(1)};
+  return {"BR-1.1",
+          {br_ar::tri(e1, e2, b, true), br_ar::tri(e2, c3(), b), br_ar::tri(e2, c4(), c3(), true),
+           br_ar::tri(b, c3(), c2()), br_ar::tri(m1(), b, c2(), true), br_ar::tri(e1, b, m1(), true)}};
+}
+
+/// BR-1.2, midpoint m2 (paper: "e2 is certainly in acute position to m2 c3,
+/// and by the constraints ... e1 is in acute position to m2 e2"). The angle at
+/// m2 of (e1, e2, m2) has dot 5 - x - 2y > 1, at e1 x - 1 + (1 - y)^2 > 0,
+/// at e2 x(x - 1) + 2y > 0.
+inline Case_result triangulate_BR_1_2(const Point& e1, const Point& e2) {
+  return {"BR-1.2",
+          {br_ar::tri(e1, e2, m2()), br_ar::tri(e2, c3(), m2()), br_ar::tri(e2, c4(), c3(), true),
+           br_ar::tri(e1, m2(), c2(), true)}};
+}
+
+/// BR-1.3, midpoint m3 (paper: "b is located as the intersection of a
+/// vertical extended up from e2, and the horizontal bisector ... b must be in
+/// acute position relative to e1 c2 ... and c2 c3. e1 ... is in acute position
+/// to e2 b"). b = (x, 1). (e1, e2, b) is right at b when y = 1.
+inline Case_result triangulate_BR_1_3(const Point& e1, const Point& e2) {
+  const Point b{e2.x, Rational(1)};
+  return {"BR-1.3",
+          {br_ar::tri(e1, e2, b), br_ar::tri(e2, c4(), m3(), true), br_ar::tri(e2, m3(), b, true),
+           br_ar::tri(b, m3(), c3(), true), br_ar::tri(b, c3(), c2()), br_ar::tri(e1, b, c2())}};
+}
+
+/// Exact BR-2.1 split: b = (x, y) is on or outside Disk(c3, c4) iff
+/// dot(c4 - b, c3 - b) = (2 - x)^2 - y(2 - y) >= 0.
+inline bool BR_2_1_b_outside_disk_c3_c4(const Rational& y, const Rational& x) {
+  return (2 - x) * (2 - x) >= y * (2 - y);
+}
+
+/// BR-2.1a, midpoints m1, m2 (paper: "b ... the intersection of a vertical
+/// extended from e2 and a horizontal extended from e1. If b lies outside
+/// Disk(c3, c4) ... b is in acute position relative to c3 c4 ... to m2 c3 ...
+/// to m1 m2"). b = (x, y); on the circle the angle at b is right.
+inline Case_result triangulate_BR_2_1a(const Point& e1, const Point& e2) {
+  const Point b{e2.x, e1.y};
+  return {
+      "BR-2.1a",
+      {br_ar::tri(e1, e2, b, true), br_ar::tri(e2, c4(), b, true), br_ar::tri(b, c4(), c3()), br_ar::tri(b, c3(), m2()),
+       br_ar::tri(b, m2(), m1()), br_ar::tri(m1(), m2(), c2(), true), br_ar::tri(e1, b, m1(), true)}};
+}
+
+/// Height of b in BR-2.1b: the paper puts b on the circle of Disk(c3, c4)
+/// above e2, at h = 1 - sqrt(1 - (2 - x)^2), irrational in general. We take
+/// the simplest dyadic yb in [d/2, h], d = (2 - x)^2: d/2 <= h because
+/// sqrt(1 - d) <= 1 - d/2, and yb <= h is tested exactly as
+/// yb(2 - yb) <= d (t(2 - t) increases on [0, 1]). Then b = (x, yb) is on or
+/// outside Disk(c3, c4), and yb < y since BR-2.1b has y(2 - y) > d.
+inline Rational BR_2_1b_height(const Rational& x) {
+  const Rational d = (2 - x) * (2 - x);
+  return br_ar::simplest_dyadic_from(d / 2, [&](const Rational& t) -> bool { return t <= 1 && t * (2 - t) <= d; });
+}
+
+/// BR-2.1b, midpoints m1, m2, b inside Disk(c3, c4) (paper: "Let b lie on the
+/// intersection of a vertical up from e2 and the perimeter of Disk(c3, c4),
+/// and position p as the intersection of a perpendicular to b e1 extended
+/// from e1 and the horizontal bisector ... by lemma 1 w is maximized by
+/// placing e1 precisely midway ... once we locate point q as per note 1 the
+/// remaining triangles are all right-angled"). Rational b (see
+/// BR_2_1b_height); p = (w, 1), w = (1 - y)(y - yb) / x <= (1 - yb)^2 / (4x)
+/// < 1/4 by Lemma 1. The angle at p of (b, m2, p) has dot
+/// (x - w)(1 - w) - (1 - yb) >= (x - 1/4)(3/4) - 1 + (2 - x)^2 / 2 >= 1/32
+/// (minimum at x = 5/4), so it is acute: this replaces the paper's
+/// "perpendicular to m2 p meets y = 0 at r" argument.
+inline Case_result triangulate_BR_2_1b(const Point& e1, const Point& e2) {
+  const Rational& y = e1.y;
+  const Rational& x = e2.x;
+  const Point b{x, BR_2_1b_height(x)};
+  const Point p{(1 - y) * (y - b.y) / x, Rational(1)};
+  Case_result r{"BR-2.1b", {}};
+  br_ar::note1(r.triangles, e1, e2, b);  // angle e1 b e2 obtuse: b is below e1's level
+  r.triangles.push_back(br_ar::tri(e2, c4(), b, true));
+  r.triangles.push_back(br_ar::tri(b, c4(), c3()));
+  r.triangles.push_back(br_ar::tri(b, c3(), m2()));
+  r.triangles.push_back(br_ar::tri(b, m2(), p));
+  r.triangles.push_back(br_ar::tri(e1, b, p, true));
+  r.triangles.push_back(br_ar::tri(e1, p, m1(), true));
+  r.triangles.push_back(br_ar::tri(m1(), p, c2(), true));
+  r.triangles.push_back(br_ar::tri(p, m2(), c2()));
+  return r;
+}
+
+/// BR-2.2, midpoints m1, m3 (paper: "a trivial modification of BR-1.3"):
+/// BR-1.3 with (e1, b, c2) split at m1 into two triangles right at m1.
+inline Case_result triangulate_BR_2_2(const Point& e1, const Point& e2) {
+  const Point b{e2.x, Rational(1)};
+  return {"BR-2.2",
+          {br_ar::tri(e1, e2, b), br_ar::tri(e2, c4(), m3(), true), br_ar::tri(e2, m3(), b, true),
+           br_ar::tri(b, m3(), c3(), true), br_ar::tri(b, c3(), c2()), br_ar::tri(e1, b, m1(), true),
+           br_ar::tri(m1(), b, c2(), true)}};
+}
+
+/// Fan from the centre a over e2 m3 c3 m2 c2 (BR-2.3 and BR-3), with the
+/// chord triangle (e1, e2, a) split by note 1 when the angle e1 a e2 is
+/// obtuse: dot(e1 - a, e2 - a) = 2 - x - y < 0.
+inline void BR_centre_fan(std::vector<Exact_triangle>& out, const Point& e1, const Point& e2) {
+  br_ar::note1(out, e1, e2, center());
+  out.push_back(br_ar::tri(e2, m3(), center()));
+  out.push_back(br_ar::tri(e2, c4(), m3(), true));
+  out.push_back(br_ar::tri(center(), m3(), c3(), true));
+  out.push_back(br_ar::tri(center(), c3(), m2(), true));
+  out.push_back(br_ar::tri(center(), m2(), c2(), true));
+}
+
+/// BR-2.3, midpoints m2, m3 (paper: "a, being the center of the quad, is
+/// trivially in acute position to e2 m3 and e1 c2. Angle a e2 e1 cannot be
+/// obtuse ... e2 e1 a cannot be obtuse ... e1 a e2 may or may not be
+/// obtuse - if it is, then a point b is introduced as per note 1").
+inline Case_result triangulate_BR_2_3(const Point& e1, const Point& e2) {
+  Case_result r{"BR-2.3", {}};
+  BR_centre_fan(r.triangles, e1, e2);
+  r.triangles.push_back(br_ar::tri(e1, center(), c2()));
+  return r;
+}
+
+/// BR-3, midpoints m1, m2, m3 (paper: "virtually identical to BR-2.3"):
+/// the triangle (e1, a, c2) split at m1 into two triangles right at m1.
+inline Case_result triangulate_BR_3(const Point& e1, const Point& e2) {
+  Case_result r{"BR-3", {}};
+  BR_centre_fan(r.triangles, e1, e2);
+  r.triangles.push_back(br_ar::tri(e1, center(), m1(), true));
+  r.triangles.push_back(br_ar::tri(m1(), center(), c2(), true));
+  return r;
+}
+
+// ---------------------------------------------------------------------------
+// Corner side (domain left of B -> L: the triangle L c1 B).
+
+/// BR'-0 (paper: "This case is trivial"): the corner triangle, right at c1.
+inline Case_result triangulate_BR_prime_0(const Point& L, const Point& B) {
+  return {"BR'-0", {br_ar::tri(B, L, c1(), true)}};
+}
+
+/// BR'-1, midpoint m4 (paper: "This case is trivial"). The edge L m4 would
+/// leave (L, m4, B) obtuse at m4, so m4 needs a point on the chord: q, where
+/// the vertical bisector meets the chord, q = (1, y (x - 1) / x). (m4, B, q)
+/// and (c1, m4, q) are right at m4; (c1, q, L) has at q the dot
+/// 1 - q.y (y - q.y) >= 1 - y^2 / 4 > 0 (q.y (y - q.y) <= y^2 / 4: Lemma 1's
+/// parabola), at L the dot y / x > 0, at c1 an angle inside the quadrant.
+inline Case_result triangulate_BR_prime_1(const Point& L, const Point& B) {
+  const Point q = br_ar::on_line_at_x(L, B, Rational(1));
+  return {"BR'-1", {br_ar::tri(m4(), B, q, true), br_ar::tri(c1(), m4(), q, true), br_ar::tri(c1(), q, L)}};
+}
+
+// ---------------------------------------------------------------------------
+// Entry point.
+
+/// Section 5.2.2 entry: a canonical below-right leaf, either chord direction.
+/// Throws nonobtuse::Error("internal: ...") outside the contract
+/// 0 < y <= 1 < x < 2 or with a midpoint flag outside the region.
+inline Case_result triangulate_BR(const One_edge_leaf& leaf) {
+  const bool big = leaf.e1.x == 0 && leaf.e2.y == 0;
+  const bool corner = leaf.e1.y == 0 && leaf.e2.x == 0;
+  const Point& L = big ? leaf.e1 : leaf.e2;
+  const Point& B = big ? leaf.e2 : leaf.e1;
+  const auto& m = leaf.midpoint;
+  if ((!big && !corner) || !(0 < L.y && L.y <= 1 && 1 < B.x && B.x < 2))
+    throw Error("internal: not a below-right chord " + to_string(leaf.e1) + " -> " + to_string(leaf.e2));
+  if (corner) {
+    if (m[0] || m[1] || m[2]) throw Error("internal: BR' leaf with a midpoint outside its region");
+    return m[3] ? triangulate_BR_prime_1(L, B) : triangulate_BR_prime_0(L, B);
+  }
+  if (m[3] || (m[0] && L.y == 1)) throw Error("internal: BR leaf with a midpoint outside its region");
+  const int set = (m[0] ? 1 : 0) | (m[1] ? 2 : 0) | (m[2] ? 4 : 0);
+  switch (set) {
+    case 0:
+      return BR_0_angle_c3_e2_e1_not_obtuse(L.y, B.x) ? triangulate_BR_0a(L, B) : triangulate_BR_0b(L, B);
+    case 1:
+      return triangulate_BR_1_1(L, B);
+    case 2:
+      return triangulate_BR_1_2(L, B);
+    case 4:
+      return triangulate_BR_1_3(L, B);
+    case 3:
+      return BR_2_1_b_outside_disk_c3_c4(L.y, B.x) ? triangulate_BR_2_1a(L, B) : triangulate_BR_2_1b(L, B);
+    case 5:
+      return triangulate_BR_2_2(L, B);
+    case 6:
+      return triangulate_BR_2_3(L, B);
+    default:
+      return triangulate_BR_3(L, B);
+  }
+}
+
+/// One representative leaf per BR case name (for the case atlas), in the
+/// order BR-0a, BR-0b, BR-1.1, BR-1.2, BR-1.3, BR-2.1a, BR-2.1b, BR-2.2,
+/// BR-2.3, BR-3, BR'-0, BR'-1.
+inline std::vector<One_edge_leaf> atlas_examples_BR() {
+  auto big = [](long yn, long yd, long xn, long xd, bool a, bool b, bool c) {
+    return One_edge_leaf{pt(Rational(0), ratio(yn, yd)), pt(ratio(xn, xd), Rational(0)), {{a, b, c, false}}};
+  };
+  auto corner = [](long yn, long yd, long xn, long xd, bool m4) {
+    return One_edge_leaf{pt(ratio(xn, xd), Rational(0)), pt(Rational(0), ratio(yn, yd)), {{false, false, false, m4}}};
+  };
+  return {big(3, 4, 3, 2, false, false, false),  // BR-0a
+          big(1, 4, 3, 2, false, false, false),  // BR-0b
+          big(1, 2, 3, 2, true, false, false),   // BR-1.1
+          big(1, 2, 3, 2, false, true, false),   // BR-1.2
+          big(1, 2, 3, 2, false, false, true),   // BR-1.3
+          big(1, 4, 5, 4, true, true, false),    // BR-2.1a
+          big(3, 4, 3, 2, true, true, false),    // BR-2.1b
+          big(1, 2, 3, 2, true, false, true),    // BR-2.2
+          big(3, 4, 7, 4, false, true, true),    // BR-2.3 (with note 1)
+          big(3, 4, 7, 4, true, true, true),     // BR-3 (with note 1)
+          corner(1, 2, 3, 2, false),             // BR'-0
+          corner(1, 2, 3, 2, true)};             // BR'-1
+}
+
+}  // namespace cases
+}  // namespace internal
+}  // namespace nonobtuse
+
+#endif
