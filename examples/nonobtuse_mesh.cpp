@@ -26,7 +26,7 @@ const char* usage =
     "  DOMAIN                 Triangle .poly or WKT (.wkt) polygon(s) with holes; numbers read exactly\n"
     "  --precision B          snap every vertex to the 2^-B grid of the root square\n"
     "                         (needed for non-dyadic input such as decimal 0.1)\n"
-    "  --max-depth D          quadtree depth limit (default 48, at most 62)\n"
+    "  --max-depth D          quadtree depth limit (default 48, at most 61)\n"
     "  -o FILE                write the mesh; the extension chooses the format: .eoff (exact OFF,\n"
     "                         p/q coordinates), .off (doubles), .svg (picture); may be repeated\n"
     "  --no-verify            skip the exact per-leaf and whole-mesh checks (on by default)\n"
@@ -40,7 +40,8 @@ const char* usage =
 int parse_int(const std::string& flag, const char* v) {
   char* end = nullptr;
   const long x = std::strtol(v, &end, 10);
-  if (end == v || *end != '\0') throw nonobtuse::Error(flag + " expects an integer, got '" + v + "'");
+  if (end == v || *end != '\0' || x < -1000000 || x > 1000000)
+    throw nonobtuse::Error(flag + " expects an integer, got '" + v + "'");
   return int(x);
 }
 

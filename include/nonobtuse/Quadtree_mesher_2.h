@@ -1,0 +1,170 @@
+// Quadtree_mesher_2: the whole pipeline of the paper on a Polygonal_domain_2:
+// balanced quadtree (sections 3-4), case-by-case triangulation of every
+// in-domain leaf (section 5), assembly into one conforming mesh with shared
+// exact vertices, and the exact check of the result.
+#ifndef NONOBTUSE_QUADTREE_MESHER_2_H
+#define NONOBTUSE_QUADTREE_MESHER_2_H
+
+#include <nonobtuse/Errors.h>
+#include <nonobtuse/Exact_mesh_2.h>
+#include <nonobtuse/Polygonal_domain_2.h>
+#include <nonobtuse/Quadtree_2.h>
+#include <nonobtuse/internal/cases/leaf_dispatch.h>
+#include <nonobtuse/internal/mesh/check_mesh.h>
+#include <nonobtuse/internal/mesh/rounding.h>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <string>
+
+namespace nonobtuse {
+
+struct Mesher_options {
+  /// Check every leaf's triangles as they are emitted and the whole mesh at the end.
+  bool verify = true;
+  /// Safety net: a leaf whose construction fails the check is deepened and the
+  /// mesh rebuilt, at most this many times; then the run fails naming the leaf.
+  int max_fallbacks = 8;
+};
+
+class Quadtree_mesher_2 {
+ public:
+  /// The domain must outlive the mesher.
+  template <class K>
+  explicit Quadtree_mesher_2(const Polygonal_domain_2<K>& domain, const Mesher_options& opt = {})
+      : frame_(domain.frame()), rings_(domain.rational_rings()), opt_(opt) {
+    const auto t0 = std::chrono::steady_clock::now();
+    qt_ = std::make_unique<Quadtree_2>(domain);
+    stats_.quadtree_ms = ms_since(t0);
+    run();
+  }
+
+  const Quadtree_2& quadtree() const { return *qt_; }
+  const Exact_mesh_2& mesh() const { return mesh_; }
+  const Mesh_statistics& statistics() const { return stats_; }
+  /// The domain's rings in exact world coordinates (outer CCW, holes CW).
+  const std::vector<std::vector<Rational_point>>& rings() const { return rings_; }
+
+ private:
+  static double ms_since(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+  }
+
+  void run() {
+    for (int attempt = 0;; ++attempt) {
+      try {
+        triangulate();
+        break;
+      } catch (const Leaf_failure& f) {
+        if (attempt >= opt_.max_fallbacks)
+          throw Error(std::string(f.what()) + " (after " + std::to_string(attempt) + " fallback deepenings)");
+        ++stats_.fallbacks;
+        qt_->refine_leaf(f.leaf);
+      }
+    }
+    compute_statistics();
+    if (opt_.verify) {
+      const auto t = std::chrono::steady_clock::now();
+      const Mesh_check_result r = check_mesh(mesh_, rings_);
+      stats_.verify_ms += ms_since(t);
+      if (!r.ok) throw Error("mesh check failed: " + r.why);
+    }
+  }
+
+  struct Leaf_failure : Error {
+    Leaf_failure(const std::string& w, std::int32_t n) : Error(w), leaf(n) {}
+    std::int32_t leaf;
+  };
+
+  void triangulate() {
+    mesh_ = Exact_mesh_2();
+    stats_.cases.clear();
+    std::map<Rational_point, std::uint32_t, internal::Point_less> index;
+    std::map<std::string, std::uint16_t> case_index;
+    double tri_ms = 0, asm_ms = 0;
+    for (std::int32_t n : qt_->leaves()) {
+      const Quad_node& q = qt_->node(n);
+      if (!q.in_domain()) continue;
+      const auto t0 = std::chrono::steady_clock::now();
+      internal::cases::Leaf_triangulation lt;
+      try {
+        lt = internal::cases::triangulate_leaf(*qt_, n, opt_.verify);
+      } catch (const Error& e) {
+        throw Leaf_failure(e.what(), n);
+      }
+      const auto t1 = std::chrono::steady_clock::now();
+      tri_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+      ++stats_.cases[lt.case_name];
+      auto ci = case_index.find(lt.case_name);
+      if (ci == case_index.end()) {
+        ci = case_index.emplace(lt.case_name, std::uint16_t(mesh_.case_names.size())).first;
+        mesh_.case_names.push_back(lt.case_name);
+      }
+      for (const Exact_triangle& t : lt.triangles) {
+        std::array<std::uint32_t, 3> f{};
+        for (int i = 0; i < 3; ++i) {
+          const Rational_point w{frame_.world_x(t.v[std::size_t(i)].x), frame_.world_y(t.v[std::size_t(i)].y)};
+          auto it = index.find(w);
+          if (it == index.end()) {
+            it = index.emplace(w, std::uint32_t(mesh_.vertices.size())).first;
+            mesh_.vertices.push_back(w);
+          }
+          f[std::size_t(i)] = it->second;
+        }
+        mesh_.triangles.push_back(f);
+        mesh_.triangle_case.push_back(ci->second);
+        mesh_.triangle_level.push_back(std::uint8_t(q.cell.level));
+      }
+      asm_ms += ms_since(t1);
+    }
+    stats_.triangulate_ms = tri_ms;
+    stats_.assemble_ms = asm_ms;
+  }
+
+  void compute_statistics() {
+    Mesh_statistics& s = stats_;
+    s.vertices = mesh_.vertices.size();
+    s.triangles = mesh_.triangles.size();
+    s.max_depth = qt_->statistics().max_depth;
+    s.right_triangles = s.non_double_vertices = s.obtuse_after_rounding = 0;
+    s.min_angle = 180;
+    s.max_angle = 0;
+    for (const auto& v : mesh_.vertices)
+      if (!internal::is_double(v.x) || !internal::is_double(v.y)) ++s.non_double_vertices;
+    for (const auto& f : mesh_.triangles) {
+      const Exact_triangle t{{mesh_.vertices[f[0]], mesh_.vertices[f[1]], mesh_.vertices[f[2]]}};
+      int rights = 0;
+      internal::check_triangle(t, &rights);
+      s.right_triangles += rights > 0;
+      if (!internal::survives_rounding(t)) ++s.obtuse_after_rounding;
+      for (int i = 0; i < 3; ++i) {
+        const Rational_point& o = t.v[std::size_t(i)];
+        const Rational_point& a = t.v[std::size_t((i + 1) % 3)];
+        const Rational_point& b = t.v[std::size_t((i + 2) % 3)];
+        // Angle value for reporting only; its class (acute/right) is exact above.
+        const double ux = CGAL::to_double(a.x - o.x), uy = CGAL::to_double(a.y - o.y);
+        const double vx = CGAL::to_double(b.x - o.x), vy = CGAL::to_double(b.y - o.y);
+        double ang = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / M_PI;
+        const int kind = internal::angle_kind(o, a, b);
+        if (kind == 0) ang = 90;
+        else if (kind < 0 && ang >= 90) ang = std::nextafter(90.0, 0.0);  // acute, decided exactly
+        s.min_angle = std::min(s.min_angle, ang);
+        s.max_angle = std::max(s.max_angle, ang);
+      }
+    }
+    if (s.triangles == 0) s.min_angle = 0;
+  }
+
+  Grid_frame frame_;
+  std::vector<std::vector<Rational_point>> rings_;
+  Mesher_options opt_;
+  std::unique_ptr<Quadtree_2> qt_;
+  Exact_mesh_2 mesh_;
+  Mesh_statistics stats_;
+};
+
+}  // namespace nonobtuse
+
+#endif

@@ -1,0 +1,213 @@
+// From a quadtree leaf to its triangles: the leaf is mapped into the paper's
+// 2x2 frame, brought into the canonical position of its case family by a
+// symmetry of the square, triangulated there, and mapped back exactly.
+//
+// Family rule for one-edge leaves (doc/cases.md): a chord with an endpoint at
+// a quad corner lies on two sides at once; every such chord goes to the
+// opposite-sides family (section 5.3: the corner is taken on the side facing
+// the other endpoint). Otherwise the chord's endpoints are on adjacent sides
+// (section 5.2) or opposite sides (section 5.3).
+#ifndef NONOBTUSE_INTERNAL_CASES_LEAF_DISPATCH_H
+#define NONOBTUSE_INTERNAL_CASES_LEAF_DISPATCH_H
+
+#include <nonobtuse/Errors.h>
+#include <nonobtuse/Quadtree_2.h>
+#include <nonobtuse/internal/cases/adjacent.h>
+#include <nonobtuse/internal/cases/canonical_leaf.h>
+#include <nonobtuse/internal/cases/interior.h>
+#include <nonobtuse/internal/cases/opposite.h>
+#include <nonobtuse/internal/cases/square_symmetry.h>
+#include <nonobtuse/internal/cases/two_edge.h>
+
+#include <string>
+#include <vector>
+
+namespace nonobtuse {
+namespace internal {
+namespace cases {
+
+inline bool is_frame_corner(const Point& p) { return (p.x == 0 || p.x == 2) && (p.y == 0 || p.y == 2); }
+
+/// Any one-edge leaf in the 2x2 frame (flags already restricted to its region).
+inline Case_result triangulate_one_edge(const One_edge_leaf& leaf) {
+  const bool corner = is_frame_corner(leaf.e1) || is_frame_corner(leaf.e2);
+  const bool left_right = (leaf.e1.x == 0 && leaf.e2.x == 2) || (leaf.e1.x == 2 && leaf.e2.x == 0);
+  const bool bottom_top = (leaf.e1.y == 0 && leaf.e2.y == 2) || (leaf.e1.y == 2 && leaf.e2.y == 0);
+  Square_symmetry s;
+  bool opposite_family = true;
+  if (left_right) s = Square_symmetry::identity();
+  else if (bottom_top) s = Square_symmetry::rotation(1);
+  else {
+    if (corner) throw Error("internal: corner chord on adjacent sides " + to_string(leaf.e1) + " " + to_string(leaf.e2));
+    opposite_family = false;
+    // Rotate the corner shared by the two sides onto c1.
+    const Rational cx = (leaf.e1.x == 0 || leaf.e2.x == 0) ? Rational(0) : Rational(2);
+    const Rational cy = (leaf.e1.y == 0 || leaf.e2.y == 0) ? Rational(0) : Rational(2);
+    const Point k{cx, cy};
+    int turns = 0;
+    if (k == c2()) turns = 1;
+    else if (k == c3()) turns = 2;
+    else if (k == c4()) turns = 3;
+    s = Square_symmetry::rotation(turns);
+  }
+  Case_result r = opposite_family ? triangulate_opposite(s(leaf)) : triangulate_adjacent(s(leaf));
+  s.inverse().apply(r);
+  return r;
+}
+
+/// Clears midpoint flags that coincide with e1/e2 or lie outside the closed region.
+inline void restrict_midpoints(One_edge_leaf& leaf) {
+  for (int i = 0; i < 4; ++i) {
+    const Point m = midpoint(i);
+    if (m == leaf.e1 || m == leaf.e2 || orientation(leaf.e1, leaf.e2, m) < 0) leaf.midpoint[std::size_t(i)] = false;
+  }
+}
+
+/// A two-edge leaf in the 2x2 frame: vertex corner v, chords v -> q (outgoing
+/// edge, exit q) and p -> v (incoming edge, entry p), border points given.
+inline Case_result triangulate_two_edge_frame(const Point& v, const Point& q, const Point& p,
+                                              const std::vector<Point>& border_points) {
+  int turns = 0;
+  if (v == c3()) turns = 1;
+  else if (v == c4()) turns = 2;
+  else if (v == c1()) turns = 3;
+  Square_symmetry s = Square_symmetry::rotation(turns);
+  Point e1 = s(q), e2 = s(p);
+  if (e1.x == 2) {  // both edges reach the right side: reflect across the anti-diagonal through c2
+    const Square_symmetry m = Square_symmetry::antidiagonal_reflection();
+    s = m.after(s);
+    const Point n1 = m(e2), n2 = m(e1);
+    e1 = n1;
+    e2 = n2;
+  }
+  Two_edge_leaf leaf;
+  leaf.e1 = e1;
+  leaf.e2 = e2;
+  const Rational t1 = border_param(e1);
+  Rational t2 = border_param(e2);
+  if (t2 <= t1) t2 += 8;
+  std::vector<std::pair<Rational, Point>> pts;
+  for (const Point& b : border_points) {
+    const Point t = s(b);
+    if (is_frame_corner(t)) continue;
+    Rational u = border_param(t);
+    if (u <= t1) u += 8;
+    if (u < t2) pts.push_back({u, t});
+  }
+  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& x : pts) leaf.side_points.push_back(x.second);
+  Case_result r = triangulate_two_edge(leaf);
+  s.inverse().apply(r);
+  return r;
+}
+
+/// The triangulation of one in-domain leaf, in grid units, with the case
+/// name(s). With `verify`, every piece is checked exactly in its frame
+/// (non-obtuse, counter-clockwise, exact tiling of the leaf's region); a
+/// failure throws naming the leaf and its case.
+struct Leaf_triangulation {
+  std::string case_name;
+  std::vector<Exact_triangle> triangles;
+};
+
+class Leaf_mapper {
+ public:
+  explicit Leaf_mapper(const Cell& c) : x0_(c.xmin()), y0_(c.ymin()), half_(c.size() / 2) {}
+  Point to_frame(const Rational_point& g) const { return {(g.x - x0_) / half_, (g.y - y0_) / half_}; }
+  Point to_frame(Grid_point g) const { return to_frame(Rational_point{Rational(g.x), Rational(g.y)}); }
+  Rational_point to_grid(const Point& f) const { return {x0_ + f.x * half_, y0_ + f.y * half_}; }
+
+ private:
+  Rational x0_, y0_, half_;
+};
+
+inline Leaf_triangulation triangulate_leaf(const Quadtree_2& qt, std::int32_t n, bool verify) {
+  const Quad_node& q = qt.node(n);
+  const Leaf_mapper map(q.cell);
+  std::vector<Point> border;  // side points in the frame
+  for (int s = 0; s < 4; ++s)
+    for (Grid_point p : qt.side_points(n, s)) border.push_back(map.to_frame(p));
+  auto midpoint_flags = [&]() {
+    std::array<bool, 4> m{{false, false, false, false}};
+    for (const Point& p : border) {
+      bool found = false;
+      for (int i = 0; i < 4; ++i)
+        if (p == midpoint(i)) m[std::size_t(i)] = found = true;
+      if (!found)
+        throw Error("internal: balanced " + qt.describe_cell(q.cell) + " has a side point " + to_string(p) +
+                    " (2x2 frame) that is not a midpoint");
+    }
+    return m;
+  };
+  auto fail = [&](const std::string& name, const std::string& why) {
+    throw Error("leaf triangulation failed at " + qt.describe_cell(q.cell) + ", case " + name + ": " + why);
+  };
+  std::vector<Case_result> pieces;
+  if (q.cls == Quad_class::interior) {
+    pieces.push_back(triangulate_interior(midpoint_flags()));
+    if (verify) {
+      One_edge_leaf dummy;  // interior region: the whole square, all sides fixed
+      std::vector<Boundary_segment> b;
+      std::vector<Point> mids;
+      for (int i = 0; i < 4; ++i)
+        if (midpoint_flags()[std::size_t(i)]) mids.push_back(midpoint(i));
+      border_stretch(c1(), c1(), mids, b);
+      for (const auto& t : pieces[0].triangles)
+        if (check_triangle(t) != Triangle_verdict::ok) fail(pieces[0].name, "bad triangle");
+      const Tiling_result tr = check_tiling(pieces[0].triangles, b);
+      if (!tr.ok) fail(pieces[0].name, tr.why);
+    }
+  } else if (q.kind == Boundary_kind::two_edge_case) {
+    const auto chords = qt.clipped_edges(n);
+    // The shared corner: the incoming edge ends there, the outgoing one starts there.
+    const Shared_vertex sv = shared_vertex(qt.domain(), std::size_t(chords[0].edge), std::size_t(chords[1].edge));
+    const Clipped_edge& in = chords[0].edge == std::int32_t(sv.in) ? chords[0] : chords[1];
+    const Clipped_edge& out = chords[0].edge == std::int32_t(sv.in) ? chords[1] : chords[0];
+    const Point v = map.to_frame(sv.v);
+    pieces.push_back(triangulate_two_edge_frame(v, map.to_frame(out.exit), map.to_frame(in.entry), border));
+    if (verify) {
+      Two_edge_leaf region;  // in the leaf's own frame the wedge is c2-based only after rotation: check via tiling
+      std::vector<Boundary_segment> b;
+      b.push_back({v, map.to_frame(out.exit), true});
+      border_stretch(map.to_frame(out.exit), map.to_frame(in.entry), border, b);
+      b.push_back({map.to_frame(in.entry), v, true});
+      for (const auto& t : pieces[0].triangles)
+        if (check_triangle(t) != Triangle_verdict::ok) fail(pieces[0].name, "obtuse or clockwise triangle " + to_string(t.v[0]) + " " + to_string(t.v[1]) + " " + to_string(t.v[2]));
+      const Tiling_result tr = check_tiling(pieces[0].triangles, b);
+      if (!tr.ok) fail(pieces[0].name, tr.why);
+      (void)region;
+    }
+  } else {
+    // One edge (case 1) or two edges with separate domain sides (case 2a,
+    // section 5.4): each chord's side is triangulated on its own.
+    const std::array<bool, 4> mids = midpoint_flags();
+    for (const Clipped_edge& c : qt.clipped_edges(n)) {
+      One_edge_leaf leaf;
+      leaf.e1 = map.to_frame(c.entry);
+      leaf.e2 = map.to_frame(c.exit);
+      leaf.midpoint = mids;
+      restrict_midpoints(leaf);
+      pieces.push_back(triangulate_one_edge(leaf));
+      if (verify) {
+        const Tiling_result tr = check_case(leaf, pieces.back());
+        if (!tr.ok) fail(pieces.back().name, tr.why);
+      }
+    }
+  }
+  Leaf_triangulation out;
+  for (auto& p : pieces) {
+    out.case_name += (out.case_name.empty() ? "" : "+") + p.name;
+    for (auto& t : p.triangles) {
+      Exact_triangle g = t;
+      for (auto& v : g.v) v = map.to_grid(v);
+      out.triangles.push_back(std::move(g));
+    }
+  }
+  return out;
+}
+
+}  // namespace cases
+}  // namespace internal
+}  // namespace nonobtuse
+
+#endif
