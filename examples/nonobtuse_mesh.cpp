@@ -126,12 +126,13 @@ int main(int argc, char** argv) {
         for (const auto& [name, count] : m.cases) std::cout << ' ' << name << ':' << count;
         std::cout << "\n";
       }
-      std::cout << "time          read " << ms(t0, t1) << " ms, validate " << ms(t1, t2) << " ms, quadtree "
-                << ms(t2, t3) << " ms (conditions " << s.build_ms << ", balance " << s.balance_ms << ")";
+      std::cout << "time          read " << ms(t0, t1) << " ms, validate " << ms(t1, t2) << " ms, "
+                << (mesher ? "quadtree + mesh " : "quadtree ") << ms(t2, t3) << " ms (quadtree conditions "
+                << s.build_ms << ", balance " << s.balance_ms;
       if (mesher)
-        std::cout << ", of which triangulate " << mesher->statistics().triangulate_ms << " ms, assemble "
-                  << mesher->statistics().assemble_ms << " ms, verify " << mesher->statistics().verify_ms << " ms";
-      std::cout << "\n";
+        std::cout << "; triangulate " << mesher->statistics().triangulate_ms << ", assemble "
+                  << mesher->statistics().assemble_ms << ", verify " << mesher->statistics().verify_ms;
+      std::cout << ")\n";
     }
     for (const std::string& out : outputs) {
       if (!mesher) throw Error("-o needs a mesh: drop --quadtree-only");
