@@ -46,27 +46,12 @@ bool mask_allowed(const Rational& xb, const Rational& yl, int mask) {
 struct Harness {
   std::map<std::string, long> hits;
   long checked = 0;
-  long open_gap = 0;  // BL-2.3 inputs in the documented open gap
-  std::string first_gap;
 
   void check(const One_edge_leaf& leaf) {
     const Case_result r = triangulate_BL(leaf);
     const Tiling_result v = check_case(leaf, r);
     ++checked;
     ++hits[r.name];
-    const bool big = leaf.e1.x == 0;
-    const int mask = (leaf.midpoint[0] ? 1 : 0) | (leaf.midpoint[3] ? 8 : 0) | (leaf.midpoint[1] ? 2 : 0) |
-                     (leaf.midpoint[2] ? 4 : 0);
-    if (big && mask == 9) {
-      const BL_frame f{leaf.e2.x, leaf.e1.y, leaf.e1, leaf.e2, pt(leaf.e2.x, leaf.e1.y), leaf.midpoint};
-      if (BL_2_3_in_open_gap(f)) {
-        // Known open gap (doc/cases_BL.md): the verdict must be the documented failure.
-        if (v.ok) FAIL(describe(leaf) + ": in the documented BL-2.3 gap but ok: update the gap");
-        if (first_gap.empty()) first_gap = describe(leaf) + " -> " + v.why;
-        ++open_gap;
-        return;
-      }
-    }
     if (!v.ok) FAIL(describe(leaf) + " -> " + v.why);
     for (const Exact_triangle& t : r.triangles) {
       int rights = 0;
@@ -97,8 +82,7 @@ struct Harness {
   }
 
   void print(const char* title) const {
-    std::cout << title << ": " << checked << " inputs, " << open_gap << " in the open BL-2.3 gap (first: "
-              << first_gap << ")\n";
+    std::cout << title << ": " << checked << " inputs\n";
     for (const auto& [n, c] : hits) std::cout << "  " << n << ": " << c << "\n";
   }
 };
@@ -372,16 +356,125 @@ TEST_CASE("BL: BL-2.3 and BL-1.4b Steiner points stay where the proofs need them
       const Point q = bl::p_perpendicular_c2b_at_b(f);
       REQUIRE(q.y < 1);
       REQUIRE(dot(f.b, c2(), q) == 0);         // right angle c2 b q
+      // BL-2.3d*: the identities of its proof, exactly.
+      const Rational eps = 1 - xb, s = yl * (1 - yl) / eps;
+      const Point P = BL_2_3d_P(f), a = center();
+      REQUIRE(P.x > 0);
+      REQUIRE(P.x < xb);
+      REQUIRE(P.y == yl);
+      REQUIRE(dot(f.B, a, P) == yl * yl);      // acute at e2
+      REQUIRE(dot(P, f.B, a) == s * s);        // acute at P
+      REQUIRE(dot(a, f.B, P) > 0);
+      REQUIRE(dot(P, a, m1()) > 0);            // (P, a, m1) acute at P
+      REQUIRE(dot(f.L, f.B, P) == P.x * xb);   // foot Q strictly inside the chord
+      REQUIRE(dot(f.B, f.L, P) == s * xb + yl * yl);
+      REQUIRE(cross(f.L, f.B, P) == yl * P.x); // P strictly above the chord
+      REQUIRE(cross(f.B, a, P) == eps * yl + s);  // P left of e2 -> a
+      const Point Q = BL_foot(P, f.L, f.B);
+      REQUIRE(dot(Q, f.L, P) == 0);
+      REQUIRE(dot(Q, f.B, P) == 0);
     }
 }
 
-TEST_CASE("BL: BL-2.3 open gap (expected to fail until a construction is found)", "[cases][BL][!mayfail]") {
-  // Exact counterexample for both BL-2.3 routes: (xb, yl) = (7/8, 1/32).
+TEST_CASE("BL: BL-2.3 former open gap, regression (7/8, 1/32)", "[cases][BL]") {
+  // Exact counterexample for both BL-2.3b* and BL-2.3c*: (xb, yl) = (7/8, 1/32).
+  // BL-2.3d* closes it.
   const Rational xb = ratio(7, 8), yl = ratio(1, 32);
   const One_edge_leaf leaf = big_leaf(xb, yl, 9);
   const BL_frame f{xb, yl, leaf.e1, leaf.e2, pt(xb, yl), leaf.midpoint};
   REQUIRE(yl < xb * (1 - xb));
+  REQUIRE_FALSE(BL_2_3_b_outside_disk_m4_a(f));
+  REQUIRE_FALSE(BL_2_3c_q_p_c3_not_obtuse(f));
   REQUIRE_FALSE(check_case(leaf, triangulate_BL_2_3b(f)).ok);
   REQUIRE_FALSE(check_case(leaf, triangulate_BL_2_3c(f)).ok);
-  REQUIRE(check_case(leaf, triangulate_BL(leaf)).ok);
+  const Case_result r = triangulate_BL(leaf);
+  REQUIRE(r.name == "BL-2.3d*");
+  const Tiling_result v = check_case(leaf, r);
+  INFO(v.why);
+  REQUIRE(v.ok);
+  // P = (xb - yl (1 - yl)/(1 - xb), yl): 7/8 - (31/1024)/(1/8) = 7/8 - 31/128 = 81/128.
+  REQUIRE(BL_2_3d_P(f) == pt(ratio(81, 128), yl));
+}
+
+namespace {
+/// The former open gap: obtuse, b inside Disk(m4, a) and (q, p, c3) of BL-2.3c* obtuse.
+bool former_gap(const BL_frame& f) {
+  return bl::angle_a_e2_e1_obtuse(f) && !BL_2_3_b_outside_disk_m4_a(f) && !BL_2_3c_q_p_c3_not_obtuse(f);
+}
+
+BL_frame frame_2_3(const Rational& xb, const Rational& yl) {
+  return BL_frame{xb, yl, pt(Rational(0), yl), pt(xb, Rational(0)), pt(xb, yl), {{true, false, false, true}}};
+}
+
+/// triangulate_BL on {m1, m4} (through the harness) and BL-2.3d* on its own,
+/// both exact; BL-2.3d* must be chosen exactly on the former gap.
+void check_2_3(Harness& h, const Rational& xb, const Rational& yl, long& gap) {
+  const BL_frame f = frame_2_3(xb, yl);
+  const One_edge_leaf leaf = big_leaf(xb, yl, 9);
+  h.check(leaf);
+  const bool in_gap = former_gap(f);
+  gap += in_gap;
+  if ((triangulate_BL(leaf).name == "BL-2.3d*") != in_gap) FAIL(describe(leaf) + ": BL-2.3d* not used exactly on the former gap");
+  if (bl::angle_a_e2_e1_obtuse(f)) {
+    const Tiling_result v = check_case(leaf, triangulate_BL_2_3d(f));
+    if (!v.ok) FAIL(describe(leaf) + " -> BL-2.3d* on its own: " + v.why);
+  }
+}
+}  // namespace
+
+TEST_CASE("BL: BL-2.3 former gap, every 1/1024 position with xb >= 3/4, extremes and random rationals",
+          "[cases][BL]") {
+  Harness h;
+  long gap = 0;
+  // Every multiple of 1/1024 with xb in [3/4, 1) and yl up to just above the Corollary 1 threshold.
+  for (long xn = 768; xn < 1024; ++xn) {
+    const Rational xb = ratio(xn, 1024);
+    for (long yn = 1; yn <= xn; ++yn) {
+      const Rational yl = ratio(yn, 1024);
+      if (yl > xb * (1 - xb) + ratio(4, 1024)) break;
+      check_2_3(h, xb, yl, gap);
+    }
+  }
+  const long grid_gap = gap;
+  // Extremes: e2 close to m4 (eps = 2^-k), yl tiny, on the Disk(m4, a) boundary
+  // region (yl ~ eps^2, eps^(3/2)) and just below the Corollary 1 threshold.
+  for (int k = 2; k <= 40; ++k) {
+    const Rational eps = pow2(k), xb = 1 - eps;
+    const Rational t = xb * eps;
+    std::vector<Rational> yls{Rational(eps * eps), Rational(eps * eps * 2), Rational(eps * eps / 2),
+                              Rational(eps * eps * eps), pow2(k + k / 2), Rational(t / 2), Rational(t - pow2(60)),
+                              Rational(t - eps * eps * eps), Rational(t * ratio(3, 4))};
+    for (const Rational& yl : yls)
+      if (yl > 0 && yl <= xb) check_2_3(h, xb, yl, gap);
+  }
+  // Random rationals in the band xb in (3/4, 1), yl = u xb (1 - xb): dyadic and p/q.
+  std::mt19937_64 g(20250101);
+  for (int i = 0; i < 4000; ++i) {
+    const bool dyadic = i % 2 == 0;
+    const Rational u = random_unit(g, dyadic), v = random_unit(g, dyadic);
+    const Rational xb = ratio(3, 4) + v / 4;
+    if (xb >= 1) continue;
+    const Rational yl = u * xb * (1 - xb);
+    if (yl > 0 && yl <= xb) check_2_3(h, xb, yl, gap);
+  }
+  std::cout << "BL-2.3 former gap sweep: " << h.checked << " inputs, " << gap << " in the former gap (" << grid_gap
+            << " on the 1/1024 grid), BL-2.3d* hits " << h.hits["BL-2.3d*"] << "\n";
+  REQUIRE(grid_gap > 8000);
+  REQUIRE(h.hits["BL-2.3d*"] == gap);
+}
+
+TEST_CASE("BL: BL-2.3d* holds on the whole obtuse region (1/1024 grid)", "[cases][BL][slow]") {
+  long n = 0;
+  for (long xn = 1; xn < 1024; ++xn) {
+    const Rational xb = ratio(xn, 1024);
+    for (long yn = 1; yn <= xn; ++yn) {
+      const Rational yl = ratio(yn, 1024);
+      const BL_frame f = frame_2_3(xb, yl);
+      if (!bl::angle_a_e2_e1_obtuse(f)) break;
+      const Tiling_result v = check_case(big_leaf(xb, yl, 9), triangulate_BL_2_3d(f));
+      if (!v.ok) FAIL(describe(big_leaf(xb, yl, 9)) + " -> " + v.why);
+      ++n;
+    }
+  }
+  REQUIRE(n > 170000);
 }

@@ -243,7 +243,9 @@ inline Case_result triangulate_BL_2_2(const BL_frame& f) {
   return bl::named("BL-2.2", bl::fan(f, p));
 }
 
-/// BL-2.3 {m1, m4} ("trivially follows"; figure lost). Rebuilt, two routes:
+/// BL-2.3 {m1, m4} ("trivially follows"; figure lost). Rebuilt, four routes
+/// (a, b*, c*, d*; d* alone covers every obtuse position, b* and c* are kept
+/// where they hold):
 ///
 /// BL-2.3a: angle a e2 e1 not obtuse (Corollary 1): the fan from a, as BL-1.2a.
 ///
@@ -298,17 +300,64 @@ inline Case_result triangulate_BL_2_3c(const BL_frame& f) {
   return bl::named("BL-2.3c*", std::move(t));
 }
 
-/// BL-2.3 dispatch. OPEN GAP: positions where both exact tests fail (found by
-/// the harness: xb >~ 0.83, yl <~ 0.11, e.g. (xb, yl) = (7/8, 1/32)) have no
-/// construction yet; BL-2.3c* is returned there and is obtuse at q
-/// (doc/cases_BL.md). The harness checks that failures are confined to that set.
-inline bool BL_2_3_in_open_gap(const BL_frame& f) {
-  return bl::angle_a_e2_e1_obtuse(f) && !BL_2_3_b_outside_disk_m4_a(f) && !BL_2_3c_q_p_c3_not_obtuse(f);
+/// BL-2.3d* (new, angle a e2 e1 obtuse; valid on the WHOLE obtuse region, used
+/// where BL-2.3b* and BL-2.3c* both fail: xb >~ 0.84, e.g. (7/8, 1/32)). The fan
+/// from the centre a is kept except over the chord, and the quadrilateral
+/// e1 e2 a m1 is fanned from one point P on the horizontal line of e1:
+///   eps = 1 - xb, Y = yl (1 - yl), s = Y / eps, P = (xb - s, yl),
+///   Q = the foot of P on the chord.
+/// Triangles: (e2, m4, a), (m4, c4, a) right at m4; (a, c4, c3), (a, c3, c2)
+/// right at a; (m1, a, c2) right at m1; (e2, a, P); (P, a, m1); (e1, P, m1)
+/// right at e1; (e1, Q, P), (Q, e2, P) right at Q. Proof (0 < yl < xb eps):
+///  * P.x = xb - Y/eps > 0 since Y < yl < xb eps, and P.x < xb < 1.
+///  * (e2, a, P) is acute: the dot products are yl^2 at e2 (since s eps = Y),
+///    s^2 at P (since s^2 + s eps - Y = s^2) and eps (eps + s) + 1 - yl at a.
+///  * (P, a, m1) is acute: at P (1 - yl)^2 - P.x (1 - P.x) >= 9/16 - 1/4 > 0
+///    (yl < 1/4), at a 1 - P.x > 0, at m1 P.x > 0.
+///  * Q lies strictly inside the chord: (P - e1).(e2 - e1) = P.x xb > 0 and
+///    (P - e2).(e1 - e2) = s xb + yl^2 > 0; P is strictly above it
+///    (cross = yl P.x > 0) and strictly inside the convex quadrilateral
+///    e1 e2 a m1 (left of e2 -> a: eps yl + s > 0), so the fan from P over
+///    e1, Q, e2, a, m1 tiles it.
+inline Point BL_2_3d_P(const BL_frame& f) {
+  const Rational eps = 1 - f.xb;
+  const Rational s = f.yl * (1 - f.yl) / eps;
+  return pt(Rational(f.xb - s), f.yl);
 }
 
+/// The foot of p on the line through u and v.
+inline Point BL_foot(const Point& p, const Point& u, const Point& v) {
+  const Rational dx = v.x - u.x, dy = v.y - u.y;
+  const Rational t = ((p.x - u.x) * dx + (p.y - u.y) * dy) / (dx * dx + dy * dy);
+  return pt(Rational(u.x + t * dx), Rational(u.y + t * dy));
+}
+
+inline Case_result triangulate_BL_2_3d(const BL_frame& f) {
+  const Point a = center();
+  const Point P = BL_2_3d_P(f);
+  const Point Q = BL_foot(P, f.L, f.B);
+  std::vector<Exact_triangle> t;
+  bl::add(t, f.B, m4(), a, true);
+  bl::add(t, m4(), c4(), a, true);
+  bl::add(t, a, c4(), c3(), true);
+  bl::add(t, a, c3(), c2(), true);
+  bl::add(t, m1(), a, c2(), true);
+  bl::add(t, f.B, a, P);
+  bl::add(t, P, a, m1());
+  bl::add(t, f.L, P, m1(), true);
+  bl::add(t, f.L, Q, P, true);
+  bl::add(t, Q, f.B, P, true);
+  return bl::named("BL-2.3d*", std::move(t));
+}
+
+/// BL-2.3 dispatch: a (not obtuse), else b* (b outside Disk(m4, a)), else c*
+/// (its exact test), else d* (which holds on the whole obtuse region; the
+/// former open gap of doc/cases_BL.md is exactly where d* is used).
 inline Case_result triangulate_BL_2_3(const BL_frame& f) {
   if (!bl::angle_a_e2_e1_obtuse(f)) return triangulate_BL_fan_a(f, "BL-2.3a");
-  return BL_2_3_b_outside_disk_m4_a(f) ? triangulate_BL_2_3b(f) : triangulate_BL_2_3c(f);
+  if (BL_2_3_b_outside_disk_m4_a(f)) return triangulate_BL_2_3b(f);
+  if (BL_2_3c_q_p_c3_not_obtuse(f)) return triangulate_BL_2_3c(f);
+  return triangulate_BL_2_3d(f);
 }
 
 /// BL-2.4 {m2, m3}: b lies in the lower-left quadrant, hence in acute position
@@ -539,7 +588,7 @@ inline Case_result triangulate_BL(const One_edge_leaf& leaf) {
 /// Every case name triangulate_BL can return.
 inline std::vector<std::string> case_names_BL() {
   return {"BL-0",    "BL-1.1",  "BL-1.2a", "BL-1.2b", "BL-1.2c", "BL-1.3a", "BL-1.3b", "BL-1.4a",
-          "BL-1.4b", "BL-2.1a", "BL-2.1b", "BL-2.2",  "BL-2.3a", "BL-2.3b*", "BL-2.3c*", "BL-2.4",  "BL-2.5a", "BL-2.5b",
+          "BL-1.4b", "BL-2.1a", "BL-2.1b", "BL-2.2",  "BL-2.3a", "BL-2.3b*", "BL-2.3c*", "BL-2.3d*", "BL-2.4",  "BL-2.5a", "BL-2.5b",
           "BL-2.6a", "BL-2.6b", "BL-2.6c", "BL-3.1",  "BL-3.2",  "BL-3.3",  "BL-3.4",  "BL-4",
           "BL'-0"};
 }
@@ -565,6 +614,7 @@ inline std::vector<One_edge_leaf> atlas_examples_BL() {
           big(3, 8, 1, 2, true, false, false, true),    // BL-2.3a
           big(1, 8, 1, 2, true, false, false, true),    // BL-2.3b*
           big(7, 32, 5, 8, true, false, false, true),   // BL-2.3c*
+          big(1, 32, 7, 8, true, false, false, true),   // BL-2.3d*
           big(1, 8, 1, 2, false, true, true, false),    // BL-2.4
           big(3, 8, 1, 2, false, true, false, true),    // BL-2.5a
           big(1, 8, 1, 2, false, true, false, true),    // BL-2.5b
