@@ -1,0 +1,118 @@
+// The dispatcher (internal/cases/leaf_dispatch.h): any one-edge leaf in any of
+// the eight positions of the square, and any two-edge wedge at any corner,
+// reaches its family through exact symmetries and comes back as an exact,
+// non-obtuse tiling of the leaf's own region. Degenerate positions first:
+// endpoints at corners and midpoints, chords through the centre and along the
+// diagonals.
+#include <nonobtuse/internal/cases/leaf_dispatch.h>
+
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <random>
+
+using namespace nonobtuse;
+using namespace nonobtuse::internal::cases;
+
+namespace {
+
+/// Border point at counter-clockwise parameter t in [0, 8).
+Point border_point(const Rational& t) {
+  if (t < 2) return pt(t, Rational(0));
+  if (t < 4) return pt(Rational(2), t - 2);
+  if (t < 6) return pt(2 - (t - 4), Rational(2));
+  return pt(Rational(0), 2 - (t - 6));
+}
+
+bool on_one_side_line(const Point& a, const Point& b) {
+  return (a.x == b.x && (a.x == 0 || a.x == 2)) || (a.y == b.y && (a.y == 0 || a.y == 2));
+}
+
+std::map<std::string, std::size_t> names;
+
+void check_one_edge(const Point& e1, const Point& e2, int mask) {
+  if (e1 == e2 || on_one_side_line(e1, e2)) return;  // not a proper chord
+  One_edge_leaf leaf;
+  leaf.e1 = e1;
+  leaf.e2 = e2;
+  for (int i = 0; i < 4; ++i) leaf.midpoint[std::size_t(i)] = (mask >> i) & 1;
+  restrict_midpoints(leaf);
+  const Case_result r = triangulate_one_edge(leaf);
+  const auto t = check_case(leaf, r);
+  INFO("chord " << to_string(e1) << " -> " << to_string(e2) << " mask " << mask << ": " << t.why);
+  REQUIRE(t.ok);
+  ++names[r.name];
+}
+
+}  // namespace
+
+TEST_CASE("dispatch: one-edge chords between all special border points, all midpoint sets, both directions",
+          "[cases][dispatch]") {
+  // Corners, midpoints, quarter and eighth points, thresholds near them.
+  std::vector<Rational> params;
+  for (int k = 0; k < 32; ++k) params.push_back(ratio(k, 4));
+  for (int k = 0; k < 8; ++k) {
+    params.push_back(Rational(k) + ratio(1, 1024));
+    params.push_back(Rational(k) + 1 - ratio(1, 1024));
+    params.push_back(Rational(k) + ratio(1, 3));
+  }
+  names.clear();
+  for (const Rational& a : params)
+    for (const Rational& b : params)
+      for (int mask = 0; mask < 16; ++mask) check_one_edge(border_point(a), border_point(b), mask);
+  CHECK(names.size() > 40);
+}
+
+TEST_CASE("dispatch: random one-edge chords in every position", "[cases][dispatch]") {
+  std::mt19937_64 rng(2026);
+  auto rnd = [&]() -> Rational {
+    if (rng() % 2) return ratio(long(rng() % 8192), 1024);              // dyadic
+    const long q = long(rng() % 999983) + 1;
+    return Rational(long(rng() % (8 * q))) / Rational(q);               // any rational in [0, 8)
+  };
+  for (int i = 0; i < 20000; ++i) check_one_edge(border_point(rnd()), border_point(rnd()), int(rng() % 16));
+}
+
+TEST_CASE("dispatch: two-edge wedges at every corner, with many side points", "[cases][dispatch][two-edge]") {
+  std::mt19937_64 rng(7);
+  std::size_t checked = 0;
+  const Point corners[4] = {c1(), c4(), c3(), c2()};
+  for (int i = 0; i < 3000; ++i) {
+    const Point v = corners[rng() % 4];
+    // Two exit points on the sides not through v, forming an acute wedge.
+    auto exit_point = [&]() {
+      for (;;) {
+        const Point p = border_point(ratio(long(rng() % 8192), 1024));
+        if (!on_one_side_line(v, p) && p != v) return p;
+      }
+    };
+    Point p = exit_point(), q = exit_point();
+    if (p == q) continue;
+    // Domain = counter-clockwise wedge from v->q to v->p; must be acute.
+    if (internal::orientation(v, q, p) <= 0) std::swap(p, q);
+    if (internal::orientation(v, q, p) <= 0) continue;
+    if (internal::dot(v, q, p) <= 0) continue;
+    // Required side points strictly inside the border stretch from q to p.
+    std::vector<Point> border;
+    const int count = int(rng() % 12);
+    for (int k = 0; k < count; ++k) {
+      const Point b = border_point(ratio(long(rng() % (8 << 12)), 1 << 12));
+      if (b != p && b != q && internal::orientation(v, q, b) >= 0 && internal::orientation(v, b, p) >= 0 && !is_frame_corner(b))
+        border.push_back(b);
+    }
+    std::sort(border.begin(), border.end(), internal::Point_less());
+    border.erase(std::unique(border.begin(), border.end()), border.end());
+    const Case_result r = triangulate_two_edge_frame(v, q, p, border);
+    std::vector<Boundary_segment> b;
+    b.push_back({v, q, true});
+    border_stretch(q, p, border, b);
+    b.push_back({p, v, true});
+    for (const auto& t : r.triangles) REQUIRE(internal::check_triangle(t) == internal::Triangle_verdict::ok);
+    const auto t = internal::check_tiling(r.triangles, b);
+    INFO("wedge at " << to_string(v) << " to " << to_string(q) << ", " << to_string(p) << " with " << border.size()
+                     << " side points: " << t.why);
+    REQUIRE(t.ok);
+    ++checked;
+  }
+  CHECK(checked > 500);
+}
