@@ -19,7 +19,7 @@ inline void write_svg_case(std::ostream& os, const internal::cases::Case_result&
   const double S = 150, M = 20;  // pixels per frame unit, margin
   auto X = [&](const Rational& x) { return M + CGAL::to_double(x) * S; };
   auto Y = [&](const Rational& y) { return M + (2 - CGAL::to_double(y)) * S; };
-  os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << 2 * S + 2 * M << "\" height=\"" << 2 * S + 2 * M + 24
+  os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << 2 * S + 2 * M << "\" height=\"" << 2 * S + 2 * M + 52
      << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   os << "<rect x=\"" << M << "\" y=\"" << M << "\" width=\"" << 2 * S << "\" height=\"" << 2 * S
      << "\" fill=\"#f4f4f4\" stroke=\"#888\" stroke-width=\"1\"/>\n";
@@ -35,8 +35,18 @@ inline void write_svg_case(std::ostream& os, const internal::cases::Case_result&
        << Y(e.second.y) << "\" stroke=\"#c0392b\" stroke-width=\"2.2\"/>\n";
   for (const auto& d : dots)
     os << "<circle cx=\"" << X(d.x) << "\" cy=\"" << Y(d.y) << "\" r=\"3\" fill=\"#1f3a93\"/>\n";
-  os << "<text x=\"" << M << "\" y=\"" << 2 * S + 2 * M + 14 << "\" font-family=\"sans-serif\" font-size=\"13\">"
-     << caption << "</text>\n</svg>\n";
+  // Caption: one line per "   "-separated part.
+  double y = 2 * S + 2 * M + 12;
+  std::size_t from = 0;
+  for (;;) {
+    const std::size_t to = caption.find("   ", from);
+    os << "<text x=\"" << M << "\" y=\"" << y << "\" font-family=\"sans-serif\" font-size=\"11\">"
+       << caption.substr(from, to == std::string::npos ? std::string::npos : to - from) << "</text>\n";
+    if (to == std::string::npos) break;
+    from = to + 3;
+    y += 14;
+  }
+  os << "</svg>\n";
 }
 
 }  // namespace nonobtuse
