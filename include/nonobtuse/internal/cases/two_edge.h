@@ -34,6 +34,7 @@
 #include <nonobtuse/internal/cases/canonical_leaf.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace nonobtuse {
@@ -126,14 +127,27 @@ inline void emit(std::vector<Exact_triangle>& out, const Point& p, const Point& 
 /// Band j of both constructions, left of column `last`: the right triangle
 /// on apex-e1 (hypotenuse W_j W_j+1, right angle at column j, level j) and
 /// the rectangles between columns j .. last (two right triangles each).
-inline void apex_band_left(const Apex_grid& g, std::size_t j, long last, std::vector<Exact_triangle>& out) {
+/// `lo` holds the grid row at level j (columns j-1 .. ), `hi` receives the
+/// row at level j+1 (columns j .. last), so every vertex is built once.
+inline void apex_band_left(const Apex_grid& g, std::size_t j, long last, const std::vector<Point>& lo,
+                           std::vector<Point>& hi, std::vector<Exact_triangle>& out) {
   const long q0 = long(j);
-  emit_st(out, g.at(q0 - 1, j), g.at(q0, j), g.at(q0, j + 1), true);
+  hi.clear();
+  for (long q = q0; q <= last; ++q) hi.push_back(g.at(q, j + 1));
+  // lo[i] is column q0 - 1 + i, hi[i] is column q0 + i.
+  emit_st(out, lo[0], lo[1], hi[0], true);
   for (long q = q0; q < last; ++q) {
-    const Point a = g.at(q, j), b = g.at(q + 1, j), c = g.at(q + 1, j + 1), d = g.at(q, j + 1);
-    emit_st(out, a, b, c, true);
-    emit_st(out, a, c, d, true);
+    const std::size_t i = std::size_t(q - q0);
+    emit_st(out, lo[i + 1], lo[i + 2], hi[i + 1], true);
+    emit_st(out, lo[i + 1], hi[i + 1], hi[i], true);
   }
+}
+
+/// The grid row at level 0 (on apex-e2), columns -1 .. last.
+inline std::vector<Point> apex_row0(const Apex_grid& g, long last) {
+  std::vector<Point> r;
+  for (long q = -1; q <= last; ++q) r.push_back(g.at(q, 0));
+  return r;
 }
 
 }  // namespace two_edge_detail
@@ -169,18 +183,19 @@ inline void triangulate_apex_text(const Apex_triangle& T, std::vector<Exact_tria
   using namespace two_edge_detail;
   const Apex_grid g(T);
   const long nn = long(g.n);
+  std::vector<Point> lo = apex_row0(g, nn), hi;
   for (std::size_t j = 0; j <= g.n; ++j) {
-    apex_band_left(g, j, nn, out);
-    const Point a = g.at(nn, j);            // A' on the altitude from e1
+    apex_band_left(g, j, nn, lo, hi, out);
+    const Point& a = lo.back();             // A' on the altitude from e1 (column n, level j)
     const Point& b = g.V[j];                // B' = V_j
     const Point& c = g.V[j + 1];            // C' = V_j+1
     if (j == g.n) {
       emit_st(out, a, b, c, true);          // C' = D' = e1: right angle at A'
     } else {
-      const Point d = g.at(nn, j + 1);
       emit_st(out, a, b, c, false);         // the Corollary 1 triangle
-      emit_st(out, a, c, d, true);          // right angle at D'
+      emit_st(out, a, c, hi.back(), true);  // right angle at D'
     }
+    std::swap(lo, hi);
   }
 }
 
@@ -199,10 +214,13 @@ inline void triangulate_apex_grid(const Apex_triangle& T, std::vector<Exact_tria
   using namespace two_edge_detail;
   const Apex_grid g(T);
   const long nn = long(g.n);
+  std::vector<Point> lo = apex_row0(g, 2 * nn + 1), hi;
   for (std::size_t j = 0; j <= g.n; ++j) {
     const long last = 2 * nn - long(j);  // column rho_j+1
-    apex_band_left(g, j, last, out);
-    emit_st(out, g.at(last, j), g.V[j], g.V[j + 1], true);
+    apex_band_left(g, j, last, lo, hi, out);
+    // lo covers columns j-1 .. 2n+1-j: its last two are (rho_j+1, level j) and V_j.
+    emit_st(out, lo[lo.size() - 2], g.V[j], g.V[j + 1], true);
+    std::swap(lo, hi);
   }
 }
 
