@@ -4,3 +4,7 @@ foreach(b validate_large)
     nonobtuse_executable(bench-${b} ${b}.cpp)
   endif()
 endforeach()
+# Side by side with CGAL's meshers: build/bin/compare-with-cgal.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/compare_with_cgal.cpp)
+  nonobtuse_executable(compare-with-cgal compare_with_cgal.cpp)
+endif()
