@@ -86,9 +86,9 @@ int main(int argc, char** argv) {
     const Polygonal_domain_2<> domain(raw, opt);
     const auto t2 = std::chrono::steady_clock::now();
     std::unique_ptr<Quadtree_2> own_qt;
-    std::unique_ptr<Quadtree_mesher_2> mesher;
+    std::unique_ptr<Quadtree_mesher_2<>> mesher;
     if (quadtree_only) own_qt = std::make_unique<Quadtree_2>(domain);
-    else mesher = std::make_unique<Quadtree_mesher_2>(domain, mopt);
+    else mesher = std::make_unique<Quadtree_mesher_2<>>(domain, mopt);
     const Quadtree_2& qt = quadtree_only ? *own_qt : mesher->quadtree();
     const auto t3 = std::chrono::steady_clock::now();
     auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };

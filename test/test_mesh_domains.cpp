@@ -11,6 +11,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <CGAL/Gmpq.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <set>
+
 using namespace nonobtuse;
 
 namespace {
@@ -71,4 +76,41 @@ TEST_CASE("mesh sections 3-5: 1000 random polygons with holes", "[mesh][random]"
   CHECK(hits("BR") > 0);
   CHECK(hits("AR") > 0);
   CHECK(hits("BA") + hits("BB") > 0);
+}
+
+TEST_CASE("mesh vertex info: every vertex knows where it came from", "[mesh][vertex-info]") {
+  std::size_t counts[5] = {0, 0, 0, 0, 0};
+  for (std::uint64_t seed = 0; seed < 50; ++seed) {
+    const Polygonal_domain_2<> domain(test::random_domain(seed));
+    const Quadtree_mesher_2 mesher(domain);
+    const Exact_mesh_2& m = mesher.mesh();
+    REQUIRE(m.vertex_origin.size() == m.vertices.size());
+    std::set<std::pair<Rational, Rational>> inputs;
+    for (const auto& ring : mesher.rings())
+      for (const auto& p : ring) inputs.insert({p.x, p.y});
+    for (std::size_t i = 0; i < m.vertices.size(); ++i) {
+      const Vertex_origin& o = m.vertex_origin[i];
+      ++counts[o.kind];
+      REQUIRE(o.case_index < m.case_names.size());
+      // Exactly the input vertices are marked as such.
+      CHECK((o.kind == Vertex_origin::input_vertex) == (inputs.count({m.vertices[i].x, m.vertices[i].y}) == 1));
+    }
+  }
+  for (std::size_t k = 0; k < 5; ++k) {
+    INFO(to_string(Vertex_origin::Kind(k)));
+    CHECK(counts[k] > 0);
+  }
+}
+
+TEST_CASE("mesh traits: Epeck and Simple_cartesian<Gmpq> give identical meshes", "[mesh][traits]") {
+  using SC = CGAL::Simple_cartesian<CGAL::Gmpq>;
+  for (std::uint64_t seed = 100; seed < 120; ++seed) {
+    const Raw_domain raw = test::random_domain(seed);
+    const Polygonal_domain_2<CGAL::Epeck> a(raw);
+    const Polygonal_domain_2<SC> b(raw);
+    const Quadtree_mesher_2 ma(a);
+    const Quadtree_mesher_2 mb(b);
+    REQUIRE(ma.mesh().vertices == mb.mesh().vertices);
+    REQUIRE(ma.mesh().triangles == mb.mesh().triangles);
+  }
 }

@@ -15,12 +15,32 @@
 
 namespace nonobtuse {
 
+/// Where a mesh vertex came from (for research use), by priority: an input
+/// vertex, a corner of a quadtree leaf, a point a deeper neighbour put on a
+/// leaf's side, the crossing of an input edge with a leaf's border, or a
+/// Steiner point a leaf case added (inside the leaf or on an input edge).
+struct Vertex_origin {
+  enum Kind : std::uint8_t { input_vertex, quad_corner, side_point, edge_crossing, steiner } kind = steiner;
+  std::uint16_t case_index = 0;  ///< the leaf case that first emitted the vertex (index into case_names)
+};
+
+inline const char* to_string(Vertex_origin::Kind k) {
+  switch (k) {
+    case Vertex_origin::input_vertex: return "input vertex";
+    case Vertex_origin::quad_corner: return "quad corner";
+    case Vertex_origin::side_point: return "side point";
+    case Vertex_origin::edge_crossing: return "edge crossing";
+    default: return "steiner";
+  }
+}
+
 struct Exact_mesh_2 {
   std::vector<Rational_point> vertices;                  ///< exact world coordinates, pairwise distinct
   std::vector<std::array<std::uint32_t, 3>> triangles;   ///< counter-clockwise
   std::vector<std::uint16_t> triangle_case;              ///< index into case_names
   std::vector<std::uint8_t> triangle_level;              ///< quadtree level of the leaf
   std::vector<std::string> case_names;
+  std::vector<Vertex_origin> vertex_origin;              ///< one per vertex
 
   std::size_t number_of_vertices() const { return vertices.size(); }
   std::size_t number_of_triangles() const { return triangles.size(); }

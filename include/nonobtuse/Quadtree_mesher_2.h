@@ -18,6 +18,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <unordered_set>
 
 namespace nonobtuse {
 
@@ -29,12 +30,19 @@ struct Mesher_options {
   int max_fallbacks = 8;
 };
 
+/// `Traits` is a model of QuadtreeMeshTraits_2 (doc/concepts.md): any CGAL
+/// kernel with exact constructions. The algorithm itself works on the integer
+/// grid and exact rationals; the traits give the point type of the domain it
+/// reads and of the triangulations it fills.
+template <class Traits = CGAL::Epeck>
 class Quadtree_mesher_2 {
  public:
+  using Geom_traits = Traits;
+
   /// The domain must outlive the mesher.
-  template <class K>
-  explicit Quadtree_mesher_2(const Polygonal_domain_2<K>& domain, const Mesher_options& opt = {})
+  explicit Quadtree_mesher_2(const Polygonal_domain_2<Traits>& domain, const Mesher_options& opt = {})
       : frame_(domain.frame()), rings_(domain.rational_rings()), opt_(opt) {
+    internal::assert_exact_kernel<Traits>();
     const auto t0 = std::chrono::steady_clock::now();
     qt_ = std::make_unique<Quadtree_2>(domain);
     stats_.quadtree_ms = ms_since(t0);
@@ -81,6 +89,8 @@ class Quadtree_mesher_2 {
   void triangulate() {
     mesh_ = Exact_mesh_2();
     stats_.cases.clear();
+    if (input_vertices_.empty())
+      for (const Grid_ring& r : qt_->domain().rings) input_vertices_.insert(r.points.begin(), r.points.end());
     std::map<Rational_point, std::uint32_t, internal::Point_less> index;
     std::map<std::string, std::uint16_t> case_index;
     double tri_ms = 0, asm_ms = 0;
@@ -107,9 +117,13 @@ class Quadtree_mesher_2 {
         for (int i = 0; i < 3; ++i) {
           const Rational_point w{frame_.world_x(t.v[std::size_t(i)].x), frame_.world_y(t.v[std::size_t(i)].y)};
           auto it = index.find(w);
+          const Vertex_origin::Kind kind = origin_in_leaf(q, t.v[std::size_t(i)]);
           if (it == index.end()) {
             it = index.emplace(w, std::uint32_t(mesh_.vertices.size())).first;
             mesh_.vertices.push_back(w);
+            mesh_.vertex_origin.push_back({kind, ci->second});
+          } else if (kind < mesh_.vertex_origin[it->second].kind) {
+            mesh_.vertex_origin[it->second].kind = kind;  // the most specific origin wins
           }
           f[std::size_t(i)] = it->second;
         }
@@ -157,13 +171,41 @@ class Quadtree_mesher_2 {
     if (s.triangles == 0) s.min_angle = 0;
   }
 
+  /// Origin of a vertex emitted by leaf q (grid units), before priorities.
+  Vertex_origin::Kind origin_in_leaf(const Quad_node& q, const Rational_point& g) const {
+    const Cell& c = q.cell;
+    const bool integral = g.x.get_den() == 1 && g.y.get_den() == 1;
+    if (integral) {
+      const Grid_point p{g.x.get_num().get_si(), g.y.get_num().get_si()};
+      if (input_vertices_.count(p)) return Vertex_origin::input_vertex;
+      if (c.is_corner(p)) return Vertex_origin::quad_corner;
+    }
+    const bool on_border = (g.x == Rational(c.xmin()) || g.x == Rational(c.xmax()) || g.y == Rational(c.ymin()) ||
+                            g.y == Rational(c.ymax()));
+    if (on_border) {
+      for (std::int32_t k = 0; k < q.proper_edges; ++k) {
+        const Grid_edge& e = qt_->domain().edges[std::size_t(q.edges[std::size_t(k)])];
+        const Rational cr = Rational(e.target.x - e.source.x) * (g.y - Rational(e.source.y)) -
+                            Rational(e.target.y - e.source.y) * (g.x - Rational(e.source.x));
+        if (cr == 0) return Vertex_origin::edge_crossing;
+      }
+      return Vertex_origin::side_point;
+    }
+    return Vertex_origin::steiner;
+  }
+
   Grid_frame frame_;
   std::vector<std::vector<Rational_point>> rings_;
+  std::unordered_set<Grid_point, Grid_point_hash> input_vertices_;
   Mesher_options opt_;
   std::unique_ptr<Quadtree_2> qt_;
   Exact_mesh_2 mesh_;
   Mesh_statistics stats_;
 };
+
+/// Class template argument deduction: Quadtree_mesher_2 m(domain).
+template <class K>
+Quadtree_mesher_2(const Polygonal_domain_2<K>&, const Mesher_options& = {}) -> Quadtree_mesher_2<K>;
 
 }  // namespace nonobtuse
 

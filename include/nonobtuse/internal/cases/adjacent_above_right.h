@@ -22,6 +22,7 @@
 #include <nonobtuse/Errors.h>
 #include <nonobtuse/internal/cases/adjacent_below_right.h>
 #include <nonobtuse/internal/cases/canonical_leaf.h>
+#include <nonobtuse/internal/cases/constructions.h>
 #include <nonobtuse/internal/cases/square_symmetry.h>
 
 #include <string>
@@ -38,7 +39,7 @@ namespace cases {
 /// must be in acute position to e1 e2"). Angle at c3: 2(2 - x) + 2(2 - y) > 0;
 /// at e1: 2x - y(2 - y) > 2 - 1; at e2: 2y - x(2 - x) > 2 - 1.
 inline Case_result triangulate_AR_0(const Point& e1, const Point& e2) {
-  return {"AR-0", {br_ar::tri(e1, e2, c3()), br_ar::tri(e2, c4(), c3(), true), br_ar::tri(e1, c3(), c2(), true)}};
+  return {"AR-0", {tri(e1, e2, c3()), tri(e2, c4(), c3(), true), tri(e1, c3(), c2(), true)}};
 }
 
 /// AR-1.1, midpoint m2 (paper: "e2 must be in acute position relative to
@@ -48,10 +49,10 @@ inline Case_result triangulate_AR_0(const Point& e1, const Point& e2) {
 /// is x - 1 + (y - 1)^2 > 0, at e2 x(x - 1) + 2y > 0.
 inline Case_result triangulate_AR_1_1(const Point& e1, const Point& e2) {
   Case_result r{"AR-1.1", {}};
-  br_ar::note1(r.triangles, e1, e2, m2());
-  r.triangles.push_back(br_ar::tri(e2, c3(), m2()));
-  r.triangles.push_back(br_ar::tri(e2, c4(), c3(), true));
-  r.triangles.push_back(br_ar::tri(e1, m2(), c2(), true));
+  note1(r.triangles, e1, e2, m2());
+  r.triangles.push_back(tri(e2, c3(), m2()));
+  r.triangles.push_back(tri(e2, c4(), c3(), true));
+  r.triangles.push_back(tri(e1, m2(), c2(), true));
   return r;
 }
 
@@ -80,19 +81,19 @@ inline Case_result triangulate_AR_1_2(const Point& e1, const Point& e2) {
 /// (p, m3, m2) has dot 2 - h3 (y - x) / sqrt(x^2 + y^2) > 0 (h3 = dist(m3, chord)
 /// < sqrt 2, (y - x) / sqrt(x^2 + y^2) < 1 / sqrt 2); symmetrically for y < x.
 inline Case_result triangulate_AR_2(const Point& e1, const Point& e2) {
-  const Point b = br_ar::foot(m2(), e1, e2);
-  const Point p = br_ar::foot(m3(), e1, e2);
-  Case_result r{"AR-2", {br_ar::tri(e1, b, m2(), true), br_ar::tri(e1, m2(), c2(), true)}};
+  const Point b = foot(m2(), e1, e2);
+  const Point p = foot(m3(), e1, e2);
+  Case_result r{"AR-2", {tri(e1, b, m2(), true), tri(e1, m2(), c2(), true)}};
   if (e1.y > e2.x) {  // angle at m2 of the quadrilateral is obtuse: split it
-    r.triangles.push_back(br_ar::tri(b, p, m2(), true));
-    r.triangles.push_back(br_ar::tri(p, m3(), m2()));
+    r.triangles.push_back(tri(b, p, m2(), true));
+    r.triangles.push_back(tri(p, m3(), m2()));
   } else {  // angle at m3 obtuse, or a rectangle (y == x)
-    r.triangles.push_back(br_ar::tri(b, p, m3(), true));
-    r.triangles.push_back(br_ar::tri(b, m3(), m2()));
+    r.triangles.push_back(tri(b, p, m3(), true));
+    r.triangles.push_back(tri(b, m3(), m2()));
   }
-  r.triangles.push_back(br_ar::tri(p, e2, m3(), true));
-  r.triangles.push_back(br_ar::tri(e2, c4(), m3(), true));
-  r.triangles.push_back(br_ar::tri(m2(), m3(), c3(), true));
+  r.triangles.push_back(tri(p, e2, m3(), true));
+  r.triangles.push_back(tri(e2, c4(), m3(), true));
+  r.triangles.push_back(tri(m2(), m3(), c3(), true));
   return r;
 }
 
@@ -101,7 +102,7 @@ inline Case_result triangulate_AR_2(const Point& e1, const Point& e2) {
 
 /// AR'-0 (paper: "This case is trivial"): the corner triangle, right at c1.
 inline Case_result triangulate_AR_prime_0(const Point& L, const Point& B) {
-  return {"AR'-0", {br_ar::tri(B, L, c1(), true)}};
+  return {"AR'-0", {corner_triangle_c1(L, B)}};
 }
 
 /// AR'-1.1, midpoint m1 (paper: "Point b is placed according to note 1"):
@@ -109,8 +110,8 @@ inline Case_result triangulate_AR_prime_0(const Point& L, const Point& B) {
 /// the foot of m1 on the chord; (B, m1, c1) is right at c1.
 inline Case_result triangulate_AR_prime_1_1(const Point& L, const Point& B) {
   Case_result r{"AR'-1.1", {}};
-  br_ar::note1(r.triangles, B, L, m1());
-  r.triangles.push_back(br_ar::tri(B, m1(), c1(), true));
+  note1(r.triangles, B, L, m1());
+  r.triangles.push_back(tri(B, m1(), c1(), true));
   return r;
 }
 
@@ -131,9 +132,9 @@ inline Case_result triangulate_AR_prime_1_2(const Point& L, const Point& B) {
 /// with 0 < p.y < 1 (y < 2, (x - 1)/x < 1/2); (m4, B, p), (c1, m4, p) right at
 /// m4; (p, L, m1) is obtuse at m1 (dot (p.y - 1)(y - 1) < 0): b = foot of m1.
 inline Case_result triangulate_AR_prime_2(const Point& L, const Point& B) {
-  const Point p = br_ar::on_line_at_x(L, B, Rational(1));
-  Case_result r{"AR'-2", {br_ar::tri(m4(), B, p, true), br_ar::tri(c1(), m4(), p, true), br_ar::tri(m1(), c1(), p)}};
-  br_ar::note1(r.triangles, p, L, m1());
+  const Point p = on_line_at_x(L, B, Rational(1));
+  Case_result r{"AR'-2", {tri(m4(), B, p, true), tri(c1(), m4(), p, true), tri(m1(), c1(), p)}};
+  note1(r.triangles, p, L, m1());
   return r;
 }
 

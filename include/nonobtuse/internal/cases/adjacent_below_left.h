@@ -29,6 +29,7 @@
 
 #include <nonobtuse/Errors.h>
 #include <nonobtuse/internal/cases/canonical_leaf.h>
+#include <nonobtuse/internal/cases/constructions.h>
 
 #include <array>
 #include <string>
@@ -54,7 +55,46 @@ namespace bl {
 inline void add(std::vector<Exact_triangle>& out, const Point& a, const Point& b, const Point& c,
                 bool right = false) {
   if (a == b || b == c || c == a) return;
-  out.push_back(Exact_triangle{{{a, b, c}}, right});
+  out.push_back(tri(a, b, c, right));
+}
+
+/// The two triangles at the right-angle corner b = (xb, yl): (e1, e2, b),
+/// right at b, and (e2, next, b), right at e2 (next = m4 or c4 lies on the
+/// bottom side right of e2, b vertically above e2). Exact: b is a copy of the
+/// chord's coordinates.
+inline void add_b_corner(std::vector<Exact_triangle>& out, const BL_frame& f, const Point& next) {
+  add(out, f.L, f.B, f.b, true);
+  add(out, f.B, next, f.b, true);
+}
+
+/// The opening of BL-1.4b, BL-2.3c* and BL-2.6c around p = (1, z) of
+/// p_perpendicular_c2b_at_b: the b corner with m4, then (b, m4, p) and
+/// (m4, c4, p), right at m4 (p on the vertical bisector through m4). Exact: no
+/// new point.
+inline void add_b_m4_p(std::vector<Exact_triangle>& out, const BL_frame& f, const Point& p) {
+  add_b_corner(out, f, m4());
+  add(out, f.b, m4(), p);
+  add(out, m4(), c4(), p, true);
+}
+
+/// (e1, p, c2) split at m1 into (m1, p, c2) and (e1, p, m1), both right at m1
+/// (p on the horizontal bisector y = 1, which meets the left side at m1). Exact:
+/// no new point.
+inline void add_m1_split(std::vector<Exact_triangle>& out, const BL_frame& f, const Point& p) {
+  add(out, m1(), p, c2(), true);
+  add(out, f.L, p, m1(), true);
+}
+
+/// The chain of BL-2.6b and BL-3.3 around p from e2 to c2 over m4, m3 (p on the
+/// horizontal bisector between e2 and the centre): (e2, m4, p), (p, m4, m3),
+/// (m4, c4, m3) right at c4, (p, m3, c3) right at m3, (p, c3, c2). Exact: no
+/// new point.
+inline void add_m4_m3_chain(std::vector<Exact_triangle>& out, const BL_frame& f, const Point& p) {
+  add(out, f.B, m4(), p);
+  add(out, p, m4(), m3());
+  add(out, m4(), c4(), m3(), true);
+  add(out, p, m3(), c3(), true);
+  add(out, p, c3(), c2());
 }
 
 /// The region's border from L counter-clockwise back to L: L, B, [m4], c4,
@@ -102,8 +142,6 @@ inline Point p_perpendicular_c2b_at_b(const BL_frame& f) {
   return pt(Rational(1), z);
 }
 
-inline Case_result named(const char* name, std::vector<Exact_triangle> t) { return Case_result{name, std::move(t)}; }
-
 }  // namespace bl
 
 // ---------------------------------------------------------------- no midpoint
@@ -113,12 +151,11 @@ inline Case_result named(const char* name, std::vector<Exact_triangle> t) { retu
 /// acute position to c2 c3 and c3 c4.
 inline Case_result triangulate_BL_0(const BL_frame& f) {
   std::vector<Exact_triangle> t;
-  bl::add(t, f.L, f.B, f.b, true);
-  bl::add(t, f.B, c4(), f.b, true);
+  bl::add_b_corner(t, f, c4());
   bl::add(t, f.b, c4(), c3());
   bl::add(t, f.b, c3(), c2());
   bl::add(t, f.L, f.b, c2(), true);
-  return bl::named("BL-0", std::move(t));
+  return named("BL-0", std::move(t));
 }
 
 /// BL-k.ja (k.j in 1.2, 1.3, 1.4, 2.1, 2.5, 2.6): "similar to BL-1.2a", the fan
@@ -127,7 +164,7 @@ inline Case_result triangulate_BL_0(const BL_frame& f) {
 /// right angles at midpoints) and the angles at e1 and at a are acute because
 /// yl <= xb and e1, e2 lie in the lower-left quadrant.
 inline Case_result triangulate_BL_fan_a(const BL_frame& f, const char* name) {
-  return bl::named(name, bl::fan(f, center()));
+  return named(name, bl::fan(f, center()));
 }
 
 // ---------------------------------------------------------------- one midpoint
@@ -138,7 +175,7 @@ inline Case_result triangulate_BL_fan_a(const BL_frame& f, const char* name) {
 /// m1 are right. (Uses |c1 e1| <= |c1 e2| for the angle at e1.)
 inline Case_result triangulate_BL_1_1(const BL_frame& f) {
   const Point p = bl::p_perpendicular_chord_at_e2(f);
-  return bl::named("BL-1.1", bl::fan(f, p));
+  return named("BL-1.1", bl::fan(f, p));
 }
 
 /// BL-1.2b {m2}: angle a e2 e1 obtuse, angle m2 e2 e1 acute (2 yl > xb (1 - xb))
@@ -152,7 +189,7 @@ inline Case_result triangulate_BL_1_2b(const BL_frame& f) {
   bl::add(t, f.B, c4(), m2());
   bl::add(t, m2(), c4(), c3(), true);
   bl::add(t, f.L, m2(), c2(), true);
-  return bl::named("BL-1.2b", std::move(t));
+  return named("BL-1.2b", std::move(t));
 }
 
 /// BL-1.2c {m2}: otherwise add b; b is in acute position to m2 c4 (it lies in
@@ -160,13 +197,12 @@ inline Case_result triangulate_BL_1_2b(const BL_frame& f) {
 /// the tangent to Disk(m2, c4) at m4) and to c2 m2.
 inline Case_result triangulate_BL_1_2c(const BL_frame& f) {
   std::vector<Exact_triangle> t;
-  bl::add(t, f.L, f.B, f.b, true);
-  bl::add(t, f.B, c4(), f.b, true);
+  bl::add_b_corner(t, f, c4());
   bl::add(t, f.b, c4(), m2());
   bl::add(t, m2(), c4(), c3(), true);
   bl::add(t, f.b, m2(), c2());
   bl::add(t, f.L, f.b, c2(), true);
-  return bl::named("BL-1.2c", std::move(t));
+  return named("BL-1.2c", std::move(t));
 }
 
 /// BL-1.3b {m3}: angle a e2 e1 obtuse. p on the horizontal bisector right of
@@ -177,15 +213,14 @@ inline Case_result triangulate_BL_1_2c(const BL_frame& f) {
 inline Case_result triangulate_BL_1_3b(const BL_frame& f) {
   const Point p = pt(ratio(7, 4), Rational(1));
   std::vector<Exact_triangle> t;
-  bl::add(t, f.L, f.B, f.b, true);
-  bl::add(t, f.B, c4(), f.b, true);
+  bl::add_b_corner(t, f, c4());
   bl::add(t, f.b, c4(), p);
   bl::add(t, p, c4(), m3(), true);
   bl::add(t, p, m3(), c3(), true);
   bl::add(t, p, c3(), c2());
   bl::add(t, f.b, p, c2());
   bl::add(t, f.L, f.b, c2(), true);
-  return bl::named("BL-1.3b", std::move(t));
+  return named("BL-1.3b", std::move(t));
 }
 
 /// BL-1.4b {m4} (and BL-2.5b with m2): angle a e2 e1 obtuse. p = the
@@ -196,10 +231,7 @@ inline Case_result triangulate_BL_1_3b(const BL_frame& f) {
 inline Case_result triangulate_BL_1_4b_like(const BL_frame& f, const char* name) {
   const Point p = bl::p_perpendicular_c2b_at_b(f);
   std::vector<Exact_triangle> t;
-  bl::add(t, f.L, f.B, f.b, true);
-  bl::add(t, f.B, m4(), f.b, true);
-  bl::add(t, f.b, m4(), p);
-  bl::add(t, m4(), c4(), p, true);
+  bl::add_b_m4_p(t, f, p);
   bl::add(t, p, c4(), c3());
   if (f.mid[1]) {  // BL-2.5b: p is on the vertical bisector, right angles at m2
     bl::add(t, p, c3(), m2(), true);
@@ -209,7 +241,7 @@ inline Case_result triangulate_BL_1_4b_like(const BL_frame& f, const char* name)
   }
   bl::add(t, f.b, p, c2(), true);
   bl::add(t, f.L, f.b, c2(), true);
-  return bl::named(name, std::move(t));
+  return named(name, std::move(t));
 }
 
 inline Case_result triangulate_BL_1_4b(const BL_frame& f) { return triangulate_BL_1_4b_like(f, "BL-1.4b"); }
@@ -223,8 +255,7 @@ inline Case_result triangulate_BL_1_4b(const BL_frame& f) { return triangulate_B
 inline Case_result triangulate_BL_2_1b(const BL_frame& f) {
   const Point p = pt(f.xb, Rational(1));
   std::vector<Exact_triangle> t;
-  bl::add(t, f.L, f.B, f.b, true);
-  bl::add(t, f.B, c4(), f.b, true);
+  bl::add_b_corner(t, f, c4());
   bl::add(t, f.b, c4(), center());
   bl::add(t, center(), c4(), c3(), true);
   bl::add(t, center(), c3(), m2(), true);
@@ -234,13 +265,13 @@ inline Case_result triangulate_BL_2_1b(const BL_frame& f) {
   bl::add(t, f.L, f.b, p, true);
   bl::add(t, f.L, p, m1(), true);
   bl::add(t, m1(), p, c2(), true);
-  return bl::named("BL-2.1b", std::move(t));
+  return named("BL-2.1b", std::move(t));
 }
 
 /// BL-2.2 {m1, m3}: "very similar to BL-1.1": the same p, with right angles at m3.
 inline Case_result triangulate_BL_2_2(const BL_frame& f) {
   const Point p = bl::p_perpendicular_chord_at_e2(f);
-  return bl::named("BL-2.2", bl::fan(f, p));
+  return named("BL-2.2", bl::fan(f, p));
 }
 
 /// BL-2.3 {m1, m4} ("trivially follows"; figure lost). Rebuilt, four routes
@@ -258,8 +289,7 @@ inline bool BL_2_3_b_outside_disk_m4_a(const BL_frame& f) { return dot(f.b, m4()
 
 inline Case_result triangulate_BL_2_3b(const BL_frame& f) {
   std::vector<Exact_triangle> t;
-  bl::add(t, f.L, f.B, f.b, true);
-  bl::add(t, f.B, m4(), f.b, true);
+  bl::add_b_corner(t, f, m4());
   bl::add(t, f.b, m4(), center());
   bl::add(t, m4(), c4(), center(), true);
   bl::add(t, center(), c4(), c3(), true);
@@ -267,7 +297,7 @@ inline Case_result triangulate_BL_2_3b(const BL_frame& f) {
   bl::add(t, m1(), center(), c2(), true);
   bl::add(t, m1(), f.b, center());
   bl::add(t, f.L, f.b, m1(), true);
-  return bl::named("BL-2.3b*", std::move(t));
+  return named("BL-2.3b*", std::move(t));
 }
 
 /// BL-2.3c* (new, angle a e2 e1 obtuse, b inside Disk(m4, a)): p = (1, z) of BL-1.4b (right angle c2 b p) and q = (xb/(2-yl), 1),
@@ -286,10 +316,7 @@ inline Case_result triangulate_BL_2_3c(const BL_frame& f) {
   const Point p = bl::p_perpendicular_c2b_at_b(f);
   const Point q = pt(f.xb / (2 - f.yl), Rational(1));
   std::vector<Exact_triangle> t;
-  bl::add(t, f.L, f.B, f.b, true);
-  bl::add(t, f.B, m4(), f.b, true);
-  bl::add(t, f.b, m4(), p);
-  bl::add(t, m4(), c4(), p, true);
+  bl::add_b_m4_p(t, f, p);
   bl::add(t, p, c4(), c3());
   bl::add(t, q, p, c3());
   bl::add(t, f.b, p, q, true);
@@ -297,7 +324,7 @@ inline Case_result triangulate_BL_2_3c(const BL_frame& f) {
   bl::add(t, f.L, q, m1(), true);
   bl::add(t, m1(), q, c2(), true);
   bl::add(t, q, c3(), c2());
-  return bl::named("BL-2.3c*", std::move(t));
+  return named("BL-2.3c*", std::move(t));
 }
 
 /// BL-2.3d* (new, angle a e2 e1 obtuse; valid on the WHOLE obtuse region, used
@@ -325,12 +352,9 @@ inline Point BL_2_3d_P(const BL_frame& f) {
   return pt(Rational(f.xb - s), f.yl);
 }
 
-/// The foot of p on the line through u and v.
-inline Point BL_foot(const Point& p, const Point& u, const Point& v) {
-  const Rational dx = v.x - u.x, dy = v.y - u.y;
-  const Rational t = ((p.x - u.x) * dx + (p.y - u.y) * dy) / (dx * dx + dy * dy);
-  return pt(Rational(u.x + t * dx), Rational(u.y + t * dy));
-}
+/// The foot of p on the line through u and v (foot() of constructions.h; the
+/// harness names it BL_foot).
+inline Point BL_foot(const Point& p, const Point& u, const Point& v) { return foot(p, u, v); }
 
 inline Case_result triangulate_BL_2_3d(const BL_frame& f) {
   const Point a = center();
@@ -347,7 +371,7 @@ inline Case_result triangulate_BL_2_3d(const BL_frame& f) {
   bl::add(t, f.L, P, m1(), true);
   bl::add(t, f.L, Q, P, true);
   bl::add(t, Q, f.B, P, true);
-  return bl::named("BL-2.3d*", std::move(t));
+  return named("BL-2.3d*", std::move(t));
 }
 
 /// BL-2.3 dispatch: a (not obtuse), else b* (b outside Disk(m4, a)), else c*
@@ -365,14 +389,13 @@ inline Case_result triangulate_BL_2_3(const BL_frame& f) {
 /// configuration with m4, which cannot be this one: see doc/cases_BL.md).
 inline Case_result triangulate_BL_2_4(const BL_frame& f) {
   std::vector<Exact_triangle> t;
-  bl::add(t, f.L, f.B, f.b, true);
-  bl::add(t, f.B, c4(), f.b, true);
+  bl::add_b_corner(t, f, c4());
   bl::add(t, f.b, c4(), m3());
   bl::add(t, f.b, m3(), m2());
   bl::add(t, m2(), m3(), c3(), true);
   bl::add(t, f.b, m2(), c2());
   bl::add(t, f.L, f.b, c2(), true);
-  return bl::named("BL-2.4", std::move(t));
+  return named("BL-2.4", std::move(t));
 }
 
 inline Case_result triangulate_BL_2_5b(const BL_frame& f) { return triangulate_BL_1_4b_like(f, "BL-2.5b"); }
@@ -387,13 +410,9 @@ inline Case_result triangulate_BL_2_6b(const BL_frame& f) {
   const Point p = bl::p_perpendicular_chord_at_e2(f);
   std::vector<Exact_triangle> t;
   bl::add(t, f.L, f.B, p, true);
-  bl::add(t, f.B, m4(), p);
-  bl::add(t, p, m4(), m3());
-  bl::add(t, m4(), c4(), m3(), true);
-  bl::add(t, p, m3(), c3(), true);
-  bl::add(t, p, c3(), c2());
+  bl::add_m4_m3_chain(t, f, p);
   bl::add(t, f.L, p, c2());
-  return bl::named("BL-2.6b", std::move(t));
+  return named("BL-2.6b", std::move(t));
 }
 
 /// BL-2.6c {m3, m4}: p = (1, z) as in BL-1.4b; b is in acute position to p m4,
@@ -403,16 +422,13 @@ inline Case_result triangulate_BL_2_6b(const BL_frame& f) {
 inline Case_result triangulate_BL_2_6c(const BL_frame& f) {
   const Point p = bl::p_perpendicular_c2b_at_b(f);
   std::vector<Exact_triangle> t;
-  bl::add(t, f.L, f.B, f.b, true);
-  bl::add(t, f.B, m4(), f.b, true);
-  bl::add(t, f.b, m4(), p);
-  bl::add(t, m4(), c4(), p, true);
+  bl::add_b_m4_p(t, f, p);
   bl::add(t, p, c4(), m3());
   bl::add(t, p, m3(), c2());
   bl::add(t, m3(), c3(), c2(), true);
   bl::add(t, f.b, p, c2(), true);
   bl::add(t, f.L, f.b, c2(), true);
-  return bl::named("BL-2.6c", std::move(t));
+  return named("BL-2.6c", std::move(t));
 }
 
 /// The BL-2.6c test: p = (1, z) outside Disk(c2, m3) (angle m3 p c2 <= pi/2).
@@ -429,17 +445,15 @@ inline bool BL_2_6c_p_outside_disk_c2_m3(const BL_frame& f) {
 inline Case_result triangulate_BL_3_1(const BL_frame& f) {
   const Point p = pt(f.xb, Rational(1));
   std::vector<Exact_triangle> t;
-  bl::add(t, f.L, f.B, f.b, true);
-  bl::add(t, f.B, c4(), f.b, true);
+  bl::add_b_corner(t, f, c4());
   bl::add(t, f.b, c4(), m3());
   bl::add(t, f.b, m3(), p, true);
   bl::add(t, p, m3(), m2());
   bl::add(t, m2(), m3(), c3(), true);
   bl::add(t, p, m2(), c2());
-  bl::add(t, m1(), p, c2(), true);
-  bl::add(t, f.L, p, m1(), true);
+  bl::add_m1_split(t, f, p);
   bl::add(t, f.L, f.b, p, true);
-  return bl::named("BL-3.1", std::move(t));
+  return named("BL-3.1", std::move(t));
 }
 
 /// BL-3.2 {m1, m2, m4} ("trivial"; figure lost, construction rebuilt): p as in
@@ -458,9 +472,8 @@ inline Case_result triangulate_BL_3_2(const BL_frame& f) {
   bl::add(t, center(), c3(), m2(), true);
   bl::add(t, p, center(), m2(), true);
   bl::add(t, p, m2(), c2());
-  bl::add(t, m1(), p, c2(), true);
-  bl::add(t, f.L, p, m1(), true);
-  return bl::named("BL-3.2", std::move(t));
+  bl::add_m1_split(t, f, p);
+  return named("BL-3.2", std::move(t));
 }
 
 /// BL-3.3 {m1, m3, m4} ("trivial"; rebuilt): p as in BL-1.1; m4 is in acute
@@ -470,14 +483,9 @@ inline Case_result triangulate_BL_3_3(const BL_frame& f) {
   const Point p = bl::p_perpendicular_chord_at_e2(f);
   std::vector<Exact_triangle> t;
   bl::add(t, f.L, f.B, p, p.x < 1);
-  bl::add(t, f.B, m4(), p);
-  bl::add(t, p, m4(), m3());
-  bl::add(t, m4(), c4(), m3(), true);
-  bl::add(t, p, m3(), c3(), true);
-  bl::add(t, p, c3(), c2());
-  bl::add(t, m1(), p, c2(), true);
-  bl::add(t, f.L, p, m1(), true);
-  return bl::named("BL-3.3", std::move(t));
+  bl::add_m4_m3_chain(t, f, p);
+  bl::add_m1_split(t, f, p);
+  return named("BL-3.3", std::move(t));
 }
 
 /// BL-3.4 {m2, m3, m4}: p = horizontal from e1 on the vertical bisector,
@@ -486,8 +494,7 @@ inline Case_result triangulate_BL_3_3(const BL_frame& f) {
 inline Case_result triangulate_BL_3_4(const BL_frame& f) {
   const Point p = pt(Rational(1), f.yl);
   std::vector<Exact_triangle> t;
-  bl::add(t, f.L, f.B, f.b, true);
-  bl::add(t, f.B, m4(), f.b, true);
+  bl::add_b_corner(t, f, m4());
   bl::add(t, f.b, m4(), p, true);
   bl::add(t, m4(), c4(), p, true);
   bl::add(t, p, c4(), m3());
@@ -496,7 +503,7 @@ inline Case_result triangulate_BL_3_4(const BL_frame& f) {
   bl::add(t, f.b, p, m2(), true);
   bl::add(t, f.b, m2(), c2());
   bl::add(t, f.L, f.b, c2(), true);
-  return bl::named("BL-3.4", std::move(t));
+  return named("BL-3.4", std::move(t));
 }
 
 /// BL-4 (all midpoints; "trivial", rebuilt): the grid through b = (xb, yl),
@@ -508,8 +515,7 @@ inline Case_result triangulate_BL_4(const BL_frame& f) {
   const Point p = pt(f.xb, Rational(1));
   const Point a = center();
   std::vector<Exact_triangle> t;
-  bl::add(t, f.L, f.B, f.b, true);
-  bl::add(t, f.B, m4(), f.b, true);
+  bl::add_b_corner(t, f, m4());
   bl::add(t, f.b, m4(), r, true);
   bl::add(t, m4(), c4(), r, true);
   bl::add(t, r, c4(), m3());
@@ -520,19 +526,16 @@ inline Case_result triangulate_BL_4(const BL_frame& f) {
   bl::add(t, a, c3(), m2(), true);
   bl::add(t, p, a, m2(), true);
   bl::add(t, p, m2(), c2());
-  bl::add(t, m1(), p, c2(), true);
-  bl::add(t, f.L, p, m1(), true);
+  bl::add_m1_split(t, f, p);
   bl::add(t, f.L, f.b, p, true);
-  return bl::named("BL-4", std::move(t));
+  return named("BL-4", std::move(t));
 }
 
 // ---------------------------------------------------------------- the other side
 
 /// BL'-0 (the paper's "BL-0'"): the corner triangle e2 e1 c1, right at c1.
 inline Case_result triangulate_BL_prime_0(const Point& L, const Point& B) {
-  std::vector<Exact_triangle> t;
-  bl::add(t, B, L, c1(), true);
-  return bl::named("BL'-0", std::move(t));
+  return named("BL'-0", {corner_triangle_c1(L, B)});
 }
 
 // ---------------------------------------------------------------- entry point

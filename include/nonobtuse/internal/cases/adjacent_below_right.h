@@ -17,13 +17,14 @@
 //    cases BR'-0 (no midpoint) and BR'-1 (m4).
 //
 // Every point is an exact rational; all thresholds are exact polynomial sign
-// tests (derivations in doc/cases_BR_AR.md). The helpers in namespace br_ar
-// are shared with adjacent_above_right.h.
+// tests (derivations in doc/cases_BR_AR.md). The exact constructions (tri,
+// foot, note1, on_line_at_x, simplest_dyadic_from) are in constructions.h.
 #ifndef NONOBTUSE_INTERNAL_CASES_ADJACENT_BELOW_RIGHT_H
 #define NONOBTUSE_INTERNAL_CASES_ADJACENT_BELOW_RIGHT_H
 
 #include <nonobtuse/Errors.h>
 #include <nonobtuse/internal/cases/canonical_leaf.h>
+#include <nonobtuse/internal/cases/constructions.h>
 
 #include <string>
 #include <vector>
@@ -31,60 +32,11 @@
 namespace nonobtuse {
 namespace internal {
 namespace cases {
+// The harness (test/test_cases_BR_AR.cpp) names these shared constructions
+// through the family's namespace.
 namespace br_ar {
-
-inline Exact_triangle tri(const Point& a, const Point& b, const Point& c, bool right = false) {
-  return Exact_triangle{{{a, b, c}}, right};
-}
-
-/// Foot of the perpendicular from p on the line ab: a + t (b - a),
-/// t = dot(p - a, b - a) / |b - a|^2 (rational).
-inline Point foot(const Point& p, const Point& a, const Point& b) {
-  const Rational dx = b.x - a.x, dy = b.y - a.y;
-  const Rational t = ((p.x - a.x) * dx + (p.y - a.y) * dy) / (dx * dx + dy * dy);
-  return {a.x + t * dx, a.y + t * dy};
-}
-
-/// The point of the line ab with abscissa x (ab not vertical).
-inline Point on_line_at_x(const Point& a, const Point& b, const Rational& x) {
-  const Rational t = (x - a.x) / (b.x - a.x);
-  return {x, a.y + t * (b.y - a.y)};
-}
-
-/// Note 1: triangle (a, b, o) with a, b on the chord (o on its left). If the
-/// angle at o is obtuse, split it by the perpendicular from o, whose foot lies
-/// strictly inside ab because the angles at a and b are then acute. Returns
-/// true if it split.
-inline bool note1(std::vector<Exact_triangle>& out, const Point& a, const Point& b, const Point& o,
-                  bool right_at_a_or_b = false) {
-  if (angle_kind(o, a, b) <= 0) {
-    out.push_back(br_ar::tri(a, b, o, right_at_a_or_b));
-    return false;
-  }
-  const Point f = foot(o, a, b);
-  out.push_back(br_ar::tri(a, f, o, true));
-  out.push_back(br_ar::tri(f, b, o, true));
-  return true;
-}
-
-/// The dyadic k / 2^n with the smallest n and then the smallest k such that
-/// k / 2^n >= lo and fits(k / 2^n). Requires that fits() holds on a
-/// non-empty interval [lo, hi] with lo < hi (then the search ends: n never
-/// exceeds log2(1 / (hi - lo)) + 1).
-template <class Fits>
-Rational simplest_dyadic_from(const Rational& lo, Fits fits) {
-  Rational scale(1);
-  for (;;) {
-    // k = ceil(lo * 2^n)
-    const Rational s = lo * scale;
-    mpz_class k = s.get_num() / s.get_den();  // truncation; lo >= 0 here
-    if (Rational(k) < s) k += 1;
-    const Rational cand = Rational(k) / scale;
-    if (fits(cand)) return cand;
-    scale *= 2;
-  }
-}
-
+using cases::foot;
+using cases::on_line_at_x;
 }  // namespace br_ar
 
 // ---------------------------------------------------------------------------
@@ -100,7 +52,7 @@ inline bool BR_0_angle_c3_e2_e1_not_obtuse(const Rational& y, const Rational& x)
 /// would put b on e1 and emit zero-area triangles). Angle at c3:
 /// 2(2 - x) + 2(2 - y) > 0; at e1: 2x - y(2 - y) > 0.
 inline Case_result triangulate_BR_0a(const Point& e1, const Point& e2) {
-  return {"BR-0a", {br_ar::tri(e1, e2, c3()), br_ar::tri(e2, c4(), c3(), true), br_ar::tri(e1, c3(), c2(), true)}};
+  return {"BR-0a", {tri(e1, e2, c3()), tri(e2, c4(), c3(), true), tri(e1, c3(), c2(), true)}};
 }
 
 /// BR-0b (paper: "b is located as the intersection of a perpendicular to
@@ -115,11 +67,11 @@ inline Case_result triangulate_BR_0b(const Point& e1, const Point& e2) {
   const Rational& x = e2.x;
   const Point b{x - 2 * y / (2 - x), y};
   Case_result r{"BR-0b", {}};
-  br_ar::note1(r.triangles, e1, e2, b);
-  r.triangles.push_back(br_ar::tri(e2, c4(), c3(), true));
-  r.triangles.push_back(br_ar::tri(e2, c3(), b, true));  // right at e2 by construction
-  r.triangles.push_back(br_ar::tri(b, c3(), c2()));
-  r.triangles.push_back(br_ar::tri(e1, b, c2(), true));  // right at e1 (b on e1's horizontal)
+  note1(r.triangles, e1, e2, b);
+  r.triangles.push_back(tri(e2, c4(), c3(), true));
+  r.triangles.push_back(tri(e2, c3(), b, true));  // right at e2 by construction
+  r.triangles.push_back(tri(b, c3(), c2()));
+  r.triangles.push_back(tri(e1, b, c2(), true));  // right at e1 (b on e1's horizontal)
   return r;
 }
 
@@ -133,8 +85,8 @@ inline Case_result triangulate_BR_1_1(const Point& e1, const Point& e2) {
   const Rational& x = e2.x;
   const Point b{(1 - y) * y / x, Rational(1)};
   return {"BR-1.1",
-          {br_ar::tri(e1, e2, b, true), br_ar::tri(e2, c3(), b), br_ar::tri(e2, c4(), c3(), true),
-           br_ar::tri(b, c3(), c2()), br_ar::tri(m1(), b, c2(), true), br_ar::tri(e1, b, m1(), true)}};
+          {tri(e1, e2, b, true), tri(e2, c3(), b), tri(e2, c4(), c3(), true),
+           tri(b, c3(), c2()), tri(m1(), b, c2(), true), tri(e1, b, m1(), true)}};
 }
 
 /// BR-1.2, midpoint m2 (paper: "e2 is certainly in acute position to m2 c3,
@@ -143,8 +95,8 @@ inline Case_result triangulate_BR_1_1(const Point& e1, const Point& e2) {
 /// at e2 x(x - 1) + 2y > 0.
 inline Case_result triangulate_BR_1_2(const Point& e1, const Point& e2) {
   return {"BR-1.2",
-          {br_ar::tri(e1, e2, m2()), br_ar::tri(e2, c3(), m2()), br_ar::tri(e2, c4(), c3(), true),
-           br_ar::tri(e1, m2(), c2(), true)}};
+          {tri(e1, e2, m2()), tri(e2, c3(), m2()), tri(e2, c4(), c3(), true),
+           tri(e1, m2(), c2(), true)}};
 }
 
 /// BR-1.3, midpoint m3 (paper: "b is located as the intersection of a
@@ -154,8 +106,8 @@ inline Case_result triangulate_BR_1_2(const Point& e1, const Point& e2) {
 inline Case_result triangulate_BR_1_3(const Point& e1, const Point& e2) {
   const Point b{e2.x, Rational(1)};
   return {"BR-1.3",
-          {br_ar::tri(e1, e2, b), br_ar::tri(e2, c4(), m3(), true), br_ar::tri(e2, m3(), b, true),
-           br_ar::tri(b, m3(), c3(), true), br_ar::tri(b, c3(), c2()), br_ar::tri(e1, b, c2())}};
+          {tri(e1, e2, b), tri(e2, c4(), m3(), true), tri(e2, m3(), b, true),
+           tri(b, m3(), c3(), true), tri(b, c3(), c2()), tri(e1, b, c2())}};
 }
 
 /// Exact BR-2.1 split: b = (x, y) is on or outside Disk(c3, c4) iff
@@ -172,8 +124,8 @@ inline Case_result triangulate_BR_2_1a(const Point& e1, const Point& e2) {
   const Point b{e2.x, e1.y};
   return {
       "BR-2.1a",
-      {br_ar::tri(e1, e2, b, true), br_ar::tri(e2, c4(), b, true), br_ar::tri(b, c4(), c3()), br_ar::tri(b, c3(), m2()),
-       br_ar::tri(b, m2(), m1()), br_ar::tri(m1(), m2(), c2(), true), br_ar::tri(e1, b, m1(), true)}};
+      {tri(e1, e2, b, true), tri(e2, c4(), b, true), tri(b, c4(), c3()), tri(b, c3(), m2()),
+       tri(b, m2(), m1()), tri(m1(), m2(), c2(), true), tri(e1, b, m1(), true)}};
 }
 
 /// Height of b in BR-2.1b: the paper puts b on the circle of Disk(c3, c4)
@@ -184,7 +136,7 @@ inline Case_result triangulate_BR_2_1a(const Point& e1, const Point& e2) {
 /// outside Disk(c3, c4), and yb < y since BR-2.1b has y(2 - y) > d.
 inline Rational BR_2_1b_height(const Rational& x) {
   const Rational d = (2 - x) * (2 - x);
-  return br_ar::simplest_dyadic_from(d / 2, [&](const Rational& t) -> bool { return t <= 1 && t * (2 - t) <= d; });
+  return simplest_dyadic_from(d / 2, [&](const Rational& t) -> bool { return t <= 1 && t * (2 - t) <= d; });
 }
 
 /// BR-2.1b, midpoints m1, m2, b inside Disk(c3, c4) (paper: "Let b lie on the
@@ -204,15 +156,15 @@ inline Case_result triangulate_BR_2_1b(const Point& e1, const Point& e2) {
   const Point b{x, BR_2_1b_height(x)};
   const Point p{(1 - y) * (y - b.y) / x, Rational(1)};
   Case_result r{"BR-2.1b", {}};
-  br_ar::note1(r.triangles, e1, e2, b);  // angle e1 b e2 obtuse: b is below e1's level
-  r.triangles.push_back(br_ar::tri(e2, c4(), b, true));
-  r.triangles.push_back(br_ar::tri(b, c4(), c3()));
-  r.triangles.push_back(br_ar::tri(b, c3(), m2()));
-  r.triangles.push_back(br_ar::tri(b, m2(), p));
-  r.triangles.push_back(br_ar::tri(e1, b, p, true));
-  r.triangles.push_back(br_ar::tri(e1, p, m1(), true));
-  r.triangles.push_back(br_ar::tri(m1(), p, c2(), true));
-  r.triangles.push_back(br_ar::tri(p, m2(), c2()));
+  note1(r.triangles, e1, e2, b);  // angle e1 b e2 obtuse: b is below e1's level
+  r.triangles.push_back(tri(e2, c4(), b, true));
+  r.triangles.push_back(tri(b, c4(), c3()));
+  r.triangles.push_back(tri(b, c3(), m2()));
+  r.triangles.push_back(tri(b, m2(), p));
+  r.triangles.push_back(tri(e1, b, p, true));
+  r.triangles.push_back(tri(e1, p, m1(), true));
+  r.triangles.push_back(tri(m1(), p, c2(), true));
+  r.triangles.push_back(tri(p, m2(), c2()));
   return r;
 }
 
@@ -221,21 +173,21 @@ inline Case_result triangulate_BR_2_1b(const Point& e1, const Point& e2) {
 inline Case_result triangulate_BR_2_2(const Point& e1, const Point& e2) {
   const Point b{e2.x, Rational(1)};
   return {"BR-2.2",
-          {br_ar::tri(e1, e2, b), br_ar::tri(e2, c4(), m3(), true), br_ar::tri(e2, m3(), b, true),
-           br_ar::tri(b, m3(), c3(), true), br_ar::tri(b, c3(), c2()), br_ar::tri(e1, b, m1(), true),
-           br_ar::tri(m1(), b, c2(), true)}};
+          {tri(e1, e2, b), tri(e2, c4(), m3(), true), tri(e2, m3(), b, true),
+           tri(b, m3(), c3(), true), tri(b, c3(), c2()), tri(e1, b, m1(), true),
+           tri(m1(), b, c2(), true)}};
 }
 
 /// Fan from the centre a over e2 m3 c3 m2 c2 (BR-2.3 and BR-3), with the
 /// chord triangle (e1, e2, a) split by note 1 when the angle e1 a e2 is
 /// obtuse: dot(e1 - a, e2 - a) = 2 - x - y < 0.
 inline void BR_centre_fan(std::vector<Exact_triangle>& out, const Point& e1, const Point& e2) {
-  br_ar::note1(out, e1, e2, center());
-  out.push_back(br_ar::tri(e2, m3(), center()));
-  out.push_back(br_ar::tri(e2, c4(), m3(), true));
-  out.push_back(br_ar::tri(center(), m3(), c3(), true));
-  out.push_back(br_ar::tri(center(), c3(), m2(), true));
-  out.push_back(br_ar::tri(center(), m2(), c2(), true));
+  note1(out, e1, e2, center());
+  out.push_back(tri(e2, m3(), center()));
+  out.push_back(tri(e2, c4(), m3(), true));
+  out.push_back(tri(center(), m3(), c3(), true));
+  out.push_back(tri(center(), c3(), m2(), true));
+  out.push_back(tri(center(), m2(), c2(), true));
 }
 
 /// BR-2.3, midpoints m2, m3 (paper: "a, being the center of the quad, is
@@ -245,7 +197,7 @@ inline void BR_centre_fan(std::vector<Exact_triangle>& out, const Point& e1, con
 inline Case_result triangulate_BR_2_3(const Point& e1, const Point& e2) {
   Case_result r{"BR-2.3", {}};
   BR_centre_fan(r.triangles, e1, e2);
-  r.triangles.push_back(br_ar::tri(e1, center(), c2()));
+  r.triangles.push_back(tri(e1, center(), c2()));
   return r;
 }
 
@@ -254,8 +206,8 @@ inline Case_result triangulate_BR_2_3(const Point& e1, const Point& e2) {
 inline Case_result triangulate_BR_3(const Point& e1, const Point& e2) {
   Case_result r{"BR-3", {}};
   BR_centre_fan(r.triangles, e1, e2);
-  r.triangles.push_back(br_ar::tri(e1, center(), m1(), true));
-  r.triangles.push_back(br_ar::tri(m1(), center(), c2(), true));
+  r.triangles.push_back(tri(e1, center(), m1(), true));
+  r.triangles.push_back(tri(m1(), center(), c2(), true));
   return r;
 }
 
@@ -264,7 +216,7 @@ inline Case_result triangulate_BR_3(const Point& e1, const Point& e2) {
 
 /// BR'-0 (paper: "This case is trivial"): the corner triangle, right at c1.
 inline Case_result triangulate_BR_prime_0(const Point& L, const Point& B) {
-  return {"BR'-0", {br_ar::tri(B, L, c1(), true)}};
+  return {"BR'-0", {corner_triangle_c1(L, B)}};
 }
 
 /// BR'-1, midpoint m4 (paper: "This case is trivial"). The edge L m4 would
@@ -274,8 +226,8 @@ inline Case_result triangulate_BR_prime_0(const Point& L, const Point& B) {
 /// 1 - q.y (y - q.y) >= 1 - y^2 / 4 > 0 (q.y (y - q.y) <= y^2 / 4: Lemma 1's
 /// parabola), at L the dot y / x > 0, at c1 an angle inside the quadrant.
 inline Case_result triangulate_BR_prime_1(const Point& L, const Point& B) {
-  const Point q = br_ar::on_line_at_x(L, B, Rational(1));
-  return {"BR'-1", {br_ar::tri(m4(), B, q, true), br_ar::tri(c1(), m4(), q, true), br_ar::tri(c1(), q, L)}};
+  const Point q = on_line_at_x(L, B, Rational(1));
+  return {"BR'-1", {tri(m4(), B, q, true), tri(c1(), m4(), q, true), tri(c1(), q, L)}};
 }
 
 // ---------------------------------------------------------------------------
