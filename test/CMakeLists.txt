@@ -53,3 +53,10 @@ nonobtuse_test(test_mesh test_mesh_domains.cpp test_mesh_checker.cpp test_format
 nonobtuse_test(test_cgal test_cgal_triangulation.cpp)
 nonobtuse_test(test_fem_formats test_fem_formats.cpp)
 nonobtuse_test(test_compare test_compare_smoke.cpp)
+
+# A kernel with inexact constructions is rejected at compile time, readably.
+add_test(NAME traits_epick_rejected_at_compile_time
+  COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -DCGAL_USE_GMPXX=1
+          -I${CMAKE_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/epick_rejected.cpp)
+set_tests_properties(traits_epick_rejected_at_compile_time PROPERTIES
+  LABELS "fast" PASS_REGULAR_EXPRESSION "needs a kernel with exact constructions")
