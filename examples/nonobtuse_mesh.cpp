@@ -7,7 +7,10 @@
 #include <nonobtuse/Quadtree_2.h>
 #include <nonobtuse/Quadtree_mesher_2.h>
 #include <nonobtuse/io/read_domain.h>
+#include <nonobtuse/io/write_msh.h>
 #include <nonobtuse/io/write_off.h>
+#include <nonobtuse/io/write_triangle.h>
+#include <nonobtuse/io/write_vtu.h>
 #include <nonobtuse/io/write_svg_mesh.h>
 #include <nonobtuse/io/write_poly.h>
 #include <nonobtuse/io/write_svg_quadtree.h>
@@ -28,7 +31,9 @@ const char* usage =
     "                         (needed for non-dyadic input such as decimal 0.1)\n"
     "  --max-depth D          quadtree depth limit (default 48, at most 61)\n"
     "  -o FILE                write the mesh; the extension chooses the format: .eoff (exact OFF,\n"
-    "                         p/q coordinates), .off (doubles), .svg (picture); may be repeated\n"
+    "                         p/q coordinates), .off (doubles), .vtu (ParaView, case and level per\n"
+    "                         cell), .msh (gmsh 4.1, boundary as physical group 1), .node (Triangle\n"
+    "                         .node + .ele), .svg (picture); may be repeated\n"
     "  --no-verify            skip the exact per-leaf and whole-mesh checks (on by default)\n"
     "  --quadtree-only        build and draw the quadtree, do not triangulate\n"
     "  --svg FILE.svg         picture of the domain over the quadtree (default: quadtree.svg; \"\" for none)\n"
@@ -138,12 +143,20 @@ int main(int argc, char** argv) {
       if (!mesher) throw Error("-o needs a mesh: drop --quadtree-only");
       const auto dot = out.rfind('.');
       const std::string ext = dot == std::string::npos ? "" : out.substr(dot);
+      if (ext == ".node") {
+        write_triangle_files(out.substr(0, dot), mesher->mesh());
+        if (!quiet) std::cout << "wrote         " << out << " and " << out.substr(0, dot) << ".ele\n";
+        continue;
+      }
+      if (ext != ".eoff" && ext != ".off" && ext != ".svg" && ext != ".vtu" && ext != ".msh")
+        throw Error("unknown output format '" + ext + "' for " + out + " (use .eoff, .off, .vtu, .msh, .node or .svg)");
       std::ofstream os(out);
       if (!os) throw Error("cannot write " + out);
       if (ext == ".eoff") write_eoff(os, mesher->mesh());
       else if (ext == ".off") write_off(os, mesher->mesh());
-      else if (ext == ".svg") write_svg(os, mesher->mesh(), mesher->rings());
-      else throw Error("unknown output format '" + ext + "' for " + out + " (use .eoff, .off or .svg)");
+      else if (ext == ".vtu") write_vtu(os, mesher->mesh());
+      else if (ext == ".msh") write_msh(os, mesher->mesh());
+      else write_svg(os, mesher->mesh(), mesher->rings());
       if (!quiet) std::cout << "wrote         " << out << "\n";
     }
     if (!svg.empty()) {
