@@ -59,6 +59,8 @@
 #include <string>
 #include <vector>
 
+#include "../test/support/domain_table.h"
+
 namespace compare_with_cgal {
 
 using nonobtuse::Rational;
@@ -67,10 +69,8 @@ using Rings = std::vector<std::vector<Rational_point>>;
 
 // ---------------------------------------------------------------- domains
 
-/// A shared domain and the precision it is meshed with (copied from
-/// test/support/domain_table.h: decimal files snapped to the 2^-16 grid of the
-/// root square, dyadic and integer files as they are; `slow` = hundreds of
-/// thousands of quadtree leaves or more).
+/// A shared domain and the precision it is meshed with: the tests' table
+/// (test/support/domain_table.h), without the domains too big to mesh yet.
 struct Domain_entry {
   std::string file;  ///< relative to the domains folder
   int precision;     ///< 0 = exact, unsnapped
@@ -78,19 +78,12 @@ struct Domain_entry {
 };
 
 inline const std::vector<Domain_entry>& domain_table() {
-  static const std::vector<Domain_entry> table = {
-      {"gmsh_t1_rectangle.poly", 16, false},        {"p2t_deadly_quad.poly", 16, false},
-      {"cgal_issue781_tiny_edge.poly", 16, false},  {"triangle_A.poly", 16, false},
-      {"cgal_lettre_A_2.poly", 16, false},          {"earcut_text_plate.poly", 0, false},
-      {"burkardt_double_hex.poly", 16, false},      {"burkardt_p08_pie_notch.poly", 16, false},
-      {"burkardt_airfoil_exterior.poly", 16, false}, {"trianglenet_superior.poly", 16, false},
-      {"ne50_lake_superior.poly", 16, false},       {"earcut_eberly6.poly", 16, false},
-      {"burkardt_p13_sandia_fork.poly", 16, false}, {"naca0012.poly", 16, false},
-      {"p2t_bird.poly", 16, false},                 {"p2t_nazca_heron.poly", 16, false},
-      {"earcut_hilbert.poly", 0, false},            {"cgshop_ortho_250.poly", 0, false},
-      {"cgshop_simple_polygon_250.poly", 0, false}, {"ne50_greenland.poly", 16, false},
-      {"ne50_afroeurasia.poly", 16, true},          {"p2t_debug2.poly", 16, true},
-  };
+  static const std::vector<Domain_entry> table = [] {
+    std::vector<Domain_entry> t;
+    for (const auto& d : nonobtuse::test::shared_polygon_domains())
+      if (!d.too_big_to_mesh) t.push_back({d.file, d.precision, d.slow});
+    return t;
+  }();
   return table;
 }
 

@@ -44,6 +44,9 @@ inline const std::vector<Shared_domain>& shared_polygon_domains() {
   return table;
 }
 
+#ifndef NONOBTUSE_SHARED_DIR
+#define NONOBTUSE_SHARED_DIR "../shared"  // programs outside the tests run from the repository
+#endif
 inline std::string shared_dir() { return NONOBTUSE_SHARED_DIR; }
 
 inline std::vector<std::string> cgshop2025_files() {
