@@ -560,7 +560,7 @@ TEST_CASE("CGAL output: the builder refuses a mesh that is not the domain, or no
   CHECK(cdt.is_valid());
 }
 
-TEST_CASE("CGAL output: rounded Epick copy; lloyd_optimize_mesh_2 runs on it", "[cgal]") {
+TEST_CASE("CGAL output: rounded Epick copy, lloyd_optimize_mesh_2 runs on it", "[cgal]") {
   std::size_t exact_copies = 0, optimized = 0;
   for (std::uint64_t seed = 0; seed < 40; ++seed) {
     const Meshed m{Polygonal_domain_2<>(test::random_domain(seed))};
