@@ -28,8 +28,13 @@
 //   3. the infinite vertex and one infinite face per convex hull edge;
 //   4. neighbours linked by matching each directed edge with its reverse;
 //      both sides of every domain-boundary edge constrained;
-//      set_dimension(2); then ct.is_valid() is asserted (a nonobtuse::Error
-//      is thrown otherwise: it is the certificate, O(n)).
+//      set_dimension(2); then, for a CDT, every finite edge is tested with
+//      is_flipable(f, i, false) (the error names the first non-Delaunay
+//      edge; a CGAL build with assertions would abort inside is_valid()),
+//      and ct.is_valid() is asserted (a nonobtuse::Error is thrown
+//      otherwise: it is the certificate, O(n)).
+//   fill_triangulation(mesh, rings, ct, &faces) also returns, for each mesh
+//   triangle k, its face handle faces[k].
 //   `rings` (outer CCW, holes CW, exact world coordinates, as
 //   Quadtree_mesher_2::rings()) is used to check that the mesh boundary is
 //   exactly the pieces of the ring segments, in their direction; a mismatch
@@ -46,6 +51,13 @@
 //     triangles, and then the in-domain faces are no longer our mesh.
 //   - The fill faces are arbitrary out-of-domain faces (a CDT of the
 //     complement in the convex hull), not part of the mesh.
+//   - CGAL 5.5 tools that re-mark the domain: refine_Delaunay_mesh_2(ct,
+//     criteria) without seeds marks every bounded region (holes included) as
+//     in domain; call refine_Delaunay_mesh_2(ct, criteria, true) (domain
+//     specified: our marks are kept) or pass one seed per hole with
+//     mark = false. lloyd_optimize_mesh_2 re-marks after every move from its
+//     seeds alone: pass seeds_begin/seeds_end in the holes. (The named
+//     parameter domain_is_initialized does not exist in 5.5.)
 //
 // convert_to_epick(exact_ct, epick_ct)
 //   Copies the data structure (same vertices, faces, neighbours, constraint
