@@ -144,14 +144,15 @@ inline Leaf_triangulation triangulate_leaf(const Quadtree_2& qt, std::int32_t n,
   };
   std::vector<Case_result> pieces;
   if (q.cls == Quad_class::interior) {
-    pieces.push_back(triangulate_interior(midpoint_flags()));
+    const std::array<bool, 4> mids = midpoint_flags();
+    pieces.push_back(triangulate_interior(mids));
     if (verify) {
-      One_edge_leaf dummy;  // interior region: the whole square, all sides fixed
+      // Interior region: the whole square, every side fixed.
       std::vector<Boundary_segment> b;
-      std::vector<Point> mids;
+      std::vector<Point> present;
       for (int i = 0; i < 4; ++i)
-        if (midpoint_flags()[std::size_t(i)]) mids.push_back(midpoint(i));
-      border_stretch(c1(), c1(), mids, b);
+        if (mids[std::size_t(i)]) present.push_back(midpoint(i));
+      border_stretch(c1(), c1(), present, b);
       for (const auto& t : pieces[0].triangles)
         if (check_triangle(t) != Triangle_verdict::ok) fail(pieces[0].name, "bad triangle");
       const Tiling_result tr = check_tiling(pieces[0].triangles, b);
@@ -166,7 +167,7 @@ inline Leaf_triangulation triangulate_leaf(const Quadtree_2& qt, std::int32_t n,
     const Point v = map.to_frame(sv.v);
     pieces.push_back(triangulate_two_edge_frame(v, map.to_frame(out.exit), map.to_frame(in.entry), border));
     if (verify) {
-      Two_edge_leaf region;  // in the leaf's own frame the wedge is c2-based only after rotation: check via tiling
+      // The wedge in the leaf's own frame: edges free, border stretch fixed.
       std::vector<Boundary_segment> b;
       b.push_back({v, map.to_frame(out.exit), true});
       border_stretch(map.to_frame(out.exit), map.to_frame(in.entry), border, b);
@@ -175,7 +176,6 @@ inline Leaf_triangulation triangulate_leaf(const Quadtree_2& qt, std::int32_t n,
         if (check_triangle(t) != Triangle_verdict::ok) fail(pieces[0].name, "obtuse or clockwise triangle " + to_string(t.v[0]) + " " + to_string(t.v[1]) + " " + to_string(t.v[2]));
       const Tiling_result tr = check_tiling(pieces[0].triangles, b);
       if (!tr.ok) fail(pieces[0].name, tr.why);
-      (void)region;
     }
   } else {
     // One edge (case 1) or two edges with separate domain sides (case 2a,
