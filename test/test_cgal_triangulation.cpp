@@ -14,6 +14,7 @@
 
 #include <nonobtuse/Quadtree_mesher_2.h>
 #include <nonobtuse/internal/mesh/build_triangulation.h>
+#include <nonobtuse/make_nonobtuse_mesh_2.h>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Constrained_triangulation_2.h>
@@ -25,6 +26,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Gmpq.h>
 #include <CGAL/Simple_cartesian.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/lloyd_optimize_mesh_2.h>
 
 #include <catch2/catch.hpp>
@@ -61,6 +63,16 @@ using Cdt_epick = CGAL::Constrained_Delaunay_triangulation_2<
     CGAL::Triangulation_data_structure_2<CGAL::Delaunay_mesh_vertex_base_2<CGAL::Epick>,
                                          CGAL::Delaunay_mesh_face_base_2<CGAL::Epick>>,
     CGAL::Exact_predicates_tag>;
+
+// Vertex info (research use): where each vertex came from, or its mesh index.
+template <class Info>
+using Info_cdt = CGAL::Constrained_Delaunay_triangulation_2<
+    CGAL::Epeck,
+    CGAL::Triangulation_data_structure_2<CGAL::Triangulation_vertex_base_with_info_2<Info, CGAL::Epeck>,
+                                         CGAL::Delaunay_mesh_face_base_2<CGAL::Epeck>>,
+    CGAL::Exact_predicates_tag>;
+using Cdt_origin = Info_cdt<Vertex_origin>;
+using Cdt_index = Info_cdt<std::size_t>;
 
 template <class P>
 Rational_point exact_point(const P& p) {
@@ -601,4 +613,127 @@ TEST_CASE("CGAL output: rounded Epick copy, lloyd_optimize_mesh_2 runs on it", "
   }
   CHECK(exact_copies > 0);
   CHECK(optimized == 3);
+}
+
+TEST_CASE("CGAL output: the vertex info traits", "[cgal][info]") {
+  STATIC_REQUIRE(internal::Has_vertex_origin_info<Cdt_origin::Vertex>::value);
+  STATIC_REQUIRE_FALSE(internal::Has_index_info<Cdt_origin::Vertex>::value);
+  STATIC_REQUIRE(internal::Has_index_info<Cdt_index::Vertex>::value);
+  STATIC_REQUIRE(internal::Has_index_info<Info_cdt<int>::Vertex>::value);
+  STATIC_REQUIRE_FALSE(internal::Has_vertex_origin_info<Cdt_index::Vertex>::value);
+  STATIC_REQUIRE_FALSE(internal::Has_index_info<Info_cdt<bool>::Vertex>::value);
+  STATIC_REQUIRE_FALSE(internal::Has_vertex_origin_info<Cdt_epeck::Vertex>::value);
+  STATIC_REQUIRE_FALSE(internal::Has_index_info<Cdt_epeck::Vertex>::value);
+  STATIC_REQUIRE_FALSE(internal::Has_vertex_origin_info<Cdt_epick::Vertex>::value);
+}
+
+TEST_CASE("CGAL output: vertex info is the mesh's vertex origin (kind and case); every kind on domains with holes",
+          "[cgal][info]") {
+  std::map<Vertex_origin::Kind, std::size_t> kinds;
+  auto check_mesh = [&](const Exact_mesh_2& mesh, const Rings& rings) {
+    const Reference ref(mesh, rings);
+    REQUIRE(mesh.vertex_origin.size() == mesh.vertices.size());
+    Cdt_origin cdt;
+    std::vector<Cdt_origin::Face_handle> faces;
+    internal::fill_triangulation(mesh, rings, cdt, &faces);
+    const Ids id(cdt, ref);
+    check_structure(cdt, ref, id, faces);  // the info vertex base changes nothing else
+    CHECK(in_domain_faces(cdt, id) == ref.triangles);
+    std::size_t wrong_kind = 0, wrong_case = 0, n = 0;
+    for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v, ++n) {
+      const Vertex_origin& want = mesh.vertex_origin[id(v)];
+      wrong_kind += v->info().kind != want.kind;
+      REQUIRE(v->info().case_index < mesh.case_names.size());
+      wrong_case += mesh.case_names[v->info().case_index] != mesh.case_names[want.case_index];
+      ++kinds[v->info().kind];
+    }
+    CHECK(n == mesh.vertices.size());  // every vertex is a mesh vertex: the fills add none
+    CHECK(wrong_kind == 0);
+    CHECK(wrong_case == 0);
+
+    Cdt_index icdt;
+    internal::fill_triangulation(mesh, rings, icdt);
+    REQUIRE(icdt.is_valid());
+    std::size_t wrong_index = 0;
+    for (auto v = icdt.finite_vertices_begin(); v != icdt.finite_vertices_end(); ++v)
+      wrong_index += v->info() != ref.of(v->point());
+    CHECK(wrong_index == 0);
+  };
+  for (const char* f : {"cgal_lettre_A_2.poly", "burkardt_double_hex.poly", "burkardt_p08_pie_notch.poly"}) {
+    INFO(f);
+    for (const auto& d : test::shared_polygon_domains())
+      if (std::string(d.file) == f) {
+        const Meshed m(Polygonal_domain_2<>(read_domain_file(test::shared_dir() + "/domains/" + d.file), test::options_for(d)));
+        REQUIRE(m.mesher.rings().size() > 1);  // holes
+        check_mesh(m.mesher.mesh(), m.mesher.rings());
+      }
+  }
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    const Raw_domain raw = test::random_domain(seed);
+    INFO(test::describe(raw));
+    const Meshed m{Polygonal_domain_2<>(raw)};
+    check_mesh(m.mesher.mesh(), m.mesher.rings());
+  }
+  for (auto k : {Vertex_origin::input_vertex, Vertex_origin::quad_corner, Vertex_origin::side_point,
+                 Vertex_origin::edge_crossing, Vertex_origin::steiner}) {
+    INFO(to_string(k));
+    CHECK(kinds[k] > 0);
+  }
+}
+
+TEST_CASE("CGAL output: a hand-built mesh without origins leaves the info default", "[cgal][info]") {
+  Exact_mesh_2 kite;
+  kite.vertices = {{Rational(0), Rational(0)}, {Rational(2), Rational(-1)}, {Rational(4), Rational(0)},
+                   {Rational(2), Rational(1)}};
+  kite.triangles = {{0, 1, 3}, {1, 2, 3}};
+  const Rings rings = {kite.vertices};
+  Cdt_origin cdt;
+  internal::fill_triangulation(kite, rings, cdt);
+  REQUIRE(cdt.is_valid());
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
+    CHECK(v->info().kind == Vertex_origin().kind);
+    CHECK(v->info().case_index == 0);
+  }
+  Info_cdt<int> icdt;
+  internal::fill_triangulation(kite, rings, icdt);
+  const Reference ref(kite, rings);
+  std::set<int> indices;
+  for (auto v = icdt.finite_vertices_begin(); v != icdt.finite_vertices_end(); ++v) {
+    CHECK(v->info() == int(ref.of(v->point())));
+    indices.insert(v->info());
+  }
+  CHECK(indices == std::set<int>{0, 1, 2, 3});
+}
+
+TEST_CASE("make_nonobtuse_mesh_2: vertex info and case names through the CGAL entry point", "[cgal][info][make]") {
+  using K = CGAL::Epeck;
+  CGAL::Polygon_2<K> outer, hole;
+  for (auto [x, y] : {std::pair{0, 0}, {8, 0}, {8, 5}, {3, 7}, {0, 5}}) outer.push_back(K::Point_2(x, y));
+  for (auto [x, y] : {std::pair{2, 2}, {3, 4}, {5, 3}}) hole.push_back(K::Point_2(x, y));
+  const CGAL::Polygon_with_holes_2<K> pwh(outer, &hole, &hole + 1);
+
+  Cdt_origin cdt;
+  std::vector<std::string> names;
+  nonobtuse::make_nonobtuse_mesh_2(pwh, cdt, parameters::case_names(&names));
+  REQUIRE(cdt.is_valid());
+  // The same mesh through the mesher: same origin and case name at every point.
+  const Meshed m{Polygonal_domain_2<>(pwh, Domain_options())};
+  const Exact_mesh_2& mesh = m.mesher.mesh();
+  REQUIRE(names == mesh.case_names);
+  const Reference ref(mesh, m.mesher.rings());
+  REQUIRE(cdt.number_of_vertices() == mesh.vertices.size());
+  std::size_t wrong = 0, inputs = 0;
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
+    const Vertex_origin& want = mesh.vertex_origin[ref.of(v->point())];
+    REQUIRE(v->info().case_index < names.size());
+    wrong += v->info().kind != want.kind || names[v->info().case_index] != mesh.case_names[want.case_index];
+    inputs += v->info().kind == Vertex_origin::input_vertex;
+  }
+  CHECK(wrong == 0);
+  CHECK(inputs == outer.size() + hole.size());
+  // Without the parameter, and with the ordinary vertex base: still fine.
+  Cdt_epeck plain;
+  nonobtuse::make_nonobtuse_mesh_2(pwh, plain);
+  CHECK(plain.is_valid());
+  CHECK(plain.number_of_vertices() == cdt.number_of_vertices());
 }

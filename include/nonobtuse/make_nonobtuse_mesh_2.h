@@ -12,6 +12,13 @@
 // CGAL::Polygon_2<K>, or a range of either (disjoint polygons), with K the
 // triangulation's geometric traits, a model of QuadtreeMeshTraits_2
 // (doc/concepts.md). Named parameters: nonobtuse/parameters.h.
+//
+// Vertex info: with a vertex base such as
+// CGAL::Triangulation_vertex_base_with_info_2<nonobtuse::Vertex_origin, K>,
+// every vertex's info() says where it came from (kind, and the leaf case
+// that emitted it: case_index into the names that
+// parameters::case_names(&names) receives); an integral info() gets the
+// vertex's index in the mesh. See internal/mesh/build_triangulation.h.
 #ifndef NONOBTUSE_MAKE_NONOBTUSE_MESH_2_H
 #define NONOBTUSE_MAKE_NONOBTUSE_MESH_2_H
 
@@ -22,7 +29,9 @@
 
 #include <CGAL/Named_function_parameters.h>
 
+#include <string>
 #include <type_traits>
+#include <vector>
 
 namespace nonobtuse {
 namespace internal {
@@ -69,6 +78,9 @@ Mesh_statistics make_nonobtuse_mesh_2(const Domain& domain, CT& ct, const NP& np
   }();
   const Quadtree_mesher_2<K> mesher(d, mopt);
   internal::fill_triangulation(mesher.mesh(), mesher.rings(), ct, nullptr);
+  std::vector<std::string>* names = choose_parameter(get_parameter(np, internal_np::case_names_t()),
+                                                     static_cast<std::vector<std::string>*>(nullptr));
+  if (names) *names = mesher.mesh().case_names;
   return mesher.statistics();
 }
 

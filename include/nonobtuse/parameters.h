@@ -10,12 +10,16 @@
 
 #include <CGAL/Named_function_parameters.h>
 
+#include <string>
+#include <vector>
+
 namespace nonobtuse {
 namespace internal_np {
 struct precision_t {};      ///< int: snap to the 2^-b grid of the root square (none by default)
 struct max_depth_t {};      ///< int: quadtree depth limit
 struct verify_t {};         ///< bool: check every leaf and the whole mesh exactly (default true)
 struct max_fallbacks_t {};  ///< int: bound of the safety net
+struct case_names_t {};     ///< std::vector<std::string>*: receives the mesh's case names (Vertex_origin::case_index)
 }  // namespace internal_np
 
 namespace parameters {
@@ -32,6 +36,7 @@ NONOBTUSE_NAMED_PARAMETER(precision, int)
 NONOBTUSE_NAMED_PARAMETER(max_depth, int)
 NONOBTUSE_NAMED_PARAMETER(verify, bool)
 NONOBTUSE_NAMED_PARAMETER(max_fallbacks, int)
+NONOBTUSE_NAMED_PARAMETER(case_names, std::vector<std::string>*)
 #undef NONOBTUSE_NAMED_PARAMETER
 
 }  // namespace parameters

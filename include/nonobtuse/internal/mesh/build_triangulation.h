@@ -35,6 +35,19 @@
 //      otherwise: it is the certificate, O(n)).
 //   fill_triangulation(mesh, rings, ct, &faces) also returns, for each mesh
 //   triangle k, its face handle faces[k].
+//
+//   Vertex info. Every finite vertex of ct is a mesh vertex (the fill faces
+//   of step 2 use boundary vertices only). If the vertex base has an info()
+//   that a nonobtuse::Vertex_origin can be assigned to (e.g.
+//   CGAL::Triangulation_vertex_base_with_info_2<nonobtuse::Vertex_origin, K>,
+//   whose default base Triangulation_vertex_base_2<K> is what a CDT needs),
+//   vertex i gets mesh.vertex_origin[i]: its kind (input vertex, quad corner,
+//   side point, edge crossing, steiner point) and the leaf case that first
+//   emitted it (case_index into mesh.case_names). Otherwise, if info() is of
+//   an integral type other than bool (std::size_t, int, ...), it gets the
+//   mesh vertex index i (an Error if i does not fit). A mesh without
+//   vertex_origin (built by hand) leaves Vertex_origin infos
+//   default-constructed; the infinite vertex's info is never touched.
 //   `rings` (outer CCW, holes CW, exact world coordinates, as
 //   Quadtree_mesher_2::rings()) is used to check that the mesh boundary is
 //   exactly the pieces of the ring segments, in their direction; a mismatch
@@ -45,7 +58,9 @@
 //     (create_vertex, create_face, set_neighbor, set_dimension, delete_face)
 //     and on Triangulation_2::set_infinite_vertex, public there; it does not
 //     support Constrained_triangulation_plus_2 (its constraint hierarchy is
-//     not filled) nor a CT whose vertex base needs more than a point.
+//     not filled). Vertices are created with a point only: a vertex base
+//     whose extra data is neither the info() above nor default-constructible
+//     data is not supported.
 //   - Any later insertion or removal in ct (including refine_Delaunay_mesh_2
 //     and lloyd_optimize_mesh_2) may flip tied (cocircular) diagonals of our
 //     triangles, and then the in-domain faces are no longer our mesh.
@@ -87,6 +102,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <string>
 #include <type_traits>
@@ -111,6 +127,23 @@ struct Has_is_flipable : std::false_type {};
 template <class CT>
 struct Has_is_flipable<CT, std::void_t<decltype(std::declval<const CT&>().is_flipable(
                                std::declval<typename CT::Face_handle>(), 0, false))>> : std::true_type {};
+
+/// Can a Vertex_origin be assigned to the vertex's info() (Triangulation_vertex_base_with_info_2<Vertex_origin, K>)?
+template <class V, class = void>
+struct Has_vertex_origin_info : std::false_type {};
+template <class V>
+struct Has_vertex_origin_info<V, std::void_t<decltype(std::declval<V&>().info() = std::declval<const Vertex_origin&>())>>
+    : std::true_type {};
+
+/// Is the vertex's info() of an integral type other than bool (it then gets the mesh vertex index)?
+template <class V, class = void>
+struct Has_index_info : std::false_type {};
+template <class V>
+struct Has_index_info<V, std::void_t<decltype(std::declval<V&>().info())>> {
+  using Info = std::remove_cv_t<std::remove_reference_t<decltype(std::declval<V&>().info())>>;
+  static constexpr bool value = std::is_integral<Info>::value && !std::is_same<Info, bool>::value &&
+                                std::is_assignable<decltype(std::declval<V&>().info()), Info>::value;
+};
 
 namespace build_triangulation_detail {
 
@@ -333,6 +366,16 @@ void fill_triangulation(const Exact_mesh_2& mesh, const std::vector<std::vector<
   for (std::size_t i = 0; i < n; ++i) {
     vh[i] = tds.create_vertex();
     vh[i]->set_point(Point(from_rational<FT>(mesh.vertices[i].x), from_rational<FT>(mesh.vertices[i].y)));
+  }
+  using Vertex = typename CT::Vertex;
+  if constexpr (Has_vertex_origin_info<Vertex>::value) {
+    if (mesh.vertex_origin.size() == n)
+      for (std::size_t i = 0; i < n; ++i) vh[i]->info() = mesh.vertex_origin[i];
+  } else if constexpr (Has_index_info<Vertex>::value) {
+    using Info = typename Has_index_info<Vertex>::Info;
+    if (n - 1 > static_cast<std::make_unsigned_t<Info>>(std::numeric_limits<Info>::max()))
+      throw Error("fill_triangulation: " + std::to_string(n) + " vertices: the index does not fit the vertex info type");
+    for (std::size_t i = 0; i < n; ++i) vh[i]->info() = static_cast<Info>(i);
   }
   vh[n] = ct.infinite_vertex();
   std::vector<Face_handle> fh(faces.size());
