@@ -126,7 +126,8 @@ int main(int argc, char** argv) {
                   << " right), angles " << m.min_angle << " .. " << m.max_angle << " degrees"
                   << (mopt.verify ? ", checked exactly: no angle above 90" : ", NOT verified") << "\n";
         std::cout << "  fallbacks " << m.fallbacks << ", non-double vertices " << m.non_double_vertices
-                  << ", obtuse after rounding to doubles " << m.obtuse_after_rounding << "\n";
+                  << ", obtuse after rounding to doubles " << m.obtuse_after_rounding << " (nearest rounding: "
+                  << m.obtuse_after_nearest_rounding << ")\n";
         std::cout << "  leaves per case:";
         for (const auto& [name, count] : m.cases) std::cout << ' ' << name << ':' << count;
         std::cout << "\n";
@@ -195,7 +196,8 @@ int main(int argc, char** argv) {
            << ",\n  \"right_triangles\": " << m.right_triangles << ",\n  \"min_angle\": " << m.min_angle
            << ",\n  \"max_angle\": " << m.max_angle << ",\n  \"fallbacks\": " << m.fallbacks
            << ",\n  \"non_double_vertices\": " << m.non_double_vertices
-           << ",\n  \"obtuse_after_rounding\": " << m.obtuse_after_rounding << ",\n  \"verified\": "
+           << ",\n  \"obtuse_after_rounding\": " << m.obtuse_after_rounding
+           << ",\n  \"obtuse_after_nearest_rounding\": " << m.obtuse_after_nearest_rounding << ",\n  \"verified\": "
            << (mopt.verify ? "true" : "false") << ",\n  \"cases\": {";
         bool first = true;
         for (const auto& [name, count] : m.cases) {

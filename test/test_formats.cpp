@@ -13,7 +13,7 @@
 
 using namespace nonobtuse;
 
-TEST_CASE("formats: .eoff round-trips exactly, .off holds the nearest doubles", "[mesh][formats]") {
+TEST_CASE("formats: .eoff round-trips exactly, .off holds the writers' doubles", "[mesh][formats]") {
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
     const Polygonal_domain_2<> domain(test::random_domain(seed));
     const Quadtree_mesher_2 mesher(domain);
@@ -27,10 +27,14 @@ TEST_CASE("formats: .eoff round-trips exactly, .off holds the nearest doubles", 
     write_off(so, m);
     const Exact_mesh_2 dbl = read_eoff(so, "off");
     REQUIRE(dbl.vertices.size() == m.vertices.size());
-    // 17 significant digits read back to the very double that was written.
+    // 17 significant digits read back to the very double that was written:
+    // the mesher's chosen doubles (round_to_doubles.h), the same as recomputed.
+    REQUIRE(m.rounded_vertices.size() == m.vertices.size());
+    const std::vector<std::array<double, 2>> again = internal::round_to_doubles(m).xy;
     for (std::size_t i = 0; i < m.vertices.size(); ++i) {
-      REQUIRE(internal::nearest_double(dbl.vertices[i].x) == internal::nearest_double(m.vertices[i].x));
-      REQUIRE(internal::nearest_double(dbl.vertices[i].y) == internal::nearest_double(m.vertices[i].y));
+      REQUIRE(internal::nearest_double(dbl.vertices[i].x) == m.rounded_vertices[i][0]);
+      REQUIRE(internal::nearest_double(dbl.vertices[i].y) == m.rounded_vertices[i][1]);
+      REQUIRE(again[i] == m.rounded_vertices[i]);
     }
     std::stringstream svg;
     write_svg(svg, m, mesher.rings());

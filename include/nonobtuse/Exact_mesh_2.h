@@ -41,6 +41,10 @@ struct Exact_mesh_2 {
   std::vector<std::uint8_t> triangle_level;              ///< quadtree level of the leaf
   std::vector<std::string> case_names;
   std::vector<Vertex_origin> vertex_origin;              ///< one per vertex
+  /// What floating-point formats write, one pair per vertex when set
+  /// (internal::round_to_doubles; Quadtree_mesher_2 fills it). Empty: the
+  /// writers compute it. Whoever changes `vertices` must clear it.
+  std::vector<std::array<double, 2>> rounded_vertices;
 
   std::size_t number_of_vertices() const { return vertices.size(); }
   std::size_t number_of_triangles() const { return triangles.size(); }
@@ -53,7 +57,8 @@ struct Mesh_statistics {
   int max_depth = 0;
   std::size_t fallbacks = 0;
   std::size_t non_double_vertices = 0;    ///< vertices with a coordinate that is not exactly a double
-  std::size_t obtuse_after_rounding = 0;  ///< triangles obtuse (or flat) once coordinates are rounded to doubles
+  std::size_t obtuse_after_rounding = 0;  ///< triangles obtuse, flat or flipped with the doubles the writers output (round_to_doubles.h)
+  std::size_t obtuse_after_nearest_rounding = 0;  ///< the same with every coordinate rounded to the nearest double
   std::map<std::string, std::size_t> cases;  ///< case name -> number of leaves
   double quadtree_ms = 0, triangulate_ms = 0, assemble_ms = 0, verify_ms = 0;
 };

@@ -18,6 +18,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace nonobtuse {
@@ -86,18 +87,93 @@ class Quadtree_mesher_2 {
     std::int32_t leaf;
   };
 
+  /// Assembly: leaves are triangulated in grid units and their vertices are
+  /// shared by exact identity. Integer grid points (every corner, midpoint,
+  /// centre, and most constructed points) are keyed by a hash of two int64;
+  /// only genuinely rational points go through an ordered map of rationals.
+  /// World coordinates are computed once per distinct vertex.
+  class Vertex_table {
+   public:
+    Vertex_table(const Grid_frame& frame, Exact_mesh_2& mesh) : frame_(frame), mesh_(mesh) {}
+
+    std::uint32_t of(Grid_point g, Vertex_origin::Kind kind, std::uint16_t case_index) {
+      auto [it, fresh] = grid_.try_emplace(g, std::uint32_t(mesh_.vertices.size()));
+      if (fresh) add(frame_.world(g), kind, case_index);
+      else refine_origin(it->second, kind);
+      return it->second;
+    }
+
+    std::uint32_t of(const Rational_point& g, Vertex_origin::Kind kind, std::uint16_t case_index) {
+      if (g.x.get_den() == 1 && g.y.get_den() == 1)  // grid points fit in int64 (62-bit grid)
+        return of(Grid_point{g.x.get_num().get_si(), g.y.get_num().get_si()}, kind, case_index);
+      auto [it, fresh] = rational_.try_emplace(g, std::uint32_t(mesh_.vertices.size()));
+      if (fresh) add({frame_.world_x(g.x), frame_.world_y(g.y)}, kind, case_index);
+      else refine_origin(it->second, kind);
+      return it->second;
+    }
+
+   private:
+    void add(Rational_point w, Vertex_origin::Kind kind, std::uint16_t case_index) {
+      mesh_.vertices.push_back(std::move(w));
+      mesh_.vertex_origin.push_back({kind, case_index});
+    }
+    void refine_origin(std::uint32_t v, Vertex_origin::Kind kind) {
+      if (kind < mesh_.vertex_origin[v].kind) mesh_.vertex_origin[v].kind = kind;  // the most specific origin wins
+    }
+
+    const Grid_frame& frame_;
+    Exact_mesh_2& mesh_;
+    std::unordered_map<Grid_point, std::uint32_t, Grid_point_hash> grid_;
+    std::map<Rational_point, std::uint32_t, internal::Point_less> rational_;
+  };
+
   void triangulate() {
     mesh_ = Exact_mesh_2();
     stats_.cases.clear();
     if (input_vertices_.empty())
       for (const Grid_ring& r : qt_->domain().rings) input_vertices_.insert(r.points.begin(), r.points.end());
-    std::map<Rational_point, std::uint32_t, internal::Point_less> index;
+    Vertex_table vertices(frame_, mesh_);
     std::map<std::string, std::uint16_t> case_index;
+    auto index_of_case = [&](const std::string& name) {
+      auto ci = case_index.find(name);
+      if (ci == case_index.end()) {
+        ci = case_index.emplace(name, std::uint16_t(mesh_.case_names.size())).first;
+        mesh_.case_names.push_back(name);
+      }
+      return ci->second;
+    };
+    auto add_triangle = [&](const std::array<std::uint32_t, 3>& f, std::uint16_t ci, const Quad_node& q) {
+      mesh_.triangles.push_back(f);
+      mesh_.triangle_case.push_back(ci);
+      mesh_.triangle_level.push_back(std::uint8_t(q.cell.level));
+    };
     double tri_ms = 0, asm_ms = 0;
+    std::vector<std::array<Grid_point, 3>> grid_triangles;
     for (std::int32_t n : qt_->leaves()) {
       const Quad_node& q = qt_->node(n);
       if (!q.in_domain()) continue;
       const auto t0 = std::chrono::steady_clock::now();
+      if (q.cls == Quad_class::interior) {
+        // Integer path (leaf_dispatch.h): the pattern was checked once in its frame.
+        grid_triangles.clear();
+        const internal::cases::Interior_pattern* pat = nullptr;
+        try {
+          pat = &internal::cases::triangulate_interior_leaf_on_grid(*qt_, n, grid_triangles);
+        } catch (const Error& e) {
+          throw Leaf_failure(e.what(), n);
+        }
+        const auto t1 = std::chrono::steady_clock::now();
+        tri_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+        ++stats_.cases[pat->name];
+        const std::uint16_t ci = index_of_case(pat->name);
+        for (const auto& t : grid_triangles) {
+          std::array<std::uint32_t, 3> f{};
+          for (std::size_t i = 0; i < 3; ++i) f[i] = vertices.of(t[i], origin_in_leaf(q, t[i]), ci);
+          add_triangle(f, ci, q);
+        }
+        asm_ms += ms_since(t1);
+        continue;
+      }
       internal::cases::Leaf_triangulation lt;
       try {
         lt = internal::cases::triangulate_leaf(*qt_, n, opt_.verify);
@@ -107,29 +183,11 @@ class Quadtree_mesher_2 {
       const auto t1 = std::chrono::steady_clock::now();
       tri_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
       ++stats_.cases[lt.case_name];
-      auto ci = case_index.find(lt.case_name);
-      if (ci == case_index.end()) {
-        ci = case_index.emplace(lt.case_name, std::uint16_t(mesh_.case_names.size())).first;
-        mesh_.case_names.push_back(lt.case_name);
-      }
+      const std::uint16_t ci = index_of_case(lt.case_name);
       for (const Exact_triangle& t : lt.triangles) {
         std::array<std::uint32_t, 3> f{};
-        for (int i = 0; i < 3; ++i) {
-          const Rational_point w{frame_.world_x(t.v[std::size_t(i)].x), frame_.world_y(t.v[std::size_t(i)].y)};
-          auto it = index.find(w);
-          const Vertex_origin::Kind kind = origin_in_leaf(q, t.v[std::size_t(i)]);
-          if (it == index.end()) {
-            it = index.emplace(w, std::uint32_t(mesh_.vertices.size())).first;
-            mesh_.vertices.push_back(w);
-            mesh_.vertex_origin.push_back({kind, ci->second});
-          } else if (kind < mesh_.vertex_origin[it->second].kind) {
-            mesh_.vertex_origin[it->second].kind = kind;  // the most specific origin wins
-          }
-          f[std::size_t(i)] = it->second;
-        }
-        mesh_.triangles.push_back(f);
-        mesh_.triangle_case.push_back(ci->second);
-        mesh_.triangle_level.push_back(std::uint8_t(q.cell.level));
+        for (std::size_t i = 0; i < 3; ++i) f[i] = vertices.of(t.v[i], origin_in_leaf(q, t.v[i]), ci);
+        add_triangle(f, ci, q);
       }
       asm_ms += ms_since(t1);
     }
@@ -142,17 +200,20 @@ class Quadtree_mesher_2 {
     s.vertices = mesh_.vertices.size();
     s.triangles = mesh_.triangles.size();
     s.max_depth = qt_->statistics().max_depth;
-    s.right_triangles = s.non_double_vertices = s.obtuse_after_rounding = 0;
+    s.right_triangles = 0;
     s.min_angle = 180;
     s.max_angle = 0;
-    for (const auto& v : mesh_.vertices)
-      if (!internal::is_double(v.x) || !internal::is_double(v.y)) ++s.non_double_vertices;
+    // The doubles every floating-point writer outputs, chosen once (round_to_doubles.h).
+    internal::Double_rounding dr = internal::round_to_doubles(mesh_);
+    s.non_double_vertices = dr.non_double_vertices;
+    s.obtuse_after_rounding = dr.bad;
+    s.obtuse_after_nearest_rounding = dr.bad_nearest;
+    mesh_.rounded_vertices = std::move(dr.xy);
     for (const auto& f : mesh_.triangles) {
       const Exact_triangle t{{mesh_.vertices[f[0]], mesh_.vertices[f[1]], mesh_.vertices[f[2]]}};
       int rights = 0;
       internal::check_triangle(t, &rights);
       s.right_triangles += rights > 0;
-      if (!internal::survives_rounding(t)) ++s.obtuse_after_rounding;
       for (int i = 0; i < 3; ++i) {
         const Rational_point& o = t.v[std::size_t(i)];
         const Rational_point& a = t.v[std::size_t((i + 1) % 3)];
@@ -169,6 +230,19 @@ class Quadtree_mesher_2 {
       }
     }
     if (s.triangles == 0) s.min_angle = 0;
+  }
+
+  /// Origin of an integer grid vertex emitted by leaf q, before priorities.
+  Vertex_origin::Kind origin_in_leaf(const Quad_node& q, Grid_point p) const {
+    if (input_vertices_.count(p)) return Vertex_origin::input_vertex;
+    if (q.cell.is_corner(p)) return Vertex_origin::quad_corner;
+    const Cell& c = q.cell;
+    if (p.x != c.xmin() && p.x != c.xmax() && p.y != c.ymin() && p.y != c.ymax()) return Vertex_origin::steiner;
+    for (std::int32_t k = 0; k < q.proper_edges; ++k) {
+      const Grid_edge& e = qt_->domain().edges[std::size_t(q.edges[std::size_t(k)])];
+      if (orientation(e.source, e.target, p) == 0) return Vertex_origin::edge_crossing;
+    }
+    return Vertex_origin::side_point;
   }
 
   /// Origin of a vertex emitted by leaf q (grid units), before priorities.

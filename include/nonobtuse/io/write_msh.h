@@ -4,8 +4,8 @@
 //    closed, so no bounding points) and one surface entity (tag 1,
 //    physical 2) bounded by all of them. A loop is a closed chain of boundary
 //    edges (boundary_edges.h): one per ring of the domain.
-//  * $Nodes: node tag = vertex index + 1; "x y 0" as the nearest doubles
-//    (17 significant digits). Boundary vertices are classified on their
+//  * $Nodes: node tag = vertex index + 1; "x y 0" as the writers' doubles
+//    (round_to_doubles.h; 17 significant digits). Boundary vertices are classified on their
 //    loop's curve, the others on the surface.
 //  * $Elements: first the boundary edges as 2-node lines (type 1) on their
 //    curve, directed with the domain on their left (tags 1..B), then the
@@ -31,9 +31,8 @@ namespace nonobtuse {
 
 inline void write_msh(std::ostream& os, const Exact_mesh_2& m) {
   const std::size_t nv = m.vertices.size(), nt = m.triangles.size();
-  std::vector<std::array<double, 2>> xy(nv);
-  for (std::size_t i = 0; i < nv; ++i)
-    xy[i] = {internal::nearest_double(m.vertices[i].x), internal::nearest_double(m.vertices[i].y)};
+  std::vector<std::array<double, 2>> storage;
+  const std::vector<std::array<double, 2>>& xy = internal::doubles_of(m, storage);
   char buf[128];
   auto bbox = [&](const std::vector<std::uint32_t>& ids) {
     std::array<double, 4> b{0, 0, 0, 0};

@@ -1,7 +1,7 @@
 // Shewchuk's Triangle output files (.node / .ele), 1-based as Triangle writes
 // them, for users of Triangle-based tool chains (and `showme`).
 //  * .node: "<#vertices> 2 0 1", then "<i> <x> <y> <marker>" with x, y the
-//    nearest doubles (17 significant digits) and marker 1 if the vertex is on
+//    writers' doubles (round_to_doubles.h; 17 significant digits) and marker 1 if the vertex is on
 //    the domain boundary (an endpoint of a boundary edge, boundary_edges.h),
 //    else 0.
 //  * .ele: "<#triangles> 3 2", then "<t> <a> <b> <c> <case_id> <level>":
@@ -15,10 +15,12 @@
 #include <nonobtuse/internal/mesh/boundary_edges.h>
 #include <nonobtuse/internal/mesh/rounding.h>
 
+#include <array>
 #include <cstdio>
 #include <fstream>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace nonobtuse {
 
@@ -26,9 +28,10 @@ inline void write_triangle_node(std::ostream& os, const Exact_mesh_2& m) {
   const std::vector<std::uint8_t> marker = boundary_vertex_flags(m);
   os << m.vertices.size() << " 2 0 1\n";
   char buf[96];
+  std::vector<std::array<double, 2>> storage;
+  const std::vector<std::array<double, 2>>& xy = internal::doubles_of(m, storage);
   for (std::size_t i = 0; i < m.vertices.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "%zu %.17g %.17g %d\n", i + 1, internal::nearest_double(m.vertices[i].x),
-                  internal::nearest_double(m.vertices[i].y), int(marker[i]));
+    std::snprintf(buf, sizeof buf, "%zu %.17g %.17g %d\n", i + 1, xy[i][0], xy[i][1], int(marker[i]));
     os << buf;
   }
   os << "# written by nonobtuse\n";

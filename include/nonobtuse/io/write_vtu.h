@@ -1,5 +1,5 @@
 // VTK XML UnstructuredGrid (.vtu), ASCII, for ParaView / VTK users.
-//  * Points: "x y 0", each coordinate the nearest double of the exact value
+//  * Points: "x y 0", the writers' doubles of the exact value (round_to_doubles.h)
 //    (17 significant digits: reads back to that very double).
 //  * Cells: triangles (VTK_TRIANGLE = 5), counter-clockwise, 0-based.
 //  * CellData "case_id" (Int32, index into mesh.case_names) and
@@ -19,10 +19,12 @@
 #include <nonobtuse/Exact_mesh_2.h>
 #include <nonobtuse/internal/mesh/rounding.h>
 
+#include <array>
 #include <cstdio>
 #include <fstream>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace nonobtuse {
 
@@ -49,8 +51,9 @@ inline void write_vtu(std::ostream& os, const Exact_mesh_2& m) {
      << "<Piece NumberOfPoints=\"" << nv << "\" NumberOfCells=\"" << nt << "\">\n";
   os << "<Points>\n<DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   char buf[64];
-  for (const auto& v : m.vertices) {
-    std::snprintf(buf, sizeof buf, "%.17g %.17g 0\n", internal::nearest_double(v.x), internal::nearest_double(v.y));
+  std::vector<std::array<double, 2>> storage;
+  for (const auto& v : internal::doubles_of(m, storage)) {
+    std::snprintf(buf, sizeof buf, "%.17g %.17g 0\n", v[0], v[1]);
     os << buf;
   }
   os << "</DataArray>\n</Points>\n";

@@ -19,6 +19,7 @@
 #include <nonobtuse/internal/cases/square_symmetry.h>
 #include <nonobtuse/internal/cases/two_edge.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -101,6 +102,90 @@ inline Case_result triangulate_two_edge_frame(const Point& v, const Point& q, co
   return r;
 }
 
+/// Checks an interior piece in the 2x2 frame: every triangle counter-clockwise
+/// and non-obtuse, and the triangles tile the whole square with every side
+/// fixed (a vertex only at the corners and the present midpoints). Returns
+/// why not, or "".
+inline std::string check_interior_piece(const std::array<bool, 4>& mids, const Case_result& piece) {
+  std::vector<Boundary_segment> b;
+  std::vector<Point> present;
+  for (int i = 0; i < 4; ++i)
+    if (mids[std::size_t(i)]) present.push_back(midpoint(i));
+  border_stretch(c1(), c1(), present, b);
+  for (const auto& t : piece.triangles)
+    if (check_triangle(t) != Triangle_verdict::ok) return "bad triangle";
+  const Tiling_result tr = check_tiling(piece.triangles, b);
+  return tr.ok ? std::string() : tr.why;
+}
+
+/// Interior leaves without rationals. An interior leaf's triangulation
+/// depends only on its midpoint set (16 of them), and every vertex is a
+/// corner, a midpoint or the centre: 2x2-frame coordinates 0, 1, 2. Each
+/// pattern is built and checked exactly once, in the frame
+/// (check_interior_piece), then placed on a leaf by the integer map
+/// (x, y) -> corner + (x, y) * size / 2, a translation and a positive scaling,
+/// which keeps orientation and angle classes. The mesher uses this for the
+/// (usually many) interior leaves; the final mesh check covers them again in
+/// world coordinates.
+struct Interior_pattern {
+  std::string name;
+  std::vector<std::array<std::array<int, 2>, 3>> triangles;  ///< frame coordinates 0..2, counter-clockwise
+};
+
+/// Bit i of `mask` is midpoint i (paper order: m1 left, m2 top, m3 right, m4 bottom).
+inline const Interior_pattern& interior_pattern(unsigned mask) {
+  static const std::array<Interior_pattern, 16> table = [] {
+    std::array<Interior_pattern, 16> t;
+    for (unsigned m = 0; m < 16; ++m) {
+      const std::array<bool, 4> mids{{(m & 1) != 0, (m & 2) != 0, (m & 4) != 0, (m & 8) != 0}};
+      const Case_result r = triangulate_interior(mids);
+      const std::string why = check_interior_piece(mids, r);
+      if (!why.empty()) throw Error("internal: interior pattern " + r.name + " fails its check: " + why);
+      t[m].name = r.name;
+      for (const Exact_triangle& tr : r.triangles) {
+        std::array<std::array<int, 2>, 3> f{};
+        for (std::size_t i = 0; i < 3; ++i) f[i] = {int(tr.v[i].x.get_num().get_si()), int(tr.v[i].y.get_num().get_si())};
+        t[m].triangles.push_back(f);
+      }
+    }
+    return t;
+  }();
+  return table[mask & 15u];
+}
+
+/// The midpoint set of interior leaf n from its side points (grid units).
+inline unsigned interior_midpoint_mask(const Quadtree_2& qt, std::int32_t n) {
+  const Cell& c = qt.node(n).cell;
+  const std::int64_t h = c.size() / 2, x0 = c.xmin(), y0 = c.ymin();
+  // Side s (0 bottom, 1 right, 2 top, 3 left) holds midpoint m4, m3, m2, m1.
+  static constexpr unsigned bit_of_side[4] = {8u, 4u, 2u, 1u};
+  const Grid_point mid_of_side[4] = {{x0 + h, y0}, {x0 + 2 * h, y0 + h}, {x0 + h, y0 + 2 * h}, {x0, y0 + h}};
+  unsigned mask = 0;
+  for (int s = 0; s < 4; ++s)
+    for (Grid_point p : qt.side_points(n, s)) {
+      if (p != mid_of_side[s])
+        throw Error("internal: balanced " + qt.describe_cell(c) + " has a side point (" + std::to_string(p.x) + ", " +
+                    std::to_string(p.y) + ") (grid) that is not a midpoint");
+      mask |= bit_of_side[s];
+    }
+  return mask;
+}
+
+/// Places the interior pattern of leaf n on the grid: appends its triangles
+/// (grid points, counter-clockwise) to `out` and returns the pattern.
+inline const Interior_pattern& triangulate_interior_leaf_on_grid(const Quadtree_2& qt, std::int32_t n,
+                                                                  std::vector<std::array<Grid_point, 3>>& out) {
+  const Cell& c = qt.node(n).cell;
+  const std::int64_t h = c.size() / 2, x0 = c.xmin(), y0 = c.ymin();
+  const Interior_pattern& pat = interior_pattern(interior_midpoint_mask(qt, n));
+  for (const auto& f : pat.triangles) {
+    std::array<Grid_point, 3> g;
+    for (std::size_t i = 0; i < 3; ++i) g[i] = {x0 + f[i][0] * h, y0 + f[i][1] * h};
+    out.push_back(g);
+  }
+  return pat;
+}
+
 /// The triangulation of one in-domain leaf, in grid units, with the case
 /// name(s). With `verify`, every piece is checked exactly in its frame
 /// (non-obtuse, counter-clockwise, exact tiling of the leaf's region); a
@@ -147,16 +232,8 @@ inline Leaf_triangulation triangulate_leaf(const Quadtree_2& qt, std::int32_t n,
     const std::array<bool, 4> mids = midpoint_flags();
     pieces.push_back(triangulate_interior(mids));
     if (verify) {
-      // Interior region: the whole square, every side fixed.
-      std::vector<Boundary_segment> b;
-      std::vector<Point> present;
-      for (int i = 0; i < 4; ++i)
-        if (mids[std::size_t(i)]) present.push_back(midpoint(i));
-      border_stretch(c1(), c1(), present, b);
-      for (const auto& t : pieces[0].triangles)
-        if (check_triangle(t) != Triangle_verdict::ok) fail(pieces[0].name, "bad triangle");
-      const Tiling_result tr = check_tiling(pieces[0].triangles, b);
-      if (!tr.ok) fail(pieces[0].name, tr.why);
+      const std::string why = check_interior_piece(mids, pieces[0]);
+      if (!why.empty()) fail(pieces[0].name, why);
     }
   } else if (q.kind == Boundary_kind::two_edge_case) {
     const auto chords = qt.clipped_edges(n);

@@ -1,11 +1,14 @@
 // What floating-point readers of the mesh see: coordinates rounded to the
 // nearest double (MPFR, round-to-nearest-even; GMP's mpq_get_d truncates and
 // would understate the damage), and whether triangles stay non-obtuse then.
+// What the floating-point writers output is not this plain rounding but the
+// optimised one of round_to_doubles.h (doubles_of), included here.
 #ifndef NONOBTUSE_INTERNAL_MESH_ROUNDING_H
 #define NONOBTUSE_INTERNAL_MESH_ROUNDING_H
 
 #include <nonobtuse/internal/input/rational.h>
 #include <nonobtuse/internal/mesh/exact_triangle.h>
+#include <nonobtuse/internal/mesh/round_to_doubles.h>
 
 #include <gmpxx.h>
 #include <mpfr.h>

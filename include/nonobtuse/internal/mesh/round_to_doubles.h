@@ -1,0 +1,264 @@
+// Doubles for floating-point formats: every vertex of an Exact_mesh_2 gets a
+// pair of doubles, chosen so that as few triangles as a small local search
+// can manage become clockwise, flat or obtuse.
+//
+// Candidates (Rounding_options::width = w, default 1)
+//   A coordinate that is exactly a double keeps it (so a vertex whose two
+//   coordinates are doubles does not move). A coordinate r that is not a
+//   double has 2w candidates: the w largest doubles below r and the w
+//   smallest doubles above r (w = 1: the two doubles bracketing r, one of them
+//   the nearest). A vertex's candidates are the pairs: at most (2w)^2. So
+//   fewer than w doubles lie strictly between r and the chosen coordinate
+//   (w = 1: none; the error is below one ulp).
+//   Candidates are ranked by their exact Euclidean distance to the exact
+//   vertex (rationals), ties by coordinate rank, the round-to-nearest-even
+//   double of each coordinate first; the first candidate is therefore the
+//   plain nearest rounding (internal::nearest_double of each coordinate).
+//
+// Verdict of a rounded triangle
+//   good = counter-clockwise with positive area and no obtuse angle, decided
+//   with CGAL::Epick's orientation_2 and angle_2 on the doubles: these are
+//   exact (filtered, exact fallback) on double input. No epsilon.
+//
+// Greedy
+//   Every vertex starts at its nearest pair. The non-double vertices of the
+//   bad triangles are queued. A sweep visits the queued vertices in index
+//   order; a visit scores each candidate by the number of bad triangles
+//   incident to the vertex with the vertex there (its neighbours where they
+//   are), and takes the first candidate in rank order with score 0, else the
+//   lowest score, nearest first. When a vertex moves, the non-double
+//   vertices of its triangles are queued for the next sweep. A move never
+//   increases the number of bad triangles, and a move at equal score goes to
+//   a nearer candidate, so (bad triangles, sum of ranks) decreases strictly
+//   with every move and the greedy stops by itself; max_sweeps only bounds
+//   the time. Adjacency (vertex -> triangles) is built once in flat arrays;
+//   a sweep costs O(queued vertices x candidates x degree), and the two full
+//   counts (nearest, final) O(triangles).
+//
+// Guarantee: none. The result is never worse than nearest rounding
+// (bad <= bad_nearest), but a triangle can stay bad whichever candidates its
+// vertices take (for instance a right angle at a vertex whose legs, rounded,
+// cannot stay perpendicular), and a simultaneous move of two neighbours is
+// not searched.
+//
+// doubles_of(mesh, storage): the doubles writers use. mesh.rounded_vertices
+// when it holds one pair per vertex (Quadtree_mesher_2 fills it), otherwise
+// round_to_doubles(mesh).xy computed into `storage`.
+#ifndef NONOBTUSE_INTERNAL_MESH_ROUND_TO_DOUBLES_H
+#define NONOBTUSE_INTERNAL_MESH_ROUND_TO_DOUBLES_H
+
+#include <nonobtuse/Exact_mesh_2.h>
+#include <nonobtuse/internal/input/rational.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <gmpxx.h>
+#include <mpfr.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace nonobtuse {
+namespace internal {
+
+struct Rounding_options {
+  int width = 1;        ///< candidates per non-double coordinate: `width` doubles on each side of it
+  int max_sweeps = 64;  ///< bound on the sweeps (the greedy stops by itself; see above)
+};
+
+struct Double_rounding {
+  std::vector<std::array<double, 2>> xy;  ///< one pair per mesh vertex
+  std::size_t non_double_vertices = 0;    ///< vertices with a coordinate that is not a double
+  std::size_t bad_nearest = 0;  ///< triangles not CCW, flat or obtuse with every coordinate rounded to nearest
+  std::size_t bad = 0;          ///< the same with xy (never more than bad_nearest)
+  std::size_t moved = 0;        ///< vertices whose xy is not the nearest pair
+  int sweeps = 0;               ///< sweeps the greedy ran
+};
+
+namespace round_to_doubles_detail {
+
+using Point = CGAL::Epick::Point_2;
+
+/// Counter-clockwise, positive area, no angle above 90 degrees: exact on doubles.
+inline bool good(const Point& a, const Point& b, const Point& c) {
+  if (CGAL::orientation(a, b, c) != CGAL::LEFT_TURN) return false;
+  return CGAL::angle(c, a, b) != CGAL::OBTUSE && CGAL::angle(a, b, c) != CGAL::OBTUSE &&
+         CGAL::angle(b, c, a) != CGAL::OBTUSE;
+}
+
+/// One coordinate: nearest double, the double at or below (`down`), exactness.
+struct Coordinate {
+  double nearest, down;
+  bool exact;
+};
+
+class Mpfr_53 {
+ public:
+  Mpfr_53() { mpfr_init2(f_, 53); }
+  ~Mpfr_53() { mpfr_clear(f_); }
+  Mpfr_53(const Mpfr_53&) = delete;
+  Mpfr_53& operator=(const Mpfr_53&) = delete;
+  Coordinate operator()(const Rational& r) {
+    Coordinate c;
+    c.exact = mpfr_set_q(f_, r.get_mpq_t(), MPFR_RNDN) == 0;
+    c.nearest = mpfr_get_d(f_, MPFR_RNDN);
+    if (c.exact) {
+      c.down = c.nearest;
+    } else {
+      mpfr_set_q(f_, r.get_mpq_t(), MPFR_RNDD);
+      c.down = mpfr_get_d(f_, MPFR_RNDD);
+    }
+    return c;
+  }
+
+ private:
+  mpfr_t f_;
+};
+
+/// The candidates of a non-double coordinate r (down = the double below it),
+/// nearest first, then by exact distance; ties keep the nearest first.
+inline void coordinate_candidates(const Rational& r, const Coordinate& c, int width, std::vector<double>& out,
+                                  std::vector<Rational>& dist2) {
+  out.clear();
+  const double inf = std::numeric_limits<double>::infinity();
+  double lo = c.down, hi = std::nextafter(c.down, inf);
+  for (int k = 0; k < width; ++k) {
+    out.push_back(lo);
+    out.push_back(hi);
+    lo = std::nextafter(lo, -inf);
+    hi = std::nextafter(hi, inf);
+  }
+  std::vector<std::pair<Rational, double>> ranked;
+  ranked.reserve(out.size());
+  // The nearest first, so that a tie (r halfway) keeps it in front.
+  std::stable_partition(out.begin(), out.end(), [&](double d) { return d == c.nearest; });
+  for (double d : out) {
+    const Rational e = Rational(d) - r;
+    ranked.emplace_back(Rational(e * e), d);
+  }
+  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  dist2.clear();
+  for (std::size_t i = 0; i < ranked.size(); ++i) {
+    out[i] = ranked[i].second;
+    dist2.push_back(ranked[i].first);
+  }
+}
+
+}  // namespace round_to_doubles_detail
+
+/// See the top of this file.
+inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_options& opt = {}) {
+  using namespace round_to_doubles_detail;
+  const std::size_t nv = m.vertices.size(), nt = m.triangles.size();
+  const int width = std::max(1, opt.width);
+  Double_rounding out;
+  out.xy.resize(nv);
+  std::vector<std::array<double, 2>> down(nv);
+  std::vector<std::uint8_t> free_mask(nv, 0);  // bit k: coordinate k is not a double
+  {
+    Mpfr_53 conv;  // (one MPFR variable reused for every coordinate)
+    for (std::size_t i = 0; i < nv; ++i) {
+      const Coordinate cx = conv(m.vertices[i].x), cy = conv(m.vertices[i].y);
+      out.xy[i] = {cx.nearest, cy.nearest};
+      down[i] = {cx.down, cy.down};
+      free_mask[i] = std::uint8_t((cx.exact ? 0 : 1) | (cy.exact ? 0 : 2));
+      out.non_double_vertices += free_mask[i] != 0;
+    }
+  }
+  const std::vector<std::array<double, 2>> nearest = out.xy;
+  auto point = [&](std::uint32_t v) { return Point(out.xy[v][0], out.xy[v][1]); };
+  auto triangle_good = [&](std::size_t t) {
+    const auto& f = m.triangles[t];
+    return good(point(f[0]), point(f[1]), point(f[2]));
+  };
+
+  // Vertex -> triangles, flat (CSR).
+  std::vector<std::size_t> first(nv + 1, 0);
+  for (const auto& f : m.triangles)
+    for (std::uint32_t v : f) ++first[v + 1];
+  for (std::size_t i = 0; i < nv; ++i) first[i + 1] += first[i];
+  std::vector<std::uint32_t> incident(first[nv]);
+  {
+    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+    for (std::size_t t = 0; t < nt; ++t)
+      for (std::uint32_t v : m.triangles[t]) incident[fill[v]++] = std::uint32_t(t);
+  }
+
+  std::vector<std::uint8_t> queued(nv, 0);
+  std::vector<std::uint32_t> queue, next;
+  for (std::size_t t = 0; t < nt; ++t) {
+    if (triangle_good(t)) continue;
+    ++out.bad_nearest;
+    for (std::uint32_t v : m.triangles[t])
+      if (free_mask[v] && !queued[v]) queued[v] = 1, queue.push_back(v);
+  }
+
+  // Bad triangles around v with v at p, stopping once `limit` is reached.
+  auto score = [&](std::uint32_t v, const std::array<double, 2>& p, std::size_t limit) {
+    const std::array<double, 2> keep = out.xy[v];
+    out.xy[v] = p;
+    std::size_t bad = 0;
+    for (std::size_t k = first[v]; k < first[v + 1] && bad < limit; ++k) bad += !triangle_good(incident[k]);
+    out.xy[v] = keep;
+    return bad;
+  };
+
+  std::vector<double> cx, cy;
+  std::vector<Rational> dx2, dy2;
+  std::vector<std::pair<Rational, std::array<double, 2>>> ranked;
+  Mpfr_53 conv;
+  while (!queue.empty() && out.sweeps < opt.max_sweeps) {
+    ++out.sweeps;
+    std::sort(queue.begin(), queue.end());
+    next.clear();
+    for (std::uint32_t v : queue) queued[v] = 0;
+    for (std::uint32_t v : queue) {
+      std::array<double, 2> best = nearest[v];
+      std::size_t best_score = score(v, best, std::numeric_limits<std::size_t>::max());
+      if (best_score > 0) {
+        // Every candidate, by exact distance to the vertex.
+        const Rational_point& w = m.vertices[v];
+        const Coordinate kx = conv(w.x), ky = conv(w.y);
+        if (free_mask[v] & 1) coordinate_candidates(w.x, kx, width, cx, dx2);
+        else cx.assign(1, kx.nearest), dx2.assign(1, Rational(0));
+        if (free_mask[v] & 2) coordinate_candidates(w.y, ky, width, cy, dy2);
+        else cy.assign(1, ky.nearest), dy2.assign(1, Rational(0));
+        ranked.clear();
+        for (std::size_t i = 0; i < cx.size(); ++i)
+          for (std::size_t j = 0; j < cy.size(); ++j) ranked.emplace_back(Rational(dx2[i] + dy2[j]), std::array<double, 2>{cx[i], cy[j]});
+        std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (std::size_t c = 1; c < ranked.size() && best_score > 0; ++c) {
+          const std::size_t s = score(v, ranked[c].second, best_score);
+          if (s < best_score) best_score = s, best = ranked[c].second;
+        }
+      }
+      if (best == out.xy[v]) continue;
+      out.xy[v] = best;
+      for (std::size_t k = first[v]; k < first[v + 1]; ++k)
+        for (std::uint32_t u : m.triangles[incident[k]])
+          if (free_mask[u] && !queued[u]) queued[u] = 1, next.push_back(u);
+    }
+    queue.swap(next);
+  }
+
+  for (std::size_t t = 0; t < nt; ++t) out.bad += !triangle_good(t);
+  for (std::size_t i = 0; i < nv; ++i) out.moved += out.xy[i] != nearest[i];
+  return out;
+}
+
+/// What floating-point writers output: see the top of this file.
+inline const std::vector<std::array<double, 2>>& doubles_of(const Exact_mesh_2& m,
+                                                            std::vector<std::array<double, 2>>& storage) {
+  if (m.rounded_vertices.size() == m.vertices.size()) return m.rounded_vertices;
+  storage = round_to_doubles(m).xy;
+  return storage;
+}
+
+}  // namespace internal
+}  // namespace nonobtuse
+
+#endif
