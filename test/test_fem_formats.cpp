@@ -6,8 +6,12 @@
 // markers) equal to the mesh boundary. The boundary itself is checked against
 // an exact oracle: boundary edges chain along every input segment, in the
 // segment's direction (domain on the left). Independent checks: `gmsh -check`
-// loads every .msh (gmsh must be installed: scripts/setup), and a structural
-// XML check of the .vtu written without the reader.
+// loads every .msh (gmsh must be installed: scripts/setup), a structural XML
+// check of the .vtu written without the reader, and meshio (Debian's
+// python3-meshio, installed by scripts/setup; $NONOBTUSE_PYTHON picks another
+// interpreter) reads every .vtu and .msh back through
+// test/support/meshio_summary.py: the same doubles, triangles, data arrays and
+// physical groups. A missing gmsh or meshio fails these tests, never skips them.
 #include "support/domain_table.h"
 #include "support/random_domains.h"
 
@@ -22,10 +26,13 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <regex>
 #include <set>
@@ -153,10 +160,12 @@ std::set<Edge> as_set(const std::vector<Edge>& v) { return std::set<Edge>(v.begi
 
 void require_same_points(const Exact_mesh_2& m, const Fem_mesh_2& f) {
   REQUIRE(f.points.size() == m.vertices.size());
+  std::vector<std::array<double, 2>> storage;
+  const auto& xy = internal::doubles_of(m, storage);  // what the writers output
   for (std::size_t i = 0; i < m.vertices.size(); ++i) {
     INFO("vertex " << i << " " << to_decimal_string(m.vertices[i]));
-    REQUIRE(f.points[i][0] == internal::nearest_double(m.vertices[i].x));
-    REQUIRE(f.points[i][1] == internal::nearest_double(m.vertices[i].y));
+    REQUIRE(f.points[i][0] == xy[i][0]);
+    REQUIRE(f.points[i][1] == xy[i][1]);
   }
 }
 
@@ -233,6 +242,205 @@ bool vtu_structure_ok(const std::string& s, std::size_t np, std::size_t nc, std:
   for (std::size_t k = 0; k < nc; ++k)
     if (offs[k] != 3 * (long long)(k + 1) || types[k] != 5) return why = "bad offset or type at cell " + std::to_string(k), false;
   return true;
+}
+
+/// Equal as doubles, the sign of a zero included.
+bool same_double(double a, double b) { return a == b && std::signbit(a) == std::signbit(b); }
+
+/// What meshio read from one file, as test/support/meshio_summary.py prints it
+/// (see its docstring). Only integer arrays are accepted as data: a
+/// floating-point case_id would be a change of type and fails the parse.
+struct Meshio_file {
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::pair<std::string, std::vector<std::vector<long long>>>> blocks;  ///< cell type, cells
+  std::map<std::string, std::vector<std::vector<long long>>> cell_data;            ///< name -> values per block
+  std::map<std::string, std::vector<long long>> point_data;
+  std::map<std::pair<std::string, long long>, long long> tags;  ///< (cell type, physical tag) -> cells
+  std::map<std::string, std::vector<long long>> field_data;
+};
+
+struct Meshio_summary {
+  std::map<std::string, Meshio_file> files;    ///< file -> what meshio read
+  std::map<std::string, std::string> errors;  ///< file -> message of the "error" line
+};
+
+bool parse_integer(const std::string& w, long long& x) {
+  const char* end = w.data() + w.size();
+  const auto r = std::from_chars(w.data(), end, x);
+  return r.ec == std::errc() && r.ptr == end;
+}
+
+bool parse_double(const std::string& w, double& x) {
+  char* end = nullptr;
+  x = std::strtod(w.c_str(), &end);
+  return !w.empty() && end == w.c_str() + w.size();
+}
+
+/// Strict parser of the summary: any line out of place, a count that does not
+/// match, or a word that is not a number fails with the line in `why`.
+bool parse_meshio_summary(const std::string& text, Meshio_summary& s, std::string& why) {
+  std::istringstream is(text);
+  std::string line, file;
+  Meshio_file* f = nullptr;
+  std::size_t points_left = 0, cells_left = 0, values_count = 0;
+  std::vector<long long>* values = nullptr;  // the array a "v" line must fill next
+  int ln = 0;
+  auto fail = [&](const std::string& what) {
+    why = "meshio_summary.py output line " + std::to_string(ln) + ", " + what + ": '" + line + "'";
+    return false;
+  };
+  auto integers = [&](const std::vector<std::string>& w, std::size_t from, std::vector<long long>& out) {
+    for (std::size_t i = from; i < w.size(); ++i) {
+      long long x;
+      if (!parse_integer(w[i], x)) return false;
+      out.push_back(x);
+    }
+    return true;
+  };
+  while (std::getline(is, line)) {
+    ++ln;
+    std::istringstream ls(line);
+    std::vector<std::string> w;
+    for (std::string x; ls >> x;) w.push_back(x);
+    if (w.empty()) return fail("empty line");
+    const std::string& key = w[0];
+    if (points_left > 0 && key != "p") return fail("a point line expected");
+    if (cells_left > 0 && key != "c") return fail("a cell line expected");
+    if (values && key != "v") return fail("a value line expected");
+    if (key == "error") {
+      const std::size_t colon = line.find(": ");
+      if (f || w.size() < 2 || colon == std::string::npos) return fail("misplaced error line");
+      s.errors[line.substr(6, colon - 6)] = line.substr(colon + 2);
+    } else if (key == "BEGIN") {
+      file = line.substr(6);
+      if (f || w.size() != 2 || s.files.count(file)) return fail("misplaced BEGIN");
+      f = &s.files[file];
+    } else if (!f) {
+      return fail("outside BEGIN/END");
+    } else if (key == "END") {
+      if (line.substr(4) != file) return fail("END of another file");
+      f = nullptr;
+    } else if (key == "points") {
+      long long n;
+      if (w.size() != 2 || !parse_integer(w[1], n) || n < 0 || !f->points.empty()) return fail("bad points line");
+      points_left = std::size_t(n);
+      f->points.reserve(points_left);
+    } else if (key == "p") {
+      std::array<double, 3> p;
+      if (points_left == 0 || w.size() != 4) return fail("unexpected point");
+      for (int i = 0; i < 3; ++i)
+        if (!parse_double(w[std::size_t(i) + 1], p[std::size_t(i)])) return fail("not a double");
+      f->points.push_back(p);
+      --points_left;
+    } else if (key == "block") {
+      long long n;
+      if (w.size() != 3 || !parse_integer(w[2], n) || n < 0) return fail("bad block line");
+      f->blocks.push_back({w[1], {}});
+      cells_left = std::size_t(n);
+    } else if (key == "c") {
+      std::vector<long long> c;
+      if (cells_left == 0 || !integers(w, 1, c)) return fail("unexpected cell or non-integer index");
+      f->blocks.back().second.push_back(c);
+      --cells_left;
+    } else if (key == "cell_data" || key == "point_data") {
+      const bool cell = key == "cell_data";
+      long long block = 0, n;
+      if (w.size() != (cell ? 10u : 9u) || (cell && !parse_integer(w[2], block)) || !parse_integer(w[cell ? 3 : 2], n) ||
+          n < 0)
+        return fail("bad data line");
+      if (cell) {
+        auto& per_block = f->cell_data[w[1]];
+        if (block != (long long)per_block.size()) return fail("cell data blocks out of order");
+        per_block.emplace_back();
+        values = &per_block.back();
+      } else {
+        if (f->point_data.count(w[1])) return fail("point data twice");
+        values = &f->point_data[w[1]];
+      }
+      values_count = std::size_t(n);
+    } else if (key == "v") {
+      if (!values) return fail("unexpected values");
+      if (w.size() - 1 != values_count || !integers(w, 1, *values)) return fail("wrong count or not integers");
+      values = nullptr;
+    } else if (key == "tags") {
+      long long t, n;
+      if (w.size() != 4 || !parse_integer(w[2], t) || !parse_integer(w[3], n)) return fail("bad tags line");
+      f->tags[{w[1], t}] = n;
+    } else if (key == "field_data") {
+      std::vector<long long> v;
+      if (w.size() < 2 || !integers(w, 2, v)) return fail("bad field_data line");
+      f->field_data[w[1]] = v;
+    } else {
+      return fail("unknown line");
+    }
+  }
+  if (f || points_left || cells_left || values) return fail("output ends inside a file");
+  return true;
+}
+
+/// The python3 that imports meshio: $NONOBTUSE_PYTHON if set, else Debian's
+/// /usr/bin/python3 (the one python3-meshio installs for), else python3 on PATH.
+/// Empty if none does; `tried` lists the candidates.
+std::string meshio_python(std::string& tried) {
+  std::vector<std::string> candidates{"/usr/bin/python3", "python3"};
+  if (const char* e = std::getenv("NONOBTUSE_PYTHON")) candidates = {e};
+  tried.clear();
+  for (const std::string& c : candidates) {
+    tried += (tried.empty() ? "" : ", ") + c;
+    std::string out;
+    if (run("'" + c + "' -c 'import meshio' </dev/null", out) == 0) return c;
+  }
+  return {};
+}
+
+/// Runs meshio_summary.py on `files` and parses what it prints; returns its
+/// exit status. FAILs (never skips) when no python3 can import meshio.
+int run_meshio_summary(const std::vector<std::string>& files, Meshio_summary& s) {
+  std::string tried;
+  const std::string py = meshio_python(tried);
+  if (py.empty())
+    FAIL("no python3 imports meshio (tried " << tried
+                                              << "): run scripts/setup, which installs the Debian package python3-meshio");
+  const std::string script = std::string(NONOBTUSE_SOURCE_DIR) + "/test/support/meshio_summary.py";
+  INFO(script);
+  REQUIRE(std::filesystem::is_regular_file(script));
+  std::string cmd = "'" + py + "' '" + script + "'";
+  for (const std::string& f : files) cmd += " '" + f + "'";
+  std::string out;
+  const int rc = run(cmd + " </dev/null", out);
+  std::string why;
+  const bool parsed = parse_meshio_summary(out, s, why);
+  INFO(why);
+  REQUIRE(parsed);
+  return rc;
+}
+
+/// Node tags of a .msh 4.1 ASCII text in the order the file lists them:
+/// meshio stores the points in that order (node blocks one after the other)
+/// and maps the element node tags to positions in it, so meshio's point k is
+/// mesh vertex tags[k] - 1 (write_msh: tag = vertex index + 1). Empty if the
+/// section is missing.
+std::vector<long long> msh_node_tags_in_file_order(const std::string& text) {
+  const std::size_t p = text.find("$Nodes\n");
+  if (p == std::string::npos) return {};
+  std::istringstream is(text.substr(p + 7));
+  std::size_t blocks = 0, nodes = 0;
+  long long lo, hi;
+  is >> blocks >> nodes >> lo >> hi;
+  std::vector<long long> tags;
+  for (std::size_t b = 0; b < blocks && is; ++b) {
+    int dim, entity, parametric;
+    std::size_t count = 0;
+    is >> dim >> entity >> parametric >> count;
+    for (std::size_t i = 0; i < count; ++i) {
+      long long t;
+      is >> t;
+      tags.push_back(t);
+    }
+    std::string coordinate;
+    for (std::size_t i = 0; i < 3 * count; ++i) is >> coordinate;
+  }
+  return is ? tags : std::vector<long long>{};
 }
 
 }  // namespace
@@ -390,6 +598,202 @@ TEST_CASE("formats: gmsh -check rejects a broken .msh (the check can fail)", "[f
   std::istringstream is(text);
   CHECK_THROWS_AS(read_msh(is, "broken.msh"), Parse_error);
   std::filesystem::remove(path);
+}
+
+TEST_CASE("formats: meshio reads every .vtu back (points, triangles, case_id, quadtree_level, vertex_origin)",
+          "[formats][meshio]") {
+  std::vector<std::string> paths;
+  for (std::size_t k = 0; k < samples().size(); ++k) {
+    paths.push_back((scratch_dir() / ("meshio" + std::to_string(k) + ".vtu")).string());
+    REQUIRE(write_vtu_file(paths.back(), samples()[k].mesh));
+  }
+  Meshio_summary s;
+  const int rc = run_meshio_summary(paths, s);
+  REQUIRE(s.errors.empty());
+  REQUIRE(rc == 0);
+  for (std::size_t k = 0; k < samples().size(); ++k) {
+    const Exact_mesh_2& m = samples()[k].mesh;
+    INFO(samples()[k].name << " (" << paths[k] << ")");
+    REQUIRE(s.files.count(paths[k]) == 1);
+    const Meshio_file& f = s.files.at(paths[k]);
+    std::vector<std::array<double, 2>> storage;
+    const auto& xy = internal::doubles_of(m, storage);
+    REQUIRE(f.points.size() == m.vertices.size());
+    for (std::size_t i = 0; i < f.points.size(); ++i) {
+      INFO("point " << i);
+      REQUIRE(same_double(f.points[i][0], xy[i][0]));
+      REQUIRE(same_double(f.points[i][1], xy[i][1]));
+      REQUIRE(same_double(f.points[i][2], 0.0));
+    }
+    REQUIRE(f.blocks.size() == 1);
+    REQUIRE(f.blocks[0].first == "triangle");
+    const auto& cells = f.blocks[0].second;
+    REQUIRE(cells.size() == m.triangles.size());
+    for (std::size_t t = 0; t < cells.size(); ++t) {
+      INFO("triangle " << t);
+      REQUIRE(cells[t] == std::vector<long long>(m.triangles[t].begin(), m.triangles[t].end()));
+    }
+    REQUIRE(f.cell_data.size() == 2);
+    REQUIRE(f.cell_data.count("case_id") == 1);
+    REQUIRE(f.cell_data.count("quadtree_level") == 1);
+    REQUIRE(f.cell_data.at("case_id") ==
+            std::vector<std::vector<long long>>{std::vector<long long>(m.triangle_case.begin(), m.triangle_case.end())});
+    REQUIRE(f.cell_data.at("quadtree_level") ==
+            std::vector<std::vector<long long>>{std::vector<long long>(m.triangle_level.begin(), m.triangle_level.end())});
+    if (m.vertex_origin.size() == m.vertices.size()) {
+      std::vector<long long> origin;
+      for (const auto& o : m.vertex_origin) origin.push_back(int(o.kind));
+      REQUIRE(f.point_data.size() == 1);
+      REQUIRE(f.point_data.count("vertex_origin") == 1);
+      REQUIRE(f.point_data.at("vertex_origin") == origin);
+    } else {
+      REQUIRE(f.point_data.empty());
+    }
+    REQUIRE(f.tags.empty());
+    REQUIRE(f.field_data.empty());
+  }
+}
+
+TEST_CASE("formats: meshio reads every .msh back (nodes by tag, triangles, boundary lines, physical groups)",
+          "[formats][meshio]") {
+  std::vector<std::string> paths;
+  std::vector<std::vector<long long>> node_tags;
+  for (std::size_t k = 0; k < samples().size(); ++k) {
+    paths.push_back((scratch_dir() / ("meshio" + std::to_string(k) + ".msh")).string());
+    std::stringstream ss;
+    write_msh(ss, samples()[k].mesh);
+    std::ofstream os(paths.back());
+    os << ss.str();
+    os.close();
+    REQUIRE(bool(os));
+    node_tags.push_back(msh_node_tags_in_file_order(ss.str()));
+  }
+  Meshio_summary s;
+  const int rc = run_meshio_summary(paths, s);
+  REQUIRE(s.errors.empty());
+  REQUIRE(rc == 0);
+  for (std::size_t k = 0; k < samples().size(); ++k) {
+    const Exact_mesh_2& m = samples()[k].mesh;
+    const std::size_t nv = m.vertices.size();
+    INFO(samples()[k].name << " (" << paths[k] << ")");
+    REQUIRE(s.files.count(paths[k]) == 1);
+    const Meshio_file& f = s.files.at(paths[k]);
+    // meshio's point j is the node listed j-th in the file: vertex tags[j] - 1.
+    const std::vector<long long>& tags = node_tags[k];
+    REQUIRE(tags.size() == nv);
+    std::vector<std::uint32_t> vertex(nv);
+    std::vector<char> seen(nv, 0);
+    for (std::size_t j = 0; j < nv; ++j) {
+      REQUIRE(tags[j] >= 1);
+      REQUIRE(tags[j] <= (long long)nv);
+      vertex[j] = std::uint32_t(tags[j] - 1);
+      REQUIRE(!seen[vertex[j]]);  // a permutation of 1..n
+      seen[vertex[j]] = 1;
+    }
+    std::vector<std::array<double, 2>> storage;
+    const auto& xy = internal::doubles_of(m, storage);
+    REQUIRE(f.points.size() == nv);
+    for (std::size_t j = 0; j < nv; ++j) {
+      INFO("point " << j << " = vertex " << vertex[j]);
+      REQUIRE(same_double(f.points[j][0], xy[vertex[j]][0]));
+      REQUIRE(same_double(f.points[j][1], xy[vertex[j]][1]));
+      REQUIRE(same_double(f.points[j][2], 0.0));
+    }
+    auto to_vertices = [&](const std::vector<long long>& c) {
+      std::vector<long long> v;
+      for (long long j : c) {
+        REQUIRE(j >= 0);
+        REQUIRE(j < (long long)nv);
+        v.push_back(vertex[std::size_t(j)]);
+      }
+      return v;
+    };
+    // Blocks: one line block per boundary loop, then the triangles.
+    const auto loops = boundary_edge_loops(m);
+    REQUIRE(f.blocks.size() == loops.size() + 1);
+    std::vector<Edge> lines;
+    for (std::size_t b = 0; b + 1 < f.blocks.size(); ++b) {
+      REQUIRE(f.blocks[b].first == "line");
+      REQUIRE(f.blocks[b].second.size() == loops[b].size());
+      for (const auto& c : f.blocks[b].second) {
+        const std::vector<long long> v = to_vertices(c);
+        REQUIRE(v.size() == 2);
+        lines.push_back({std::uint32_t(v[0]), std::uint32_t(v[1])});
+      }
+    }
+    REQUIRE(lines == boundary_edges(m));  // same edges, directions and order
+    REQUIRE(f.blocks.back().first == "triangle");
+    const auto& cells = f.blocks.back().second;
+    REQUIRE(cells.size() == m.triangles.size());
+    for (std::size_t t = 0; t < cells.size(); ++t) {
+      INFO("triangle " << t);
+      REQUIRE(to_vertices(cells[t]) == std::vector<long long>(m.triangles[t].begin(), m.triangles[t].end()));
+    }
+    // Physical groups: lines 1 "boundary", triangles 2 "domain"; curve c + 1 per loop, surface 1.
+    const std::size_t nb = lines.size(), nt = m.triangles.size();
+    REQUIRE(f.cell_data.size() == 2);
+    REQUIRE(f.cell_data.count("gmsh:physical") == 1);
+    REQUIRE(f.cell_data.count("gmsh:geometrical") == 1);
+    const auto& physical = f.cell_data.at("gmsh:physical");
+    const auto& geometrical = f.cell_data.at("gmsh:geometrical");
+    REQUIRE(physical.size() == f.blocks.size());
+    REQUIRE(geometrical.size() == f.blocks.size());
+    for (std::size_t b = 0; b < f.blocks.size(); ++b) {
+      const bool tri = b + 1 == f.blocks.size();
+      const std::size_t n = f.blocks[b].second.size();
+      REQUIRE(physical[b] == std::vector<long long>(n, tri ? 2 : 1));
+      REQUIRE(geometrical[b] == std::vector<long long>(n, tri ? 1 : (long long)b + 1));
+    }
+    using Key = std::pair<std::string, long long>;
+    REQUIRE(f.tags == std::map<Key, long long>{{{"line", 1}, (long long)nb}, {{"triangle", 2}, (long long)nt}});
+    REQUIRE(f.field_data ==
+            std::map<std::string, std::vector<long long>>{{"boundary", {1, 1}}, {"domain", {2, 2}}});  // tag, dim
+    REQUIRE(f.point_data.empty());  // (gmsh:dim_tags is left out by the script)
+  }
+}
+
+TEST_CASE("formats: meshio_summary.py reports broken .vtu and .msh files (the meshio checks can fail)",
+          "[formats][meshio]") {
+  const Exact_mesh_2& m = small_sample().mesh;
+  const std::string n = std::to_string(m.vertices.size());
+  std::stringstream vtu, msh;
+  write_vtu(vtu, m);
+  write_msh(msh, m);
+  const std::string v = vtu.str(), g = msh.str();
+  std::map<std::string, std::string> broken;  // file -> text
+  broken["truncated.vtu"] = v.substr(0, v.size() / 2);
+  {  // the first connectivity index names the point past the end (meshio itself does not check this)
+    const std::size_t b = v.find('\n', v.find("Name=\"connectivity\"")) + 1;
+    broken["index.vtu"] = v.substr(0, b) + n + v.substr(v.find(' ', b));
+  }
+  broken["truncated.msh"] = g.substr(0, g.size() / 2);
+  {  // the last triangle names a node tag that does not exist
+    const std::size_t end = g.rfind("\n$EndElements");
+    broken["node.msh"] = g.substr(0, g.rfind(' ', end) + 1) + std::to_string(m.vertices.size() + 7) + g.substr(end);
+  }
+  std::vector<std::string> paths;
+  for (const auto& [name, text] : broken) {
+    paths.push_back((scratch_dir() / ("broken_" + name)).string());
+    std::ofstream os(paths.back());
+    os << text;
+    os.close();
+    REQUIRE(bool(os));
+  }
+  const std::string good = (scratch_dir() / "good.vtu").string();
+  REQUIRE(write_vtu_file(good, m));
+  paths.push_back(good);  // read after the broken ones: an error does not stop the script
+  Meshio_summary s;
+  const int rc = run_meshio_summary(paths, s);
+  REQUIRE(rc == 1);
+  REQUIRE(s.errors.size() == broken.size());
+  for (std::size_t i = 0; i + 1 < paths.size(); ++i) {
+    INFO(paths[i]);
+    REQUIRE(s.errors.count(paths[i]) == 1);
+  }
+  REQUIRE(s.files.size() == 1);
+  REQUIRE(s.files.count(good) == 1);
+  REQUIRE(s.files.at(good).points.size() == m.vertices.size());
+  for (const std::string& p : paths) std::filesystem::remove(p);
 }
 
 TEST_CASE("formats: Triangle .node/.ele round-trip, 1-based, boundary markers on nodes", "[formats]") {
