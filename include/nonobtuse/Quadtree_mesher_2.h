@@ -11,6 +11,8 @@
 #include <nonobtuse/Quadtree_2.h>
 #include <nonobtuse/internal/cases/leaf_dispatch.h>
 #include <nonobtuse/internal/mesh/check_mesh.h>
+#include <nonobtuse/internal/mesh/classify_mesh_triangle.h>
+#include <nonobtuse/internal/mesh/round_to_doubles.h>
 #include <nonobtuse/internal/mesh/rounding.h>
 
 #include <chrono>
@@ -209,22 +211,24 @@ class Quadtree_mesher_2 {
     s.obtuse_after_rounding = dr.bad;
     s.obtuse_after_nearest_rounding = dr.bad_nearest;
     mesh_.rounded_vertices = std::move(dr.xy);
+    // Angle classes exactly (classify_mesh_triangle.h: double predicates when
+    // the vertices are doubles, rationals otherwise); angle values from the
+    // nearest doubles, for reporting only.
+    const internal::Vertex_doubles d = internal::vertex_doubles(mesh_.vertices);
     for (const auto& f : mesh_.triangles) {
-      const Exact_triangle t{{mesh_.vertices[f[0]], mesh_.vertices[f[1]], mesh_.vertices[f[2]]}};
+      const internal::Triangle_classes c = internal::classify_mesh_triangle(mesh_.vertices, d, f);
       int rights = 0;
-      internal::check_triangle(t, &rights);
+      c.verdict(&rights);
       s.right_triangles += rights > 0;
-      for (int i = 0; i < 3; ++i) {
-        const Rational_point& o = t.v[std::size_t(i)];
-        const Rational_point& a = t.v[std::size_t((i + 1) % 3)];
-        const Rational_point& b = t.v[std::size_t((i + 2) % 3)];
-        // Angle value for reporting only; its class (acute/right) is exact above.
-        const double ux = CGAL::to_double(a.x - o.x), uy = CGAL::to_double(a.y - o.y);
-        const double vx = CGAL::to_double(b.x - o.x), vy = CGAL::to_double(b.y - o.y);
+      for (std::size_t i = 0; i < 3; ++i) {
+        const auto& o = d.xy[f[i]];
+        const auto& a = d.xy[f[(i + 1) % 3]];
+        const auto& b = d.xy[f[(i + 2) % 3]];
+        const double ux = a[0] - o[0], uy = a[1] - o[1], vx = b[0] - o[0], vy = b[1] - o[1];
         double ang = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / M_PI;
-        const int kind = internal::angle_kind(o, a, b);
-        if (kind == 0) ang = 90;
-        else if (kind < 0 && ang >= 90) ang = std::nextafter(90.0, 0.0);  // acute, decided exactly
+        if (c.angle[i] == 0) ang = 90;
+        else if (c.angle[i] < 0 && ang >= 90) ang = std::nextafter(90.0, 0.0);  // acute, decided exactly
+        else if (c.angle[i] > 0 && ang <= 90) ang = std::nextafter(90.0, 180.0);  // obtuse, decided exactly
         s.min_angle = std::min(s.min_angle, ang);
         s.max_angle = std::max(s.max_angle, ang);
       }

@@ -1,18 +1,34 @@
 // The mesh checker (library side of --verify and nonobtuse-check): vertices
 // pairwise distinct; every triangle counter-clockwise with positive area and
-// no obtuse angle (exact dot-product signs); after cancelling each directed
-// edge against its reverse, the remaining edges lie on the input segments, run
-// with the domain on their LEFT (outer rings counter-clockwise, holes
-// clockwise) and cover each segment exactly once. The orientation matters:
-// without it a mesh that fills a hole twice would pass.
+// no obtuse angle (exact predicates: classify_mesh_triangle.h); after
+// cancelling each directed edge against its reverse, the remaining edges lie
+// on the input segments, run with the domain on their LEFT (outer rings
+// counter-clockwise, holes clockwise) and cover each segment exactly once.
+// The orientation matters: without it a mesh that fills a hole twice would
+// pass.
+//
+// It works on vertex indices, so that a mesh of tens of millions of
+// triangles is checked in a few bytes per edge: once the vertices are known
+// to be pairwise distinct, two edges are the same segment exactly when their
+// index pairs are equal. Directed edges are sorted as 64-bit keys; a directed
+// edge present twice is an overlap (two counter-clockwise triangles on the
+// same side of it); the edges whose reverse is absent are the triangles'
+// boundary, walked along each ring segment with exact rational predicates.
+// It uses nothing of the quadtree: only the vertices, the triangles and the
+// rings, so it checks any mesh (nonobtuse-check reads one from a file).
 #ifndef NONOBTUSE_INTERNAL_MESH_CHECK_MESH_H
 #define NONOBTUSE_INTERNAL_MESH_CHECK_MESH_H
 
 #include <nonobtuse/Exact_mesh_2.h>
 #include <nonobtuse/internal/mesh/check_tiling.h>
+#include <nonobtuse/internal/mesh/classify_mesh_triangle.h>
+#include <nonobtuse/internal/mesh/double_conversion.h>
 #include <nonobtuse/internal/mesh/exact_triangle.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -25,56 +41,142 @@ struct Mesh_check_result {
   explicit operator bool() const { return ok; }
 };
 
+namespace internal {
+namespace check_mesh_detail {
+
+/// Lexicographic (x, then y) order of vertices: the nearest doubles decide
+/// when they differ (rounding to nearest is monotone), the rationals when
+/// they tie and one of the two vertices is not exactly its doubles.
+class Vertex_order {
+ public:
+  Vertex_order(const std::vector<Rational_point>& v, const Vertex_doubles& d) : v_(v), d_(d) {}
+  int compare(std::uint32_t a, std::uint32_t b) const {
+    const bool exact = d_.exact[a] && d_.exact[b];
+    for (std::size_t k = 0; k < 2; ++k) {
+      const double da = d_.xy[a][k], db = d_.xy[b][k];
+      if (da != db) return da < db ? -1 : 1;
+      if (!exact) {
+        const int c = cmp(k == 0 ? v_[a].x : v_[a].y, k == 0 ? v_[b].x : v_[b].y);
+        if (c != 0) return c < 0 ? -1 : 1;
+      }
+    }
+    return 0;
+  }
+  bool operator()(std::uint32_t a, std::uint32_t b) const { return compare(a, b) < 0; }
+
+ private:
+  const std::vector<Rational_point>& v_;
+  const Vertex_doubles& d_;
+};
+
+inline std::uint64_t key(std::uint32_t u, std::uint32_t v) { return (std::uint64_t(u) << 32) | v; }
+inline std::uint32_t from(std::uint64_t k) { return std::uint32_t(k >> 32); }
+inline std::uint32_t to(std::uint64_t k) { return std::uint32_t(k & 0xffffffffu); }
+
+}  // namespace check_mesh_detail
+}  // namespace internal
+
 /// `rings`: the domain's rings in exact world coordinates, oriented (outer CCW, holes CW).
 inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<std::vector<Rational_point>>& rings) {
+  using namespace internal::check_mesh_detail;
   Mesh_check_result r;
-  {
-    std::vector<std::uint32_t> order(mesh.vertices.size());
-    for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
-    internal::Point_less less;
-    std::sort(order.begin(), order.end(),
-              [&](std::uint32_t a, std::uint32_t b) { return less(mesh.vertices[a], mesh.vertices[b]); });
-    for (std::size_t i = 1; i < order.size(); ++i)
-      if (mesh.vertices[order[i]] == mesh.vertices[order[i - 1]]) {
-        r.ok = false;
-        r.why = "vertices " + std::to_string(order[i - 1]) + " and " + std::to_string(order[i]) + " coincide at " +
-                to_string(mesh.vertices[order[i]]);
-        return r;
-      }
-  }
-  std::vector<Exact_triangle> tris;
-  tris.reserve(mesh.triangles.size());
+  auto fail = [&](std::string why) {
+    r.ok = false;
+    r.why = std::move(why);
+    return r;
+  };
+  const std::vector<Rational_point>& V = mesh.vertices;
+  const std::size_t nv = V.size();
+  if (nv >= std::numeric_limits<std::uint32_t>::max())
+    return fail(std::to_string(nv) + " vertices: more than 32-bit vertex indices can name");
+  const internal::Vertex_doubles d = internal::vertex_doubles(V);
+
+  // 1. Pairwise distinct vertices.
+  const Vertex_order order_of(V, d);
+  std::vector<std::uint32_t> order(nv);
+  std::iota(order.begin(), order.end(), std::uint32_t(0));
+  std::sort(order.begin(), order.end(), order_of);
+  for (std::size_t i = 1; i < nv; ++i)
+    if (order_of.compare(order[i - 1], order[i]) == 0)
+      return fail("vertices " + std::to_string(order[i - 1]) + " and " + std::to_string(order[i]) + " coincide at " +
+                  to_string(V[order[i]]));
+
+  // 2. Every triangle counter-clockwise, no obtuse angle.
   for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
     const auto& f = mesh.triangles[k];
     for (std::uint32_t i : f)
-      if (i >= mesh.vertices.size()) {
-        r.ok = false;
-        r.why = "triangle " + std::to_string(k) + " names vertex " + std::to_string(i) + " that does not exist";
-        return r;
-      }
-    Exact_triangle t{{mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]}};
+      if (i >= nv)
+        return fail("triangle " + std::to_string(k) + " names vertex " + std::to_string(i) + " that does not exist");
     int rights = 0;
-    const internal::Triangle_verdict v = internal::check_triangle(t, &rights);
-    if (v != internal::Triangle_verdict::ok) {
-      r.ok = false;
-      r.why = "triangle " + std::to_string(k) + " (" + to_decimal_string(t.v[0]) + ", " + to_decimal_string(t.v[1]) +
-              ", " + to_decimal_string(t.v[2]) + ") " +
-              (v == internal::Triangle_verdict::obtuse ? "has an obtuse angle"
-                                                       : "is not counter-clockwise with positive area");
-      return r;
-    }
+    const internal::Triangle_verdict v = internal::classify_mesh_triangle(V, d, f).verdict(&rights);
+    if (v != internal::Triangle_verdict::ok)
+      return fail("triangle " + std::to_string(k) + " (" + to_decimal_string(V[f[0]]) + ", " +
+                  to_decimal_string(V[f[1]]) + ", " + to_decimal_string(V[f[2]]) + ") " +
+                  (v == internal::Triangle_verdict::obtuse ? "has an obtuse angle"
+                                                           : "is not counter-clockwise with positive area"));
     r.right_angles += std::size_t(rights);
-    tris.push_back(std::move(t));
   }
-  r.triangles = tris.size();
-  std::vector<Boundary_segment> boundary;
+  r.triangles = mesh.triangles.size();
+
+  // 3. Tiling. Directed edges, sorted; a repeated one is an overlap.
+  const std::string not_tiled = "the triangles do not tile the domain: ";
+  std::vector<std::uint64_t> edges;
+  edges.reserve(3 * mesh.triangles.size());
+  for (const auto& f : mesh.triangles)
+    for (std::size_t i = 0; i < 3; ++i) edges.push_back(key(f[i], f[(i + 1) % 3]));
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t i = 1; i < edges.size(); ++i)
+    if (edges[i] == edges[i - 1])
+      return fail(not_tiled + "edge " + internal::show(V[from(edges[i])]) + " -> " + internal::show(V[to(edges[i])]) +
+                  " is used twice in the same direction (overlapping triangles)");
+  // The triangles' boundary: edges whose reverse is absent (sorted by start vertex).
+  std::vector<std::uint64_t> rest;
+  for (std::uint64_t e : edges)
+    if (!std::binary_search(edges.begin(), edges.end(), key(to(e), from(e)))) rest.push_back(e);
+  std::vector<std::uint64_t>().swap(edges);
+  std::vector<std::uint8_t> used(rest.size(), 0);
+
+  // A ring point's vertex index, or nv if no vertex is there.
+  auto vertex_at = [&](const Rational_point& p) -> std::size_t {
+    internal::Point_less less;
+    auto it = std::lower_bound(order.begin(), order.end(), p,
+                               [&](std::uint32_t a, const Rational_point& q) { return less(V[a], q); });
+    return it != order.end() && V[*it] == p ? *it : nv;
+  };
   for (const auto& ring : rings)
-    for (std::size_t i = 0; i < ring.size(); ++i) boundary.push_back({ring[i], ring[(i + 1) % ring.size()], true});
-  const Tiling_result t = internal::check_tiling(tris, boundary);
-  if (!t.ok) {
-    r.ok = false;
-    r.why = "the triangles do not tile the domain: " + t.why;
-  }
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Rational_point& a = ring[i];
+      const Rational_point& b = ring[(i + 1) % ring.size()];
+      const std::size_t end = vertex_at(b);
+      std::size_t at = vertex_at(a);
+      if (at == nv)
+        return fail(not_tiled + "boundary segment " + internal::show(a) + " -> " + internal::show(b) +
+                    " is not covered from " + internal::show(a) + ": no mesh vertex there");
+      while (at != end) {
+        std::size_t found = rest.size();
+        auto lo = std::lower_bound(rest.begin(), rest.end(), key(std::uint32_t(at), 0));
+        for (auto it = lo; it != rest.end() && from(*it) == at; ++it) {
+          const std::size_t j = std::size_t(it - rest.begin());
+          if (used[j]) continue;
+          const Rational_point& w = V[to(*it)];
+          // w must lie on the segment, strictly beyond `at` towards b, not beyond b.
+          if (internal::cross(a, b, w) != 0) continue;
+          if (internal::dot(V[at], w, b) <= 0 && w != b) continue;
+          if (internal::dot(w, V[at], b) > 0) continue;
+          found = j;
+          break;
+        }
+        if (found == rest.size())
+          return fail(not_tiled + "boundary segment " + internal::show(a) + " -> " + internal::show(b) +
+                      " is not covered from " + internal::show(V[at]));
+        used[found] = 1;
+        at = to(rest[found]);
+      }
+    }
+  for (std::size_t j = 0; j < rest.size(); ++j)
+    if (!used[j])
+      return fail(not_tiled + "edge " + internal::show(V[from(rest[j])]) + " -> " + internal::show(V[to(rest[j])]) +
+                  " is on the triangles' boundary but not on the region's (gap or overlap)");
   return r;
 }
 

@@ -49,11 +49,11 @@
 
 #include <nonobtuse/Exact_mesh_2.h>
 #include <nonobtuse/internal/input/rational.h>
+#include <nonobtuse/internal/mesh/double_conversion.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <gmpxx.h>
-#include <mpfr.h>
 
 #include <algorithm>
 #include <array>
@@ -90,38 +90,9 @@ inline bool good(const Point& a, const Point& b, const Point& c) {
          CGAL::angle(b, c, a) != CGAL::OBTUSE;
 }
 
-/// One coordinate: nearest double, the double at or below (`down`), exactness.
-struct Coordinate {
-  double nearest, down;
-  bool exact;
-};
-
-class Mpfr_53 {
- public:
-  Mpfr_53() { mpfr_init2(f_, 53); }
-  ~Mpfr_53() { mpfr_clear(f_); }
-  Mpfr_53(const Mpfr_53&) = delete;
-  Mpfr_53& operator=(const Mpfr_53&) = delete;
-  Coordinate operator()(const Rational& r) {
-    Coordinate c;
-    c.exact = mpfr_set_q(f_, r.get_mpq_t(), MPFR_RNDN) == 0;
-    c.nearest = mpfr_get_d(f_, MPFR_RNDN);
-    if (c.exact) {
-      c.down = c.nearest;
-    } else {
-      mpfr_set_q(f_, r.get_mpq_t(), MPFR_RNDD);
-      c.down = mpfr_get_d(f_, MPFR_RNDD);
-    }
-    return c;
-  }
-
- private:
-  mpfr_t f_;
-};
-
 /// The candidates of a non-double coordinate r (down = the double below it),
 /// nearest first, then by exact distance; ties keep the nearest first.
-inline void coordinate_candidates(const Rational& r, const Coordinate& c, int width, std::vector<double>& out,
+inline void coordinate_candidates(const Rational& r, const Double_coordinate& c, int width, std::vector<double>& out,
                                   std::vector<Rational>& dist2) {
   out.clear();
   const double inf = std::numeric_limits<double>::infinity();
@@ -160,9 +131,9 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   std::vector<std::array<double, 2>> down(nv);
   std::vector<std::uint8_t> free_mask(nv, 0);  // bit k: coordinate k is not a double
   {
-    Mpfr_53 conv;  // (one MPFR variable reused for every coordinate)
+    Double_converter conv;  // (one MPFR variable reused for every coordinate)
     for (std::size_t i = 0; i < nv; ++i) {
-      const Coordinate cx = conv(m.vertices[i].x), cy = conv(m.vertices[i].y);
+      const Double_coordinate cx = conv(m.vertices[i].x), cy = conv(m.vertices[i].y);
       out.xy[i] = {cx.nearest, cy.nearest};
       down[i] = {cx.down, cy.down};
       free_mask[i] = std::uint8_t((cx.exact ? 0 : 1) | (cy.exact ? 0 : 2));
@@ -210,7 +181,7 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   std::vector<double> cx, cy;
   std::vector<Rational> dx2, dy2;
   std::vector<std::pair<Rational, std::array<double, 2>>> ranked;
-  Mpfr_53 conv;
+  Double_converter conv;
   while (!queue.empty() && out.sweeps < opt.max_sweeps) {
     ++out.sweeps;
     std::sort(queue.begin(), queue.end());
@@ -222,7 +193,7 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
       if (best_score > 0) {
         // Every candidate, by exact distance to the vertex.
         const Rational_point& w = m.vertices[v];
-        const Coordinate kx = conv(w.x), ky = conv(w.y);
+        const Double_coordinate kx = conv(w.x), ky = conv(w.y);
         if (free_mask[v] & 1) coordinate_candidates(w.x, kx, width, cx, dx2);
         else cx.assign(1, kx.nearest), dx2.assign(1, Rational(0));
         if (free_mask[v] & 2) coordinate_candidates(w.y, ky, width, cy, dy2);

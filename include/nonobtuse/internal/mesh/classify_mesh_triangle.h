@@ -1,0 +1,59 @@
+// The exact classes of a mesh triangle given by vertex indices: orientation
+// and the class of each angle, without copying a rational. When all three
+// vertices are exactly doubles (Vertex_doubles), CGAL::Epick's
+// orientation_2 and angle_2 decide them: on double input these predicates
+// are exact (interval filter, exact fallback). Otherwise the rational dot and
+// cross products decide. Either way no tolerance exists; the double path is
+// only faster (most vertices of a dyadic mesh are doubles).
+#ifndef NONOBTUSE_INTERNAL_MESH_CLASSIFY_MESH_TRIANGLE_H
+#define NONOBTUSE_INTERNAL_MESH_CLASSIFY_MESH_TRIANGLE_H
+
+#include <nonobtuse/internal/mesh/double_conversion.h>
+#include <nonobtuse/internal/mesh/exact_triangle.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace nonobtuse {
+namespace internal {
+
+struct Triangle_classes {
+  int orientation = 0;         ///< +1 counter-clockwise, 0 flat, -1 clockwise
+  std::array<int, 3> angle{};  ///< at corner i: -1 acute, 0 right, +1 obtuse (angle_kind)
+  Triangle_verdict verdict(int* right_angles = nullptr) const {
+    if (orientation <= 0) return Triangle_verdict::not_ccw;
+    int rights = 0;
+    for (int k : angle) {
+      if (k > 0) return Triangle_verdict::obtuse;
+      rights += k == 0;
+    }
+    if (right_angles) *right_angles = rights;
+    return Triangle_verdict::ok;
+  }
+};
+
+inline Triangle_classes classify_mesh_triangle(const std::vector<Rational_point>& v, const Vertex_doubles& d,
+                                               const std::array<std::uint32_t, 3>& f) {
+  Triangle_classes c;
+  if (d.exact[f[0]] && d.exact[f[1]] && d.exact[f[2]]) {
+    using P = CGAL::Epick::Point_2;
+    const std::array<P, 3> p{P(d.xy[f[0]][0], d.xy[f[0]][1]), P(d.xy[f[1]][0], d.xy[f[1]][1]),
+                             P(d.xy[f[2]][0], d.xy[f[2]][1])};
+    c.orientation = int(CGAL::orientation(p[0], p[1], p[2]));
+    // CGAL::angle(a, o, b) is the angle at o: ACUTE = 1, RIGHT = 0, OBTUSE = -1.
+    for (std::size_t i = 0; i < 3; ++i) c.angle[i] = -int(CGAL::angle(p[(i + 1) % 3], p[i], p[(i + 2) % 3]));
+    return c;
+  }
+  const Rational_point &a = v[f[0]], &b = v[f[1]], &e = v[f[2]];
+  c.orientation = orientation(a, b, e);
+  c.angle = {angle_kind(a, b, e), angle_kind(b, e, a), angle_kind(e, a, b)};
+  return c;
+}
+
+}  // namespace internal
+}  // namespace nonobtuse
+
+#endif

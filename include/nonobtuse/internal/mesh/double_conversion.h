@@ -1,0 +1,73 @@
+// Rationals to doubles, with MPFR (round-to-nearest-even; GMP's mpq_get_d
+// truncates): the nearest double, the double at or below, and whether the
+// rational is exactly a double. One MPFR variable is reused for every call,
+// so converting millions of coordinates allocates nothing per call.
+#ifndef NONOBTUSE_INTERNAL_MESH_DOUBLE_CONVERSION_H
+#define NONOBTUSE_INTERNAL_MESH_DOUBLE_CONVERSION_H
+
+#include <nonobtuse/internal/input/rational.h>
+
+#include <gmpxx.h>
+#include <mpfr.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace nonobtuse {
+namespace internal {
+
+/// One coordinate: nearest double, the double at or below (`down`), exactness.
+struct Double_coordinate {
+  double nearest, down;
+  bool exact;
+};
+
+class Double_converter {
+ public:
+  Double_converter() { mpfr_init2(f_, 53); }
+  ~Double_converter() { mpfr_clear(f_); }
+  Double_converter(const Double_converter&) = delete;
+  Double_converter& operator=(const Double_converter&) = delete;
+
+  Double_coordinate operator()(const Rational& r) {
+    Double_coordinate c;
+    c.exact = mpfr_set_q(f_, r.get_mpq_t(), MPFR_RNDN) == 0;
+    c.nearest = mpfr_get_d(f_, MPFR_RNDN);
+    if (c.exact) {
+      c.down = c.nearest;
+    } else {
+      mpfr_set_q(f_, r.get_mpq_t(), MPFR_RNDD);
+      c.down = mpfr_get_d(f_, MPFR_RNDD);
+    }
+    return c;
+  }
+
+ private:
+  mpfr_t f_;
+};
+
+/// Per vertex: the nearest doubles, and whether both coordinates are exactly
+/// those doubles (then double predicates decide the vertex's triangles exactly).
+struct Vertex_doubles {
+  std::vector<std::array<double, 2>> xy;
+  std::vector<std::uint8_t> exact;
+};
+
+inline Vertex_doubles vertex_doubles(const std::vector<Rational_point>& vertices) {
+  Vertex_doubles d;
+  d.xy.resize(vertices.size());
+  d.exact.resize(vertices.size());
+  Double_converter conv;
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const Double_coordinate cx = conv(vertices[i].x), cy = conv(vertices[i].y);
+    d.xy[i] = {cx.nearest, cy.nearest};
+    d.exact[i] = cx.exact && cy.exact;
+  }
+  return d;
+}
+
+}  // namespace internal
+}  // namespace nonobtuse
+
+#endif
