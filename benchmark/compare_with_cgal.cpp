@@ -6,13 +6,18 @@
 //                     [--svg NAME OUTDIR] [DOMAIN...]
 //
 // DOMAIN: a .poly/.wkt path, or a name of the domains folder (triangle_A).
-// Default: every polygon file of the domains folder (not pslg/) with the
-// precision of the shared domain table; the slow ones only with --slow.
+// Default: every polygon file of the domains folder, cgshop2025/ included,
+// with the precision of the shared domain table (the CG:SHOP instances are
+// integer, unsnapped); the slow ones only with --slow. pslg/ holds general
+// planar straight-line graphs (dangling and interior segments), not polygonal
+// domains: this package does not mesh them (the reader rejects them).
 // --svg NAME OUTDIR: write NAME's meshes as SVG (ours and CGAL's, one file
 // each, plus NAME_side_by_side.svg); without DOMAIN arguments only NAME runs.
 #include "compare_with_cgal.h"
 
+#include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <sys/stat.h>
@@ -69,11 +74,26 @@ int main(int argc, char** argv) {
   if (dir.empty()) dir = default_domains_dir();
   if (args.empty() && !svg_name.empty()) args.push_back(svg_name);
 
-  std::vector<std::string> paths;
+  std::vector<std::string> paths, not_run;
   if (args.empty()) {
     for (const auto& e : compare_with_cgal::domain_table())
       if (slow || !e.slow) paths.push_back(dir + "/" + e.file);
       else std::cerr << "skipping " << e.file << " (slow; use --slow)\n";
+    for (const std::string& name : nonobtuse::test::cgshop2025_names()) paths.push_back(dir + "/cgshop2025/" + name + ".poly");
+    // pslg/: general planar straight-line graphs. Each is read, to show why it is not run.
+    std::error_code ec;
+    std::vector<std::string> pslg;
+    for (const auto& e : std::filesystem::recursive_directory_iterator(dir + "/pslg", ec))
+      if (e.path().extension() == ".poly") pslg.push_back(e.path().string());
+    std::sort(pslg.begin(), pslg.end());
+    for (const std::string& p : pslg) {
+      try {
+        nonobtuse::read_domain_file(p);
+        paths.push_back(p);  // a polygonal domain after all: run it
+      } catch (const std::exception& e) {
+        not_run.push_back(p.substr(dir.size() + 1) + ": " + e.what());
+      }
+    }
   } else {
     for (const std::string& a : args) {
       if (exists(a)) paths.push_back(a);
@@ -109,6 +129,10 @@ int main(int argc, char** argv) {
     std::cout << "\nCGAL meshers run with CGAL::Epick; obtuse counted exactly on in-domain faces; "
                  "ratio = nonobtuse ms / row ms.\n";
     compare_with_cgal::print_notes(std::cout, rows);
+    if (!not_run.empty())
+      std::cout << "\nnot run: " << not_run.size() << " files of pslg/ are not polygonal domains (this package meshes "
+                << "polygons with holes); the reader says why:\n";
+    for (const std::string& s : not_run) std::cout << "  " << s << "\n";
   }
   if (!svg_name.empty() && !svg_done) {
     std::cerr << "--svg: domain " << svg_name << " was not run\n";

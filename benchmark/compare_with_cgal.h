@@ -18,9 +18,10 @@
 // Every mesh is measured the same way: only in-domain faces (for CGAL, faces
 // at odd nesting depth across constrained edges); obtuse triangles counted
 // EXACTLY (double coordinates converted exactly to rationals, dot-product
-// signs); obtuse_rounded = still CCW and non-obtuse after rounding the
-// coordinates to the nearest doubles (equal to `obtuse` for CGAL, whose
-// coordinates are doubles); angles in degrees, rounded for display only (a
+// signs, or CGAL's exact predicates on coordinates that are doubles);
+// obtuse_rounded = triangles no longer CCW and non-obtuse with the doubles a
+// floating-point file holds (ours: the writers' doubles, round_to_doubles.h;
+// equal to `obtuse` for CGAL, whose coordinates are doubles); angles in degrees, rounded for display only (a
 // right angle decided exactly prints as 90). Times: ours = the
 // Quadtree_mesher_2 constructor (quadtree + leaf cases + assembly); CGAL =
 // CDT construction with the constraints + the mesher call. Domain reading and
@@ -31,6 +32,8 @@
 #include <nonobtuse/Polygonal_domain_2.h>
 #include <nonobtuse/Quadtree_mesher_2.h>
 #include <nonobtuse/internal/mesh/check_mesh.h>
+#include <nonobtuse/internal/mesh/classify_mesh_triangle.h>
+#include <nonobtuse/internal/mesh/round_to_doubles.h>
 #include <nonobtuse/internal/mesh/exact_triangle.h>
 #include <nonobtuse/internal/mesh/rounding.h>
 #include <nonobtuse/io/read_domain.h>
@@ -129,25 +132,24 @@ struct Compare_options {
   std::string svg_dir;        ///< if set, write the SVGs of this domain's meshes there
 };
 
-/// Measures in-domain triangles given with exact vertices (rounded coordinates
-/// for the angle values only).
+/// Measures in-domain triangles: classes decided exactly, angle values from
+/// doubles (display only, following the exact class), obtuse_rounded from
+/// the doubles a reader of a floating-point file gets.
 struct Mesh_measure {
   std::size_t triangles = 0, obtuse = 0, obtuse_rounded = 0;
   double max_angle = 0, min_angle = 180;
 
-  void add(const Rational_point& a, const Rational_point& b, const Rational_point& c) {
-    using namespace nonobtuse::internal;
-    const nonobtuse::Exact_triangle t{{a, b, c}};
+  /// One triangle: its exact classes, its vertices as doubles (for the angle
+  /// values), and whether it is still good with the doubles written out.
+  void add(const nonobtuse::internal::Triangle_classes& c, const std::array<std::array<double, 2>, 3>& p,
+           bool rounded_good) {
     ++triangles;
     bool obt = false;
-    for (int i = 0; i < 3; ++i) {
-      const Rational_point& o = t.v[std::size_t(i)];
-      const Rational_point& p = t.v[std::size_t((i + 1) % 3)];
-      const Rational_point& q = t.v[std::size_t((i + 2) % 3)];
-      const int kind = angle_kind(o, p, q);
+    for (std::size_t i = 0; i < 3; ++i) {
+      const auto &o = p[i], &a = p[(i + 1) % 3], &b = p[(i + 2) % 3];
+      const int kind = c.angle[i];
       obt = obt || kind > 0;
-      const double ux = CGAL::to_double(Rational(p.x - o.x)), uy = CGAL::to_double(Rational(p.y - o.y));
-      const double vx = CGAL::to_double(Rational(q.x - o.x)), vy = CGAL::to_double(Rational(q.y - o.y));
+      const double ux = a[0] - o[0], uy = a[1] - o[1], vx = b[0] - o[0], vy = b[1] - o[1];
       double ang = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / M_PI;
       if (kind == 0) ang = 90;  // the class is exact, the value follows it
       else if (kind < 0 && ang >= 90) ang = std::nextafter(90.0, 0.0);
@@ -156,12 +158,40 @@ struct Mesh_measure {
       min_angle = std::min(min_angle, ang);
     }
     obtuse += obt;
-    if (!survives_rounding(t)) ++obtuse_rounded;
+    obtuse_rounded += !rounded_good;
+  }
+  /// One triangle with exact vertices, rounded to the nearest doubles (tests, small meshes).
+  void add(const Rational_point& a, const Rational_point& b, const Rational_point& c) {
+    using namespace nonobtuse::internal;
+    const std::vector<Rational_point> v{a, b, c};
+    const Vertex_doubles d = vertex_doubles(v);
+    const Triangle_classes k = classify_mesh_triangle(v, d, {0, 1, 2});
+    add(k, {d.xy[0], d.xy[1], d.xy[2]}, survives_rounding(nonobtuse::Exact_triangle{{a, b, c}}));
   }
   void finish() {
     if (triangles == 0) min_angle = 0;
   }
 };
+
+/// Measures an indexed mesh: `exact` the vertices, `shown` the doubles its
+/// files hold (for a mesh of doubles, the vertices themselves).
+template <class Index>
+Mesh_measure measure_mesh(const std::vector<Rational_point>& exact, const std::vector<std::array<double, 2>>& shown,
+                          const std::vector<std::array<Index, 3>>& triangles) {
+  using namespace nonobtuse::internal;
+  using P = CGAL::Epick::Point_2;
+  const Vertex_doubles d = vertex_doubles(exact);
+  Mesh_measure mm;
+  for (const auto& t : triangles) {
+    const std::array<std::uint32_t, 3> f{std::uint32_t(t[0]), std::uint32_t(t[1]), std::uint32_t(t[2])};
+    const Triangle_classes c = classify_mesh_triangle(exact, d, f);
+    const bool good = round_to_doubles_detail::good(P(shown[f[0]][0], shown[f[0]][1]), P(shown[f[1]][0], shown[f[1]][1]),
+                                                    P(shown[f[2]][0], shown[f[2]][1]));
+    mm.add(c, {d.xy[f[0]], d.xy[f[1]], d.xy[f[2]]}, good);
+  }
+  mm.finish();
+  return mm;
+}
 
 inline double ms_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
@@ -337,11 +367,14 @@ inline Compare_row measure(const std::string& domain, const std::string& method,
   row.vertices = m.vertices.size();
   row.ms = ms;
   std::vector<Rational_point> v;
+  std::vector<std::array<double, 2>> xy;
   v.reserve(m.vertices.size());
-  for (const Point& p : m.vertices) v.push_back({Rational(p.x()), Rational(p.y())});  // exact
-  Mesh_measure mm;
-  for (const auto& t : m.triangles) mm.add(v[t[0]], v[t[1]], v[t[2]]);
-  mm.finish();
+  xy.reserve(m.vertices.size());
+  for (const Point& p : m.vertices) {
+    v.push_back({Rational(p.x()), Rational(p.y())});  // exact
+    xy.push_back({p.x(), p.y()});
+  }
+  const Mesh_measure mm = measure_mesh(v, xy, m.triangles);
   row.triangles = mm.triangles;
   row.obtuse = mm.obtuse;
   row.obtuse_rounded = mm.obtuse_rounded;
@@ -453,9 +486,9 @@ std::vector<Compare_row> compare_domain(const std::string& name, const nonobtuse
     row.method = "nonobtuse";
     row.vertices = mesh.vertices.size();
     row.ms = our_ms;
-    Mesh_measure mm;
-    for (const auto& f : mesh.triangles) mm.add(mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]);
-    mm.finish();
+    // obtuse_rounded with the doubles our floating-point writers output.
+    std::vector<std::array<double, 2>> storage;
+    const Mesh_measure mm = measure_mesh(mesh.vertices, nonobtuse::internal::doubles_of(mesh, storage), mesh.triangles);
     row.triangles = mm.triangles;
     row.obtuse = mm.obtuse;
     row.obtuse_rounded = mm.obtuse_rounded;

@@ -10,6 +10,7 @@
 #include <nonobtuse/Polygonal_domain_2.h>
 #include <nonobtuse/io/read_domain.h>
 
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -49,7 +50,8 @@ inline const std::vector<Shared_domain>& shared_polygon_domains() {
 #endif
 inline std::string shared_dir() { return NONOBTUSE_SHARED_DIR; }
 
-inline std::vector<std::string> cgshop2025_files() {
+/// The 35 CG:SHOP 2025 instances (cgshop2025/NAME.poly), integer coordinates.
+inline const std::vector<std::string>& cgshop2025_names() {
   static const char* names[] = {
       "ortho_100_bd1e4a14", "ortho_10_d2723dcc", "ortho_150_53eb4022", "ortho_20_5a9e8244", "ortho_20_e2aff192",
       "ortho_250_3b977f7e", "ortho_250_6e6a66c2", "ortho_40_56a6f463", "ortho_40_df58ce3b", "ortho_60_5c5796a0",
@@ -61,8 +63,13 @@ inline std::vector<std::string> cgshop2025_files() {
       "simple-polygon_20_4bd3c2e5", "simple-polygon_250_432b4814", "simple-polygon_250_6e9d9c26",
       "simple-polygon_250_c02755d7", "simple-polygon_40_12969fc3", "simple-polygon_60_0347cd75",
       "simple-polygon_60_17af118a", "simple-polygon_80_48c9df87", "simple-polygon_80_7b8f6c4c"};
+  static const std::vector<std::string> out(std::begin(names), std::end(names));
+  return out;
+}
+
+inline std::vector<std::string> cgshop2025_files() {
   std::vector<std::string> out;
-  for (const char* n : names) out.push_back(shared_dir() + "/domains/cgshop2025/" + n + ".poly");
+  for (const std::string& n : cgshop2025_names()) out.push_back(shared_dir() + "/domains/cgshop2025/" + n + ".poly");
   return out;
 }
 
