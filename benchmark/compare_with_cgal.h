@@ -73,7 +73,7 @@ using Rings = std::vector<std::vector<Rational_point>>;
 // ---------------------------------------------------------------- domains
 
 /// A shared domain and the precision it is meshed with: the tests' table
-/// (test/support/domain_table.h), without the domains too big to mesh yet.
+/// (test/support/domain_table.h).
 struct Domain_entry {
   std::string file;  ///< relative to the domains folder
   int precision;     ///< 0 = exact, unsnapped
@@ -84,7 +84,7 @@ inline const std::vector<Domain_entry>& domain_table() {
   static const std::vector<Domain_entry> table = [] {
     std::vector<Domain_entry> t;
     for (const auto& d : nonobtuse::test::shared_polygon_domains())
-      if (!d.too_big_to_mesh) t.push_back({d.file, d.precision, d.slow});
+      t.push_back({d.file, d.precision, d.slow});
     return t;
   }();
   return table;

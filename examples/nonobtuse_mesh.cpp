@@ -84,6 +84,7 @@ int main(int argc, char** argv) {
       else throw Error("more than one DOMAIN given: " + input + " and " + a);
     }
     if (input.empty()) throw Error(std::string("no DOMAIN given\n") + usage);
+    if (!quiet) mopt.progress = &std::cerr;  // long runs say what they do (stages of a second or more)
 
     const auto t0 = std::chrono::steady_clock::now();
     const Raw_domain raw = read_domain_file(input);

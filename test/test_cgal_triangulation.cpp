@@ -499,6 +499,30 @@ TEST_CASE("CGAL output: the larger non-slow shared polygon domains, against the 
   check_shared_domains(false);
 }
 
+TEST_CASE("CGAL output: the 35 CG:SHOP 2025 instances, against the CT2 oracle", "[cgal][domains][cgshop]") {
+  std::size_t n = 0;
+  for (const std::string& f : test::cgshop2025_files()) {
+    INFO(f);
+    const Meshed m{Polygonal_domain_2<>(read_domain_file(f))};
+    check_all(m.mesher.mesh(), m.mesher.rings(), false);
+    ++n;
+  }
+  CHECK(n == 35);
+}
+
+// ne50_afroeurasia (788k triangles). p2t_debug2 (20M triangles) is left out:
+// the oracle and the reference maps would take about an hour there; its mesh
+// is checked by check_mesh under [slow] in test_mesh_domains.cpp.
+TEST_CASE("CGAL output: ne50_afroeurasia, against the CT2 oracle", "[cgal][domains][slow]") {
+  for (const auto& d : test::shared_polygon_domains()) {
+    if (std::string(d.file) != "ne50_afroeurasia.poly") continue;
+    const Meshed m(Polygonal_domain_2<>(read_domain_file(test::shared_dir() + "/domains/" + d.file), test::options_for(d)));
+    check_all(m.mesher.mesh(), m.mesher.rings(), false);
+    return;
+  }
+  FAIL("ne50_afroeurasia.poly is not in the domain table");
+}
+
 TEST_CASE("CGAL output: 200 random domains with holes, against the CT2 oracle and refine_Delaunay_mesh_2",
           "[cgal][random]") {
   for (std::uint64_t seed = 0; seed < 200; ++seed) {

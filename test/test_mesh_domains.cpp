@@ -43,7 +43,7 @@ TEST_CASE("mesh sections 3-5: shared polygon domains", "[mesh][domains]") {
 
 TEST_CASE("mesh sections 3-5: large shared domains", "[mesh][domains][slow]") {
   for (const auto& d : test::shared_polygon_domains()) {
-    if (!d.slow || d.too_big_to_mesh) continue;  // see domain_table.h
+    if (!d.slow) continue;
     INFO(d.file);
     mesh_and_check(Polygonal_domain_2<>(read_domain_file(test::shared_dir() + "/domains/" + d.file), test::options_for(d)));
   }

@@ -17,8 +17,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <map>
 #include <memory>
+#include <ostream>
+#include <sstream>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -31,6 +34,10 @@ struct Mesher_options {
   /// Safety net: a leaf whose construction fails the check is deepened and the
   /// mesh rebuilt, at most this many times; then the run fails naming the leaf.
   int max_fallbacks = 8;
+  /// Progress of long runs: when set, a line per stage that took a second or
+  /// more, and the leaves triangulated every few seconds (nothing for small
+  /// domains). nonobtuse-mesh passes std::cerr.
+  std::ostream* progress = nullptr;
 };
 
 /// `Traits` is a model of QuadtreeMeshTraits_2 (doc/concepts.md): any CGAL
@@ -49,6 +56,8 @@ class Quadtree_mesher_2 {
     const auto t0 = std::chrono::steady_clock::now();
     qt_ = std::make_unique<Quadtree_2>(domain);
     stats_.quadtree_ms = ms_since(t0);
+    if (stats_.quadtree_ms >= 1000)
+      say("quadtree: " + std::to_string(qt_->statistics().leaves) + " leaves in " + seconds(stats_.quadtree_ms));
     run();
   }
 
@@ -63,6 +72,15 @@ class Quadtree_mesher_2 {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
   }
 
+  static std::string seconds(double ms) {
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(1) << ms / 1000 << " s";
+    return os.str();
+  }
+  void say(const std::string& line) const {
+    if (opt_.progress) *opt_.progress << "nonobtuse: " << line << std::endl;
+  }
+
   void run() {
     for (int attempt = 0;; ++attempt) {
       try {
@@ -75,11 +93,16 @@ class Quadtree_mesher_2 {
         qt_->refine_leaf(f.leaf);
       }
     }
-    compute_statistics();
+    {
+      const auto t = std::chrono::steady_clock::now();
+      compute_statistics();
+      if (ms_since(t) >= 1000) say("statistics and doubles for the writers: " + seconds(ms_since(t)));
+    }
     if (opt_.verify) {
       const auto t = std::chrono::steady_clock::now();
       const Mesh_check_result r = check_mesh(mesh_, rings_);
       stats_.verify_ms += ms_since(t);
+      if (stats_.verify_ms >= 1000) say("mesh checked exactly: " + seconds(stats_.verify_ms));
       if (!r.ok) throw Error("mesh check failed: " + r.why);
     }
   }
@@ -151,7 +174,18 @@ class Quadtree_mesher_2 {
     };
     double tri_ms = 0, asm_ms = 0;
     std::vector<std::array<Grid_point, 3>> grid_triangles;
-    for (std::int32_t n : qt_->leaves()) {
+    const auto start = std::chrono::steady_clock::now();
+    auto last_said = start;
+    std::size_t done = 0;
+    const std::vector<std::int32_t> leaf_list = qt_->leaves();
+    const std::size_t leaves = leaf_list.size();
+    for (std::int32_t n : leaf_list) {
+      if ((++done & 0xffff) == 0 && opt_.progress &&
+          std::chrono::steady_clock::now() - last_said >= std::chrono::seconds(5)) {
+        last_said = std::chrono::steady_clock::now();
+        say("triangulated " + std::to_string(done) + " of " + std::to_string(leaves) + " leaves (" +
+            std::to_string(mesh_.triangles.size()) + " triangles), " + seconds(ms_since(start)));
+      }
       const Quad_node& q = qt_->node(n);
       if (!q.in_domain()) continue;
       const auto t0 = std::chrono::steady_clock::now();

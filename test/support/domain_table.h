@@ -20,12 +20,11 @@ namespace test {
 struct Shared_domain {
   const char* file;  ///< relative to ../shared/domains/
   int precision;     ///< 0 = exact, unsnapped
+  /// Meshed only under the CTest label "slow": ne50_afroeurasia (788 469
+  /// triangles, 30 s) and p2t_debug2 (10^4 vertices, 0.08 degree spikes,
+  /// nearly parallel edges: 10.4M leaves, 20.05M triangles, 15.5 min and
+  /// 7.7 GB on one core, measured with nonobtuse-mesh --stats).
   bool slow;
-  /// The quadtree is checked, but the mesh is not built in the tests: p2t_debug2
-  /// (10^4 vertices, 0.08 degree spikes, nearly parallel edges) needs 10.4M
-  /// leaves, and its exact mesh (about 40M triangles) does not fit in 24 GB
-  /// with the present rational vertex map. Memory is the speed issue's work.
-  bool too_big_to_mesh = false;
 };
 
 inline const std::vector<Shared_domain>& shared_polygon_domains() {
@@ -40,7 +39,7 @@ inline const std::vector<Shared_domain>& shared_polygon_domains() {
       {"p2t_bird.poly", 16, false},                {"p2t_nazca_heron.poly", 16, false},
       {"earcut_hilbert.poly", 0, false},           {"cgshop_ortho_250.poly", 0, false},
       {"cgshop_simple_polygon_250.poly", 0, false}, {"ne50_greenland.poly", 16, false},
-      {"ne50_afroeurasia.poly", 16, true},         {"p2t_debug2.poly", 16, true, true},
+      {"ne50_afroeurasia.poly", 16, true},         {"p2t_debug2.poly", 16, true},
   };
   return table;
 }
