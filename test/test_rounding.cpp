@@ -56,6 +56,8 @@ internal::Double_rounding check_rounding(const Exact_mesh_2& m) {
     moved += dr.xy[i] != nearest[i];
   }
   CHECK(off_bracket == 0);
+  CHECK(dr.nearest.xy == nearest);  // what the statistics reuse
+  CHECK(dr.nearest.exact == internal::vertex_doubles(m.vertices).exact);
   CHECK(dr.non_double_vertices == non_double);
   CHECK(dr.moved == moved);
   CHECK(dr.bad == bad_exactly(m, dr.xy));

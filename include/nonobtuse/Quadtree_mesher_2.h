@@ -248,7 +248,7 @@ class Quadtree_mesher_2 {
     // Angle classes exactly (classify_mesh_triangle.h: double predicates when
     // the vertices are doubles, rationals otherwise); angle values from the
     // nearest doubles, for reporting only.
-    const internal::Vertex_doubles d = internal::vertex_doubles(mesh_.vertices);
+    const internal::Vertex_doubles& d = dr.nearest;
     for (const auto& f : mesh_.triangles) {
       const internal::Triangle_classes c = internal::classify_mesh_triangle(mesh_.vertices, d, f);
       int rights = 0;

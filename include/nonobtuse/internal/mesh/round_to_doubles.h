@@ -76,6 +76,7 @@ struct Double_rounding {
   std::size_t bad_nearest = 0;  ///< triangles not CCW, flat or obtuse with every coordinate rounded to nearest
   std::size_t bad = 0;          ///< the same with xy (never more than bad_nearest)
   std::size_t moved = 0;        ///< vertices whose xy is not the nearest pair
+  Vertex_doubles nearest;       ///< the nearest doubles of every vertex, and which vertices are exactly doubles
   int sweeps = 0;               ///< sweeps the greedy ran
 };
 
@@ -128,19 +129,21 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   const int width = std::max(1, opt.width);
   Double_rounding out;
   out.xy.resize(nv);
-  std::vector<std::array<double, 2>> down(nv);
+  out.nearest.xy.resize(nv);
+  out.nearest.exact.resize(nv);
   std::vector<std::uint8_t> free_mask(nv, 0);  // bit k: coordinate k is not a double
   {
     Double_converter conv;  // (one MPFR variable reused for every coordinate)
     for (std::size_t i = 0; i < nv; ++i) {
       const Double_coordinate cx = conv(m.vertices[i].x), cy = conv(m.vertices[i].y);
       out.xy[i] = {cx.nearest, cy.nearest};
-      down[i] = {cx.down, cy.down};
       free_mask[i] = std::uint8_t((cx.exact ? 0 : 1) | (cy.exact ? 0 : 2));
       out.non_double_vertices += free_mask[i] != 0;
+      out.nearest.exact[i] = free_mask[i] == 0;
     }
   }
-  const std::vector<std::array<double, 2>> nearest = out.xy;
+  out.nearest.xy = out.xy;
+  const std::vector<std::array<double, 2>>& nearest = out.nearest.xy;
   auto point = [&](std::uint32_t v) { return Point(out.xy[v][0], out.xy[v][1]); };
   auto triangle_good = [&](std::size_t t) {
     const auto& f = m.triangles[t];
