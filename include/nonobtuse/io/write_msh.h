@@ -5,8 +5,10 @@
 //    physical 2) bounded by all of them. A loop is a closed chain of boundary
 //    edges (boundary_edges.h): one per ring of the domain.
 //  * $Nodes: node tag = vertex index + 1; "x y 0" as the writers' doubles
-//    (round_to_doubles.h; 17 significant digits). Boundary vertices are classified on their
-//    loop's curve, the others on the surface.
+//    (round_to_doubles.h; 17 significant digits). Boundary vertices are
+//    classified on their loop's curve, the others on the surface. Nodes are
+//    listed per entity (the curves first), so a reader that numbers points in
+//    file order (meshio) sees them permuted: map through the node tags.
 //  * $Elements: first the boundary edges as 2-node lines (type 1) on their
 //    curve, directed with the domain on their left (tags 1..B), then the
 //    triangles (type 2, counter-clockwise) on the surface (tags B+1..B+T, in
