@@ -543,20 +543,43 @@ std::vector<Compare_row> compare_domain(const std::string& name, const nonobtuse
       const double n = double(r.m.vertices.size());
       return std::abs(n - double(target));
     };
-    double hi = in.diagonal;  // gives about n0 < target vertices
-    double lo = std::sqrt(2 * std::abs(in.area) / (std::sqrt(3.0) * double(target))) / 2;
-    Run best = run(lo);
-    for (int k = 0; k < 6 && best.m.vertices.size() < target; ++k) {
-      hi = lo;
-      lo /= 4;
-      Run r = run(lo);
-      best = std::move(r);
+    // Start from the edge length that equilateral triangles would need for
+    // `target` vertices, and bracket the target stepping the size by 1.5
+    // (about 2.25x in vertices): no probe lies far above the target, which
+    // matters on p2t_debug2 (14M vertices: a 16x probe would not fit in 24 GB).
+    // Then bisect (geometric mean) between lo (>= target) and hi (< target).
+    const double step = 1.5;
+    const double s0 = std::sqrt(2 * std::abs(in.area) / (std::sqrt(3.0) * double(target)));
+    auto probe = [&](double size) {
+      Run r = run(size);
+      say("size bound " + std::to_string(size) + ": " + std::to_string(r.m.vertices.size()) + " vertices, " +
+          std::to_string(long(r.ms)) + " ms");
+      return r;
+    };
+    Run best = probe(s0);
+    double lo = s0, hi = s0;
+    bool bracketed = false;
+    if (best.m.vertices.size() < target) {
+      for (int k = 0; k < 8 && !bracketed; ++k) {
+        hi = lo;
+        lo /= step;
+        Run r = probe(lo);
+        bracketed = r.m.vertices.size() >= target;
+        if (gap(r) < gap(best)) best = std::move(r);
+      }
+    } else {
+      for (int k = 0; k < 8 && !bracketed; ++k) {
+        lo = hi;
+        hi *= step;
+        Run r = probe(hi);
+        bracketed = r.m.vertices.size() < target;
+        if (gap(r) < gap(best)) best = std::move(r);
+      }
     }
-    double lo_s = lo;
-    for (int k = 0; k < opt.bisection_steps; ++k) {
-      const double mid = std::sqrt(lo_s * hi);
-      Run r = run(mid);
-      if (r.m.vertices.size() >= target) lo_s = mid;
+    for (int k = 0; bracketed && k < opt.bisection_steps; ++k) {
+      const double mid = std::sqrt(lo * hi);
+      Run r = probe(mid);
+      if (r.m.vertices.size() >= target) lo = mid;
       else hi = mid;
       if (gap(r) < gap(best)) best = std::move(r);
     }
