@@ -27,6 +27,7 @@
 #include <nonobtuse/internal/quadtree/segment_box.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstddef>
 #include <string>
@@ -195,29 +196,190 @@ class Quadtree_2 {
 
   const Quadtree_statistics& statistics() const { return stats_; }
 
-  /// Section 6: deepen one in-domain leaf after the base level, then restore
-  /// the balance condition locally. Returns the leaves created.
-  std::vector<std::int32_t> refine_leaf(std::int32_t n) {
-    if (!node(n).is_leaf()) throw Error("refine_leaf: node " + std::to_string(n) + " is not a leaf");
-    if (node(n).cell.level >= max_depth_)
-      throw Depth_limit_error("refine_leaf: " + describe_cell(node(n).cell) + " is at the depth limit " +
-                              std::to_string(max_depth_));
-    if (!node(n).in_domain()) throw Error("refine_leaf: " + describe_cell(node(n).cell) + " is exterior");
-    const std::size_t before = nodes_.size();
-    split(n);
-    // Children of a two-edge leaf may need the edge condition; others never do (section 6).
+  // ---- Section 6: adaptation after the base level ---------------------------
+  //
+  // Every adaptation is a transaction. Splits and merges are journaled; an
+  // operation that throws (depth limit, a leaf that cannot be split) undoes
+  // the journal in reverse order, so tree, free list and statistics are
+  // exactly as before. A caller that must do more work before the change is
+  // final (the adaptive mesh re-triangulates and checks the changed leaves)
+  // opens the transaction itself with begin_adaptation() and ends it with
+  // commit_adaptation() or rollback_adaptation(); operations called inside an
+  // open transaction only add to its journal.
+  //
+  // Node ids: a split takes a block of four sibling slots from the free list
+  // (the most recently freed first) or appends one; a merge returns its
+  // children's block to the free list when the transaction commits (never
+  // earlier, so a rollback can re-attach them intact). Ids of nodes that stay
+  // in the tree never change.
+
+  /// One step of the journal: `node` was split (its four children appended or
+  /// taken from the free list) or merged (its four leaf children removed).
+  struct Adaptation_step {
+    bool split = true;
+    std::int32_t node = -1;
+    Split_origin origin = Split_origin::none;  ///< why it was split; for a merge, why it had been
+    /// Balance ripple: the number of splits in the chain from the refined
+    /// leaf to this one (0 for a leaf the caller refined). Theorem 2's distance.
+    std::int32_t chain = 0;
+    std::int32_t block = -1;
+    bool appended = false;
+  };
+
+  void begin_adaptation() {
+    if (open_++ > 0) return;
+    journal_.clear();
+    saved_splits_ = {stats_.vertex_splits, stats_.edge_splits, stats_.balance_splits};
+  }
+  void commit_adaptation() {
+    if (open_ == 0) throw Error("commit_adaptation: no adaptation is open");
+    if (--open_ > 0) return;
+    free_blocks_.insert(free_blocks_.end(), pending_free_.begin(), pending_free_.end());
+    pending_free_.clear();
+    log_ = std::move(journal_);
+    journal_.clear();
+    finish_statistics();
+  }
+  /// Undoes every split and merge of the open transaction, newest first.
+  void rollback_adaptation() {
+    if (open_ == 0) throw Error("rollback_adaptation: no adaptation is open");
+    open_ = 0;
+    for (auto it = journal_.rbegin(); it != journal_.rend(); ++it) {
+      Quad_node& n = nodes_[std::size_t(it->node)];
+      if (it->split) {
+        for (int i = 0; i < 4; ++i) count_leaf(nodes_[std::size_t(it->block + i)], -1);
+        n.first_child = -1;
+        n.split_origin = Split_origin::none;
+        count_leaf(n, +1);
+        if (it->appended) nodes_.resize(std::size_t(it->block));  // newest block is the last one
+        else free_blocks_.push_back(it->block);
+      } else {
+        count_leaf(n, -1);
+        n.first_child = it->block;
+        n.split_origin = it->origin;
+        for (int i = 0; i < 4; ++i) {
+          nodes_[std::size_t(it->block + i)].freed = false;
+          count_leaf(nodes_[std::size_t(it->block + i)], +1);
+        }
+        pending_free_.pop_back();  // pushed by this merge, after every later one was undone
+      }
+    }
+    journal_.clear();
+    stats_.vertex_splits = saved_splits_[0];
+    stats_.edge_splits = saved_splits_[1];
+    stats_.balance_splits = saved_splits_[2];
+    finish_statistics();
+  }
+  bool adaptation_open() const { return open_ > 0; }
+  /// The steps of the open transaction, or of the last committed one.
+  const std::vector<Adaptation_step>& adaptation_journal() const { return open_ > 0 ? journal_ : log_; }
+
+  /// Splits every listed in-domain leaf once, then enforces the vertex and
+  /// edge conditions on the new quads (only a two-edge leaf's children can
+  /// need them: section 6) and restores the balance condition with one ripple
+  /// seeded by the new leaves. Throws (and undoes everything) for a node that
+  /// is not a leaf, an exterior leaf, or a leaf at the depth limit.
+  void refine_leaves(const std::vector<std::int32_t>& leaves) {
+    Scoped_adaptation t(*this);
     std::vector<std::int32_t> children;
-    for (int i = 0; i < 4; ++i) children.push_back(node(n).first_child + i);
+    const std::size_t first_step = journal_.size();
+    for (std::int32_t n : leaves) {
+      if (n < 0 || std::size_t(n) >= nodes_.size() || node(n).freed)
+        throw Error("refine: node " + std::to_string(n) + " is not in the quadtree");
+      if (!node(n).is_leaf()) {
+        bool listed_twice = false;  // a batch may name a leaf twice; split it once
+        for (std::size_t k = first_step; k < journal_.size(); ++k) listed_twice |= journal_[k].node == n;
+        if (listed_twice) continue;
+        throw Error("refine: " + describe_cell(node(n).cell) + " is not a leaf");
+      }
+      if (!node(n).in_domain()) throw Error("refine: " + describe_cell(node(n).cell) + " is exterior to the domain");
+      if (node(n).cell.level >= max_depth_)
+        throw Depth_limit_error("refine: " + describe_cell(node(n).cell) + " is at the depth limit " +
+                                std::to_string(max_depth_) + " (raise --max-depth, at most " +
+                                std::to_string(max_supported_depth) + ")");
+      split(n, Split_origin::refinement, 0);
+      for (int i = 0; i < 4; ++i) children.push_back(node(n).first_child + i);
+    }
     enforce_conditions(children);
     std::vector<std::vector<std::int32_t>> buckets(std::size_t(max_depth_) + 2);
-    for (std::size_t i = before; i < nodes_.size(); ++i)
-      if (nodes_[i].is_leaf()) buckets[std::size_t(nodes_[i].cell.level)].push_back(std::int32_t(i));
+    for (std::size_t k = first_step; k < journal_.size(); ++k)
+      for (int i = 0; i < 4; ++i) {
+        const std::int32_t c = journal_[k].block + i;
+        if (node(c).is_leaf()) buckets[std::size_t(node(c).cell.level)].push_back(c);
+      }
     rebalance(buckets);
+    t.commit();
+  }
+
+  /// Section 6: deepen one in-domain leaf after the base level, then restore
+  /// the balance condition locally. Returns the leaves created. Transactional.
+  std::vector<std::int32_t> refine_leaf(std::int32_t n) {
+    Scoped_adaptation t(*this);
+    const std::size_t first_step = journal_.size();
+    refine_leaves({n});
     std::vector<std::int32_t> created;
-    for (std::size_t i = before; i < nodes_.size(); ++i)
-      if (nodes_[i].is_leaf()) created.push_back(std::int32_t(i));
-    compute_statistics();
+    for (std::size_t k = first_step; k < journal_.size(); ++k)
+      for (int i = 0; i < 4; ++i)
+        if (node(journal_[k].block + i).is_leaf()) created.push_back(journal_[k].block + i);
+    t.commit();
     return created;
+  }
+
+  /// Can the four children of internal node p be merged back into p
+  /// (section 6.2)? They must be leaves created after the base level, p must
+  /// satisfy the vertex and edge conditions as a leaf, and the balance
+  /// condition must hold afterwards: no leaf across p's sides more than one
+  /// level deeper than p, unless p itself is exempt (two-edge).
+  bool can_merge(std::int32_t p) const {
+    if (p < 0 || std::size_t(p) >= nodes_.size()) return false;
+    const Quad_node& q = node(p);
+    if (q.freed || q.is_leaf()) return false;
+    for (int i = 0; i < 4; ++i) {
+      const Quad_node& c = node(q.first_child + i);
+      if (!c.is_leaf() || !c.adapted) return false;
+    }
+    if (split_reason(q).kind != internal::Split_reason::none) return false;
+    if (!balanceable(q)) return true;
+    std::vector<std::int32_t> across;
+    for (int s = 0; s < 4; ++s) {
+      leaves_across(p, s, across);
+      for (std::int32_t m : across)
+        if (node(m).cell.level > q.cell.level + 1) return false;
+    }
+    return true;
+  }
+
+  /// Section 6.2: merges each listed node whose children can be merged
+  /// (deepest first), then ripples: a neighbour that had been split only for
+  /// the balance condition is merged too when the balance condition allows.
+  /// Returns the number of merges. Nodes that cannot be merged are skipped.
+  std::size_t coarsen_nodes(std::vector<std::int32_t> parents) {
+    Scoped_adaptation t(*this);
+    std::sort(parents.begin(), parents.end(), [&](std::int32_t a, std::int32_t b) {
+      return node(a).cell.level > node(b).cell.level || (node(a).cell.level == node(b).cell.level && a < b);
+    });
+    std::size_t merges = 0;
+    std::vector<std::int32_t> work, across;
+    for (std::int32_t p : parents) {
+      if (!can_merge(p)) continue;
+      work.assign(1, p);
+      while (!work.empty()) {
+        const std::int32_t x = work.back();
+        work.pop_back();
+        if (!can_merge(x)) continue;
+        merge(x);
+        ++merges;
+        for (int s = 0; s < 4; ++s) {
+          leaves_across(x, s, across);
+          for (std::int32_t m : across) {
+            const std::int32_t up = node(m).parent;
+            if (up >= 0 && up != x && node(up).split_origin == Split_origin::balance) work.push_back(up);
+          }
+        }
+      }
+    }
+    t.commit();
+    return merges;
   }
 
   /// "[x0, x1] x [y0, y1] (level d)" in world coordinates, for messages.
@@ -317,16 +479,115 @@ class Quadtree_2 {
                             ": " + what + " (raise --max-depth, at most " + std::to_string(max_supported_depth) + ")");
   }
 
-  void split(std::int32_t n) {
-    const std::int32_t first = std::int32_t(nodes_.size());
+  void split(std::int32_t n, Split_origin why, std::int32_t chain) {
+    std::int32_t first;
+    bool appended = false;
+    if (!free_blocks_.empty()) {
+      first = free_blocks_.back();
+      free_blocks_.pop_back();
+    } else {
+      first = std::int32_t(nodes_.size());
+      nodes_.resize(nodes_.size() + 4);
+      appended = true;
+    }
+    count_leaf(nodes_[std::size_t(n)], -1);
     for (int i = 0; i < 4; ++i) {
       Quad_node c;
       c.cell = nodes_[std::size_t(n)].cell.child(i);
       c.parent = n;
-      nodes_.push_back(std::move(c));
+      c.adapted = open_ > 0;
+      nodes_[std::size_t(first + i)] = std::move(c);
     }
     nodes_[std::size_t(n)].first_child = first;
-    for (int i = 0; i < 4; ++i) classify_child(first + i, n);
+    nodes_[std::size_t(n)].split_origin = why;
+    for (int i = 0; i < 4; ++i) {
+      classify_child(first + i, n);
+      count_leaf(nodes_[std::size_t(first + i)], +1);
+    }
+    if (open_ > 0) {
+      Adaptation_step st;
+      st.split = true;
+      st.node = n;
+      st.origin = why;
+      st.chain = chain;
+      st.block = first;
+      st.appended = appended;
+      journal_.push_back(st);
+      const std::size_t b = std::size_t((first - 1) / 4);
+      if (chain_of_block_.size() <= b) chain_of_block_.resize(b + 1, 0);
+      chain_of_block_[b] = chain;
+    }
+  }
+
+  /// Section 6.2: the four leaf children of p are removed; p is a leaf again.
+  void merge(std::int32_t p) {
+    Quad_node& q = nodes_[std::size_t(p)];
+    Adaptation_step st;
+    st.split = false;
+    st.node = p;
+    st.origin = q.split_origin;
+    st.block = q.first_child;
+    for (int i = 0; i < 4; ++i) {
+      count_leaf(nodes_[std::size_t(q.first_child + i)], -1);
+      nodes_[std::size_t(q.first_child + i)].freed = true;
+    }
+    q.first_child = -1;
+    q.split_origin = Split_origin::none;
+    count_leaf(q, +1);
+    pending_free_.push_back(st.block);
+    journal_.push_back(st);
+  }
+
+  /// Opens a transaction unless one is open; rolls back on unwinding unless committed.
+  class Scoped_adaptation {
+   public:
+    explicit Scoped_adaptation(Quadtree_2& t) : t_(t), nested_(t.open_ > 0) { t_.begin_adaptation(); }
+    void commit() {
+      if (!done_) t_.commit_adaptation();
+      done_ = true;
+    }
+    /// Unwinding: the outermost transaction undoes everything; a nested one
+    /// only closes its level and leaves the undo to the outer one.
+    ~Scoped_adaptation() {
+      if (done_) return;
+      if (nested_) --t_.open_;
+      else t_.rollback_adaptation();
+    }
+    Scoped_adaptation(const Scoped_adaptation&) = delete;
+    Scoped_adaptation& operator=(const Scoped_adaptation&) = delete;
+
+   private:
+    Quadtree_2& t_;
+    bool nested_;
+    bool done_ = false;
+  };
+
+  /// Incremental leaf counts: +1 when q becomes a leaf, -1 when it stops being one.
+  void count_leaf(const Quad_node& q, int sign) {
+    Quadtree_statistics& s = stats_;
+    auto add = [sign](std::size_t& c) { c = std::size_t(std::int64_t(c) + sign); };
+    if (level_count_.size() < std::size_t(max_supported_depth) + 2) level_count_.resize(std::size_t(max_supported_depth) + 2, 0);
+    add(s.leaves);
+    add(level_count_[std::size_t(q.cell.level)]);
+    switch (q.cls) {
+      case Quad_class::interior: add(s.interior); break;
+      case Quad_class::exterior: add(s.exterior); break;
+      default: add(s.boundary);
+    }
+    if (q.kind == Boundary_kind::one_edge) add(s.one_edge);
+    if (q.kind == Boundary_kind::separate_edges) add(s.separate_edges);
+    if (q.kind == Boundary_kind::two_edge_case) add(s.two_edge);
+    if (open_ > 0) stats_dirty_ = true;
+  }
+
+  /// leaves_per_level and max_depth from the incremental counts.
+  void finish_statistics() {
+    int top = 0;
+    for (std::size_t l = 0; l < level_count_.size(); ++l)
+      if (level_count_[l] > 0) top = int(l);
+    stats_.max_depth = top;
+    stats_.leaves_per_level.assign(level_count_.begin(), level_count_.begin() + top + 1);
+    stats_dirty_ = false;
   }
 
   bool balanceable(const Quad_node& q) const {
@@ -344,7 +605,7 @@ class Quadtree_2 {
           for (;;) {
             const std::int32_t m = neighbour(n, s);
             if (m < 0 || !node(m).is_leaf() || node(m).cell.level >= level - 1 || !balanceable(node(m))) break;
-            split(m);
+            split(m, Split_origin::balance, open_ > 0 ? chain_of(n) + 1 : 0);
             ++stats_.balance_splits;
             for (int i = 0; i < 4; ++i)
               buckets[std::size_t(node(m).cell.level + 1)].push_back(node(m).first_child + i);
@@ -364,7 +625,7 @@ class Quadtree_2 {
         if (why.kind == internal::Split_reason::none) continue;
         if (node(n).cell.level >= max_depth_) depth_limit(node(n), why);
         (why.kind == internal::Split_reason::vertex ? stats_.vertex_splits : stats_.edge_splits) += 1;
-        split(n);
+        split(n, Split_origin::condition, open_ > 0 ? chain_of(n) : 0);
         for (int i = 0; i < 4; ++i) next.push_back(node(n).first_child + i);
       }
       current.swap(next);
@@ -404,26 +665,25 @@ class Quadtree_2 {
     compute_statistics();
   }
 
+  /// Statistics from scratch (after the base build); adaptation keeps them
+  /// up to date incrementally (count_leaf).
   void compute_statistics() {
     Quadtree_statistics& s = stats_;
-    s.leaves_per_level.assign(std::size_t(max_depth_) + 1, 0);
     s.leaves = s.interior = s.exterior = s.boundary = s.one_edge = s.separate_edges = s.two_edge = 0;
-    s.max_depth = 0;
-    for (const Quad_node& q : nodes_) {
-      if (!q.is_leaf()) continue;
-      ++s.leaves;
-      ++s.leaves_per_level[std::size_t(q.cell.level)];
-      s.max_depth = std::max(s.max_depth, q.cell.level);
-      switch (q.cls) {
-        case Quad_class::interior: ++s.interior; break;
-        case Quad_class::exterior: ++s.exterior; break;
-        default: ++s.boundary;
-      }
-      s.one_edge += q.kind == Boundary_kind::one_edge;
-      s.separate_edges += q.kind == Boundary_kind::separate_edges;
-      s.two_edge += q.kind == Boundary_kind::two_edge_case;
-    }
-    s.leaves_per_level.resize(std::size_t(s.max_depth) + 1);
+    level_count_.assign(std::size_t(max_supported_depth) + 2, 0);
+    const int saved = open_;
+    open_ = 0;
+    for (const Quad_node& q : nodes_)
+      if (q.is_leaf() && !q.freed) count_leaf(q, +1);
+    open_ = saved;
+    finish_statistics();
+  }
+
+  /// The balance-ripple chain length of the split that created leaf n (0 for base nodes).
+  std::int32_t chain_of(std::int32_t n) const {
+    if (!node(n).adapted) return 0;
+    const std::size_t b = std::size_t((n - 1) / 4);  // sibling blocks start at 1, 5, 9, ... (the root is node 0)
+    return b < chain_of_block_.size() ? chain_of_block_[b] : 0;
   }
 
   const Grid_domain* domain_;
@@ -431,6 +691,14 @@ class Quadtree_2 {
   int max_depth_;
   std::vector<Quad_node> nodes_;
   Quadtree_statistics stats_;
+  std::vector<std::size_t> level_count_;
+  // Section 6 adaptation state (see begin_adaptation).
+  int open_ = 0;
+  std::vector<Adaptation_step> journal_, log_;
+  std::vector<std::int32_t> free_blocks_, pending_free_;
+  std::array<std::size_t, 3> saved_splits_{};
+  std::vector<std::int32_t> chain_of_block_;
+  bool stats_dirty_ = false;
 };
 
 }  // namespace nonobtuse

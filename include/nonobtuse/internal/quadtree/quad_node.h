@@ -38,6 +38,11 @@ inline const char* to_string(Boundary_kind k) {
   }
 }
 
+/// Why an internal node was split (section 6 needs it to undo splits): the
+/// vertex or edge condition, the balance condition, or a refinement asked for
+/// after the base level.
+enum class Split_origin : std::uint8_t { none, condition, balance, refinement };
+
 struct Quad_node {
   Cell cell;
   std::int32_t parent = -1;
@@ -49,6 +54,12 @@ struct Quad_node {
   /// Input edges meeting the closed square; the first `proper_edges` of them meet the open square.
   std::vector<std::int32_t> edges;
   std::int32_t proper_edges = 0;
+  Split_origin split_origin = Split_origin::none;
+  /// Created after the base level (section 6): its sibling group may be
+  /// merged away again. The base tree's nodes never are.
+  bool adapted = false;
+  /// A slot on the free list (its sibling group was merged away); not in the tree.
+  bool freed = false;
 
   bool is_leaf() const { return first_child < 0; }
   bool in_domain() const { return cls != Quad_class::exterior; }

@@ -1,0 +1,51 @@
+// Where a vertex emitted by a leaf came from (Vertex_origin), decided from
+// the leaf alone: an input vertex, a corner of the leaf, a point on its side
+// (a side point a deeper neighbour put there, or an input edge crossing the
+// side), or a Steiner point inside it.
+#ifndef NONOBTUSE_INTERNAL_ADAPT_VERTEX_ORIGIN_IN_LEAF_H
+#define NONOBTUSE_INTERNAL_ADAPT_VERTEX_ORIGIN_IN_LEAF_H
+
+#include <nonobtuse/Exact_mesh_2.h>
+#include <nonobtuse/Quadtree_2.h>
+
+#include <unordered_set>
+
+namespace nonobtuse {
+namespace internal {
+
+using Grid_point_set = std::unordered_set<Grid_point, Grid_point_hash>;
+
+inline Vertex_origin::Kind origin_in_leaf(const Quadtree_2& qt, const Grid_point_set& input_vertices,
+                                          const Quad_node& q, Grid_point p) {
+  if (input_vertices.count(p)) return Vertex_origin::input_vertex;
+  const Cell& c = q.cell;
+  if (c.is_corner(p)) return Vertex_origin::quad_corner;
+  if (p.x != c.xmin() && p.x != c.xmax() && p.y != c.ymin() && p.y != c.ymax()) return Vertex_origin::steiner;
+  for (std::int32_t k = 0; k < q.proper_edges; ++k) {
+    const Grid_edge& e = qt.domain().edges[std::size_t(q.edges[std::size_t(k)])];
+    if (orientation(e.source, e.target, p) == 0) return Vertex_origin::edge_crossing;
+  }
+  return Vertex_origin::side_point;
+}
+
+inline Vertex_origin::Kind origin_in_leaf(const Quadtree_2& qt, const Grid_point_set& input_vertices,
+                                          const Quad_node& q, const Rational_point& g) {
+  if (g.x.get_den() == 1 && g.y.get_den() == 1)
+    return origin_in_leaf(qt, input_vertices, q, Grid_point{g.x.get_num().get_si(), g.y.get_num().get_si()});
+  const Cell& c = q.cell;
+  const bool on_border = (g.x == Rational(c.xmin()) || g.x == Rational(c.xmax()) || g.y == Rational(c.ymin()) ||
+                          g.y == Rational(c.ymax()));
+  if (!on_border) return Vertex_origin::steiner;
+  for (std::int32_t k = 0; k < q.proper_edges; ++k) {
+    const Grid_edge& e = qt.domain().edges[std::size_t(q.edges[std::size_t(k)])];
+    const Rational cr = Rational(e.target.x - e.source.x) * (g.y - Rational(e.source.y)) -
+                        Rational(e.target.y - e.source.y) * (g.x - Rational(e.source.x));
+    if (cr == 0) return Vertex_origin::edge_crossing;
+  }
+  return Vertex_origin::side_point;
+}
+
+}  // namespace internal
+}  // namespace nonobtuse
+
+#endif

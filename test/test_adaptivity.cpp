@@ -1,0 +1,228 @@
+// Section 6: the live mesh. Every operation's changed region is checked
+// exactly by the mesh itself (per leaf and for conformity); these tests add
+// the whole-mesh check (check_mesh: counter-clockwise, no obtuse angle, the
+// triangles tile the domain exactly), replay each change set against the
+// previous mesh, and check transactions, coarsening and point location.
+#include "support/domain_table.h"
+#include "support/random_domains.h"
+
+#include <nonobtuse/Adaptive_quadtree_mesh_2.h>
+#include <nonobtuse/Quadtree_mesher_2.h>
+
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <random>
+#include <set>
+
+using namespace nonobtuse;
+
+namespace {
+
+using Mesh = Adaptive_quadtree_mesh_2<>;
+
+/// The mesh as id -> (world vertex triple), to replay change sets against.
+struct Snapshot {
+  std::map<std::uint32_t, std::array<std::uint32_t, 3>> triangles;
+  std::map<std::uint32_t, Rational_point> vertices;
+};
+
+Snapshot snapshot(const Mesh& m) {
+  Snapshot s;
+  for (std::uint32_t t = 0; t < m.triangle_slots(); ++t)
+    if (m.is_triangle(t)) s.triangles[t] = m.triangle(t);
+  for (std::uint32_t v = 0; v < m.vertex_slots(); ++v)
+    if (m.is_vertex(v)) s.vertices[v] = m.point(v);
+  return s;
+}
+
+/// Applies a change set to the previous snapshot; with `compare`, the result
+/// must be the current mesh.
+void replay(Snapshot& s, const Mesh& m, const Mesh_changes& c, bool compare) {
+  bool ok = true;
+  for (std::uint32_t t : c.triangles_removed) ok &= s.triangles.erase(t) == 1;
+  for (std::uint32_t v : c.vertices_removed) ok &= s.vertices.erase(v) == 1;
+  for (std::uint32_t v : c.vertices_added) ok &= s.vertices.emplace(v, m.point(v)).second;
+  for (std::uint32_t t : c.triangles_added) ok &= s.triangles.emplace(t, m.triangle(t)).second;
+  REQUIRE(ok);  // every removed id was there, every added id was free
+  if (!compare) return;
+  const Snapshot now = snapshot(m);
+  REQUIRE(s.triangles == now.triangles);
+  REQUIRE(s.vertices == now.vertices);
+}
+
+void require_valid(const Mesh& m) {
+  const Mesh_check_result r = m.check();
+  INFO(r.why);
+  REQUIRE(r.ok);
+  REQUIRE(r.triangles == m.number_of_triangles());
+}
+
+/// The in-domain leaves of the mesh's quadtree.
+std::vector<std::int32_t> in_domain_leaves(const Mesh& m) {
+  std::vector<std::int32_t> out;
+  for (std::int32_t n : m.quadtree().leaves())
+    if (m.quadtree().node(n).in_domain()) out.push_back(n);
+  return out;
+}
+
+Raw_domain shared(const char* file) { return read_domain_file(test::shared_dir() + "/domains/" + file); }
+
+Domain_options precision(int b) {
+  Domain_options o;
+  o.precision = b;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("section 6: the live mesh starts as the static mesh", "[adaptivity]") {
+  const Polygonal_domain_2<> d(shared("cgal_lettre_A_2.poly"), precision(16));
+  const Mesh m(d);
+  const Quadtree_mesher_2 s(d);
+  CHECK(m.number_of_triangles() == s.mesh().number_of_triangles());
+  CHECK(m.number_of_vertices() == s.mesh().number_of_vertices());
+  require_valid(m);
+}
+
+TEST_CASE("section 6: random refine/coarsen sequences, checked exactly", "[adaptivity]") {
+  struct Case {
+    const char* name;
+    Polygonal_domain_2<> domain;
+  };
+  test::Random_domain_options holes;
+  holes.max_holes = 3;
+  holes.min_angle_cot = 30;  // acute input angles down to about 2 degrees
+  std::vector<Case> cases;
+  cases.push_back({"random 3 (holes)", Polygonal_domain_2<>(test::random_domain(3, holes))});
+  cases.push_back({"random 11 (holes, acute)", Polygonal_domain_2<>(test::random_domain(11, holes))});
+  cases.push_back({"random 29 (holes, acute)", Polygonal_domain_2<>(test::random_domain(29, holes))});
+  cases.push_back({"burkardt_double_hex", Polygonal_domain_2<>(shared("burkardt_double_hex.poly"), precision(12))});
+  cases.push_back({"p2t_deadly_quad", Polygonal_domain_2<>(shared("p2t_deadly_quad.poly"), precision(12))});
+  const int operations = 1000;
+  for (Case& c : cases) {
+    INFO(c.name);
+    Mesh m(c.domain);
+    require_valid(m);
+    Snapshot before = snapshot(m);
+    std::mt19937_64 rng(12345);
+    std::size_t refined = 0, coarsened = 0, unchanged = 0;
+    for (int op = 0; op < operations; ++op) {
+      INFO("operation " << op);
+      const std::vector<std::int32_t> leaves = in_domain_leaves(m);
+      const std::int32_t n = leaves[rng() % leaves.size()];
+      const int kind = int(rng() % 8);
+      Mesh_changes ch;
+      if (kind < 3) {
+        if (m.quadtree().node(n).cell.level + 1 > m.base_level(n) + 4) continue;  // stay near the base level
+        ch = m.refine_leaf(n);
+        CHECK(ch.leaves_refined >= 1);
+      } else if (kind < 6) {
+        ch = m.coarsen_leaves({n});
+      } else if (kind == 6) {
+        const Cell& cell = m.quadtree().node(n).cell;
+        const Rational_point p = m.frame().world(cell.center());
+        const Rational r = m.frame().side() / Rational(std::int64_t(1) << std::min(cell.level + 1, 62));
+        ch = m.refine(Cell_selection::disk(p.x, p.y, r), std::min(cell.level + 1, m.base_level(n) + 3));
+      } else {
+        const Cell& cell = m.quadtree().node(n).cell;
+        const Rational_point p = m.frame().world(cell.center());
+        const Rational r = m.frame().side() / Rational(std::int64_t(1) << std::max(cell.level - 2, 0));
+        ch = m.coarsen(Cell_selection::box(p.x - r, p.y - r, p.x + r, p.y + r));
+      }
+      refined += ch.leaves_refined;
+      coarsened += ch.leaves_coarsened;
+      unchanged += ch.empty();
+      replay(before, m, ch, op % 50 == 49);
+      if (op % 50 == 49) require_valid(m);
+    }
+    require_valid(m);
+    CHECK(refined > 100);
+    CHECK(coarsened > 50);
+  }
+}
+
+TEST_CASE("section 6: an operation that cannot complete changes nothing", "[adaptivity]") {
+  Domain_options o = precision(10);
+  o.max_depth = 12;
+  const Polygonal_domain_2<> d(shared("burkardt_double_hex.poly"), o);
+  Mesh m(d);
+  const Exact_mesh_2 before = m.exact_mesh();
+  const std::size_t nodes = m.quadtree().number_of_nodes(), leaves = m.quadtree().statistics().leaves;
+  const Rational_point c = m.frame().world(m.quadtree().node(in_domain_leaves(m)[0]).cell.center());
+  // Down to level 13 near a point: some leaf must go below the limit 12.
+  bool threw = false;
+  try {
+    m.refine(Cell_selection::disk(c.x, c.y, m.frame().side() / 8), 13);
+  } catch (const Depth_limit_error& e) {
+    threw = true;
+    CHECK(std::string(e.what()).find("depth limit 12") != std::string::npos);
+    CHECK(std::string(e.what()).find("quad [") != std::string::npos);
+  }
+  CHECK(threw);
+  CHECK(m.quadtree().number_of_nodes() == nodes);
+  CHECK(m.quadtree().statistics().leaves == leaves);
+  const Exact_mesh_2 after = m.exact_mesh();
+  CHECK(after.vertices == before.vertices);
+  CHECK(after.triangles == before.triangles);
+  // And the mesh still adapts afterwards.
+  const Mesh_changes ch = m.refine(Cell_selection::disk(c.x, c.y, m.frame().side() / 64), 12);
+  CHECK(ch.leaves_refined > 0);
+  require_valid(m);
+}
+
+TEST_CASE("section 6.2: refining a region and coarsening it again", "[adaptivity]") {
+  const Polygonal_domain_2<> d(shared("cgal_lettre_A_2.poly"), precision(16));
+  Mesh m(d);
+  const Exact_mesh_2 base = m.exact_mesh();
+  const std::size_t nodes = m.quadtree().statistics().leaves;
+  const auto& box = d.frame();
+  const Rational x = box.x0() + box.side() / 3, y = box.y0() + box.side() / 2, r = box.side() / 10;
+  const Mesh_changes up = m.refine_below_base(Cell_selection::disk(x, y, r), 2);
+  CHECK(up.leaves_refined > 0);
+  CHECK(m.number_of_triangles() > base.number_of_triangles());
+  require_valid(m);
+  const Mesh_changes down = m.coarsen(Cell_selection::all());
+  CHECK(down.leaves_coarsened > 0);
+  require_valid(m);
+  CHECK(m.number_of_triangles() <= base.number_of_triangles());
+  // The paper says the operations are complementary, not inverse; here the
+  // tree returns to the base tree exactly, so the mesh does too.
+  CHECK(m.quadtree().statistics().leaves == nodes);
+  CHECK(m.number_of_triangles() == base.number_of_triangles());
+  std::multiset<Rational_point, internal::Point_less> a(base.vertices.begin(), base.vertices.end());
+  const Exact_mesh_2 again = m.exact_mesh();
+  std::multiset<Rational_point, internal::Point_less> b(again.vertices.begin(), again.vertices.end());
+  CHECK(a == b);
+}
+
+TEST_CASE("section 6: locate answers points in faces, on edges and on vertices exactly", "[adaptivity]") {
+  const Polygonal_domain_2<> d(shared("burkardt_double_hex.poly"), precision(12));
+  Mesh m(d);
+  m.refine_below_base(Cell_selection::all(), 1);
+  std::size_t faces = 0, edges = 0, vertices = 0;
+  for (std::uint32_t t = 0; t < m.triangle_slots(); t += 7) {
+    if (!m.is_triangle(t)) continue;
+    const auto& f = m.triangle(t);
+    const Rational_point a = m.point(f[0]), b = m.point(f[1]), c = m.point(f[2]);
+    const Rational_point centroid{(a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3};
+    Mesh_location l = m.locate(centroid);
+    REQUIRE(l.kind == Mesh_location::in_face);
+    REQUIRE(l.triangle == t);
+    ++faces;
+    l = m.locate(Rational_point{(a.x + b.x) / 2, (a.y + b.y) / 2});
+    REQUIRE((l.kind == Mesh_location::on_edge));
+    const auto& g = m.triangle(l.triangle);
+    // The edge found has the midpoint's two endpoints.
+    const std::set<std::uint32_t> want{f[0], f[1]};
+    REQUIRE(std::set<std::uint32_t>{g[(l.index + 1) % 3], g[(l.index + 2) % 3]} == want);
+    ++edges;
+    l = m.locate(a);
+    REQUIRE(l.kind == Mesh_location::on_vertex);
+    REQUIRE(m.triangle(l.triangle)[std::size_t(l.index)] == f[0]);
+    ++vertices;
+  }
+  CHECK(faces > 100);
+  // Outside the domain: beyond the root, and the root's corner (the domain does not reach it).
+  CHECK(m.locate(Rational_point{d.frame().x0() - 1, d.frame().y0()}).kind == Mesh_location::outside);
+}
