@@ -8,3 +8,8 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/compare_with_cgal.cpp)
   nonobtuse_executable(compare-with-cgal compare_with_cgal.cpp)
 endif()
+# Local adaptivity against a rebuild and against CGAL's local re-refinement: build/bin/bench-adapt.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/adapt_benchmark.cpp)
+  nonobtuse_executable(bench-adapt adapt_benchmark.cpp)
+  target_compile_definitions(bench-adapt PRIVATE NONOBTUSE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()

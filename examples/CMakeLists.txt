@@ -1,5 +1,5 @@
 # Command-line tools: nonobtuse-mesh (the mesher) and nonobtuse-check (re-checks a mesh file).
-foreach(tool nonobtuse_mesh nonobtuse_check cgal_three_lines)
+foreach(tool nonobtuse_mesh nonobtuse_check nonobtuse_adapt cgal_three_lines)
   string(REPLACE "_" "-" exe ${tool})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}.cpp)
     nonobtuse_executable(${exe} ${tool}.cpp)
