@@ -13,3 +13,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/adapt_benchmark.cpp)
   nonobtuse_executable(bench-adapt adapt_benchmark.cpp)
   target_compile_definitions(bench-adapt PRIVATE NONOBTUSE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
+# Lemma 3 / Theorem 2 on every leaf of the domains given: build/bin/bench-adapt-bounds.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/adapt_bounds.cpp)
+  nonobtuse_executable(bench-adapt-bounds adapt_bounds.cpp)
+endif()

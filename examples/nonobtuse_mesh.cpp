@@ -6,6 +6,7 @@
 #include <nonobtuse/Polygonal_domain_2.h>
 #include <nonobtuse/Quadtree_2.h>
 #include <nonobtuse/Quadtree_mesher_2.h>
+#include <nonobtuse/io/exact_number.h>
 #include <nonobtuse/io/read_domain.h>
 #include <nonobtuse/io/write_msh.h>
 #include <nonobtuse/io/write_off.h>
@@ -30,6 +31,8 @@ const char* usage =
     "  --precision B          snap every vertex to the 2^-B grid of the root square\n"
     "                         (needed for non-dyadic input such as decimal 0.1)\n"
     "  --max-depth D          quadtree depth limit (default 48, at most 61)\n"
+    "  --max-size H           on top of the base level, split every in-domain quad until its side is\n"
+    "                         at most H (domain units; exact decimal or p/q)\n"
     "  -o FILE                write the mesh; the extension chooses the format: .eoff (exact OFF,\n"
     "                         p/q coordinates), .off (doubles), .vtu (ParaView, case and level per\n"
     "                         cell), .msh (gmsh 4.1, boundary as physical group 1), .node (Triangle\n"
@@ -71,6 +74,11 @@ int main(int argc, char** argv) {
         return 0;
       } else if (a == "--precision") opt.precision = parse_int(a, value());
       else if (a == "--max-depth") opt.max_depth = parse_int(a, value());
+      else if (a == "--max-size") {
+        const char* v = value();
+        if (!try_parse_exact_number(v, mopt.max_size) || mopt.max_size <= 0)
+          throw Error(std::string("--max-size expects a positive number, got '") + v + "'");
+      }
       else if (a == "--svg") svg = value();
       else if (a == "-o") outputs.push_back(value());
       else if (a == "--no-verify") mopt.verify = false;

@@ -4,10 +4,12 @@
 // triangles tile the domain exactly), replay each change set against the
 // previous mesh, and check transactions, coarsening and point location.
 #include "support/domain_table.h"
+#include "support/quadtree_checks.h"
 #include "support/random_domains.h"
 
 #include <nonobtuse/Adaptive_quadtree_mesh_2.h>
 #include <nonobtuse/Quadtree_mesher_2.h>
+#include <nonobtuse/internal/adapt/propagation.h>
 
 #include <catch2/catch.hpp>
 
@@ -134,7 +136,12 @@ TEST_CASE("section 6: random refine/coarsen sequences, checked exactly", "[adapt
       coarsened += ch.leaves_coarsened;
       unchanged += ch.empty();
       replay(before, m, ch, op % 50 == 49);
-      if (op % 50 == 49) require_valid(m);
+      if (op % 50 == 49) {
+        require_valid(m);
+        const auto tree = test::check_quadtree(m.quadtree());  // vertex, edge and balance conditions, exterior classes
+        INFO(tree.why);
+        REQUIRE(tree.ok);
+      }
     }
     require_valid(m);
     CHECK(refined > 100);
@@ -225,4 +232,44 @@ TEST_CASE("section 6: locate answers points in faces, on edges and on vertices e
   CHECK(faces > 100);
   // Outside the domain: beyond the root, and the root's corner (the domain does not reach it).
   CHECK(m.locate(Rational_point{d.frame().x0() - 1, d.frame().y0()}).kind == Mesh_location::outside);
+}
+
+TEST_CASE("Lemma 3 and Theorem 2 on every leaf (deepening and undeepening)", "[adaptivity][lemma3]") {
+  std::vector<Polygonal_domain_2<>> domains;
+  domains.emplace_back(shared("cgal_lettre_A_2.poly"), precision(16));
+  domains.emplace_back(shared("p2t_deadly_quad.poly"), precision(16));
+  test::Random_domain_options holes;
+  holes.max_holes = 3;
+  domains.emplace_back(test::random_domain(5, holes));
+  std::size_t tried = 0;
+  for (const auto& d : domains) {
+    Quadtree_2 qt(d);
+    const std::size_t nodes = qt.number_of_nodes(), leaves = qt.statistics().leaves;
+    for (std::int32_t n : qt.leaves()) {
+      const Quad_node& q = qt.node(n);
+      if (!q.in_domain() || q.kind == Boundary_kind::two_edge_case || q.cell.level >= qt.max_depth_limit()) continue;
+      const internal::Propagation p = internal::measure_propagation(qt, n);
+      ++tried;
+      INFO("leaf " << qt.describe_cell(q.cell));
+      // Lemma 3: a constant per level ("at most 7"), so O(d) in all.
+      for (const auto& [level, count] : p.further_by_level) {
+        CHECK(level < p.depth);
+        CHECK(count <= 7);
+      }
+      CHECK(p.further <= std::size_t(7 * p.depth));
+      // Theorem 2 with c = 1: the ripple climbs one level per split, and an
+      // affected quad is at most one of its own sides away.
+      for (const auto& [level, chain] : p.chain_by_level) CHECK(chain <= p.depth - level);
+      for (const auto& [level, gap] : p.gap_by_level) CHECK(gap <= 1);
+      // Section 6.2: undeepening right after deepening undoes every split.
+      CHECK(p.restored);
+    }
+    // Every measurement was rolled back exactly.
+    CHECK(qt.number_of_nodes() == nodes);
+    CHECK(qt.statistics().leaves == leaves);
+    const auto r = test::check_quadtree(qt);
+    INFO(r.why);
+    CHECK(r.ok);
+  }
+  CHECK(tried > 1000);
 }

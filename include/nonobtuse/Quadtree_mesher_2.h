@@ -9,6 +9,7 @@
 #include <nonobtuse/Exact_mesh_2.h>
 #include <nonobtuse/Polygonal_domain_2.h>
 #include <nonobtuse/Quadtree_2.h>
+#include <nonobtuse/internal/adapt/refine_to_size.h>
 #include <nonobtuse/internal/cases/leaf_dispatch.h>
 #include <nonobtuse/internal/mesh/check_mesh.h>
 #include <nonobtuse/internal/mesh/classify_mesh_triangle.h>
@@ -34,6 +35,10 @@ struct Mesher_options {
   /// Safety net: a leaf whose construction fails the check is deepened and the
   /// mesh rebuilt, at most this many times; then the run fails naming the leaf.
   int max_fallbacks = 8;
+  /// Size bound on top of the base level (nonobtuse-mesh --max-size): when
+  /// positive, every in-domain leaf is split until its side is at most this
+  /// (world units), balance restored (internal/adapt/refine_to_size.h).
+  Rational max_size = 0;
   /// Progress of long runs: when set, a line per stage that took a second or
   /// more, and the leaves triangulated every few seconds (nothing for small
   /// domains). nonobtuse-mesh passes std::cerr.
@@ -55,6 +60,7 @@ class Quadtree_mesher_2 {
     internal::assert_exact_kernel<Traits>();
     const auto t0 = std::chrono::steady_clock::now();
     qt_ = std::make_unique<Quadtree_2>(domain);
+    if (opt_.max_size > 0) internal::refine_tree_to_level(*qt_, internal::level_for_size(frame_, opt_.max_size));
     stats_.quadtree_ms = ms_since(t0);
     if (stats_.quadtree_ms >= 1000)
       say("quadtree: " + std::to_string(qt_->statistics().leaves) + " leaves in " + seconds(stats_.quadtree_ms));

@@ -95,6 +95,7 @@ inline Quadtree_check_result check_quadtree(const Quadtree_2& qt, bool check_edg
     if (area != (unsigned __int128)1 << (2 * L)) r.fail("leaf areas do not add up to the root square");
     for (std::size_t i = 1; i < qt.number_of_nodes(); ++i) {
       const Quad_node& q = qt.node(std::int32_t(i));
+      if (q.freed) continue;  // a slot on the free list after a merge (section 6.2)
       const Quad_node& p = qt.node(q.parent);
       if (!(p.cell.child(q.cell.child_index()) == q.cell) || p.first_child + q.cell.child_index() != std::int32_t(i))
         r.fail("node " + std::to_string(i) + " is not its parent's child");
