@@ -61,3 +61,10 @@ add_test(NAME traits_epick_rejected_at_compile_time
           -I${CMAKE_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/epick_rejected.cpp)
 set_tests_properties(traits_epick_rejected_at_compile_time PROPERTIES
   LABELS "fast" PASS_REGULAR_EXPRESSION "needs a kernel with exact constructions")
+
+# The adaptivity command lines as a user runs them (section 6).
+foreach(script adapt_front max_size)
+  add_test(NAME cli_${script}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(cli_${script} PROPERTIES LABELS "fast" TIMEOUT 300)
+endforeach()
