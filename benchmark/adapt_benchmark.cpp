@@ -13,6 +13,7 @@
 #include "compare_with_cgal.h"
 
 #include <nonobtuse/Adaptive_quadtree_mesh_2.h>
+#include <nonobtuse/Triangulation_updater_2.h>
 #include <nonobtuse/io/read_domain.h>
 
 #include <CGAL/Delaunay_mesher_2.h>
@@ -152,6 +153,36 @@ int main(int argc, char** argv) {
               << "coarsen it back        median " << median(coarsen_us) << " us, p90 " << quantile(coarsen_us, 0.9)
               << " us\n"
               << "rebuild / refine       " << rebuild_ms * 1000 / std::max(median(refine_us), 1e-9) << "x\n";
+
+    // Our CGAL triangulation kept in step: update from each change set, against a full re-export.
+    {
+      using Exact_cdt = CGAL::Constrained_Delaunay_triangulation_2<
+          CGAL::Epeck, CGAL::Triangulation_data_structure_2<CGAL::Triangulation_vertex_base_2<CGAL::Epeck>,
+                                                            CGAL::Delaunay_mesh_face_base_2<CGAL::Epeck>>,
+          CGAL::Exact_predicates_tag>;
+      Exact_cdt ct;
+      t0 = Clock::now();
+      Triangulation_updater_2<Exact_cdt> link(mesh, ct);
+      const double export_ms = compare_with_cgal::ms_since(t0);
+      std::vector<double> update_us;
+      std::size_t in_place = 0, updates = 0;
+      for (int k = 0; k < std::min(operations, 300); ++k) {
+        std::int32_t n = leaves[rng() % leaves.size()];
+        if (!mesh.quadtree().node(n).is_leaf() || mesh.quadtree().node(n).freed) continue;
+        for (int half = 0; half < 2; ++half) {  // refine, then coarsen back; each change applied before the next
+          const Mesh_changes c =
+              half == 0 ? mesh.refine_leaf(n) : mesh.coarsen_leaves({mesh.quadtree().node(n).first_child});
+          const Triangulation_update_report r = link.update(mesh, c);
+          ++updates;
+          in_place += r.in_place;
+          if (r.in_place) update_us.push_back(r.microseconds);
+        }
+      }
+      std::cout << "CGAL triangulation     full export " << export_ms << " ms; update from a change set: "
+                << in_place << " of " << updates << " in place, median " << median(update_us)
+                << " us (the others re-exported: the boundary pieces changed); is_valid "
+                << (ct.is_valid() ? "true" : "FALSE") << "\n";
+    }
     if (!cgal) return check.ok ? 0 : 1;
 
     // CGAL: Mesh_2 sized to about our vertex count, then refined again with
