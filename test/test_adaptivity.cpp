@@ -3,6 +3,7 @@
 // the whole-mesh check (check_mesh: counter-clockwise, no obtuse angle, the
 // triangles tile the domain exactly), replay each change set against the
 // previous mesh, and check transactions, coarsening and point location.
+#include "support/cgal_mesh_compare.h"
 #include "support/domain_table.h"
 #include "support/quadtree_checks.h"
 #include "support/random_domains.h"
@@ -87,7 +88,7 @@ TEST_CASE("section 6: the live mesh starts as the static mesh", "[adaptivity]") 
   require_valid(m);
 }
 
-TEST_CASE("section 6: random refine/coarsen sequences, checked exactly", "[adaptivity]") {
+TEST_CASE("section 6: random refine/coarsen sequences checked exactly", "[adaptivity]") {
   struct Case {
     const char* name;
     Polygonal_domain_2<> domain;
@@ -107,6 +108,14 @@ TEST_CASE("section 6: random refine/coarsen sequences, checked exactly", "[adapt
     Mesh m(c.domain);
     require_valid(m);
     Snapshot before = snapshot(m);
+    // A CGAL triangulation brought up to date every 250 operations from the
+    // change sets combined (combine()), and compared with the mesh: its
+    // is_valid() and the re-exports decide Delaunay ties exactly, which is
+    // what makes this the slow part; every operation's own update is tested
+    // in test_adaptivity_cgal.cpp.
+    test::Cdt cdt;
+    Triangulation_updater_2<test::Cdt> link(m, cdt);
+    Mesh_changes pending;
     std::mt19937_64 rng(12345);
     std::size_t refined = 0, coarsened = 0, unchanged = 0;
     for (int op = 0; op < operations; ++op) {
@@ -136,6 +145,12 @@ TEST_CASE("section 6: random refine/coarsen sequences, checked exactly", "[adapt
       coarsened += ch.leaves_coarsened;
       unchanged += ch.empty();
       replay(before, m, ch, op % 50 == 49);
+      pending = combine(pending, ch);
+      if (op % 250 == 249) {
+        link.update(m, pending);
+        pending = Mesh_changes();
+        test::require_same(m, cdt);
+      }
       if (op % 50 == 49) {
         require_valid(m);
         const auto tree = test::check_quadtree(m.quadtree());  // vertex, edge and balance conditions, exterior classes
@@ -203,7 +218,7 @@ TEST_CASE("section 6.2: refining a region and coarsening it again", "[adaptivity
   CHECK(a == b);
 }
 
-TEST_CASE("section 6: locate answers points in faces, on edges and on vertices exactly", "[adaptivity]") {
+TEST_CASE("section 6: locate answers points in faces and on edges and vertices exactly", "[adaptivity]") {
   const Polygonal_domain_2<> d(shared("burkardt_double_hex.poly"), precision(12));
   Mesh m(d);
   m.refine_below_base(Cell_selection::all(), 1);

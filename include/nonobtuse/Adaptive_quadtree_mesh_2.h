@@ -62,6 +62,52 @@ struct Mesh_changes {
   bool empty() const { return triangles_removed.empty() && triangles_added.empty(); }
 };
 
+/// The change of `first` followed by `then`, as one change set (removed ids
+/// against the mesh before `first`, added ids against the mesh after
+/// `then`): what a CGAL triangulation or a solver that skipped the
+/// intermediate mesh needs. A triangle or vertex added by `first` and removed
+/// by `then` is in neither list.
+inline Mesh_changes combine(const Mesh_changes& first, const Mesh_changes& then) {
+  Mesh_changes c;
+  auto merge = [](const std::vector<std::uint32_t>& removed1, const std::vector<std::int32_t>* leaf1,
+                  const std::vector<std::uint32_t>& added1, const std::vector<std::int32_t>* added_leaf1,
+                  const std::vector<std::uint32_t>& removed2, const std::vector<std::int32_t>* leaf2,
+                  const std::vector<std::uint32_t>& added2, const std::vector<std::int32_t>* added_leaf2,
+                  std::vector<std::uint32_t>& removed, std::vector<std::int32_t>* leaf, std::vector<std::uint32_t>& added,
+                  std::vector<std::int32_t>* added_leaf) {
+    const std::unordered_set<std::uint32_t> a1(added1.begin(), added1.end()), r2(removed2.begin(), removed2.end());
+    for (std::size_t k = 0; k < removed1.size(); ++k) {
+      removed.push_back(removed1[k]);
+      if (leaf) leaf->push_back((*leaf1)[k]);
+    }
+    for (std::size_t k = 0; k < removed2.size(); ++k)
+      if (!a1.count(removed2[k])) {
+        removed.push_back(removed2[k]);
+        if (leaf) leaf->push_back((*leaf2)[k]);
+      }
+    for (std::size_t k = 0; k < added1.size(); ++k)
+      if (!r2.count(added1[k])) {
+        added.push_back(added1[k]);
+        if (added_leaf) added_leaf->push_back((*added_leaf1)[k]);
+      }
+    for (std::size_t k = 0; k < added2.size(); ++k) {
+      added.push_back(added2[k]);
+      if (added_leaf) added_leaf->push_back((*added_leaf2)[k]);
+    }
+  };
+  merge(first.triangles_removed, &first.leaf_of_removed, first.triangles_added, &first.leaf_of_added,
+        then.triangles_removed, &then.leaf_of_removed, then.triangles_added, &then.leaf_of_added, c.triangles_removed,
+        &c.leaf_of_removed, c.triangles_added, &c.leaf_of_added);
+  merge(first.vertices_removed, nullptr, first.vertices_added, nullptr, then.vertices_removed, nullptr,
+        then.vertices_added, nullptr, c.vertices_removed, nullptr, c.vertices_added, nullptr);
+  c.leaves_refined = first.leaves_refined + then.leaves_refined;
+  c.leaves_coarsened = first.leaves_coarsened + then.leaves_coarsened;
+  c.balance_splits = first.balance_splits + then.balance_splits;
+  c.leaves_retriangulated = first.leaves_retriangulated + then.leaves_retriangulated;
+  c.microseconds = first.microseconds + then.microseconds;
+  return c;
+}
+
 /// Where an exact point lies in the mesh.
 struct Mesh_location {
   enum Kind { outside, in_face, on_edge, on_vertex } kind = outside;
