@@ -8,3 +8,10 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/compare_with_cgal.cpp)
   nonobtuse_executable(compare-with-cgal compare_with_cgal.cpp)
 endif()
+# The paper's experiments and bounds, size and shape comparisons (issue 12):
+# benchmark/experiments.sh runs it and writes doc/experiments.md.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/experiments.cpp)
+  nonobtuse_executable(experiments experiments.cpp)
+  get_filename_component(_shared "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
+  target_compile_definitions(experiments PRIVATE NONOBTUSE_SHARED_DIR="${_shared}")
+endif()

@@ -60,3 +60,4 @@ add_test(NAME traits_epick_rejected_at_compile_time
           -I${CMAKE_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/epick_rejected.cpp)
 set_tests_properties(traits_epick_rejected_at_compile_time PROPERTIES
   LABELS "fast" PASS_REGULAR_EXPRESSION "needs a kernel with exact constructions")
+nonobtuse_test(test_experiments test_experiments.cpp)
