@@ -28,7 +28,7 @@ void require_checked(const Quadtree_mesher_2<>& m) {
 
 }  // namespace
 
-TEST_CASE("section 8: the wrench, 40 vertices, no two-edge case", "[experiments][section8]") {
+TEST_CASE("experiments, section 8: the wrench, 40 vertices, no two-edge case", "[experiments][section8]") {
   const Polygonal_domain_2<> d(nonobtuse::read_domain_file(data("wrench")));
   CHECK(d.number_of_vertices() == 40);
   CHECK(d.grid().vertex_depth == 24);  // long binary expansions, as in the paper
@@ -43,7 +43,7 @@ TEST_CASE("section 8: the wrench, 40 vertices, no two-edge case", "[experiments]
   CHECK(s.theta_vertices == 0);
 }
 
-TEST_CASE("section 8: the hammer and sickle, 35 vertices, one two-edge case at the hammer's upper tip",
+TEST_CASE("experiments, section 8: the hammer and sickle, 35 vertices, one two-edge case at the hammer's upper tip",
           "[experiments][section8]") {
   const nonobtuse::Raw_domain raw = nonobtuse::read_domain_file(data("hammer_sickle"));
   const Polygonal_domain_2<> d(raw);
@@ -63,7 +63,7 @@ TEST_CASE("section 8: the hammer and sickle, 35 vertices, one two-edge case at t
   CHECK(s.acute == s.acute_straddling + 1);
 }
 
-TEST_CASE("section 8: the almost-unit square, 4 vertices of 24 binary digits, exact right angles",
+TEST_CASE("experiments, section 8: the almost-unit square, 4 vertices of 24 binary digits, exact right angles",
           "[experiments][section8]") {
   const Polygonal_domain_2<> d(nonobtuse::read_domain_file(data("almost_square")));
   CHECK(d.number_of_vertices() == 4);
@@ -75,7 +75,7 @@ TEST_CASE("section 8: the almost-unit square, 4 vertices of 24 binary digits, ex
   CHECK(m.quadtree().statistics().max_depth == 24);
 }
 
-TEST_CASE("section 8: the arch reaches its base level at depth 5", "[experiments][section8]") {
+TEST_CASE("experiments, section 8: the arch reaches its base level at depth 5", "[experiments][section8]") {
   const Polygonal_domain_2<> d(nonobtuse::read_domain_file(data("arch")));
   CHECK(d.grid().vertex_depth == 5);
   const Quadtree_mesher_2 m(d);
@@ -84,7 +84,7 @@ TEST_CASE("section 8: the arch reaches its base level at depth 5", "[experiments
   CHECK(m.quadtree().statistics().edge_splits == 0);  // only the vertex condition and balance deepen it
 }
 
-TEST_CASE("section 8: vertices grow with the precision (small sweep)", "[experiments][section8]") {
+TEST_CASE("experiments, section 8: vertices grow with the precision (small sweep)", "[experiments][section8]") {
   // Figures 31-33 in miniature: every snapped domain meshes and checks, the
   // quadtree is exactly as deep as the digits, and each digit adds vertices.
   for (const char* name : {"wrench", "almost_square"}) {
@@ -107,7 +107,7 @@ TEST_CASE("section 8: vertices grow with the precision (small sweep)", "[experim
   CHECK(precision_row(arch, 5).vertices == precision_row(arch, 12).vertices);
 }
 
-TEST_CASE("section 7: the exact floor(log2(sqrt(q) / sqrt 2)) of Lemmas 4 and 5", "[experiments][section7]") {
+TEST_CASE("experiments, section 7: the exact floor(log2(sqrt(q) / sqrt 2)) of Lemmas 4 and 5", "[experiments][section7]") {
   CHECK(floor_log2_of_root_over_sqrt2(Rational(2)) == 0);        // sqrt(2)/sqrt(2) = 1
   CHECK(floor_log2_of_root_over_sqrt2(Rational(8)) == 1);        // 2
   CHECK(floor_log2_of_root_over_sqrt2(Rational(1, 2)) == -1);    // 1/2
@@ -116,7 +116,7 @@ TEST_CASE("section 7: the exact floor(log2(sqrt(q) / sqrt 2)) of Lemmas 4 and 5"
   CHECK(floor_log2_of_root_over_sqrt2(Rational(1, 7)) == -2);    // 0.267
 }
 
-TEST_CASE("section 7: the four domains stay within Lemmas 4 and 5", "[experiments][section7]") {
+TEST_CASE("experiments, section 7: the four domains stay within Lemmas 4 and 5", "[experiments][section7]") {
   for (const char* name : {"wrench", "hammer_sickle", "almost_square", "arch"}) {
     INFO(name);
     const Polygonal_domain_2<> d(nonobtuse::read_domain_file(data(name)));
@@ -127,7 +127,7 @@ TEST_CASE("section 7: the four domains stay within Lemmas 4 and 5", "[experiment
   }
 }
 
-TEST_CASE("section 7 finding: Lemma 5 as stated is broken by a wide cone (d > 0)", "[experiments][section7]") {
+TEST_CASE("experiments, section 7 finding: Lemma 5 as stated is broken by a wide cone (d > 0)", "[experiments][section7]") {
   // The Sandia fork has two acute corners of 87.24 degrees inside one
   // quadrant: two-edge cases with cone width d' = 20.7 at distance 1, so
   // d = floor(log2(d' / sqrt 2)) = 3 and Lemma 5 as stated allows quads no
