@@ -177,9 +177,11 @@ int run_precision(const std::string& data, const std::string& out, int bmax) {
       std::cerr << "  " << name << " b=" << b << ": " << (rows.back().valid ? std::to_string(rows.back().vertices) : "invalid")
                 << " (" << long(rows.back().ms) << " ms)\n";
     }
-    // The claim is about the growth: fit from the first b at which the
-    // domain survives snapping with its input vertex count (below it, snapping
-    // merges or crosses vertices and the domain is another one).
+    // The claim is about growth with the digits, on one domain: fit over the
+    // b from which every snapped domain is valid (below, snapping merges or
+    // crosses vertices) and whose vertices really use b digits (the arch has
+    // 5 and stops there; the square snapped to 5 digits or fewer is the unit
+    // square, two triangles, the paper's footnote 4).
     std::vector<double> xs, ys, ds;
     Series verts{"vertices", "#1f77b4", {}, {}, true};
     for (const auto& r : rows)
@@ -187,24 +189,27 @@ int run_precision(const std::string& data, const std::string& out, int bmax) {
     int from = bmax + 1;
     for (int k = int(rows.size()) - 1; k >= 0 && rows[std::size_t(k)].valid; --k) from = rows[std::size_t(k)].b;
     for (const auto& r : rows)
-      if (r.valid && r.b >= from) xs.push_back(r.b), ys.push_back(double(r.vertices)), ds.push_back(r.max_depth);
+      if (r.valid && r.b >= from && r.vertex_depth == r.b)
+        xs.push_back(r.b), ys.push_back(double(r.vertices)), ds.push_back(r.max_depth);
+    if (!xs.empty()) from = int(xs.front());
+    const int to = xs.empty() ? bmax : int(xs.back());
     const Linear_fit fit = linear_fit(xs, ys);
     const Linear_fit dfit = linear_fit(ds, ys);
-    Series line{"least squares, b >= " + std::to_string(from), "#d62728", {}, {}, false};
+    Series line{"least squares over the fitted b", "#d62728", {}, {}, false};
     if (!xs.empty())
       line.x = {xs.front(), xs.back()}, line.y = {fit.intercept + fit.slope * xs.front(), fit.intercept + fit.slope * xs.back()};
     std::ofstream(out + "/precision_" + name + ".svg")
         << plot(std::string("Vertices against precision: ") + name, "binary digits of input precision b",
                 "mesh vertices (input included)", {verts, line});
     std::cout << "\n### " << name << "\n\n![vertices against precision, " << name << "](experiments/precision_" << name
-              << ".svg)\n\n| b | vertices | triangles | leaves | max depth | two-edge leaves | check |\n|---|---|---|---|---|---|---|\n";
+              << ".svg)\n\n| b | vertices | triangles | leaves | max depth | digits used | two-edge leaves | check |\n|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : rows) {
       if (!r.valid) {
-        std::cout << "| " << r.b << " | snapped domain invalid: " << short_error(r.why) << " | | | | | |\n";
+        std::cout << "| " << r.b << " | snapped domain invalid: " << short_error(r.why) << " | | | | | | |\n";
         continue;
       }
       std::cout << "| " << r.b << " | " << r.vertices << " | " << r.triangles << " | " << r.leaves << " | "
-                << r.max_depth << " | " << r.two_edge_leaves << " | " << (r.checked ? "ok" : "FAILED") << " |\n";
+                << r.max_depth << " | " << r.vertex_depth << " | " << r.two_edge_leaves << " | " << (r.checked ? "ok" : "FAILED") << " |\n";
     }
     // Increments per digit: linear growth means they stay flat.
     std::vector<double> inc;
@@ -217,7 +222,7 @@ int run_precision(const std::string& data, const std::string& out, int bmax) {
       if (h) inc_first /= double(h);
       inc_last /= double(inc.size() - h);
     }
-    std::cout << "\nFit over b = " << from << ".." << bmax << " (" << fit.n << " points): vertices = "
+    std::cout << "\nFit over b = " << from << ".." << to << " (" << fit.n << " points): vertices = "
               << fx(fit.intercept, 1) << " + " << fx(fit.slope, 1) << " b, R^2 = " << fx(fit.r2, 4)
               << ", largest residual " << fx(100 * fit.max_residual_share, 1) << "% of the largest count; against the quadtree depth: slope "
               << fx(dfit.slope, 1) << ", R^2 = " << fx(dfit.r2, 4) << ". Vertices added per extra digit: "
@@ -337,7 +342,9 @@ int run_size(const std::string& shared) {
   struct Totals {
     std::size_t n = 0, points = 0, best = 0, ours = 0, mesh2 = 0, delaunay = 0, delaunay_obtuse_meshes = 0;
     std::size_t vs = 0, es = 0, bs = 0, te = 0;
-    std::map<std::string, std::size_t> variant;  // root / precision variants: Steiner points
+    // Root / precision variants over the instances where the variant meshes:
+    // its Steiner points, ours as given on the same instances, their input points.
+    std::map<std::string, std::array<std::size_t, 3>> variant;
     std::map<std::string, std::size_t> variant_failed;
     double ratio_sum = 0;
   };
@@ -387,8 +394,12 @@ int run_size(const std::string& shared) {
       } else {
         v = mesh_ours(raw, prec);
       }
-      if (v.ok) t.variant[label] += v.vertices - n;
-      else ++t.variant_failed[label];
+      if (v.ok) {
+        auto& e = t.variant[label];
+        e[0] += v.vertices - n, e[1] += ours, e[2] += n;
+      } else {
+        ++t.variant_failed[label];
+      }
     }
     std::cerr << "  size " << name << ": ours " << ours << ", best " << bk.steiner << "\n";
   }
@@ -408,9 +419,10 @@ int run_size(const std::string& shared) {
   for (const auto& [cls, t] : by_class)
     std::cout << "| " << cls << " | " << t.vs << " | " << t.es << " | " << t.bs << " | " << t.te << " | "
               << pct(t.bs, t.vs + t.es + t.bs) << "% |\n";
-  std::cout << "\nRoot square and precision (Steiner points per input point; failed = the snapped domain is invalid "
-               "or does not mesh):\n\n| class | as given | ";
-  for (const auto& v : variants) std::cout << v.first << " | ";
+  std::cout << "\nRoot square and precision: Steiner points per input point, each variant beside ours as given on "
+               "the instances where the variant meshes (a snapped domain can be invalid: vertices merged or edges "
+               "crossing).\n\n| class | as given | ";
+  for (const auto& v : variants) std::cout << v.first << " (as given on the same; failed) | ";
   std::cout << "\n|---|---|";
   for (std::size_t i = 0; i < variants.size(); ++i) std::cout << "---|";
   std::cout << "\n";
@@ -419,8 +431,10 @@ int run_size(const std::string& shared) {
     for (const auto& v : variants) {
       const auto it = t.variant.find(v.first);
       const std::size_t failed = t.variant_failed.count(v.first) ? t.variant_failed.at(v.first) : 0;
-      std::cout << (it == t.variant.end() ? std::string("-") : fx(double(it->second) / double(t.points), 1))
-                << (failed ? " (" + std::to_string(failed) + " failed; per point of all)" : "") << " | ";
+      if (it == t.variant.end()) std::cout << "- (" << failed << " failed) | ";
+      else
+        std::cout << fx(double(it->second[0]) / double(it->second[2]), 1) << " ("
+                  << fx(double(it->second[1]) / double(it->second[2]), 1) << "; " << failed << ") | ";
     }
     std::cout << "\n";
   }

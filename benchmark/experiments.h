@@ -104,10 +104,22 @@ inline double point_segment2_d(double px, double py, double ax, double ay, doubl
   return cx * cx + cy * cy;
 }
 
+/// The longest binary expansion of a vertex relative to the root square:
+/// the digits its coordinates really use. (Grid_domain::vertex_depth is the
+/// precision itself for a snapped domain, an upper bound.)
+inline int digits_used(const Grid_domain& g) {
+  int out = 0;
+  for (const auto& r : g.rings)
+    for (const Grid_point& p : r.points)
+      for (std::int64_t c : {p.x, p.y})
+        if (c != 0) out = std::max(out, nonobtuse::grid_bits - __builtin_ctzll(static_cast<unsigned long long>(c)));
+  return out;
+}
+
 // ---------------------------------------------------------------- section 7
 
 struct Section7_bounds {
-  int b = 0;                      ///< longest binary expansion of a vertex (the domain's vertex depth)
+  int b = 0;                      ///< longest binary expansion of a vertex (digits_used)
   Rational feature2;              ///< f'^2 (Definition 10), root side = 1
   double feature = 0;             ///< f', for printing
   std::string feature_what;       ///< "vertices" or "edges"
@@ -236,7 +248,7 @@ inline void angles_and_cones(const Grid_domain& g, Section7_bounds& out) {
 
 inline Section7_bounds section7_bounds(const Grid_domain& g) {
   Section7_bounds out;
-  out.b = g.vertex_depth;
+  out.b = digits_used(g);
   smallest_feature(g, out);
   angles_and_cones(g, out);
   out.lemma4_level = std::max<long>(out.b, -out.f);
@@ -254,6 +266,7 @@ struct Precision_row {
   std::string why;  ///< when not valid: the domain error (snapping merged or crossed something)
   std::size_t vertices = 0, triangles = 0, leaves = 0, two_edge_leaves = 0;
   int max_depth = 0;
+  int vertex_depth = 0;  ///< digits the snapped vertices really use (<= b)
   bool checked = false;  ///< check_mesh passed
   double ms = 0;
 };
@@ -275,6 +288,7 @@ inline Precision_row precision_row(const nonobtuse::Raw_domain& raw, int b) {
     row.leaves = mesher.quadtree().statistics().leaves;
     row.two_edge_leaves = mesher.quadtree().statistics().two_edge;
     row.max_depth = mesher.quadtree().statistics().max_depth;
+    row.vertex_depth = digits_used(domain.grid());
     row.checked = nonobtuse::check_mesh(mesher.mesh(), mesher.rings()).ok;
   } catch (const nonobtuse::Error& e) {
     row.why = e.what();
