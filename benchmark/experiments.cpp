@@ -144,7 +144,7 @@ int run_section8(const std::string& data, const std::string& out) {
   // Pictures like figures 28-30 and 34: the paper's own would be unreadable
   // at 24 digits (27k triangles), so the three 24-digit domains are drawn
   // snapped to 8 digits and the arch as it is (5 digits).
-  std::cout << "\nPictures (in `doc/experiments/`):";
+  std::cout << "\nThe meshes (figures 28-30 and 34), drawn at 8 digits (the arch at its 5):";
   for (const char* name : section8_names) {
     const Raw_domain raw = nonobtuse::read_domain_file(data + "/" + name + ".poly");
     Domain_options o;
@@ -157,7 +157,7 @@ int run_section8(const std::string& data, const std::string& out) {
         nonobtuse::write_svg(os, mesher.mesh(), mesher.rings(), 600);
         return os.str();
       }();
-      std::cout << " [" << name << "](experiments/" << name << ".svg)" << (o.precision ? " (b = 8)" : " (b = 5)");
+      std::cout << "\n\n![" << name << (o.precision ? ", b = 8" : ", b = 5") << "](experiments/" << name << ".svg)";
     } catch (const nonobtuse::Error& e) {
       std::cout << " " << name << ": " << short_error(e.what());
     }
