@@ -8,6 +8,7 @@
 //   experiments bounds    DATA_DIR SHARED_DIR [--slow]   section 7 per domain
 //   experiments size      SHARED_DIR             CG:SHOP 2025: Steiner points, splits, root, precision
 //   experiments shape     SHARED_DIR [--slow]    angle distributions, ours against Mesh_2
+//   experiments chords    SHARED_DIR [--slow]    where the chord sits in leaves with small angles
 //
 // Ours is always meshed with verification on and re-checked by check_mesh.
 #include "compare_with_cgal.h"
@@ -570,9 +571,75 @@ int run_shape(const std::string& shared, bool slow) {
   return 0;
 }
 
+// ---------------------------------------------------------------- chords
+
+/// Where the chord sits in the leaves whose triangles have small angles:
+/// every one-edge leaf is triangulated again (leaf_dispatch.h, the mesher's
+/// own cases) and its in-domain share of the quad (exact area ratio) is
+/// binned, for its triangles below 1 and 5 degrees and for all its triangles.
+int run_chords(const std::string& shared, bool slow) {
+  static const double edges[] = {1.0 / 16, 1.0 / 4, 3.0 / 4, 15.0 / 16};
+  static const char* labels[] = {"< 1/16", "1/16 - 1/4", "1/4 - 3/4", "3/4 - 15/16", ">= 15/16"};
+  std::array<std::array<std::size_t, 5>, 3> bins{};  // all, below 5, below 1
+  std::map<std::string, std::array<std::size_t, 3>> by_kind;  // leaf kind -> all, below 5, below 1
+  for (const auto& d : nonobtuse::test::shared_polygon_domains()) {
+    if (d.slow && !slow) continue;
+    const Polygonal_domain_2<> domain(nonobtuse::read_domain_file(shared + "/domains/" + d.file),
+                                      nonobtuse::test::options_for(d));
+    const Quadtree_mesher_2 mesher(domain);
+    const Quadtree_2& qt = mesher.quadtree();
+    for (std::int32_t n : qt.leaves()) {
+      const nonobtuse::Quad_node& q = qt.node(n);
+      if (!q.in_domain()) continue;
+      const char* kind = q.cls == nonobtuse::Quad_class::interior ? "interior"
+                         : q.kind == nonobtuse::Boundary_kind::one_edge ? "one edge"
+                         : q.kind == nonobtuse::Boundary_kind::two_edge_case ? "two-edge case"
+                                                                            : "two separate edges";
+      if (q.cls == nonobtuse::Quad_class::interior) continue;  // interior patterns: no angle below 45 degrees
+      const auto lt = nonobtuse::internal::cases::triangulate_leaf(qt, n, false);
+      const double side = double(q.cell.size());
+      Rational area = 0;
+      for (const auto& t : lt.triangles) {
+        const auto &A = t.v[0], &B = t.v[1], &C = t.v[2];
+        area += ((B.x - A.x) * (C.y - A.y) - (B.y - A.y) * (C.x - A.x)) / 2;
+      }
+      const double share = Rational(area / (Rational(q.cell.size()) * Rational(q.cell.size()))).get_d();
+      int bin = 0;
+      while (bin < 4 && share >= edges[bin]) ++bin;
+      for (const auto& t : lt.triangles) {
+        double lo = 180;
+        for (std::size_t i = 0; i < 3; ++i) {
+          const auto &o = t.v[i], &p = t.v[(i + 1) % 3], &r = t.v[(i + 2) % 3];
+          const double ux = Rational(p.x - o.x).get_d() / side, uy = Rational(p.y - o.y).get_d() / side;
+          const double vx = Rational(r.x - o.x).get_d() / side, vy = Rational(r.y - o.y).get_d() / side;
+          lo = std::min(lo, std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / M_PI);
+        }
+        auto& k = by_kind[kind];
+        ++k[0], k[1] += lo < 5, k[2] += lo < 1;
+        if (q.kind != nonobtuse::Boundary_kind::one_edge) continue;
+        ++bins[0][std::size_t(bin)];
+        if (lo < 5) ++bins[1][std::size_t(bin)];
+        if (lo < 1) ++bins[2][std::size_t(bin)];
+      }
+    }
+    std::cerr << "  chords " << cwc::base_name(d.file) << "\n";
+  }
+  std::cout << "| leaf kind | triangles | below 5 deg | below 1 deg |\n|---|---|---|---|\n";
+  for (const auto& [k, v] : by_kind) std::cout << "| " << k << " | " << v[0] << " | " << v[1] << " | " << v[2] << " |\n";
+  std::cout << "\nOne-edge leaves by the share of the quad that is in the domain (the chord's position):\n\n"
+               "| in-domain share of the quad | all triangles | below 5 deg | below 1 deg |\n|---|---|---|---|\n";
+  std::size_t tot[3] = {0, 0, 0};
+  for (int r = 0; r < 3; ++r)
+    for (std::size_t b = 0; b < 5; ++b) tot[r] += bins[std::size_t(r)][b];
+  for (std::size_t b = 0; b < 5; ++b)
+    std::cout << "| " << labels[b] << " | " << pct(bins[0][b], tot[0]) << "% | " << pct(bins[1][b], tot[1]) << "% | "
+              << pct(bins[2][b], tot[2]) << "% |\n";
+  return 0;
+}
+
 int usage() {
   std::cerr << "usage: experiments section8 DATA OUT | precision DATA OUT [BMAX] | bounds DATA SHARED [--slow] | "
-               "size SHARED | shape SHARED [--slow]\n";
+               "size SHARED | shape SHARED [--slow] | chords SHARED [--slow]\n";
   return 2;
 }
 
@@ -588,6 +655,7 @@ int main(int argc, char** argv) {
     if (what == "bounds" && argc >= 4) return run_bounds(argv[2], argv[3], slow);
     if (what == "size") return run_size(argv[2]);
     if (what == "shape") return run_shape(argv[2], slow);
+    if (what == "chords") return run_chords(argv[2], slow);
   } catch (const std::exception& e) {
     std::cerr << "experiments: " << e.what() << "\n";
     return 1;

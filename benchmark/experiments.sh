@@ -6,7 +6,7 @@
 #   benchmark/experiments.sh [--slow]
 #
 # Builds the `experiments` target (benchmark/experiments.cpp) into build/ if
-# needed, then runs its five parts; about 5 minutes on one core, most of it
+# needed, then runs its six parts; about 5 minutes on one core, most of it
 # the Mesh_2 size bisection of the shape part. --slow adds ne50_afroeurasia and
 # p2t_debug2 to the bounds and shape parts (p2t_debug2 needs about 8 GB).
 # The four section-8 domains are files (examples/data/*.poly); their
@@ -30,6 +30,7 @@ say "precision";  "$exe" precision "$data" "$pics" 24 >"$tmp/precision.md" 2>/de
 say "bounds";     "$exe" bounds "$data" "$shared" $slow >"$tmp/bounds.md" 2>/dev/null
 say "size";       "$exe" size "$shared" >"$tmp/size.md" 2>/dev/null
 say "shape";      "$exe" shape "$shared" $slow >"$tmp/shape.md" 2>/dev/null
+say "chords";     "$exe" chords "$shared" $slow >"$tmp/chords.md" 2>/dev/null
 
 out=$here/doc/experiments.md
 {
@@ -244,19 +245,40 @@ triangles `(L, c1, c4), (L, c4, R)` (`doc/cases_opposite.md`); when the chord
 runs close and nearly parallel to that side, both are slivers. Next come
 BL-0, BB-1.3, BA-1.1 and BA-0 (5-10% each): a chord close to a corner
 (BL-0: the fan from `b` in the lower-left quarter) or nearly parallel to a
-side at a small distance. The fix belongs to the case library (split thin
-strips with points on the chord, which the non-obtuse constructions allow),
-not to the quadtree.
+side at a small distance.
+EOF
+cat <<'EOF'
+
+Which leaves and which positions of the chord: every in-domain boundary leaf
+of the same meshes triangulated again by the mesher's own cases
+(`internal/cases/leaf_dispatch.h`; the counts match the table above), its
+triangles by leaf kind, and the one-edge leaves binned by the share of the
+quad that lies in the domain (exact area ratio): a small share means the
+chord cuts a thin piece off a corner or a side and the domain is that piece;
+a share near 1 means the chord clips a thin piece of exterior.
+
+EOF
+cat "$tmp/chords.md"
+cat <<'EOF'
+
+Almost all small angles are in one-edge leaves. Leaves whose in-domain part
+is under 1/16 of the quad hold 5% of the one-edge leaves' triangles but
+about a third of those below 1 degree; leaves that keep 15/16 or more hold
+about a fifth of them: the chord passing close to a corner or close and
+nearly parallel to a side, on either side of it. The fix belongs to the case
+library (split thin strips with points on the chord, which the non-obtuse
+constructions allow), not to the quadtree.
 
 ## What is not here
 
 * The two largest shared domains (ne50_afroeurasia, p2t_debug2) are left out
-  of the bounds and shape parts by default (`--slow` adds them; p2t_debug2's
+  of the bounds, shape and chord parts by default (`--slow` adds them; p2t_debug2's
   quadtree alone has 10.4 million leaves).
 * The paper's figures are lost, so the plots cannot be compared with its
   numbers; only the shape of the claim (linear in depth) is tested.
-* Small angles are attributed to leaf cases; a finer statistic (the chord's
-  distance to the side it runs along) is not computed.
+* Small angles are attributed to leaf cases and to the in-domain share of
+  their quad; a finer statistic (the chord's distance to the side it runs
+  along, its slope) is not computed.
 EOF
 } >"$out"
 say "wrote $out and $(ls "$pics" | wc -l) pictures in $pics"
