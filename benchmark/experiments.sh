@@ -160,8 +160,9 @@ cat <<'EOF'
 **Every domain is within Lemma 4 and, with `d` capped at 0, within Lemma 5.**
 On most domains the deepest leaf is exactly `b`: the vertex condition
 decides, and `f` is far from binding. The edge condition goes deeper than `b`
-only next to acute angles (cgal_lettre_A_2, trianglenet_superior,
-earcut_eberly6, p2t_bird, cgshop_simple_polygon_250: one to three levels),
+only on domains with two-edge candidates (cgal_lettre_A_2,
+trianglenet_superior, earcut_eberly6, p2t_bird, cgshop_simple_polygon_250:
+one to three levels),
 always inside Lemma 5's allowance (exactly at it on trianglenet_superior:
 deepest leaf 18, allowed 18).
 
