@@ -17,3 +17,10 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/adapt_bounds.cpp)
   nonobtuse_executable(bench-adapt-bounds adapt_bounds.cpp)
 endif()
+# The paper's experiments and bounds, size and shape comparisons (issue 12):
+# benchmark/experiments.sh runs it and writes doc/experiments.md.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/experiments.cpp)
+  nonobtuse_executable(experiments experiments.cpp)
+  get_filename_component(_shared "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
+  target_compile_definitions(experiments PRIVATE NONOBTUSE_SHARED_DIR="${_shared}")
+endif()
