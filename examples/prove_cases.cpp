@@ -1,0 +1,181 @@
+// prove-cases: proves the leaf cases over their whole parameter regions
+// (doc/proofs.md), or re-checks stored certificates.
+//
+//   prove-cases [--family SUBSTRING] [--text] [--out DIR]
+//   prove-cases --check DIR
+//
+// One line per case: name, proved / refuted / open, number of certificate
+// boxes, and for a refutation the exact counterexample (confirmed by the
+// concrete mpq code and its exact checker). --text adds the paper's literal
+// constructions (text variants), which do not count for the exit code. Exit
+// 0 only if every case the dispatcher can select is proved (resp. every
+// certificate re-checks).
+#include <nonobtuse/internal/proof/families.h>
+#include <nonobtuse/internal/proof/text_variants.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+using namespace nonobtuse::internal::proof;
+
+namespace {
+
+std::string file_name(const std::string& fam) {
+  std::string s;
+  for (char c : fam) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') ? c : '_';
+  return s + ".cert";
+}
+
+struct Summary {
+  long boxes = 0, undecided = 0;
+  bool refuted = false, open = false, text = false;
+  std::string detail;
+};
+
+void usage() {
+  std::cerr << "usage: prove-cases [--family SUBSTRING] [--text] [--out DIR]\n"
+               "       prove-cases --check DIR [--family SUBSTRING]\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string out_dir, check_dir, filter;
+  bool text = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--out" && i + 1 < argc) out_dir = argv[++i];
+    else if (a == "--check" && i + 1 < argc) check_dir = argv[++i];
+    else if (a == "--family" && i + 1 < argc) filter = argv[++i];
+    else if (a == "--text") text = true;
+    else {
+      usage();
+      return 2;
+    }
+  }
+  std::vector<Checked_family> fams = dispatcher_families();
+  if (text || !check_dir.empty())
+    for (auto& f : text_variant_families()) fams.push_back(f);
+  const auto t0 = std::chrono::steady_clock::now();
+  bool ok = true;
+
+  if (!check_dir.empty()) {
+    long boxes = 0, files = 0;
+    for (const Checked_family& cf : fams) {
+      if (!filter.empty() && cf.fam.name.find(filter) == std::string::npos) continue;
+      std::ifstream in(check_dir + "/" + file_name(cf.fam.name));
+      if (!in) {
+        if (cf.text_variant) continue;  // text variants are optional
+        std::cout << cf.fam.name << ": no certificate\n";
+        ok = false;
+        continue;
+      }
+      std::vector<std::string> lines;
+      std::set<std::string> refuted;
+      std::string line;
+      bool fail = false;
+      while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        if (line.rfind("refuted ", 0) == 0) {
+          // refuted <case> at <x0> <x1> ...: re-confirm with the concrete code
+          std::istringstream is(line.substr(8));
+          std::string name, at;
+          is >> name >> at;
+          std::vector<Q> x(Poly::max_vars, Q(0));
+          for (std::size_t i = 0; i < cf.fam.params.size(); ++i) {
+            std::string v;
+            is >> v;
+            x[i] = Q(v);
+            x[i].canonicalize();
+          }
+          const std::string why = cf.confirm(x);
+          if (why.empty()) {
+            std::cout << cf.fam.name << ": stored counterexample of " << name << " passes the concrete code\n";
+            fail = true;
+          }
+          if (!cf.text_variant) fail = true;  // a dispatcher case must not be refuted
+          refuted.insert(name);
+          continue;
+        }
+        lines.push_back(line);
+      }
+      const std::string why = check_family(cf.fam, lines, refuted);
+      if (!why.empty()) {
+        std::cout << cf.fam.name << ": " << why << "\n";
+        fail = true;
+      }
+      if (fail && !cf.text_variant) ok = false;
+      if (fail && cf.text_variant) ok = false;
+      boxes += long(lines.size());
+      ++files;
+    }
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cout << (ok ? "certificates re-checked: " : "certificate check FAILED: ") << files << " families, " << boxes
+              << " boxes, " << s << " s\n";
+    return ok ? 0 : 1;
+  }
+
+  std::map<std::string, Summary> cases;
+  std::vector<std::string> order;
+  Search_limits lim;
+  for (const Checked_family& cf : fams) {
+    if (!filter.empty() && cf.fam.name.find(filter) == std::string::npos) continue;
+    const Family_result r = prove_family(cf.fam, lim);
+    std::ofstream cert;
+    if (!out_dir.empty()) {
+      cert.open(out_dir + "/" + file_name(cf.fam.name));
+      cert << "# prove-cases certificate: " << cf.fam.name << "\n# box: level index... | per path case:codes\n";
+    }
+    for (const auto& [name, rec] : r.cases) {
+      if (!cases.count(name)) order.push_back(name);
+      Summary& s = cases[name];
+      s.text = cf.text_variant;
+      s.boxes += rec.boxes;
+      s.undecided += rec.undecided;
+      if (!rec.unsupported.empty() || !rec.error.empty()) {
+        s.open = true;
+        if (s.detail.empty())
+          s.detail = cf.fam.name + ": " + (rec.error.empty() ? "not followed symbolically: " + rec.unsupported
+                                                             : "throws: " + rec.error);
+      }
+      if (rec.undecided) {
+        s.open = true;
+        if (s.detail.empty()) s.detail = cf.fam.name + ": " + std::to_string(rec.undecided) + " undecided boxes";
+      }
+      if (rec.refuted && !s.refuted) {
+        s.refuted = true;
+        const std::string concrete = cf.confirm(rec.counterexample);
+        s.detail = cf.fam.name + " at " + point_string(cf.fam, rec.counterexample) + ": " + rec.why +
+                   (concrete.empty() ? " [NOT confirmed by the concrete code]" : " [concrete code: " + concrete + "]");
+        if (cert) {
+          cert << "refuted " << name << " at";
+          for (std::size_t i = 0; i < cf.fam.params.size(); ++i) cert << ' ' << rec.counterexample[i].get_str();
+          cert << "\n";
+        }
+      }
+    }
+    if (cert)
+      for (const auto& l : r.certificate) cert << l << "\n";
+    std::cerr << cf.fam.name << ": " << r.boxes << " boxes" << (r.complete ? "" : " (incomplete)") << "\n";
+  }
+  std::cout << "case | verdict | boxes | counterexample or gap\n";
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1 && text) std::cout << "-- text variants (the paper's literal constructions) --\n";
+    for (const auto& name : order) {
+      const Summary& s = cases[name];
+      if (s.text != (pass == 1)) continue;
+      const char* v = s.refuted ? "refuted" : (s.open ? "open" : "proved");
+      std::cout << name << " | " << v << " | " << s.boxes << " | " << s.detail << "\n";
+      if (!s.text && (s.refuted || s.open)) ok = false;
+    }
+  }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << (ok ? "every selectable case proved" : "NOT every selectable case proved") << " (" << s << " s)\n";
+  return ok ? 0 : 1;
+}

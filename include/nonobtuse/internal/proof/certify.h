@@ -1,0 +1,198 @@
+// Certifying one sign condition of one path on one box (doc/proofs.md).
+//
+// A condition is "f > 0" (a triangle's orientation, a divisor that must not
+// vanish: "f != 0") or "f >= 0" (the dot product at a vertex: not obtuse), f
+// a rational function of the parameters. It holds on the path's part of the
+// box if the possible signs of f there are all wanted. The possible signs come
+// from, in this order:
+//  'B' the Bernstein bounds on the box, with zero faces that the path's
+//      constraints exclude removed (bernstein.h, symbolic.h);
+//  'D' factoring out a path constraint: if the constraint polynomial g divides
+//      f = g q, the signs of f are products of g's recorded signs and q's
+//      possible signs (this decides conditions that are zero exactly on a
+//      selector's boundary, e.g. a right angle on the threshold curve);
+//  'Z' f identically zero (a right angle by construction).
+// 'V' means the possible signs are all unwanted: violated wherever the path
+// is feasible; '?' undecided (the driver subdivides).
+#ifndef NONOBTUSE_INTERNAL_PROOF_CERTIFY_H
+#define NONOBTUSE_INTERNAL_PROOF_CERTIFY_H
+
+#include <nonobtuse/internal/proof/symbolic.h>
+
+#include <vector>
+
+namespace nonobtuse {
+namespace internal {
+namespace proof {
+
+inline int mask_product(int a, int b) {
+  int r = 0;
+  for (int s = -1; s <= 1; ++s)
+    for (int t = -1; t <= 1; ++t)
+      if ((a & mask_of(s)) && (b & mask_of(t))) r |= mask_of(s * t);
+  return r;
+}
+
+/// Possible signs of p, using Bernstein bounds and factors that are path constraints.
+inline int possible_signs_factored(const Poly& p, const Box& box, const std::vector<Constraint>& cs, int depth,
+                                   bool* used_factor) {
+  int m = possible_signs(p, box, cs);
+  if (depth == 0 || m == POS || m == NEG || m == ZERO || m == 0) return m;
+  for (const Constraint& c : cs) {
+    if (c.key.is_constant()) continue;
+    auto q = p.divided_by(c.key);
+    if (!q) continue;
+    bool dummy = false;
+    const int mq = possible_signs_factored(*q, box, cs, depth - 1, &dummy);
+    const int mm = m & mask_product(c.mask, mq);
+    if (mm != m) {
+      m = mm;
+      if (used_factor) *used_factor = true;
+    }
+    if (m == POS || m == NEG || m == ZERO) break;
+  }
+  return m;
+}
+
+/// p with the parameters of degenerate box dimensions (lo == hi) replaced by their value.
+inline Poly substitute_fixed(const Poly& p, const Box& box) {
+  bool any = false;
+  for (std::size_t i = 0; i < box.dim(); ++i) any |= box.lo[i] == box.hi[i] && p.degree(int(i)) > 0;
+  if (!any) return p;
+  Poly r;
+  for (const auto& t : p.terms()) {
+    Q c = t.c;
+    Poly m(Q(1));
+    for (int i = 0; i < Poly::max_vars; ++i) {
+      const bool fixed = std::size_t(i) < box.dim() && box.lo[std::size_t(i)] == box.hi[std::size_t(i)];
+      for (int k = 0; k < t.e[std::size_t(i)]; ++k) {
+        if (fixed) c *= box.lo[std::size_t(i)];
+        else m = m * Poly::var(i);
+      }
+    }
+    r = r + c * m;
+  }
+  return r;
+}
+
+/// p with x_v replaced by the polynomial L.
+inline Poly compose(const Poly& p, int v, const Poly& L) {
+  if (p.degree(v) == 0) return p;
+  std::vector<Poly> pw{Poly(Q(1))};
+  Poly r;
+  for (const auto& t : p.terms()) {
+    const int k = t.e[std::size_t(v)];
+    while (int(pw.size()) <= k) pw.push_back(pw.back() * L);
+    Poly m(t.c);
+    for (int i = 0; i < Poly::max_vars; ++i)
+      if (i != v)
+        for (int j = 0; j < t.e[std::size_t(i)]; ++j) m = m * Poly::var(i);
+    r = r + m * pw[std::size_t(k)];
+  }
+  return r;
+}
+
+/// A path's box and constraints simplified for certification.
+struct Reduced_path {
+  Box box;
+  std::vector<Constraint> cs;
+  std::vector<std::pair<int, Poly>> subs;  ///< x_v := L, in order (linear equalities eliminated)
+  Poly reduce(const Poly& p) const {
+    Poly r = p;
+    for (const auto& [v, L] : subs) r = compose(r, v, L);
+    return substitute_fixed(r, box);
+  }
+};
+
+/// Simplifies a path: fixed parameters substituted; an equality linear in a
+/// parameter with a constant coefficient (x1 = x0, ...) eliminates that
+/// parameter (its box bounds become constraints); every constraint linear in
+/// a single parameter (x_i <= r, ...) shrinks that parameter's interval (the
+/// closed hull: strict constraints stay in the list, so their boundary is
+/// still excluded). Returns false if the path is empty on the box.
+inline bool simplify_path(Reduced_path& rp) {
+  Box& box = rp.box;
+  std::vector<Constraint>& cs = rp.cs;
+  for (int round = 0; round < 4; ++round) {
+    bool changed = false;
+    for (std::size_t ci = 0; ci < cs.size(); ++ci) {
+      Constraint& c = cs[ci];
+      c.key = rp.reduce(c.key).sign_key();
+      if (c.key.is_constant()) {
+        if (!(c.mask & mask_of(sgn(c.key.constant())))) return false;
+        continue;
+      }
+      int var = -1;
+      bool linear = true;
+      for (const auto& t : c.key.terms()) {
+        int deg = 0, v = -1;
+        for (int i = 0; i < Poly::max_vars; ++i)
+          if (t.e[std::size_t(i)]) deg += t.e[std::size_t(i)], v = i;
+        if (deg > 1 || (deg == 1 && var >= 0 && var != v)) linear = false;
+        if (deg == 1) var = v;
+      }
+      if (!linear && c.mask == ZERO) {
+        // x_v with a constant coefficient, x_v in no other term: eliminate it.
+        for (int v = 0; v < int(box.dim()); ++v) {
+          if (c.key.degree(v) != 1) continue;
+          Q a(0);
+          bool ok = true;
+          for (const auto& t : c.key.terms())
+            if (t.e[std::size_t(v)]) {
+              for (int i = 0; i < Poly::max_vars; ++i)
+                if (i != v && t.e[std::size_t(i)]) ok = false;
+              a = t.c;
+            }
+          if (!ok) continue;
+          const Poly L = Q(-1 / a) * (c.key - a * Poly::var(v));
+          const Q lo = box.lo[std::size_t(v)], hi = box.hi[std::size_t(v)];
+          rp.subs.push_back({v, L});
+          box.lo[std::size_t(v)] = box.hi[std::size_t(v)] = lo;  // no polynomial uses x_v any more
+          cs.push_back({(L - Poly(lo)).sign_key(), POS | ZERO});
+          cs.push_back({(Poly(hi) - L).sign_key(), POS | ZERO});
+          changed = true;
+          break;
+        }
+        continue;
+      }
+      if (!linear || var < 0) continue;
+      Q a(0), b(0);
+      for (const auto& t : c.key.terms()) (t.e[std::size_t(var)] ? a : b) = t.c;
+      const Q r = -b / a;  // a x + b has the sign of a (x - r)
+      const int m = a > 0 ? c.mask : (((c.mask & NEG) ? POS : 0) | (c.mask & ZERO) | ((c.mask & POS) ? NEG : 0));
+      Q& lo = box.lo[std::size_t(var)];
+      Q& hi = box.hi[std::size_t(var)];
+      if (!(m & POS) && hi > r) hi = r, changed = true;
+      if (!(m & NEG) && lo < r) lo = r, changed = true;
+      if (m == ZERO && (lo != r || hi != r)) lo = hi = r, changed = true;
+      if (lo > hi) return false;
+    }
+    if (!changed) break;
+  }
+  for (Constraint& c : cs) {
+    c.key = rp.reduce(c.key).sign_key();
+    if (c.key.is_constant() && !(c.mask & mask_of(sgn(c.key.constant())))) return false;
+  }
+  return true;
+}
+
+/// Verdict code of the condition "sign of f in want" (see the file comment).
+inline char certify(const Sym& f, int want, const Box& box0, const std::vector<Constraint>& cs0) {
+  Reduced_path rp{box0, cs0, {}};
+  if (!simplify_path(rp)) return 'B';  // empty path on this box: nothing to prove
+  const Box& box = rp.box;
+  const std::vector<Constraint>& cs = rp.cs;
+  const Poly p = rp.reduce(f.sign_poly());
+  if (p.is_zero()) return (want & ZERO) ? 'Z' : 'V';
+  bool factor = false;
+  const int m = possible_signs_factored(p, box, cs, 3, &factor);
+  if ((m & ~want) == 0) return factor ? 'D' : 'B';
+  if ((m & want) == 0) return 'V';
+  return '?';
+}
+
+}  // namespace proof
+}  // namespace internal
+}  // namespace nonobtuse
+
+#endif
