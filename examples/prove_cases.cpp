@@ -39,7 +39,7 @@ struct Summary {
 };
 
 void usage() {
-  std::cerr << "usage: prove-cases [--family SUBSTRING] [--text] [--out DIR]\n"
+  std::cerr << "usage: prove-cases [--family SUBSTRING] [--text] [--max-level N] [--out DIR]\n"
                "       prove-cases --check DIR [--family SUBSTRING]\n";
 }
 
@@ -48,12 +48,14 @@ void usage() {
 int main(int argc, char** argv) {
   std::string out_dir, check_dir, filter;
   bool text = false;
+  int max_level = 12;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--out" && i + 1 < argc) out_dir = argv[++i];
     else if (a == "--check" && i + 1 < argc) check_dir = argv[++i];
     else if (a == "--family" && i + 1 < argc) filter = argv[++i];
     else if (a == "--text") text = true;
+    else if (a == "--max-level" && i + 1 < argc) max_level = std::atoi(argv[++i]);
     else {
       usage();
       return 2;
@@ -124,6 +126,7 @@ int main(int argc, char** argv) {
   std::map<std::string, Summary> cases;
   std::vector<std::string> order;
   Search_limits lim;
+  lim.max_level = max_level;
   for (const Checked_family& cf : fams) {
     if (!filter.empty() && cf.fam.name.find(filter) == std::string::npos) continue;
     const Family_result r = prove_family(cf.fam, lim);
@@ -133,6 +136,7 @@ int main(int argc, char** argv) {
       cert << "# prove-cases certificate: " << cf.fam.name << "\n# box: level index... | per path case:codes\n";
     }
     for (const auto& [name, rec] : r.cases) {
+      if (!rec.boxes && !rec.undecided && !rec.refuted && rec.error.empty() && rec.unsupported.empty()) continue;
       if (!cases.count(name)) order.push_back(name);
       Summary& s = cases[name];
       s.text = cf.text_variant;

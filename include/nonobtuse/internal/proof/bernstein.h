@@ -61,6 +61,19 @@ inline const Q& binomial(int n, int k) {
   return t[std::size_t(n)][std::size_t(k)];
 }
 
+/// C(j, i) / C(d, i), the monomial-to-Bernstein factor, memoised.
+inline const Q& bernstein_factor(int d, int j, int i) {
+  static std::vector<std::vector<std::vector<Q>>> t;
+  while (int(t.size()) <= d) {
+    const int n = int(t.size());
+    std::vector<std::vector<Q>> m(std::size_t(n + 1));
+    for (int jj = 0; jj <= n; ++jj)
+      for (int ii = 0; ii <= jj; ++ii) m[std::size_t(jj)].push_back(binomial(jj, ii) / binomial(n, ii));
+    t.push_back(m);
+  }
+  return t[std::size_t(d)][std::size_t(j)][std::size_t(i)];
+}
+
 /// Tensor Bernstein coefficients (last parameter fastest).
 struct Bernstein {
   std::vector<int> deg;
@@ -107,7 +120,8 @@ inline Bernstein bernstein(const Poly& p, const Box& box) {
       }
       for (int j = d; j >= 0; --j) {
         Q s(0);
-        for (int i = 0; i <= j; ++i) s += binomial(j, i) / binomial(d, i) * c[std::size_t(i)];
+        for (int i = 0; i <= j; ++i)
+          if (c[std::size_t(i)] != 0) s += bernstein_factor(d, j, i) * c[std::size_t(i)];
         r.b[base + std::size_t(j) * stride] = s;
       }
     }

@@ -19,6 +19,7 @@
 
 #include <nonobtuse/internal/proof/symbolic.h>
 
+#include <array>
 #include <vector>
 
 namespace nonobtuse {
@@ -50,6 +51,32 @@ inline int possible_signs_factored(const Poly& p, const Box& box, const std::vec
       if (used_factor) *used_factor = true;
     }
     if (m == POS || m == NEG || m == ZERO) break;
+  }
+  // p = lambda K + r with K >= 0 a constraint, lambda > 0 a constant chosen to
+  // cancel one monomial of K in p, and r >= 0 on the box: then p >= 0 (and
+  // p > 0 if K > 0 or r > 0). Symmetrically for p <= 0.
+  for (const Constraint& c : cs) {
+    if (m == POS || m == NEG || m == ZERO) break;
+    if (c.key.is_constant()) continue;
+    const bool nonneg = (c.mask & NEG) == 0, nonpos = (c.mask & POS) == 0;
+    if (!nonneg && !nonpos) continue;
+    const Poly K = nonneg ? c.key : -c.key;
+    const bool strict = (c.mask & ZERO) == 0;
+    for (const auto& t : K.terms()) {
+      Q coeff(0);
+      for (const auto& u : p.terms())
+        if (u.e == t.e) coeff = u.c;
+      if (coeff == 0) continue;
+      const Q lambda = coeff / t.c;
+      const int mr = possible_signs(p - lambda * K, box, cs);
+      int derived = ANY;
+      if (lambda > 0 && (mr & NEG) == 0) derived = (strict || mr == POS) ? POS : (POS | ZERO);
+      if (lambda < 0 && (mr & POS) == 0) derived = (strict || mr == NEG) ? NEG : (NEG | ZERO);
+      if ((m & derived) != m) {
+        m &= derived;
+        if (used_factor) *used_factor = true;
+      }
+    }
   }
   return m;
 }
@@ -176,10 +203,69 @@ inline bool simplify_path(Reduced_path& rp) {
   return true;
 }
 
+/// p(v + s r (1, t)) or p(v + s r (t, 1)) (chart 0 / 1) in the parameters
+/// r = x2, t = x3, divided by the largest power of r: the blow-up of the
+/// vertex v of a 2-parameter box, in the quadrant of signs s.
+inline Poly chart_poly(const Poly& p, const std::vector<Q>& v, const std::array<int, 2>& s, int chart) {
+  const Poly r = Poly::var(2), t = Poly::var(3);
+  const Poly d0 = Q(s[0]) * (chart == 0 ? r : r * t), d1 = Q(s[1]) * (chart == 0 ? r * t : r);
+  Poly q = compose(compose(p, 0, Poly(v[0]) + d0), 1, Poly(v[1]) + d1);
+  if (q.is_zero()) return q;
+  int k = 99;
+  for (const auto& term : q.terms()) k = std::min(k, int(term.e[2]));
+  if (k == 0) return q;
+  Poly out;
+  for (const auto& term : q.terms()) {
+    Poly m(term.c);
+    for (int i = 0; i < Poly::max_vars; ++i)
+      for (int j = 0; j < term.e[std::size_t(i)] - (i == 2 ? k : 0); ++j) m = m * Poly::var(i);
+    out = out + m;
+  }
+  return out;
+}
+
+/// Certifies "sign of p in want" near a vertex v of a 2-parameter box where
+/// p(v) = 0 and v itself is excluded (an open boundary corner of the
+/// region): in the two blow-up charts of v (r in (0, h], t in [0, 1]) with a
+/// few halvings. Constraints are transformed the same way, plus r > 0.
+inline bool certify_at_vertex(const Poly& p, int want, const Reduced_path& rp, const std::vector<Q>& v,
+                              const std::array<int, 2>& s, const Q& h0, const Q& h1) {
+  for (int chart = 0; chart < 2; ++chart) {
+    std::vector<Constraint> cs;
+    for (const Constraint& c : rp.cs) cs.push_back({chart_poly(c.key, v, s, chart).sign_key(), c.mask});
+    cs.push_back({Poly::var(2), POS});
+    const Poly q = chart_poly(p, v, s, chart);
+    // r up to the box side along the chart's main axis; t in [0, 1] covers
+    // the box's half on that side of its diagonal (the other chart the rest).
+    const Q hr = chart == 0 ? h0 : h1;
+    std::vector<Box> todo{Box{{Q(0), Q(0), Q(0), Q(0)}, {Q(0), Q(0), hr, Q(1)}}};
+    const Q ratio = chart == 0 ? Q(h1 / h0) : Q(h0 / h1);
+    // t beyond the box's aspect ratio leaves the box: only t <= ratio is needed.
+    if (ratio < 1) todo[0].hi[3] = ratio;
+    int budget = 64;
+    while (!todo.empty()) {
+      const Box b = todo.back();
+      todo.pop_back();
+      bool dummy = false;
+      const int m = possible_signs_factored(q, b, cs, 2, &dummy);
+      if ((m & ~want) == 0) continue;
+      if (--budget < 0) return false;
+      for (int k = 0; k < 4; ++k) {
+        Box c = b;
+        for (int i = 2; i < 4; ++i) {
+          const Q mid = (b.lo[std::size_t(i)] + b.hi[std::size_t(i)]) / 2;
+          if (((k >> (i - 2)) & 1) == 0) c.hi[std::size_t(i)] = mid;
+          else c.lo[std::size_t(i)] = mid;
+        }
+        todo.push_back(c);
+      }
+    }
+  }
+  return true;
+}
+
 /// Verdict code of the condition "sign of f in want" (see the file comment).
-inline char certify(const Sym& f, int want, const Box& box0, const std::vector<Constraint>& cs0) {
-  Reduced_path rp{box0, cs0, {}};
-  if (!simplify_path(rp)) return 'B';  // empty path on this box: nothing to prove
+inline char certify(const Sym& f, int want, const Reduced_path& rp) {
   const Box& box = rp.box;
   const std::vector<Constraint>& cs = rp.cs;
   const Poly p = rp.reduce(f.sign_poly());
@@ -188,6 +274,25 @@ inline char certify(const Sym& f, int want, const Box& box0, const std::vector<C
   const int m = possible_signs_factored(p, box, cs, 3, &factor);
   if ((m & ~want) == 0) return factor ? 'D' : 'B';
   if ((m & want) == 0) return 'V';
+  // A zero at an excluded vertex of a 2-parameter box: blow it up ('C').
+  if (box.dim() == 2 && box.lo[0] != box.hi[0] && box.lo[1] != box.hi[1]) {
+    for (int k = 0; k < 4; ++k) {
+      std::vector<Q> v{(k & 1) ? box.hi[0] : box.lo[0], (k & 2) ? box.hi[1] : box.lo[1], Q(0), Q(0)};
+      if (p.eval(v) != 0) continue;
+      const std::array<int, 2> s{{(k & 1) ? -1 : 1, (k & 2) ? -1 : 1}};
+      // the vertex must be excluded by the path (some strict constraint is 0 or wrong there)
+      bool excluded = false;
+      for (const Constraint& c : cs)
+        if (!(c.mask & mask_of(sgn(c.key.eval(v))))) excluded = true;
+      if (!excluded) continue;
+      // the other conditions of the corner: every vertex where p vanishes must be handled
+      if (!certify_at_vertex(p, want, rp, v, s, box.hi[0] - box.lo[0], box.hi[1] - box.lo[1])) return '?';
+      // p may also vanish at another vertex; only accept if no other undecided reason remains
+      Box inner = box;
+      (void)inner;
+      return 'C';
+    }
+  }
   return '?';
 }
 

@@ -281,8 +281,10 @@ inline std::string box_verdict(const std::vector<Path>& paths, const std::set<st
     const std::string tf = tiling_failure(p.out.triangles, p.out.boundary);
     codes += tf.empty() ? 'T' : 't';
     bool ok = tf.empty();
+    Reduced_path rp{p.box, p.constraints, {}};
+    const bool nonempty = simplify_path(rp);
     for (const Condition& c : p.conditions) {
-      const char v = certify(c.f, c.want, p.box, p.constraints);
+      const char v = nonempty ? certify(c.f, c.want, rp) : 'B';  // empty path: nothing to prove
       codes += v;
       if (v == '?' || v == 'V') ok = false;
     }
@@ -352,13 +354,17 @@ inline Family_result prove_family(const Family& fam, const Search_limits& lim) {
       for (const auto& [k, tf] : failing) {
         Path& p = paths[k];
         Case_record& r = res.cases[p.out.name.empty() ? "(no case)" : p.out.name];
-        if (!p.unsupported.empty() || !p.error.empty()) {
-          r.unsupported = p.unsupported, r.error = p.error;
-          continue;
-        }
+        const bool throws = !p.unsupported.empty() || !p.error.empty();
         std::vector<Q> x;
         std::string why;
-        if (find_counterexample(p, !tf.empty(), x, why)) {
+        if (throws && id.level >= lim.max_level) r.unsupported = p.unsupported, r.error = p.error;
+        if (!p.error.empty() && find_counterexample(p, true, x, why)) {
+          // the code throws at a feasible exact point inside the contract
+          r.refuted = true, r.counterexample = x, r.config = fam.name, r.why = "throws: " + p.error;
+          refuted.insert(p.out.name);
+        } else if (throws) {
+          subdivide = true;
+        } else if (find_counterexample(p, !tf.empty(), x, why)) {
           r.refuted = true;
           r.counterexample = x;
           r.config = fam.name;
@@ -389,8 +395,10 @@ inline Family_result prove_family(const Family& fam, const Search_limits& lim) {
             for (const Constraint& c : p.constraints) std::cerr << "    constraint " << c.key.str() << " mask " << c.mask << "\n";
             const std::string tf = tiling_failure(p.out.triangles, p.out.boundary);
             if (!tf.empty()) std::cerr << "    tiling: " << tf << "\n";
+            Reduced_path rp{p.box, p.constraints, {}};
+            const bool nonempty = simplify_path(rp);
             for (const Condition& c : p.conditions) {
-              const char v = certify(c.f, c.want, p.box, p.constraints);
+              const char v = nonempty ? certify(c.f, c.want, rp) : 'B';
               if (v == '?' || v == 'V') std::cerr << "    " << v << " " << c.what << ": " << c.f << "\n";
             }
           }

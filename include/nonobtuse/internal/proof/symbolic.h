@@ -91,9 +91,31 @@ inline int possible_signs(const Poly& p, const Box& box, const std::vector<Const
   int m = ANY;
   const Poly k = p.sign_key();
   const Poly nk = (-p).sign_key();
+  auto flip = [](int mask) { return ((mask & NEG) ? POS : 0) | (mask & ZERO) | ((mask & POS) ? NEG : 0); };
+  auto bound_mask = [&](const Poly& q) {
+    const Sign_bound& sb = cached_sign_bound(q, box);
+    return sb.pos ? POS : sb.neg ? NEG : (sb.nonneg && sb.nonpos) ? ZERO : sb.nonneg ? (POS | ZERO) : sb.nonpos ? (NEG | ZERO) : ANY;
+  };
   for (const Constraint& c : cs) {
-    if (c.key == k) m &= c.mask;
-    if (c.key == nk) m &= ((c.mask & NEG) ? POS : 0) | (c.mask & ZERO) | ((c.mask & POS) ? NEG : 0);
+    if (c.key == k) {
+      m &= c.mask;
+    } else if (c.key == nk) {
+      m &= flip(c.mask);
+    } else if (!c.key.is_constant()) {
+      // A constraint that is p times a factor of certified sign, or a factor of p.
+      if (auto q = c.key.divided_by(k)) {
+        const int mq = bound_mask(*q);
+        if (mq == POS) m &= c.mask;
+        if (mq == NEG) m &= flip(c.mask);
+      } else if (auto q2 = k.divided_by(c.key)) {
+        int prod = 0;
+        const int mq = bound_mask(*q2);
+        for (int a = -1; a <= 1; ++a)
+          for (int b = -1; b <= 1; ++b)
+            if ((c.mask & mask_of(a)) && (mq & mask_of(b))) prod |= mask_of(a * b);
+        m &= prod;
+      }
+    }
   }
   const Sign_bound s = cached_sign_bound(p, box);
   int b = ANY;
@@ -251,11 +273,18 @@ class Sym {
     return n_.constant() / d_.constant();
   }
   static bool decide(const Sym& diff, int true_mask) {
-    const Poly p = diff.sign_poly();
+    Poly p = diff.sign_poly();
     if (p.is_zero()) return (true_mask & ZERO) != 0;
     if (p.is_constant()) return (true_mask & mask_of(sgn(p.constant()))) != 0;
     Path_context* c = current_path();
     if (!c) throw std::logic_error("Sym comparison outside a prover path");
+    if (!diff.d_.is_constant()) {
+      // A denominator of certified sign on the box is dropped from the
+      // constraint (smaller polynomials, and equalities stay linear).
+      const int md = possible_signs(diff.d_, c->box, c->constraints);
+      if (md == POS) p = diff.n_;
+      if (md == NEG) p = -diff.n_;
+    }
     return c->decide(p, true_mask);
   }
   void simplify() {
