@@ -40,14 +40,14 @@ struct Summary {
 
 void usage() {
   std::cerr << "usage: prove-cases [--family SUBSTRING] [--text] [--max-level N] [--out DIR]\n"
-               "       prove-cases --check DIR [--family SUBSTRING]\n";
+               "       prove-cases --check DIR [--family SUBSTRING] [--allow-open]\n";
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string out_dir, check_dir, filter;
-  bool text = false;
+  bool text = false, allow_open = false;
   int max_level = 12;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
     else if (a == "--check" && i + 1 < argc) check_dir = argv[++i];
     else if (a == "--family" && i + 1 < argc) filter = argv[++i];
     else if (a == "--text") text = true;
+    else if (a == "--allow-open") allow_open = true;
     else if (a == "--max-level" && i + 1 < argc) max_level = std::atoi(argv[++i]);
     else {
       usage();
@@ -80,6 +81,7 @@ int main(int argc, char** argv) {
       }
       std::vector<std::string> lines;
       std::set<std::string> refuted;
+      std::set<std::string> open;
       std::string line;
       bool fail = false;
       while (std::getline(in, line)) {
@@ -106,6 +108,15 @@ int main(int argc, char** argv) {
           continue;
         }
         lines.push_back(line);
+        // per path "name:codes"; U = not followed symbolically (open)
+        std::istringstream parts(line.substr(line.find(" | ") + 3));
+        std::string part;
+        while (parts >> part)
+          if (part.size() > 2 && part.compare(part.size() - 2, 2, ":U") == 0) open.insert(cf.fam.name);
+      }
+      if (!open.empty()) {
+        std::cout << cf.fam.name << ": re-checked, but some boxes hold a path not followed symbolically (open)\n";
+        if (!allow_open && !cf.text_variant) fail = true;
       }
       const std::string why = check_family(cf.fam, lines, refuted);
       if (!why.empty()) {

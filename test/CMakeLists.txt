@@ -60,3 +60,16 @@ add_test(NAME traits_epick_rejected_at_compile_time
           -I${CMAKE_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/epick_rejected.cpp)
 set_tests_properties(traits_epick_rejected_at_compile_time PROPERTIES
   LABELS "fast" PASS_REGULAR_EXPRESSION "needs a kernel with exact constructions")
+
+# The case prover (doc/proofs.md): unit tests, and the committed certificates
+# re-checked without searching (label "cases", a few seconds).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_proof.cpp)
+  nonobtuse_test(test_proof test_proof.cpp)
+  target_include_directories(test_proof PRIVATE ${CMAKE_BINARY_DIR}/generated)
+  add_dependencies(test_proof nonobtuse_sym_headers)
+endif()
+if(TARGET prove-cases AND EXISTS ${CMAKE_SOURCE_DIR}/doc/proofs/certificates)
+  add_test(NAME cases_certificates_recheck
+    COMMAND $<TARGET_FILE:prove-cases> --check ${CMAKE_SOURCE_DIR}/doc/proofs/certificates)
+  set_tests_properties(cases_certificates_recheck PROPERTIES LABELS "fast;cases;proof" TIMEOUT 300)
+endif()

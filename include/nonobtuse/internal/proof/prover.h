@@ -157,6 +157,7 @@ inline std::vector<Path> explore(const Family& fam, const Box& box, std::size_t 
       feasible = false;
     } catch (const Unsupported& e) {
       p.unsupported = e.what();
+      p.out.name = "(not followed symbolically)";
     } catch (const std::invalid_argument&) {
       p.out.outside = true;  // the code's own contract check (opposite.h)
     } catch (const std::exception& e) {
@@ -272,9 +273,14 @@ inline std::string box_verdict(const std::vector<Path>& paths, const std::set<st
       parts.push_back(p.out.name + ":refuted");
       continue;
     }
-    if (!p.unsupported.empty() || !p.error.empty()) {
+    if (!p.unsupported.empty()) {
+      // not followed symbolically: reported open, not a reason to subdivide
+      parts.push_back(p.out.name + ":U");
+      continue;
+    }
+    if (!p.error.empty()) {
       all_ok = false;
-      failing.push_back({k, "unsupported"});
+      failing.push_back({k, "throws"});
       continue;
     }
     std::string codes;
@@ -407,6 +413,11 @@ inline Family_result prove_family(const Family& fam, const Search_limits& lim) {
         for (const auto& n : names) ++res.cases[n].undecided;
         line << " | UNDECIDED";
       } else {
+        for (const Path& p : paths)
+          if (!p.unsupported.empty()) {
+            res.cases[p.out.name].unsupported = p.unsupported;
+            res.complete = false;
+          }
         for (const auto& n : names) ++res.cases[n].boxes;
         line << " | " << verdict;
       }

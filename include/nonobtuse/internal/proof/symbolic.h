@@ -49,7 +49,7 @@ struct Unsupported : std::runtime_error {
 };
 
 /// Possible signs of a polynomial on `box` under `cs` (the constraints of the path).
-int possible_signs(const Poly& p, const Box& box, const std::vector<Constraint>& cs);
+int possible_signs(const Poly& p, const Box& box, const std::vector<Constraint>& cs, int depth = 1);
 
 inline const Sign_bound& cached_sign_bound(const Poly& p, const Box& box);
 
@@ -86,13 +86,14 @@ inline const Sign_bound& cached_sign_bound(const Poly& p, const Box& box) {
   return c.emplace(std::make_pair(p, std::move(key)), sign_bound(p, box)).first->second;
 }
 
-inline int possible_signs(const Poly& p, const Box& box, const std::vector<Constraint>& cs) {
+inline int possible_signs(const Poly& p, const Box& box, const std::vector<Constraint>& cs, int depth) {
   if (p.is_zero()) return ZERO;
   int m = ANY;
   const Poly k = p.sign_key();
   const Poly nk = (-p).sign_key();
   auto flip = [](int mask) { return ((mask & NEG) ? POS : 0) | (mask & ZERO) | ((mask & POS) ? NEG : 0); };
   auto bound_mask = [&](const Poly& q) {
+    if (depth > 0) return possible_signs(q, box, cs, depth - 1);
     const Sign_bound& sb = cached_sign_bound(q, box);
     return sb.pos ? POS : sb.neg ? NEG : (sb.nonneg && sb.nonpos) ? ZERO : sb.nonneg ? (POS | ZERO) : sb.nonpos ? (NEG | ZERO) : ANY;
   };

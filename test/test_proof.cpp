@@ -1,0 +1,101 @@
+// The case prover (doc/proofs.md): its exact building blocks, and that it
+// refutes constructions that fail (with exact counterexamples the concrete
+// code confirms) and proves and re-checks one that holds.
+#include <nonobtuse/internal/proof/families.h>
+#include <nonobtuse/internal/proof/text_variants.h>
+
+#include <catch2/catch.hpp>
+
+using namespace nonobtuse::internal::proof;
+
+TEST_CASE("cases proof: Bernstein coefficients bound a polynomial exactly", "[cases][proof]") {
+  // x (1 - x) on [0, 1]: coefficients 0, 1/2, 0 (degree 2); its zero set is the two end faces.
+  const Poly x = Poly::var(0);
+  const Poly p = x - x * x;
+  const Box b{{Q(0)}, {Q(1)}};
+  const Bernstein B = bernstein(p, b);
+  REQUIRE(B.b.size() == 3);
+  CHECK(B.b[0] == 0);
+  CHECK(B.b[1] == q_ratio(1, 2));
+  CHECK(B.b[2] == 0);
+  const Sign_bound s = sign_bound(p, b);
+  CHECK(s.nonneg);
+  CHECK(!s.pos);
+  CHECK(s.zero_faces.size() == 2);
+  // On [1/4, 3/4] it is certified positive.
+  CHECK(sign_bound(p, Box{{q_ratio(1, 4)}, {q_ratio(3, 4)}}).pos);
+  // Exact division by one polynomial.
+  CHECK(p.divided_by(x) == Poly(Q(1)) - x);
+  CHECK(!p.divided_by(x + Poly(Q(2))));
+}
+
+TEST_CASE("cases proof: a construction used below its range is refuted exactly (BL-2.6b below 1/5)",
+          "[cases][proof]") {
+  // BL-2.6b alone on the whole obtuse region (split at 0): doc/cases_BL.md
+  // shows it fails below yl = 1/5, e.g. at (2/5, 4/25).
+  Checked_family f = text_BL_2_6("0", 0, 1);
+  Search_limits lim;
+  lim.max_level = 8;
+  const Family_result r = prove_family(f.fam, lim);
+  const auto it = r.cases.find("BL-2.6b [text, split 0]");
+  REQUIRE(it != r.cases.end());
+  REQUIRE(it->second.refuted);
+  const std::vector<Q>& x = it->second.counterexample;
+  INFO("counterexample xb = " << x[0] << ", yl = " << x[1]);
+  CHECK(x[1] < q_ratio(1, 5));
+  CHECK(!f.confirm(x).empty());  // the concrete mpq code fails there too
+}
+
+TEST_CASE("cases proof: the text's 0.2434 split of BL-2.6 is refuted, its 0.2343 split proved", "[cases][proof]") {
+  Search_limits lim;
+  lim.max_level = 10;
+  Checked_family bad = text_BL_2_6("0.2434", 2434, 10000);
+  const Family_result rb = prove_family(bad.fam, lim);
+  const auto it = rb.cases.find("BL-2.6c [text, split 0.2434]");
+  REQUIRE(it != rb.cases.end());
+  REQUIRE(it->second.refuted);
+  const std::vector<Q>& x = it->second.counterexample;
+  // between y* = 0.23993... and 0.2434, where BL-2.6c is obtuse
+  CHECK(x[1] > q_ratio(2399, 10000));
+  CHECK(x[1] < q_ratio(2434, 10000));
+  CHECK(!bad.confirm(x).empty());
+  Checked_family good = text_BL_2_6("0.2343", 2343, 10000);
+  const Family_result rg = prove_family(good.fam, lim);
+  CHECK(rg.complete);
+  for (const auto& [name, rec] : rg.cases) {
+    INFO(name);
+    CHECK(!rec.refuted);
+    CHECK(rec.undecided == 0);
+  }
+}
+
+TEST_CASE("cases proof: BR-0 read as 'acute' fails exactly on the right-angle curve", "[cases][proof]") {
+  Checked_family f = text_BR_0_acute();
+  Search_limits lim;
+  lim.max_level = 8;
+  const Family_result r = prove_family(f.fam, lim);
+  const auto it = r.cases.find("BR-0b [text, a iff acute]");
+  REQUIRE(it != r.cases.end());
+  REQUIRE(it->second.refuted);
+  const std::vector<Q>& x = it->second.counterexample;
+  CHECK(2 * x[1] == x[0] * (2 - x[0]));  // on 2 y = x (2 - x): zero area
+  CHECK(!f.confirm(x).empty());
+}
+
+TEST_CASE("cases proof: BL {m3, m4} is proved and its certificate re-checks; a tampered one does not",
+          "[cases][proof]") {
+  Checked_family f = adjacent_family(true, {{false, false, true, true}});
+  const Family_result r = prove_family(f.fam, Search_limits{});
+  REQUIRE(r.complete);
+  for (const auto& [name, rec] : r.cases) {
+    INFO(name);
+    CHECK(!rec.refuted);
+  }
+  CHECK(check_family(f.fam, r.certificate, {}).empty());
+  REQUIRE(r.certificate.size() > 1);
+  std::vector<std::string> missing(r.certificate.begin() + 1, r.certificate.end());
+  CHECK(!check_family(f.fam, missing, {}).empty());  // a hole in the partition
+  std::vector<std::string> forged = r.certificate;
+  forged[0] = forged[0].substr(0, forged[0].find(" | ")) + " | BL-2.6b:TBBB";
+  CHECK(!check_family(f.fam, forged, {}).empty());  // a verdict that is not reproduced
+}
