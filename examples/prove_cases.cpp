@@ -39,7 +39,7 @@ struct Summary {
 };
 
 void usage() {
-  std::cerr << "usage: prove-cases [--family SUBSTRING] [--text] [--max-level N] [--out DIR]\n"
+  std::cerr << "usage: prove-cases [--family SUBSTRING] [--text] [--max-level N] [--budget SECONDS] [--out DIR]\n"
                "       prove-cases --check DIR [--family SUBSTRING] [--allow-open]\n";
 }
 
@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
   std::string out_dir, check_dir, filter;
   bool text = false, allow_open = false;
   int max_level = 12;
+  double budget = 1e9;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--out" && i + 1 < argc) out_dir = argv[++i];
@@ -56,6 +57,7 @@ int main(int argc, char** argv) {
     else if (a == "--family" && i + 1 < argc) filter = argv[++i];
     else if (a == "--text") text = true;
     else if (a == "--allow-open") allow_open = true;
+    else if (a == "--budget" && i + 1 < argc) budget = std::atof(argv[++i]);
     else if (a == "--max-level" && i + 1 < argc) max_level = std::atoi(argv[++i]);
     else {
       usage();
@@ -118,7 +120,12 @@ int main(int argc, char** argv) {
         std::cout << cf.fam.name << ": re-checked, but some boxes hold a path not followed symbolically (open)\n";
         if (!allow_open && !cf.text_variant) fail = true;
       }
-      const std::string why = check_family(cf.fam, lines, refuted);
+      long open_boxes = 0;
+      const std::string why = check_family(cf.fam, lines, refuted, &open_boxes);
+      if (open_boxes) {
+        std::cout << cf.fam.name << ": " << open_boxes << " open (undecided) boxes\n";
+        if (!allow_open && !cf.text_variant) fail = true;
+      }
       if (!why.empty()) {
         std::cout << cf.fam.name << ": " << why << "\n";
         fail = true;
@@ -138,6 +145,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> order;
   Search_limits lim;
   lim.max_level = max_level;
+  lim.seconds = budget;
   for (const Checked_family& cf : fams) {
     if (!filter.empty() && cf.fam.name.find(filter) == std::string::npos) continue;
     const Family_result r = prove_family(cf.fam, lim);

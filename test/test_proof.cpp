@@ -82,9 +82,10 @@ TEST_CASE("cases proof: BR-0 read as 'acute' fails exactly on the right-angle cu
   CHECK(!f.confirm(x).empty());
 }
 
-TEST_CASE("cases proof: BL {m3, m4} is proved and its certificate re-checks; a tampered one does not",
+TEST_CASE("cases proof: 5.2 with {m3} (BL-1.3a/b, BR-1.2, BR-1.3) is proved and its certificate re-checks; a "
+          "tampered one does not",
           "[cases][proof]") {
-  Checked_family f = adjacent_family(true, {{false, false, true, true}});
+  Checked_family f = adjacent_family(true, {{false, false, true, false}});
   const Family_result r = prove_family(f.fam, Search_limits{});
   REQUIRE(r.complete);
   for (const auto& [name, rec] : r.cases) {
@@ -96,6 +97,6 @@ TEST_CASE("cases proof: BL {m3, m4} is proved and its certificate re-checks; a t
   std::vector<std::string> missing(r.certificate.begin() + 1, r.certificate.end());
   CHECK(!check_family(f.fam, missing, {}).empty());  // a hole in the partition
   std::vector<std::string> forged = r.certificate;
-  forged[0] = forged[0].substr(0, forged[0].find(" | ")) + " | BL-2.6b:TBBB";
+  forged[0] = forged[0].substr(0, forged[0].find(" | ")) + " | BL-1.3b:TBBB";
   CHECK(!check_family(f.fam, forged, {}).empty());  // a verdict that is not reproduced
 }

@@ -29,6 +29,7 @@
 #include "sym/mesh/check_tiling.h"
 #include "sym/mesh/exact_triangle.h"
 
+#include <chrono>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
@@ -142,8 +143,12 @@ inline std::vector<Condition> conditions_of(const Path_context& ctx, const Run_o
 inline std::vector<Path> explore(const Family& fam, const Box& box, std::size_t max_paths) {
   std::vector<Path> paths;
   std::vector<std::vector<int>> todo{{}};
+  std::size_t runs = 0;
   while (!todo.empty()) {
-    if (paths.size() > max_paths) break;
+    if (paths.size() > max_paths || ++runs > 8 * max_paths) {
+      paths.resize(max_paths + 1);  // too many: the caller halves the box
+      break;
+    }
     Path_context ctx;
     ctx.box = box;
     ctx.script = todo.back();
@@ -258,7 +263,8 @@ struct Case_record {
 struct Search_limits {
   int max_level = 14;
   long max_boxes = 200000;
-  std::size_t max_paths = 256;
+  std::size_t max_paths = 48;
+  double seconds = 1e9;  ///< wall-clock budget per family; then the rest stays undecided
 };
 
 /// Verdict codes of one box: per path "name:codes" (codes as in certify.h, 'T'
@@ -283,12 +289,17 @@ inline std::string box_verdict(const std::vector<Path>& paths, const std::set<st
       failing.push_back({k, "throws"});
       continue;
     }
+    Reduced_path rp{p.box, p.constraints, {}};
+    const bool nonempty = simplify_path(rp);
+    if (!nonempty) {
+      // the path's constraints have no common point in the box
+      parts.push_back(p.out.name + ":X");
+      continue;
+    }
     std::string codes;
     const std::string tf = tiling_failure(p.out.triangles, p.out.boundary);
     codes += tf.empty() ? 'T' : 't';
     bool ok = tf.empty();
-    Reduced_path rp{p.box, p.constraints, {}};
-    const bool nonempty = simplify_path(rp);
     for (const Condition& c : p.conditions) {
       const char v = nonempty ? certify(c.f, c.want, rp) : 'B';  // empty path: nothing to prove
       codes += v;
@@ -346,9 +357,19 @@ inline Family_result prove_family(const Family& fam, const Search_limits& lim) {
   Family_result res;
   std::vector<Box_id> stack{Box_id{0, std::vector<long>(fam.root.dim(), 0)}};
   std::set<std::string> refuted;
+  const auto start = std::chrono::steady_clock::now();
   while (!stack.empty()) {
     const Box_id id = stack.back();
     stack.pop_back();
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > lim.seconds) {
+      std::ostringstream line;
+      line << id.level;
+      for (long i : id.idx) line << ' ' << i;
+      res.certificate.push_back(line.str() + " | UNDECIDED");
+      res.complete = false;
+      ++res.cases["(time budget)"].undecided;
+      continue;
+    }
     const Box box = box_of(fam.root, id);
     std::vector<Path> paths = explore(fam, box, lim.max_paths);
     bool subdivide = paths.size() > lim.max_paths;
@@ -440,7 +461,7 @@ inline Family_result prove_family(const Family& fam, const Search_limits& lim) {
 /// root (a complete dyadic subdivision) and every box's verdict must be
 /// reproduced exactly. Returns "" or the first problem.
 inline std::string check_family(const Family& fam, const std::vector<std::string>& lines,
-                                const std::set<std::string>& refuted) {
+                                const std::set<std::string>& refuted, long* open_boxes = nullptr) {
   std::map<std::vector<long>, int> boxes;  // key: level followed by indices
   for (const std::string& line : lines) {
     const auto bar = line.find(" | ");
@@ -451,12 +472,18 @@ inline std::string check_family(const Family& fam, const std::vector<std::string
     id.idx.resize(fam.root.dim());
     for (auto& i : id.idx) is >> i;
     const std::string stored = line.substr(bar + 3);
-    if (stored == "UNDECIDED") return "undecided box " + line.substr(0, bar);
-    std::vector<Path> paths = explore(fam, box_of(fam.root, id), 1u << 20);
-    bool all_ok = false;
-    std::vector<std::pair<std::size_t, std::string>> failing;
-    const std::string v = box_verdict(paths, refuted, all_ok, failing);
-    if (!all_ok || v != stored) return "box " + line.substr(0, bar) + ": verdict '" + v + "' differs from '" + stored + "'";
+    if (stored == "UNDECIDED") {
+      // an open box: part of the partition, nothing proved on it
+      if (!open_boxes) return "undecided box " + line.substr(0, bar);
+      ++*open_boxes;
+    } else {
+      std::vector<Path> paths = explore(fam, box_of(fam.root, id), 1u << 20);
+      bool all_ok = false;
+      std::vector<std::pair<std::size_t, std::string>> failing;
+      const std::string v = box_verdict(paths, refuted, all_ok, failing);
+      if (!all_ok || v != stored)
+        return "box " + line.substr(0, bar) + ": verdict '" + v + "' differs from '" + stored + "'";
+    }
     std::vector<long> key{id.level};
     key.insert(key.end(), id.idx.begin(), id.idx.end());
     if (!boxes.emplace(key, 0).second) return "box listed twice: " + line.substr(0, bar);

@@ -301,6 +301,22 @@ class Sym {
     if (auto q = n_.divided_by(d_)) {
       n_ = *q;
       d_ = Poly(Q(1));
+      return;
+    }
+    // Cancel the divisors met on this path (the only factors a denominator
+    // can have): keeps degrees down without a multivariate gcd.
+    if (Path_context* c = current_path())
+      for (const Poly& g : c->nonzero)
+        for (int k = 0; k < 4 && !d_.is_constant(); ++k) {
+          auto dn = d_.divided_by(g);
+          if (!dn) break;
+          auto nn = n_.divided_by(g);
+          if (!nn) break;
+          d_ = *dn, n_ = *nn;
+        }
+    if (d_.is_constant()) {
+      const Q c = d_.constant();
+      if (c != 1) n_ = Q(1 / c) * n_, d_ = Poly(Q(1));
     }
   }
 };
