@@ -89,10 +89,15 @@ int main(int argc, char** argv) {
       while (std::getline(in, line)) {
         if (line.empty() || line[0] == '#') continue;
         if (line.rfind("refuted ", 0) == 0) {
-          // refuted <case> at <x0> <x1> ...: re-confirm with the concrete code
-          std::istringstream is(line.substr(8));
-          std::string name, at;
-          is >> name >> at;
+          // refuted <x0> <x1> ... | <case>: re-confirm with the concrete code
+          const auto bar = line.find(" | ");
+          if (bar == std::string::npos) {
+            std::cout << cf.fam.name << ": malformed line: " << line << "\n";
+            fail = true;
+            continue;
+          }
+          std::istringstream is(line.substr(8, bar - 8));
+          const std::string name = line.substr(bar + 3);
           std::vector<Q> x(Poly::max_vars, Q(0));
           for (std::size_t i = 0; i < cf.fam.params.size(); ++i) {
             std::string v;
@@ -172,14 +177,16 @@ int main(int argc, char** argv) {
         if (s.detail.empty()) s.detail = cf.fam.name + ": " + std::to_string(rec.undecided) + " undecided boxes";
       }
       if (rec.refuted && !s.refuted) {
-        s.refuted = true;
         const std::string concrete = cf.confirm(rec.counterexample);
+        // a refutation counts only if the concrete code fails there too
+        s.refuted = !concrete.empty();
+        s.open |= concrete.empty();
         s.detail = cf.fam.name + " at " + point_string(cf.fam, rec.counterexample) + ": " + rec.why +
                    (concrete.empty() ? " [NOT confirmed by the concrete code]" : " [concrete code: " + concrete + "]");
         if (cert) {
-          cert << "refuted " << name << " at";
+          cert << "refuted";
           for (std::size_t i = 0; i < cf.fam.params.size(); ++i) cert << ' ' << rec.counterexample[i].get_str();
-          cert << "\n";
+          cert << " | " << name << "\n";
         }
       }
     }

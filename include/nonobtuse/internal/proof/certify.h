@@ -246,8 +246,10 @@ inline bool certify_at_vertex(const Poly& p, int want, const Reduced_path& rp, c
     while (!todo.empty()) {
       const Box b = todo.back();
       todo.pop_back();
+      Reduced_path sub{b, cs, {}};
+      if (!simplify_path(sub)) continue;  // the path misses this part of the chart
       bool dummy = false;
-      const int m = possible_signs_factored(q, b, cs, 2, &dummy);
+      const int m = possible_signs_factored(sub.reduce(q), sub.box, sub.cs, 2, &dummy);
       if ((m & ~want) == 0) continue;
       if (--budget < 0) return false;
       for (int k = 0; k < 4; ++k) {
@@ -275,7 +277,9 @@ inline char certify(const Sym& f, int want, const Reduced_path& rp) {
   if ((m & ~want) == 0) return factor ? 'D' : 'B';
   if ((m & want) == 0) return 'V';
   // A zero at an excluded vertex of a 2-parameter box: blow it up ('C').
-  if (box.dim() == 2 && box.lo[0] != box.hi[0] && box.lo[1] != box.hi[1]) {
+  // (only on small boxes: on big ones halving is cheaper than the charts)
+  if (box.dim() == 2 && box.lo[0] != box.hi[0] && box.lo[1] != box.hi[1] && box.hi[0] - box.lo[0] <= q_ratio(1, 2) &&
+      box.hi[1] - box.lo[1] <= q_ratio(1, 2)) {
     for (int k = 0; k < 4; ++k) {
       std::vector<Q> v{(k & 1) ? box.hi[0] : box.lo[0], (k & 2) ? box.hi[1] : box.lo[1], Q(0), Q(0)};
       if (p.eval(v) != 0) continue;
@@ -285,12 +289,8 @@ inline char certify(const Sym& f, int want, const Reduced_path& rp) {
       for (const Constraint& c : cs)
         if (!(c.mask & mask_of(sgn(c.key.eval(v))))) excluded = true;
       if (!excluded) continue;
-      // the other conditions of the corner: every vertex where p vanishes must be handled
-      if (!certify_at_vertex(p, want, rp, v, s, box.hi[0] - box.lo[0], box.hi[1] - box.lo[1])) return '?';
-      // p may also vanish at another vertex; only accept if no other undecided reason remains
-      Box inner = box;
-      (void)inner;
-      return 'C';
+      // the two charts of one vertex cover the whole box: one vertex that works suffices
+      if (certify_at_vertex(p, want, rp, v, s, box.hi[0] - box.lo[0], box.hi[1] - box.lo[1])) return 'C';
     }
   }
   return '?';

@@ -77,14 +77,20 @@ struct Path {
   std::string error;        ///< non-empty: the code threw inside the contract
 };
 
-inline bool same_point(const Sym_point& a, const Sym_point& b) {
-  return (a.x - b.x).num().is_zero() && (a.y - b.y).num().is_zero();
+/// Identical points on the path: the difference vanishes once the path's
+/// equalities are substituted (Reduced_path::reduce), e.g. p = a on the
+/// Corollary 1 curve although their formulas differ.
+inline bool same_point(const Sym_point& a, const Sym_point& b, const Reduced_path* rp = nullptr) {
+  auto zero = [&](const Sym& d) { return d.num().is_zero() || (rp && rp->reduce(d.num()).is_zero()); };
+  return zero(a.x - b.x) && zero(a.y - b.y);
 }
 
 inline std::string show(const Sym_point& p) { return sym::to_string(p); }
 
 /// Combinatorial tiling (see the file comment); "" if it holds.
-inline std::string tiling_failure(const std::vector<Sym_triangle>& tris, const std::vector<sym::Boundary_segment>& boundary) {
+inline std::string tiling_failure(const std::vector<Sym_triangle>& tris, const std::vector<sym::Boundary_segment>& boundary,
+                                  const Reduced_path* rp = nullptr) {
+  auto same_point = [rp](const Sym_point& a, const Sym_point& b) { return proof::same_point(a, b, rp); };
   std::vector<std::pair<Sym_point, Sym_point>> edges;
   for (const auto& t : tris)
     for (int i = 0; i < 3; ++i) {
@@ -109,7 +115,7 @@ inline std::string tiling_failure(const std::vector<Sym_triangle>& tris, const s
         const Sym_point& w = edges[k].second;
         if (!s.may_subdivide && !same_point(w, s.b)) continue;
         const Sym c = (s.b.x - s.a.x) * (w.y - s.a.y) - (s.b.y - s.a.y) * (w.x - s.a.x);
-        if (!c.num().is_zero()) continue;
+        if (!c.num().is_zero() && !(rp && rp->reduce(c.num()).is_zero())) continue;
         found = k;
         break;
       }
@@ -270,7 +276,7 @@ struct Search_limits {
 /// Verdict codes of one box: per path "name:codes" (codes as in certify.h, 'T'
 /// for the combinatorial tiling), sorted; "" if some path is not certified.
 inline std::string box_verdict(const std::vector<Path>& paths, const std::set<std::string>& skip, bool& all_ok,
-                               std::vector<std::pair<std::size_t, std::string>>& failing) {
+                               std::vector<std::pair<std::size_t, std::string>>& failing, bool stop_early = false) {
   std::vector<std::string> parts;
   all_ok = true;
   for (std::size_t k = 0; k < paths.size(); ++k) {
@@ -297,17 +303,19 @@ inline std::string box_verdict(const std::vector<Path>& paths, const std::set<st
       continue;
     }
     std::string codes;
-    const std::string tf = tiling_failure(p.out.triangles, p.out.boundary);
+    const std::string tf = tiling_failure(p.out.triangles, p.out.boundary, &rp);
     codes += tf.empty() ? 'T' : 't';
     bool ok = tf.empty();
     for (const Condition& c : p.conditions) {
       const char v = nonempty ? certify(c.f, c.want, rp) : 'B';  // empty path: nothing to prove
       codes += v;
       if (v == '?' || v == 'V') ok = false;
+      if (!ok && stop_early) break;
     }
     if (!ok) {
       all_ok = false;
       failing.push_back({k, tf});
+      if (stop_early) break;  // the box will be halved anyway
     }
     parts.push_back(p.out.name + ":" + codes);
   }
@@ -377,7 +385,7 @@ inline Family_result prove_family(const Family& fam, const Search_limits& lim) {
     std::vector<std::pair<std::size_t, std::string>> failing;
     std::string verdict;
     if (!subdivide) {
-      verdict = box_verdict(paths, refuted, all_ok, failing);
+      verdict = box_verdict(paths, refuted, all_ok, failing, true);
       for (const auto& [k, tf] : failing) {
         Path& p = paths[k];
         Case_record& r = res.cases[p.out.name.empty() ? "(no case)" : p.out.name];
@@ -404,7 +412,7 @@ inline Family_result prove_family(const Family& fam, const Search_limits& lim) {
       if (!all_ok) {
         // Re-evaluate with the new refutations skipped.
         failing.clear();
-        verdict = box_verdict(paths, refuted, all_ok, failing);
+        verdict = box_verdict(paths, refuted, all_ok, failing, true);
         if (!all_ok) subdivide = true;
       }
     }
@@ -480,9 +488,17 @@ inline std::string check_family(const Family& fam, const std::vector<std::string
       std::vector<Path> paths = explore(fam, box_of(fam.root, id), 1u << 20);
       bool all_ok = false;
       std::vector<std::pair<std::size_t, std::string>> failing;
-      const std::string v = box_verdict(paths, refuted, all_ok, failing);
-      if (!all_ok || v != stored)
-        return "box " + line.substr(0, bar) + ": verdict '" + v + "' differs from '" + stored + "'";
+      // boxes certified before a refutation was found carry the refuted
+      // case's codes, later ones ":refuted": either must be reproduced
+      const std::string v = box_verdict(paths, {}, all_ok, failing);
+      bool ok = all_ok && v == stored;
+      std::string v2;
+      if (!ok && !refuted.empty()) {
+        failing.clear();
+        v2 = box_verdict(paths, refuted, all_ok, failing);
+        ok = all_ok && v2 == stored;
+      }
+      if (!ok) return "box " + line.substr(0, bar) + ": verdict '" + v + "' differs from '" + stored + "'";
     }
     std::vector<long> key{id.level};
     key.insert(key.end(), id.idx.begin(), id.idx.end());
