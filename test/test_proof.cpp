@@ -46,7 +46,7 @@ TEST_CASE("cases proof: a construction used below its range is refuted exactly (
   CHECK(!f.confirm(x).empty());  // the concrete mpq code fails there too
 }
 
-TEST_CASE("cases proof: the text's 0.2434 split of BL-2.6 is refuted, its 0.2343 split proved", "[cases][proof]") {
+TEST_CASE("cases proof: the text's 0.2434 split of BL-2.6 is refuted and its 0.2343 split proved", "[cases][proof]") {
   Search_limits lim;
   lim.max_level = 10;
   Checked_family bad = text_BL_2_6("0.2434", 2434, 10000);
@@ -72,7 +72,7 @@ TEST_CASE("cases proof: the text's 0.2434 split of BL-2.6 is refuted, its 0.2343
 TEST_CASE("cases proof: BR-0 read as 'acute' fails exactly on the right-angle curve", "[cases][proof]") {
   Checked_family f = text_BR_0_acute();
   Search_limits lim;
-  lim.max_level = 8;
+  lim.max_level = 6;  // the refutation is found early; the rest is not asserted here
   const Family_result r = prove_family(f.fam, lim);
   const auto it = r.cases.find("BR-0b [text, a iff acute]");
   REQUIRE(it != r.cases.end());
@@ -82,7 +82,7 @@ TEST_CASE("cases proof: BR-0 read as 'acute' fails exactly on the right-angle cu
   CHECK(!f.confirm(x).empty());
 }
 
-TEST_CASE("cases proof: 5.2 with {m3} (BL-1.3a/b, BR-1.2, BR-1.3) is proved and its certificate re-checks; a "
+TEST_CASE("cases proof: 5.2 with m3 (BL-1.3a/b BR-1.2 BR-1.3) is proved and its certificate re-checks but a "
           "tampered one does not",
           "[cases][proof]") {
   Checked_family f = adjacent_family(true, {{false, false, true, false}});
