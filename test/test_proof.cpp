@@ -100,3 +100,24 @@ TEST_CASE("cases proof: 5.2 with m3 (BL-1.3a/b BR-1.2 BR-1.3) is proved and its 
   forged[0] = forged[0].substr(0, forged[0].find(" | ")) + " | BL-1.3b:TBBB";
   CHECK(!check_family(f.fam, forged, {}).empty());  // a verdict that is not reproduced
 }
+
+TEST_CASE("cases proof: blowing up an excluded corner certifies what holds near it and nothing else",
+          "[cases][proof]") {
+  // Box [0, 1/4]^2 with the open constraints x0 > 0, x1 > 0: the corner
+  // (0, 0) is excluded.
+  const Poly x0 = Poly::var(0), x1 = Poly::var(1);
+  const Box box{{Q(0), Q(0)}, {q_ratio(1, 4), q_ratio(1, 4)}};
+  Reduced_path rp{box, {{x0, POS}, {x1, POS}}, {}};
+  REQUIRE(simplify_path(rp));
+  // (x0 - x1)^2 + x0^2 x1 >= 0 vanishes only at the corner, but its Bernstein
+  // coefficients on the box are not all >= 0 (the valley x0 = x1): the chart decides it.
+  const Poly good = (x0 - x1) * (x0 - x1) + x0 * x0 * x1;
+  CHECK(!sign_bound(good, box).nonneg);
+  CHECK(certify(Sym(good, Poly(Q(1))), POS | ZERO, rp) == 'C');
+  // x0 - 2 x1 also vanishes at the corner, and is negative above x1 = x0 / 2.
+  const Poly bad = x0 - Q(2) * x1;
+  const char v = certify(Sym(bad, Poly(Q(1))), POS | ZERO, rp);
+  CHECK(v != 'C');
+  CHECK(v != 'B');
+  CHECK(v != 'D');
+}
