@@ -39,7 +39,7 @@ struct Summary {
 };
 
 void usage() {
-  std::cerr << "usage: prove-cases [--family SUBSTRING] [--text] [--max-level N] [--budget SECONDS] [--out DIR]\n"
+  std::cerr << "usage: prove-cases [--family SUBSTRING] [--text] [--max-level N] [--budget SECONDS] [--chart-budget N] [--out DIR]\n"
                "       prove-cases --check DIR [--family SUBSTRING] [--allow-open]\n";
 }
 
@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
     else if (a == "--text") text = true;
     else if (a == "--allow-open") allow_open = true;
     else if (a == "--budget" && i + 1 < argc) budget = std::atof(argv[++i]);
+    else if (a == "--chart-budget" && i + 1 < argc) chart_budget() = std::atoi(argv[++i]);
     else if (a == "--max-level" && i + 1 < argc) max_level = std::atoi(argv[++i]);
     else {
       usage();

@@ -224,6 +224,12 @@ inline Poly chart_poly(const Poly& p, const std::vector<Q>& v, const std::array<
   return out;
 }
 
+/// Halvings allowed per chart (the blow-up of one corner).
+inline int& chart_budget() {
+  static int b = 64;
+  return b;
+}
+
 /// Certifies "sign of p in want" near a vertex v of a 2-parameter box where
 /// p(v) = 0 and v itself is excluded (an open boundary corner of the
 /// region): in the two blow-up charts of v (r in (0, h], t in [0, 1]) with a
@@ -242,7 +248,7 @@ inline bool certify_at_vertex(const Poly& p, int want, const Reduced_path& rp, c
     const Q ratio = chart == 0 ? Q(h1 / h0) : Q(h0 / h1);
     // t beyond the box's aspect ratio leaves the box: only t <= ratio is needed.
     if (ratio < 1) todo[0].hi[3] = ratio;
-    int budget = 64;
+    int budget = chart_budget();
     while (!todo.empty()) {
       const Box b = todo.back();
       todo.pop_back();
