@@ -69,3 +69,16 @@ foreach(script adapt_front max_size)
   set_tests_properties(cli_${script} PROPERTIES LABELS "fast" TIMEOUT 300)
 endforeach()
 nonobtuse_test(test_experiments test_experiments.cpp)
+
+# The case prover (doc/proofs.md): unit tests, and the committed certificates
+# re-checked without searching (label "cases", a few seconds).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_proof.cpp)
+  nonobtuse_test(test_proof test_proof.cpp)
+  target_include_directories(test_proof PRIVATE ${CMAKE_BINARY_DIR}/generated)
+  add_dependencies(test_proof nonobtuse_sym_headers)
+endif()
+if(TARGET prove-cases AND EXISTS ${CMAKE_SOURCE_DIR}/doc/proofs/certificates)
+  add_test(NAME cases_certificates_recheck
+    COMMAND $<TARGET_FILE:prove-cases> --check ${CMAKE_SOURCE_DIR}/doc/proofs/certificates --allow-open)
+  set_tests_properties(cases_certificates_recheck PROPERTIES LABELS "fast;cases;proof" TIMEOUT 300)
+endif()

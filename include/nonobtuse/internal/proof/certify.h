@@ -1,0 +1,309 @@
+// Certifying one sign condition of one path on one box (doc/proofs.md).
+//
+// A condition is "f > 0" (a triangle's orientation, a divisor that must not
+// vanish: "f != 0") or "f >= 0" (the dot product at a vertex: not obtuse), f
+// a rational function of the parameters. It holds on the path's part of the
+// box if the possible signs of f there are all wanted. The possible signs come
+// from, in this order:
+//  'B' the Bernstein bounds on the box, with zero faces that the path's
+//      constraints exclude removed (bernstein.h, symbolic.h);
+//  'D' factoring out a path constraint: if the constraint polynomial g divides
+//      f = g q, the signs of f are products of g's recorded signs and q's
+//      possible signs (this decides conditions that are zero exactly on a
+//      selector's boundary, e.g. a right angle on the threshold curve);
+//  'Z' f identically zero (a right angle by construction).
+// 'V' means the possible signs are all unwanted: violated wherever the path
+// is feasible; '?' undecided (the driver subdivides).
+#ifndef NONOBTUSE_INTERNAL_PROOF_CERTIFY_H
+#define NONOBTUSE_INTERNAL_PROOF_CERTIFY_H
+
+#include <nonobtuse/internal/proof/symbolic.h>
+
+#include <array>
+#include <vector>
+
+namespace nonobtuse {
+namespace internal {
+namespace proof {
+
+inline int mask_product(int a, int b) {
+  int r = 0;
+  for (int s = -1; s <= 1; ++s)
+    for (int t = -1; t <= 1; ++t)
+      if ((a & mask_of(s)) && (b & mask_of(t))) r |= mask_of(s * t);
+  return r;
+}
+
+/// Possible signs of p, using Bernstein bounds and factors that are path constraints.
+inline int possible_signs_factored(const Poly& p, const Box& box, const std::vector<Constraint>& cs, int depth,
+                                   bool* used_factor) {
+  int m = possible_signs(p, box, cs);
+  if (depth == 0 || m == POS || m == NEG || m == ZERO || m == 0) return m;
+  for (const Constraint& c : cs) {
+    if (c.key.is_constant()) continue;
+    auto q = p.divided_by(c.key);
+    if (!q) continue;
+    bool dummy = false;
+    const int mq = possible_signs_factored(*q, box, cs, depth - 1, &dummy);
+    const int mm = m & mask_product(c.mask, mq);
+    if (mm != m) {
+      m = mm;
+      if (used_factor) *used_factor = true;
+    }
+    if (m == POS || m == NEG || m == ZERO) break;
+  }
+  // p = lambda K + r with K >= 0 a constraint, lambda > 0 a constant chosen to
+  // cancel one monomial of K in p, and r >= 0 on the box: then p >= 0 (and
+  // p > 0 if K > 0 or r > 0). Symmetrically for p <= 0.
+  for (const Constraint& c : cs) {
+    if (m == POS || m == NEG || m == ZERO) break;
+    if (c.key.is_constant()) continue;
+    const bool nonneg = (c.mask & NEG) == 0, nonpos = (c.mask & POS) == 0;
+    if (!nonneg && !nonpos) continue;
+    const Poly K = nonneg ? c.key : -c.key;
+    const bool strict = (c.mask & ZERO) == 0;
+    for (const auto& t : K.terms()) {
+      Q coeff(0);
+      for (const auto& u : p.terms())
+        if (u.e == t.e) coeff = u.c;
+      if (coeff == 0) continue;
+      const Q lambda = coeff / t.c;
+      const int mr = possible_signs(p - lambda * K, box, cs);
+      int derived = ANY;
+      if (lambda > 0 && (mr & NEG) == 0) derived = (strict || mr == POS) ? POS : (POS | ZERO);
+      if (lambda < 0 && (mr & POS) == 0) derived = (strict || mr == NEG) ? NEG : (NEG | ZERO);
+      if ((m & derived) != m) {
+        m &= derived;
+        if (used_factor) *used_factor = true;
+      }
+    }
+  }
+  return m;
+}
+
+/// p with the parameters of degenerate box dimensions (lo == hi) replaced by their value.
+inline Poly substitute_fixed(const Poly& p, const Box& box) {
+  bool any = false;
+  for (std::size_t i = 0; i < box.dim(); ++i) any |= box.lo[i] == box.hi[i] && p.degree(int(i)) > 0;
+  if (!any) return p;
+  Poly r;
+  for (const auto& t : p.terms()) {
+    Q c = t.c;
+    Poly m(Q(1));
+    for (int i = 0; i < Poly::max_vars; ++i) {
+      const bool fixed = std::size_t(i) < box.dim() && box.lo[std::size_t(i)] == box.hi[std::size_t(i)];
+      for (int k = 0; k < t.e[std::size_t(i)]; ++k) {
+        if (fixed) c *= box.lo[std::size_t(i)];
+        else m = m * Poly::var(i);
+      }
+    }
+    r = r + c * m;
+  }
+  return r;
+}
+
+/// p with x_v replaced by the polynomial L.
+inline Poly compose(const Poly& p, int v, const Poly& L) {
+  if (p.degree(v) == 0) return p;
+  std::vector<Poly> pw{Poly(Q(1))};
+  Poly r;
+  for (const auto& t : p.terms()) {
+    const int k = t.e[std::size_t(v)];
+    while (int(pw.size()) <= k) pw.push_back(pw.back() * L);
+    Poly m(t.c);
+    for (int i = 0; i < Poly::max_vars; ++i)
+      if (i != v)
+        for (int j = 0; j < t.e[std::size_t(i)]; ++j) m = m * Poly::var(i);
+    r = r + m * pw[std::size_t(k)];
+  }
+  return r;
+}
+
+/// A path's box and constraints simplified for certification.
+struct Reduced_path {
+  Box box;
+  std::vector<Constraint> cs;
+  std::vector<std::pair<int, Poly>> subs;  ///< x_v := L, in order (linear equalities eliminated)
+  Poly reduce(const Poly& p) const {
+    Poly r = p;
+    for (const auto& [v, L] : subs) r = compose(r, v, L);
+    return substitute_fixed(r, box);
+  }
+};
+
+/// Simplifies a path: fixed parameters substituted; an equality linear in a
+/// parameter with a constant coefficient (x1 = x0, ...) eliminates that
+/// parameter (its box bounds become constraints); every constraint linear in
+/// a single parameter (x_i <= r, ...) shrinks that parameter's interval (the
+/// closed hull: strict constraints stay in the list, so their boundary is
+/// still excluded). Returns false if the path is empty on the box.
+inline bool simplify_path(Reduced_path& rp) {
+  Box& box = rp.box;
+  std::vector<Constraint>& cs = rp.cs;
+  for (int round = 0; round < 4; ++round) {
+    bool changed = false;
+    for (std::size_t ci = 0; ci < cs.size(); ++ci) {
+      Constraint& c = cs[ci];
+      c.key = rp.reduce(c.key).sign_key();
+      if (c.key.is_constant()) {
+        if (!(c.mask & mask_of(sgn(c.key.constant())))) return false;
+        continue;
+      }
+      int var = -1;
+      bool linear = true;
+      for (const auto& t : c.key.terms()) {
+        int deg = 0, v = -1;
+        for (int i = 0; i < Poly::max_vars; ++i)
+          if (t.e[std::size_t(i)]) deg += t.e[std::size_t(i)], v = i;
+        if (deg > 1 || (deg == 1 && var >= 0 && var != v)) linear = false;
+        if (deg == 1) var = v;
+      }
+      if (!linear && c.mask == ZERO) {
+        // x_v with a constant coefficient, x_v in no other term: eliminate it.
+        for (int v = 0; v < int(box.dim()); ++v) {
+          if (c.key.degree(v) != 1) continue;
+          Q a(0);
+          bool ok = true;
+          for (const auto& t : c.key.terms())
+            if (t.e[std::size_t(v)]) {
+              for (int i = 0; i < Poly::max_vars; ++i)
+                if (i != v && t.e[std::size_t(i)]) ok = false;
+              a = t.c;
+            }
+          if (!ok) continue;
+          const Poly L = Q(-1 / a) * (c.key - a * Poly::var(v));
+          const Q lo = box.lo[std::size_t(v)], hi = box.hi[std::size_t(v)];
+          rp.subs.push_back({v, L});
+          box.lo[std::size_t(v)] = box.hi[std::size_t(v)] = lo;  // no polynomial uses x_v any more
+          cs.push_back({(L - Poly(lo)).sign_key(), POS | ZERO});
+          cs.push_back({(Poly(hi) - L).sign_key(), POS | ZERO});
+          changed = true;
+          break;
+        }
+        continue;
+      }
+      if (!linear || var < 0) continue;
+      Q a(0), b(0);
+      for (const auto& t : c.key.terms()) (t.e[std::size_t(var)] ? a : b) = t.c;
+      const Q r = -b / a;  // a x + b has the sign of a (x - r)
+      const int m = a > 0 ? c.mask : (((c.mask & NEG) ? POS : 0) | (c.mask & ZERO) | ((c.mask & POS) ? NEG : 0));
+      Q& lo = box.lo[std::size_t(var)];
+      Q& hi = box.hi[std::size_t(var)];
+      if (!(m & POS) && hi > r) hi = r, changed = true;
+      if (!(m & NEG) && lo < r) lo = r, changed = true;
+      if (m == ZERO && (lo != r || hi != r)) lo = hi = r, changed = true;
+      if (lo > hi) return false;
+    }
+    if (!changed) break;
+  }
+  for (Constraint& c : cs) {
+    c.key = rp.reduce(c.key).sign_key();
+    if (c.key.is_constant() && !(c.mask & mask_of(sgn(c.key.constant())))) return false;
+  }
+  return true;
+}
+
+/// p(v + s r (1, t)) or p(v + s r (t, 1)) (chart 0 / 1) in the parameters
+/// r = x2, t = x3, divided by the largest power of r: the blow-up of the
+/// vertex v of a 2-parameter box, in the quadrant of signs s.
+inline Poly chart_poly(const Poly& p, const std::vector<Q>& v, const std::array<int, 2>& s, int chart) {
+  const Poly r = Poly::var(2), t = Poly::var(3);
+  const Poly d0 = Q(s[0]) * (chart == 0 ? r : r * t), d1 = Q(s[1]) * (chart == 0 ? r * t : r);
+  Poly q = compose(compose(p, 0, Poly(v[0]) + d0), 1, Poly(v[1]) + d1);
+  if (q.is_zero()) return q;
+  int k = 99;
+  for (const auto& term : q.terms()) k = std::min(k, int(term.e[2]));
+  if (k == 0) return q;
+  Poly out;
+  for (const auto& term : q.terms()) {
+    Poly m(term.c);
+    for (int i = 0; i < Poly::max_vars; ++i)
+      for (int j = 0; j < term.e[std::size_t(i)] - (i == 2 ? k : 0); ++j) m = m * Poly::var(i);
+    out = out + m;
+  }
+  return out;
+}
+
+/// Halvings allowed per chart (the blow-up of one corner).
+inline int& chart_budget() {
+  static int b = 64;
+  return b;
+}
+
+/// Certifies "sign of p in want" near a vertex v of a 2-parameter box where
+/// p(v) = 0 and v itself is excluded (an open boundary corner of the
+/// region): in the two blow-up charts of v (r in (0, h], t in [0, 1]) with a
+/// few halvings. Constraints are transformed the same way, plus r > 0.
+inline bool certify_at_vertex(const Poly& p, int want, const Reduced_path& rp, const std::vector<Q>& v,
+                              const std::array<int, 2>& s, const Q& h0, const Q& h1) {
+  for (int chart = 0; chart < 2; ++chart) {
+    std::vector<Constraint> cs;
+    for (const Constraint& c : rp.cs) cs.push_back({chart_poly(c.key, v, s, chart).sign_key(), c.mask});
+    cs.push_back({Poly::var(2), POS});
+    const Poly q = chart_poly(p, v, s, chart);
+    // r up to the box side along the chart's main axis; t in [0, 1] covers
+    // the box's half on that side of its diagonal (the other chart the rest).
+    const Q hr = chart == 0 ? h0 : h1;
+    std::vector<Box> todo{Box{{Q(0), Q(0), Q(0), Q(0)}, {Q(0), Q(0), hr, Q(1)}}};
+    const Q ratio = chart == 0 ? Q(h1 / h0) : Q(h0 / h1);
+    // t beyond the box's aspect ratio leaves the box: only t <= ratio is needed.
+    if (ratio < 1) todo[0].hi[3] = ratio;
+    int budget = chart_budget();
+    while (!todo.empty()) {
+      const Box b = todo.back();
+      todo.pop_back();
+      Reduced_path sub{b, cs, {}};
+      if (!simplify_path(sub)) continue;  // the path misses this part of the chart
+      bool dummy = false;
+      const int m = possible_signs_factored(sub.reduce(q), sub.box, sub.cs, 2, &dummy);
+      if ((m & ~want) == 0) continue;
+      if (--budget < 0) return false;
+      for (int k = 0; k < 4; ++k) {
+        Box c = b;
+        for (int i = 2; i < 4; ++i) {
+          const Q mid = (b.lo[std::size_t(i)] + b.hi[std::size_t(i)]) / 2;
+          if (((k >> (i - 2)) & 1) == 0) c.hi[std::size_t(i)] = mid;
+          else c.lo[std::size_t(i)] = mid;
+        }
+        todo.push_back(c);
+      }
+    }
+  }
+  return true;
+}
+
+/// Verdict code of the condition "sign of f in want" (see the file comment).
+inline char certify(const Sym& f, int want, const Reduced_path& rp) {
+  const Box& box = rp.box;
+  const std::vector<Constraint>& cs = rp.cs;
+  const Poly p = rp.reduce(f.sign_poly());
+  if (p.is_zero()) return (want & ZERO) ? 'Z' : 'V';
+  bool factor = false;
+  const int m = possible_signs_factored(p, box, cs, 3, &factor);
+  if ((m & ~want) == 0) return factor ? 'D' : 'B';
+  if ((m & want) == 0) return 'V';
+  // A zero at an excluded vertex of a 2-parameter box: blow it up ('C').
+  // (only on small boxes: on big ones halving is cheaper than the charts)
+  if (box.dim() == 2 && box.lo[0] != box.hi[0] && box.lo[1] != box.hi[1] && box.hi[0] - box.lo[0] <= q_ratio(1, 2) &&
+      box.hi[1] - box.lo[1] <= q_ratio(1, 2)) {
+    for (int k = 0; k < 4; ++k) {
+      std::vector<Q> v{(k & 1) ? box.hi[0] : box.lo[0], (k & 2) ? box.hi[1] : box.lo[1], Q(0), Q(0)};
+      if (p.eval(v) != 0) continue;
+      const std::array<int, 2> s{{(k & 1) ? -1 : 1, (k & 2) ? -1 : 1}};
+      // the vertex must be excluded by the path (some strict constraint is 0 or wrong there)
+      bool excluded = false;
+      for (const Constraint& c : cs)
+        if (!(c.mask & mask_of(sgn(c.key.eval(v))))) excluded = true;
+      if (!excluded) continue;
+      // the two charts of one vertex cover the whole box: one vertex that works suffices
+      if (certify_at_vertex(p, want, rp, v, s, box.hi[0] - box.lo[0], box.hi[1] - box.lo[1])) return 'C';
+    }
+  }
+  return '?';
+}
+
+}  // namespace proof
+}  // namespace internal
+}  // namespace nonobtuse
+
+#endif
