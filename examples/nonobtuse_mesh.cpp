@@ -35,6 +35,7 @@ const char* usage =
     "                         cell), .msh (gmsh 4.1, boundary as physical group 1), .node (Triangle\n"
     "                         .node + .ele), .svg (picture); may be repeated\n"
     "  --no-verify            skip the exact per-leaf and whole-mesh checks (on by default)\n"
+    "  --threads N            threads for the leaves (default 0: all cores; same mesh for any N)\n"
     "  --quadtree-only        build and draw the quadtree, do not triangulate\n"
     "  --svg FILE.svg         picture of the domain over the quadtree (default: quadtree.svg; \"\" for none)\n"
     "  --stats FILE.json      statistics as JSON\n"
@@ -74,6 +75,7 @@ int main(int argc, char** argv) {
       else if (a == "--svg") svg = value();
       else if (a == "-o") outputs.push_back(value());
       else if (a == "--no-verify") mopt.verify = false;
+      else if (a == "--threads") mopt.threads = parse_int(a, value());
       else if (a == "--verify") mopt.verify = true;
       else if (a == "--quadtree-only") quadtree_only = true;
       else if (a == "--stats") stats_file = value();

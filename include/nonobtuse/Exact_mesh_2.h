@@ -60,7 +60,9 @@ struct Mesh_statistics {
   std::size_t obtuse_after_rounding = 0;  ///< triangles obtuse, flat or flipped with the doubles the writers output (round_to_doubles.h)
   std::size_t obtuse_after_nearest_rounding = 0;  ///< the same with every coordinate rounded to the nearest double
   std::map<std::string, std::size_t> cases;  ///< case name -> number of leaves
-  double quadtree_ms = 0, triangulate_ms = 0, assemble_ms = 0, verify_ms = 0;
+  /// Wall times of the stages (Mesher_visitor.h names them).
+  double quadtree_ms = 0, triangulate_ms = 0, assemble_ms = 0, verify_ms = 0, statistics_ms = 0;
+  unsigned threads = 1;  ///< threads the leaves were triangulated on
 };
 
 }  // namespace nonobtuse

@@ -1,30 +1,35 @@
 // Quadtree_mesher_2: the whole pipeline of the paper on a Polygonal_domain_2:
 // balanced quadtree (sections 3-4), case-by-case triangulation of every
 // in-domain leaf (section 5), assembly into one conforming mesh with shared
-// exact vertices, and the exact check of the result.
+// exact vertices, and the exact check of the result. The leaves are
+// triangulated on all cores (Mesher_options::threads) with the same mesh for
+// any number of threads; progress goes to an optional Mesher_visitor.
 #ifndef NONOBTUSE_QUADTREE_MESHER_2_H
 #define NONOBTUSE_QUADTREE_MESHER_2_H
 
 #include <nonobtuse/Errors.h>
 #include <nonobtuse/Exact_mesh_2.h>
+#include <nonobtuse/Mesher_visitor.h>
 #include <nonobtuse/Polygonal_domain_2.h>
 #include <nonobtuse/Quadtree_2.h>
 #include <nonobtuse/internal/cases/leaf_dispatch.h>
 #include <nonobtuse/internal/mesh/check_mesh.h>
 #include <nonobtuse/internal/mesh/classify_mesh_triangle.h>
+#include <nonobtuse/internal/mesh/leaf_chunk.h>
+#include <nonobtuse/internal/mesh/parallel_chunks.h>
 #include <nonobtuse/internal/mesh/round_to_doubles.h>
 #include <nonobtuse/internal/mesh/rounding.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
-#include <iomanip>
 #include <map>
 #include <memory>
 #include <ostream>
-#include <sstream>
 #include <string>
-#include <unordered_map>
 #include <unordered_set>
+#include <vector>
 
 namespace nonobtuse {
 
@@ -34,9 +39,14 @@ struct Mesher_options {
   /// Safety net: a leaf whose construction fails the check is deepened and the
   /// mesh rebuilt, at most this many times; then the run fails naming the leaf.
   int max_fallbacks = 8;
-  /// Progress of long runs: when set, a line per stage that took a second or
-  /// more, and the leaves triangulated every few seconds (nothing for small
-  /// domains). nonobtuse-mesh passes std::cerr.
+  /// Threads for the per-leaf work; 0 = one per hardware thread. The mesh is
+  /// the same, byte for byte, for every value.
+  int threads = 0;
+  /// Told of stages, progress and fallbacks (Mesher_visitor.h); not owned.
+  Mesher_visitor* visitor = nullptr;
+  /// Convenience: when set and `visitor` is not, a Progress_printer on this
+  /// stream (a line per stage of a second or more, leaves every few seconds;
+  /// nothing for small domains). nonobtuse-mesh passes std::cerr.
   std::ostream* progress = nullptr;
 };
 
@@ -53,12 +63,16 @@ class Quadtree_mesher_2 {
   explicit Quadtree_mesher_2(const Polygonal_domain_2<Traits>& domain, const Mesher_options& opt = {})
       : frame_(domain.frame()), rings_(domain.rational_rings()), opt_(opt) {
     internal::assert_exact_kernel<Traits>();
+    std::unique_ptr<Progress_printer> printer;
+    if (!opt_.visitor && opt_.progress) printer = std::make_unique<Progress_printer>(*opt_.progress);
+    visitor_ = opt_.visitor ? opt_.visitor : printer ? printer.get() : &silent_;
+    visitor_->stage_begin(Mesher_stage::quadtree);
     const auto t0 = std::chrono::steady_clock::now();
     qt_ = std::make_unique<Quadtree_2>(domain);
     stats_.quadtree_ms = ms_since(t0);
-    if (stats_.quadtree_ms >= 1000)
-      say("quadtree: " + std::to_string(qt_->statistics().leaves) + " leaves in " + seconds(stats_.quadtree_ms));
+    visitor_->stage_end(Mesher_stage::quadtree, stats_.quadtree_ms, std::to_string(qt_->statistics().leaves) + " leaves");
     run();
+    visitor_ = &silent_;  // the printer dies here; the visitor is only used while constructing
   }
 
   const Quadtree_2& quadtree() const { return *qt_; }
@@ -72,15 +86,6 @@ class Quadtree_mesher_2 {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
   }
 
-  static std::string seconds(double ms) {
-    std::ostringstream os;
-    os << std::fixed << std::setprecision(1) << ms / 1000 << " s";
-    return os.str();
-  }
-  void say(const std::string& line) const {
-    if (opt_.progress) *opt_.progress << "nonobtuse: " << line << std::endl;
-  }
-
   void run() {
     for (int attempt = 0;; ++attempt) {
       try {
@@ -90,19 +95,23 @@ class Quadtree_mesher_2 {
         if (attempt >= opt_.max_fallbacks)
           throw Error(std::string(f.what()) + " (after " + std::to_string(attempt) + " fallback deepenings)");
         ++stats_.fallbacks;
+        visitor_->fallback(f.what());
         qt_->refine_leaf(f.leaf);
       }
     }
     {
+      visitor_->stage_begin(Mesher_stage::statistics);
       const auto t = std::chrono::steady_clock::now();
       compute_statistics();
-      if (ms_since(t) >= 1000) say("statistics and doubles for the writers: " + seconds(ms_since(t)));
+      stats_.statistics_ms = ms_since(t);
+      visitor_->stage_end(Mesher_stage::statistics, stats_.statistics_ms, "statistics and doubles for the writers");
     }
     if (opt_.verify) {
+      visitor_->stage_begin(Mesher_stage::verify);
       const auto t = std::chrono::steady_clock::now();
       const Mesh_check_result r = check_mesh(mesh_, rings_);
       stats_.verify_ms += ms_since(t);
-      if (stats_.verify_ms >= 1000) say("mesh checked exactly: " + seconds(stats_.verify_ms));
+      visitor_->stage_end(Mesher_stage::verify, stats_.verify_ms, "mesh checked exactly");
       if (!r.ok) throw Error("mesh check failed: " + r.why);
     }
   }
@@ -112,123 +121,104 @@ class Quadtree_mesher_2 {
     std::int32_t leaf;
   };
 
-  /// Assembly: leaves are triangulated in grid units and their vertices are
-  /// shared by exact identity. Integer grid points (every corner, midpoint,
-  /// centre, and most constructed points) are keyed by a hash of two int64;
-  /// only genuinely rational points go through an ordered map of rationals.
-  /// World coordinates are computed once per distinct vertex.
-  class Vertex_table {
-   public:
-    Vertex_table(const Grid_frame& frame, Exact_mesh_2& mesh) : frame_(frame), mesh_(mesh) {}
+  /// Leaves per chunk: large enough that a chunk's bookkeeping is noise,
+  /// small enough that two threads stay balanced on 10^4 leaves.
+  static constexpr std::size_t chunk_leaves = 1024;
 
-    std::uint32_t of(Grid_point g, Vertex_origin::Kind kind, std::uint16_t case_index) {
-      auto [it, fresh] = grid_.try_emplace(g, std::uint32_t(mesh_.vertices.size()));
-      if (fresh) add(frame_.world(g), kind, case_index);
-      else refine_origin(it->second, kind);
-      return it->second;
-    }
-
-    std::uint32_t of(const Rational_point& g, Vertex_origin::Kind kind, std::uint16_t case_index) {
-      if (g.x.get_den() == 1 && g.y.get_den() == 1)  // grid points fit in int64 (62-bit grid)
-        return of(Grid_point{g.x.get_num().get_si(), g.y.get_num().get_si()}, kind, case_index);
-      auto [it, fresh] = rational_.try_emplace(g, std::uint32_t(mesh_.vertices.size()));
-      if (fresh) add({frame_.world_x(g.x), frame_.world_y(g.y)}, kind, case_index);
-      else refine_origin(it->second, kind);
-      return it->second;
-    }
-
-   private:
-    void add(Rational_point w, Vertex_origin::Kind kind, std::uint16_t case_index) {
-      mesh_.vertices.push_back(std::move(w));
-      mesh_.vertex_origin.push_back({kind, case_index});
-    }
-    void refine_origin(std::uint32_t v, Vertex_origin::Kind kind) {
-      if (kind < mesh_.vertex_origin[v].kind) mesh_.vertex_origin[v].kind = kind;  // the most specific origin wins
-    }
-
-    const Grid_frame& frame_;
-    Exact_mesh_2& mesh_;
-    std::unordered_map<Grid_point, std::uint32_t, Grid_point_hash> grid_;
-    std::map<Rational_point, std::uint32_t, internal::Point_less> rational_;
-  };
-
+  /// Section 5 on every in-domain leaf, in parallel chunks of consecutive
+  /// leaves (leaf_chunk.h), then the ordered merge. The quadtree is only
+  /// read here; a failing leaf stops its chunk, and the lowest failing leaf
+  /// (the one a sequential loop meets first) is deepened by run().
   void triangulate() {
     mesh_ = Exact_mesh_2();
     stats_.cases.clear();
     if (input_vertices_.empty())
       for (const Grid_ring& r : qt_->domain().rings) input_vertices_.insert(r.points.begin(), r.points.end());
-    Vertex_table vertices(frame_, mesh_);
-    std::map<std::string, std::uint16_t> case_index;
-    auto index_of_case = [&](const std::string& name) {
-      auto ci = case_index.find(name);
-      if (ci == case_index.end()) {
-        ci = case_index.emplace(name, std::uint16_t(mesh_.case_names.size())).first;
-        mesh_.case_names.push_back(name);
-      }
-      return ci->second;
-    };
-    auto add_triangle = [&](const std::array<std::uint32_t, 3>& f, std::uint16_t ci, const Quad_node& q) {
-      mesh_.triangles.push_back(f);
-      mesh_.triangle_case.push_back(ci);
-      mesh_.triangle_level.push_back(std::uint8_t(q.cell.level));
-    };
-    double tri_ms = 0, asm_ms = 0;
-    std::vector<std::array<Grid_point, 3>> grid_triangles;
-    const auto start = std::chrono::steady_clock::now();
-    auto last_said = start;
-    std::size_t done = 0;
     const std::vector<std::int32_t> leaf_list = qt_->leaves();
-    const std::size_t leaves = leaf_list.size();
-    for (std::int32_t n : leaf_list) {
-      if ((++done & 0xffff) == 0 && opt_.progress &&
-          std::chrono::steady_clock::now() - last_said >= std::chrono::seconds(5)) {
-        last_said = std::chrono::steady_clock::now();
-        say("triangulated " + std::to_string(done) + " of " + std::to_string(leaves) + " leaves (" +
-            std::to_string(mesh_.triangles.size()) + " triangles), " + seconds(ms_since(start)));
-      }
+    const std::size_t leaves = leaf_list.size(), chunks = (leaves + chunk_leaves - 1) / chunk_leaves;
+    std::vector<internal::Leaf_chunk> out(chunks);
+    const internal::World_coordinates world(frame_);
+    const unsigned threads = internal::resolve_threads(opt_.threads);
+    stats_.threads = threads;
+
+    visitor_->stage_begin(Mesher_stage::triangulate);
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::size_t stopped = internal::run_tasks(
+        chunks, threads,
+        [&](std::size_t i) {
+          const std::size_t b = i * chunk_leaves, e = std::min(leaves, b + chunk_leaves);
+          return fill_chunk(out[i], leaf_list, b, e, world);
+        },
+        [&](std::size_t done) { visitor_->leaves_done(std::min(leaves, done * chunk_leaves), leaves); });
+    stats_.triangulate_ms = ms_since(t0);
+    visitor_->stage_end(Mesher_stage::triangulate, stats_.triangulate_ms,
+                        std::to_string(leaves) + " leaves on " + std::to_string(threads) + " thread(s)");
+    if (stopped < chunks) throw Leaf_failure(out[stopped].failure, out[stopped].failed_leaf);
+
+    visitor_->stage_begin(Mesher_stage::assemble);
+    const auto t1 = std::chrono::steady_clock::now();
+    std::size_t nt = 0, nv = 0;
+    for (const auto& c : out) nt += c.triangles.size(), nv += c.vertices.size();
+    mesh_.triangles.reserve(nt);
+    mesh_.triangle_case.reserve(nt);
+    mesh_.triangle_level.reserve(nt);
+    mesh_.vertices.reserve(nv);  // an upper bound: chunk-border vertices are counted twice
+    mesh_.vertex_origin.reserve(nv);
+    {
+      internal::Chunk_merger merger(mesh_, stats_.cases, nv);
+      for (auto& c : out) merger.merge(c);
+    }
+    mesh_.vertices.shrink_to_fit();
+    mesh_.vertex_origin.shrink_to_fit();
+    stats_.assemble_ms = ms_since(t1);
+    visitor_->stage_end(Mesher_stage::assemble, stats_.assemble_ms,
+                        std::to_string(mesh_.triangles.size()) + " triangles");
+  }
+
+  /// Leaves [b, e) of the leaf list into chunk c; false if a leaf failed.
+  bool fill_chunk(internal::Leaf_chunk& c, const std::vector<std::int32_t>& leaf_list, std::size_t b, std::size_t e,
+                  const internal::World_coordinates& world) const {
+    internal::Leaf_chunk_builder out(c, world, 2 * (e - b));
+    // Interior leaves: the case index of each of the 16 patterns, looked up once.
+    std::array<std::uint16_t, 16> pattern_case{};
+    std::array<bool, 16> pattern_seen{};
+    std::vector<std::array<Grid_point, 3>> grid_triangles;
+    for (std::size_t k = b; k < e; ++k) {
+      const std::int32_t n = leaf_list[k];
       const Quad_node& q = qt_->node(n);
       if (!q.in_domain()) continue;
-      const auto t0 = std::chrono::steady_clock::now();
-      if (q.cls == Quad_class::interior) {
-        // Integer path (leaf_dispatch.h): the pattern was checked once in its frame.
-        grid_triangles.clear();
-        const internal::cases::Interior_pattern* pat = nullptr;
-        try {
-          pat = &internal::cases::triangulate_interior_leaf_on_grid(*qt_, n, grid_triangles);
-        } catch (const Error& e) {
-          throw Leaf_failure(e.what(), n);
-        }
-        const auto t1 = std::chrono::steady_clock::now();
-        tri_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
-        ++stats_.cases[pat->name];
-        const std::uint16_t ci = index_of_case(pat->name);
-        for (const auto& t : grid_triangles) {
-          std::array<std::uint32_t, 3> f{};
-          for (std::size_t i = 0; i < 3; ++i) f[i] = vertices.of(t[i], origin_in_leaf(q, t[i]), ci);
-          add_triangle(f, ci, q);
-        }
-        asm_ms += ms_since(t1);
-        continue;
-      }
-      internal::cases::Leaf_triangulation lt;
       try {
-        lt = internal::cases::triangulate_leaf(*qt_, n, opt_.verify);
-      } catch (const Error& e) {
-        throw Leaf_failure(e.what(), n);
+        if (q.cls == Quad_class::interior) {
+          // Integer path (leaf_dispatch.h): the pattern was checked once in its frame.
+          grid_triangles.clear();
+          const unsigned mask = internal::cases::interior_midpoint_mask(*qt_, n);
+          const internal::cases::Interior_pattern& pat =
+              internal::cases::triangulate_interior_leaf_on_grid(*qt_, n, mask, grid_triangles);
+          if (!pattern_seen[mask]) pattern_seen[mask] = true, pattern_case[mask] = out.case_of_leaf(pat.name);
+          else ++c.case_leaves[pattern_case[mask]];
+          const std::uint16_t ci = pattern_case[mask];
+          for (const auto& t : grid_triangles) {
+            std::array<std::uint32_t, 3> f{};
+            for (std::size_t i = 0; i < 3; ++i) f[i] = out.vertex(t[i], origin_in_leaf(q, t[i]), ci);
+            out.triangle(f, ci, q.cell.level);
+          }
+          continue;
+        }
+        const internal::cases::Leaf_triangulation lt = internal::cases::triangulate_leaf(*qt_, n, opt_.verify);
+        const std::uint16_t ci = out.case_of_leaf(lt.case_name);
+        for (const Exact_triangle& t : lt.triangles) {
+          std::array<std::uint32_t, 3> f{};
+          for (std::size_t i = 0; i < 3; ++i) f[i] = out.vertex(t.v[i], origin_in_leaf(q, t.v[i]), ci);
+          out.triangle(f, ci, q.cell.level);
+        }
+      } catch (const Error& err) {
+        c.failed = true;
+        c.failed_leaf = n;
+        c.failure = err.what();
+        return false;
       }
-      const auto t1 = std::chrono::steady_clock::now();
-      tri_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
-      ++stats_.cases[lt.case_name];
-      const std::uint16_t ci = index_of_case(lt.case_name);
-      for (const Exact_triangle& t : lt.triangles) {
-        std::array<std::uint32_t, 3> f{};
-        for (std::size_t i = 0; i < 3; ++i) f[i] = vertices.of(t.v[i], origin_in_leaf(q, t.v[i]), ci);
-        add_triangle(f, ci, q);
-      }
-      asm_ms += ms_since(t1);
     }
-    stats_.triangulate_ms = tri_ms;
-    stats_.assemble_ms = asm_ms;
+    return true;
   }
 
   void compute_statistics() {
@@ -292,8 +282,9 @@ class Quadtree_mesher_2 {
       if (input_vertices_.count(p)) return Vertex_origin::input_vertex;
       if (c.is_corner(p)) return Vertex_origin::quad_corner;
     }
-    const bool on_border = (g.x == Rational(c.xmin()) || g.x == Rational(c.xmax()) || g.y == Rational(c.ymin()) ||
-                            g.y == Rational(c.ymax()));
+    // Cell bounds are below 2^62: they fit a long, and mpq_cmp_si builds no temporary.
+    auto is = [](const Rational& r, std::int64_t v) { return mpq_cmp_si(r.get_mpq_t(), long(v), 1) == 0; };
+    const bool on_border = is(g.x, c.xmin()) || is(g.x, c.xmax()) || is(g.y, c.ymin()) || is(g.y, c.ymax());
     if (on_border) {
       for (std::int32_t k = 0; k < q.proper_edges; ++k) {
         const Grid_edge& e = qt_->domain().edges[std::size_t(q.edges[std::size_t(k)])];
@@ -310,6 +301,8 @@ class Quadtree_mesher_2 {
   std::vector<std::vector<Rational_point>> rings_;
   std::unordered_set<Grid_point, Grid_point_hash> input_vertices_;
   Mesher_options opt_;
+  Mesher_visitor silent_;
+  Mesher_visitor* visitor_ = &silent_;
   std::unique_ptr<Quadtree_2> qt_;
   Exact_mesh_2 mesh_;
   Mesh_statistics stats_;

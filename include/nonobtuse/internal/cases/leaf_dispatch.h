@@ -153,6 +153,26 @@ inline const Interior_pattern& interior_pattern(unsigned mask) {
   return table[mask & 15u];
 }
 
+/// Is the midpoint of side s of interior leaf n a vertex? The answer of
+/// Quadtree_2::side_points without its three vectors: the leaf across is a
+/// leaf (no point) or a same-size node whose two children on the shared side
+/// are leaves (their common corner, the midpoint, counts when one of them is
+/// in the domain). Returns false when the node across is deeper than that,
+/// which balance excludes: the caller then asks side_points, which reports it.
+inline bool interior_side_has_midpoint(const Quadtree_2& qt, std::int32_t n, int s, bool& has) {
+  has = false;
+  const std::int32_t m = qt.neighbour(n, s);
+  if (m < 0 || qt.node(m).is_leaf()) return true;
+  // Children of m on its side facing n (m's side s + 2): bottom, right, top, left.
+  static constexpr int on_side[4][2] = {{0, 1}, {1, 3}, {2, 3}, {0, 2}};
+  const int opposite = (s + 2) & 3;
+  const Quad_node& a = qt.node(qt.node(m).first_child + on_side[opposite][0]);
+  const Quad_node& b = qt.node(qt.node(m).first_child + on_side[opposite][1]);
+  if (!a.is_leaf() || !b.is_leaf()) return false;
+  has = a.in_domain() || b.in_domain();
+  return true;
+}
+
 /// The midpoint set of interior leaf n from its side points (grid units).
 inline unsigned interior_midpoint_mask(const Quadtree_2& qt, std::int32_t n) {
   const Cell& c = qt.node(n).cell;
@@ -161,29 +181,41 @@ inline unsigned interior_midpoint_mask(const Quadtree_2& qt, std::int32_t n) {
   static constexpr unsigned bit_of_side[4] = {8u, 4u, 2u, 1u};
   const Grid_point mid_of_side[4] = {{x0 + h, y0}, {x0 + 2 * h, y0 + h}, {x0 + h, y0 + 2 * h}, {x0, y0 + h}};
   unsigned mask = 0;
-  for (int s = 0; s < 4; ++s)
+  for (int s = 0; s < 4; ++s) {
+    bool has = false;
+    if (interior_side_has_midpoint(qt, n, s, has)) {
+      if (has) mask |= bit_of_side[s];
+      continue;
+    }
     for (Grid_point p : qt.side_points(n, s)) {
       if (p != mid_of_side[s])
         throw Error("internal: balanced " + qt.describe_cell(c) + " has a side point (" + std::to_string(p.x) + ", " +
                     std::to_string(p.y) + ") (grid) that is not a midpoint");
       mask |= bit_of_side[s];
     }
+  }
   return mask;
 }
 
-/// Places the interior pattern of leaf n on the grid: appends its triangles
-/// (grid points, counter-clockwise) to `out` and returns the pattern.
-inline const Interior_pattern& triangulate_interior_leaf_on_grid(const Quadtree_2& qt, std::int32_t n,
+/// Places interior pattern `mask` on leaf n: appends its triangles (grid
+/// points, counter-clockwise) to `out` and returns the pattern.
+inline const Interior_pattern& triangulate_interior_leaf_on_grid(const Quadtree_2& qt, std::int32_t n, unsigned mask,
                                                                   std::vector<std::array<Grid_point, 3>>& out) {
   const Cell& c = qt.node(n).cell;
   const std::int64_t h = c.size() / 2, x0 = c.xmin(), y0 = c.ymin();
-  const Interior_pattern& pat = interior_pattern(interior_midpoint_mask(qt, n));
+  const Interior_pattern& pat = interior_pattern(mask);
   for (const auto& f : pat.triangles) {
     std::array<Grid_point, 3> g;
     for (std::size_t i = 0; i < 3; ++i) g[i] = {x0 + f[i][0] * h, y0 + f[i][1] * h};
     out.push_back(g);
   }
   return pat;
+}
+
+/// The same with the leaf's own midpoint set.
+inline const Interior_pattern& triangulate_interior_leaf_on_grid(const Quadtree_2& qt, std::int32_t n,
+                                                                  std::vector<std::array<Grid_point, 3>>& out) {
+  return triangulate_interior_leaf_on_grid(qt, n, interior_midpoint_mask(qt, n), out);
 }
 
 /// The triangulation of one in-domain leaf, in grid units, with the case

@@ -1,0 +1,83 @@
+// Mesher_visitor: what Quadtree_mesher_2 tells an observer while it runs
+// (stages begun and ended, leaves triangulated, fallback deepenings). The
+// core never prints; like CGAL's Mesh_2 visitors this is the one place where
+// a caller hooks timing or progress output. Mesher_options::progress installs
+// Progress_printer, which prints what nonobtuse-mesh shows on stderr.
+#ifndef NONOBTUSE_MESHER_VISITOR_H
+#define NONOBTUSE_MESHER_VISITOR_H
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+#include <string>
+
+namespace nonobtuse {
+
+/// The stages of Quadtree_mesher_2, in the order they run. `triangulate` is
+/// the per-leaf work (on all threads: leaf cases, per-leaf exact checks,
+/// chunk-local vertex sharing); `assemble` merges the chunks into one mesh
+/// in leaf order; `statistics` classifies the triangles and chooses the
+/// writers' doubles; `verify` is the whole-mesh exact check.
+enum class Mesher_stage { quadtree, triangulate, assemble, statistics, verify };
+
+inline const char* to_string(Mesher_stage s) {
+  switch (s) {
+    case Mesher_stage::quadtree: return "quadtree";
+    case Mesher_stage::triangulate: return "triangulate";
+    case Mesher_stage::assemble: return "assemble";
+    case Mesher_stage::statistics: return "statistics";
+    default: return "verify";
+  }
+}
+
+/// Every callback is made from the thread that constructs the mesher, never
+/// from a worker, so an implementation needs no locking. Defaults do nothing.
+class Mesher_visitor {
+ public:
+  virtual ~Mesher_visitor() = default;
+  virtual void stage_begin(Mesher_stage) {}
+  /// `ms`: wall time of the stage; `what`: a short count ("335536 leaves").
+  virtual void stage_end(Mesher_stage, double /*ms*/, const std::string& /*what*/) {}
+  /// Leaves triangulated so far (every few thousand leaves).
+  virtual void leaves_done(std::size_t /*done*/, std::size_t /*total*/) {}
+  /// A leaf failed its case and is deepened; the triangulation restarts.
+  virtual void fallback(const std::string& /*why*/) {}
+};
+
+/// Prints a line per stage that took a second or more and the leaves
+/// triangulated every five seconds: nothing for small domains.
+class Progress_printer : public Mesher_visitor {
+ public:
+  explicit Progress_printer(std::ostream& os) : os_(os) {}
+  void stage_begin(Mesher_stage s) override {
+    if (s == Mesher_stage::triangulate) last_ = start_ = std::chrono::steady_clock::now();
+  }
+  void stage_end(Mesher_stage s, double ms, const std::string& what) override {
+    if (ms < 1000) return;
+    os_ << "nonobtuse: " << to_string(s) << ": " << what << (what.empty() ? "" : " in ") << seconds(ms) << std::endl;
+  }
+  void leaves_done(std::size_t done, std::size_t total) override {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_ < std::chrono::seconds(5)) return;
+    last_ = now;
+    os_ << "nonobtuse: triangulated " << done << " of " << total << " leaves, "
+        << seconds(std::chrono::duration<double, std::milli>(now - start_).count()) << std::endl;
+  }
+  void fallback(const std::string& why) override { os_ << "nonobtuse: fallback: " << why << std::endl; }
+
+ private:
+  static std::string seconds(double ms) {
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(1) << ms / 1000 << " s";
+    return os.str();
+  }
+  std::ostream& os_;
+  std::chrono::steady_clock::time_point start_{}, last_{};
+};
+
+}  // namespace nonobtuse
+
+#endif
