@@ -227,15 +227,32 @@ struct Leaf_triangulation {
   std::vector<Exact_triangle> triangles;
 };
 
+/// Grid units <-> the leaf's 2x2 frame. Half the side is a power of two,
+/// 2^k, so the maps are a subtraction and a shift (mpq_div_2exp and
+/// mpq_mul_2exp keep the rationals canonical without a gcd of products).
 class Leaf_mapper {
  public:
-  explicit Leaf_mapper(const Cell& c) : x0_(c.xmin()), y0_(c.ymin()), half_(c.size() / 2) {}
-  Point to_frame(const Rational_point& g) const { return {(g.x - x0_) / half_, (g.y - y0_) / half_}; }
-  Point to_frame(Grid_point g) const { return to_frame(Rational_point{Rational(g.x), Rational(g.y)}); }
-  Rational_point to_grid(const Point& f) const { return {x0_ + f.x * half_, y0_ + f.y * half_}; }
+  explicit Leaf_mapper(const Cell& c)
+      : x0_(c.xmin()), y0_(c.ymin()), ix0_(c.xmin()), iy0_(c.ymin()), k_(mp_bitcnt_t(grid_bits - c.level - 1)) {}
+  Point to_frame(const Rational_point& g) const { return {down(g.x - x0_), down(g.y - y0_)}; }
+  Point to_frame(Grid_point g) const {
+    // Grid differences inside the cell are below 2^62: exact in int64.
+    return {down(Rational(static_cast<long>(g.x - ix0_))), down(Rational(static_cast<long>(g.y - iy0_)))};
+  }
+  Rational_point to_grid(const Point& f) const { return {up(f.x) + x0_, up(f.y) + y0_}; }
 
  private:
-  Rational x0_, y0_, half_;
+  Rational down(Rational v) const {
+    mpq_div_2exp(v.get_mpq_t(), v.get_mpq_t(), k_);
+    return v;
+  }
+  Rational up(Rational v) const {
+    mpq_mul_2exp(v.get_mpq_t(), v.get_mpq_t(), k_);
+    return v;
+  }
+  Rational x0_, y0_;
+  std::int64_t ix0_, iy0_;
+  mp_bitcnt_t k_;
 };
 
 inline Leaf_triangulation triangulate_leaf(const Quadtree_2& qt, std::int32_t n, bool verify) {

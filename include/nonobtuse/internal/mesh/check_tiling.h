@@ -7,13 +7,19 @@
 // (an input edge, where Steiner points are allowed) may be a chain of
 // collinear edges. With all triangles counter-clockwise this is equivalent to
 // winding number one inside the region and zero outside: no gap, no overlap,
-// no hanging vertex (a T-junction leaves uncancelled pieces).
+// no hanging vertex (a T-junction leaves uncancelled pieces). A directed
+// edge used twice is an overlap and fails at once (as in check_mesh.h).
 #ifndef NONOBTUSE_INTERNAL_MESH_CHECK_TILING_H
 #define NONOBTUSE_INTERNAL_MESH_CHECK_TILING_H
 
 #include <nonobtuse/internal/mesh/exact_triangle.h>
 
-#include <map>
+#include <gmpxx.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cstdlib>
 #include <string>
 #include <utility>
 #include <vector>
@@ -42,79 +48,133 @@ struct Point_less {
 
 inline std::string show(const Rational_point& p) { return to_string(p); }
 
+namespace check_tiling_detail {
+
+/// Hash of a canonical rational's limbs: equal values have equal limbs.
+inline std::uint64_t hash(const Rational& r, std::uint64_t h) {
+  const mpq_srcptr q = r.get_mpq_t();
+  for (const mpz_srcptr z : {mpq_numref(q), mpq_denref(q)}) {
+    h = (h ^ std::uint64_t(std::int64_t(z->_mp_size))) * 0x100000001B3ULL;
+    for (int i = 0, n = std::abs(z->_mp_size); i < n; ++i) h = (h ^ std::uint64_t(z->_mp_d[i])) * 0x9E3779B97F4A7C15ULL;
+  }
+  return h;
+}
+
+/// The distinct points of a few triangles, each with a small index, found by
+/// a hash of the exact values and confirmed by exact equality.
+class Point_table {
+ public:
+  explicit Point_table(std::size_t expected) {
+    std::size_t c = 16;
+    while (c < 2 * expected) c *= 2;
+    slot_.assign(c, -1);
+  }
+  /// Index of p, adding it if `add`; -1 if absent and not added.
+  int find(const Rational_point& p, bool add) {
+    const std::size_t mask = slot_.size() - 1;
+    std::size_t i = std::size_t(hash(p.y, hash(p.x, 0xCBF29CE484222325ULL)) >> 7) & mask;
+    for (;; i = (i + 1) & mask) {
+      const int k = slot_[i];
+      if (k < 0) break;
+      if (*points_[std::size_t(k)] == p) return k;
+    }
+    if (!add) return -1;
+    if (2 * (points_.size() + 1) > slot_.size()) {  // grow and re-insert
+      std::vector<const Rational_point*> old;
+      old.swap(points_);
+      slot_.assign(2 * slot_.size(), -1);
+      for (const Rational_point* q : old) find(*q, true);
+      return find(p, true);
+    }
+    slot_[i] = int(points_.size());
+    points_.push_back(&p);
+    return slot_[i];
+  }
+  const Rational_point& operator[](int k) const { return *points_[std::size_t(k)]; }
+
+ private:
+  std::vector<int> slot_;
+  std::vector<const Rational_point*> points_;
+};
+
+inline std::uint64_t key(std::uint32_t u, std::uint32_t v) { return (std::uint64_t(u) << 32) | v; }
+
+}  // namespace check_tiling_detail
+
 /// Checks `triangles` (which must all be counter-clockwise: check_triangle first)
-/// against the boundary. O(n log n).
+/// against the boundary. Points get small indices (exact equality), edges
+/// become 64-bit keys, sorted: O(n log n) with no rational copied.
 inline Tiling_result check_tiling(const std::vector<Exact_triangle>& triangles,
                                   const std::vector<Boundary_segment>& boundary) {
+  using namespace check_tiling_detail;
   Tiling_result r;
-  using Edge = std::pair<Rational_point, Rational_point>;
-  struct Edge_less {
-    bool operator()(const Edge& a, const Edge& b) const {
-      Point_less l;
-      if (l(a.first, b.first)) return true;
-      if (l(b.first, a.first)) return false;
-      return l(a.second, b.second);
-    }
+  auto fail = [&](std::string why) {
+    r.ok = false;
+    r.why = std::move(why);
+    return r;
   };
-  std::map<Edge, int, Edge_less> count;
-  for (const auto& t : triangles)
-    for (int i = 0; i < 3; ++i) {
-      const Rational_point& u = t.v[std::size_t(i)];
-      const Rational_point& v = t.v[std::size_t((i + 1) % 3)];
-      auto rev = count.find({v, u});
-      if (rev != count.end()) {
-        if (--rev->second == 0) count.erase(rev);
-      } else {
-        ++count[{u, v}];
-      }
-    }
-  // Remaining edges by start point.
-  std::multimap<Rational_point, Rational_point, Point_less> out;
-  for (const auto& [e, n] : count) {
-    if (n != 1) {
-      r.ok = false;
-      r.why = "edge " + show(e.first) + " -> " + show(e.second) + " is used " + std::to_string(n) +
-              " times in the same direction (overlapping triangles)";
-      return r;
-    }
-    out.insert({e.first, e.second});
+  Point_table pts(3 * triangles.size());
+  std::vector<std::uint64_t> edges;
+  edges.reserve(3 * triangles.size());
+  for (const auto& t : triangles) {
+    std::array<std::uint32_t, 3> k{};
+    for (std::size_t i = 0; i < 3; ++i) k[i] = std::uint32_t(pts.find(t.v[i], true));
+    for (std::size_t i = 0; i < 3; ++i) edges.push_back(key(k[i], k[(i + 1) % 3]));
   }
+  std::sort(edges.begin(), edges.end());
+  // A directed edge twice: two counter-clockwise triangles on the same side of it.
+  for (std::size_t i = 1; i < edges.size(); ++i)
+    if (edges[i] == edges[i - 1])
+      return fail("edge " + show(pts[int(edges[i] >> 32)]) + " -> " + show(pts[int(edges[i] & 0xffffffffu)]) +
+                  " is used 2 times in the same direction (overlapping triangles)");
+  // The triangles' boundary: edges whose reverse is absent, sorted by start point.
+  std::vector<std::uint64_t> rest;
+  for (std::uint64_t e : edges)
+    if (!std::binary_search(edges.begin(), edges.end(), key(std::uint32_t(e & 0xffffffffu), std::uint32_t(e >> 32))))
+      rest.push_back(e);
+  std::vector<std::uint8_t> used(rest.size(), 0);
+  std::size_t left = rest.size();
   for (const auto& s : boundary) {
-    Rational_point at = s.a;
+    if (s.a == s.b) {  // nothing to cover; a fixed one must still be one edge
+      if (!s.may_subdivide)
+        return fail("fixed boundary segment " + show(s.a) + " -> " + show(s.b) + " is split into 0 edges");
+      continue;
+    }
+    int at = pts.find(s.a, false);
+    const int end = pts.find(s.b, false);
     int steps = 0;
-    while (at != s.b) {
-      auto range = out.equal_range(at);
-      auto found = out.end();
-      for (auto it = range.first; it != range.second; ++it) {
-        const Rational_point& w = it->second;
+    if (at < 0) return fail("boundary segment " + show(s.a) + " -> " + show(s.b) + " is not covered from " + show(s.a));
+    while (at != end) {
+      std::size_t found = rest.size();
+      for (auto it = std::lower_bound(rest.begin(), rest.end(), key(std::uint32_t(at), 0));
+           it != rest.end() && int(*it >> 32) == at; ++it) {
+        const std::size_t j = std::size_t(it - rest.begin());
+        if (used[j]) continue;
+        const int wi = int(*it & 0xffffffffu);
+        const Rational_point& w = pts[wi];
         // w must lie on the segment, strictly beyond `at` towards b.
-        if (cross(s.a, s.b, w) != 0) continue;
-        if (dot(at, w, s.b) <= 0 && w != s.b) continue;
-        if (dot(w, at, s.b) > 0) continue;  // beyond b
-        found = it;
+        if (orientation(s.a, s.b, w) != 0) continue;
+        if (wi != end && dot(pts[at], w, s.b) <= 0) continue;
+        if (dot(w, pts[at], s.b) > 0) continue;  // beyond b
+        found = j;
         break;
       }
-      if (found == out.end()) {
-        r.ok = false;
-        r.why = "boundary segment " + show(s.a) + " -> " + show(s.b) + " is not covered from " + show(at);
-        return r;
-      }
-      at = found->second;
-      out.erase(found);
+      if (found == rest.size())
+        return fail("boundary segment " + show(s.a) + " -> " + show(s.b) + " is not covered from " + show(pts[at]));
+      used[found] = 1;
+      --left;
+      at = int(rest[found] & 0xffffffffu);
       ++steps;
     }
-    if (!s.may_subdivide && steps != 1) {
-      r.ok = false;
-      r.why = "fixed boundary segment " + show(s.a) + " -> " + show(s.b) + " is split into " + std::to_string(steps) +
-              " edges: a vertex lies on a quad side where the neighbour has none";
-      return r;
-    }
+    if (!s.may_subdivide && steps != 1)
+      return fail("fixed boundary segment " + show(s.a) + " -> " + show(s.b) + " is split into " +
+                  std::to_string(steps) + " edges: a vertex lies on a quad side where the neighbour has none");
   }
-  if (!out.empty()) {
-    r.ok = false;
-    r.why = "edge " + show(out.begin()->first) + " -> " + show(out.begin()->second) +
-            " is on the triangles' boundary but not on the region's (gap or overlap)";
-  }
+  if (left != 0)
+    for (std::size_t j = 0; j < rest.size(); ++j)
+      if (!used[j])
+        return fail("edge " + show(pts[int(rest[j] >> 32)]) + " -> " + show(pts[int(rest[j] & 0xffffffffu)]) +
+                    " is on the triangles' boundary but not on the region's (gap or overlap)");
   return r;
 }
 

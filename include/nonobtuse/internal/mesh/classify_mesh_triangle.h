@@ -10,6 +10,7 @@
 
 #include <nonobtuse/internal/mesh/double_conversion.h>
 #include <nonobtuse/internal/mesh/exact_triangle.h>
+#include <nonobtuse/internal/mesh/integer_triangle.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -38,7 +39,20 @@ struct Triangle_classes {
 inline Triangle_classes classify_mesh_triangle(const std::vector<Rational_point>& v, const Vertex_doubles& d,
                                                const std::array<std::uint32_t, 3>& f) {
   Triangle_classes c;
-  if (d.exact[f[0]] && d.exact[f[1]] && d.exact[f[2]]) {
+  // First in 128-bit integers (integer_triangle.h): exact, and it decides the
+  // right angles that make Epick's filter fail and fall back to rationals.
+  Integer_triangle it;
+  const bool doubles = d.exact[f[0]] && d.exact[f[1]] && d.exact[f[2]];
+  if (doubles ? to_integer_triangle({d.xy[f[0]][0], d.xy[f[0]][1], d.xy[f[1]][0], d.xy[f[1]][1], d.xy[f[2]][0],
+                                     d.xy[f[2]][1]},
+                                    it)
+              : to_integer_triangle(v[f[0]], v[f[1]], v[f[2]], it)) {
+    const Integer_triangle_classes k = classes_of(it);
+    c.orientation = k.orientation;
+    c.angle = k.angle;
+    return c;
+  }
+  if (doubles) {
     using P = CGAL::Epick::Point_2;
     const std::array<P, 3> p{P(d.xy[f[0]][0], d.xy[f[0]][1]), P(d.xy[f[1]][0], d.xy[f[1]][1]),
                              P(d.xy[f[2]][0], d.xy[f[2]][1])};

@@ -11,7 +11,10 @@
 #include <mpfr.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <limits>
 #include <vector>
 
 namespace nonobtuse {
@@ -32,6 +35,7 @@ class Double_converter {
 
   Double_coordinate operator()(const Rational& r) {
     Double_coordinate c;
+    if (dyadic_fast_path(r, c)) return c;
     c.exact = mpfr_set_q(f_, r.get_mpq_t(), MPFR_RNDN) == 0;
     c.nearest = mpfr_get_d(f_, MPFR_RNDN);
     if (c.exact) {
@@ -44,6 +48,24 @@ class Double_converter {
   }
 
  private:
+  /// n / 2^k with |n| < 2^53 and a normal result: n converts exactly and
+  /// the scaling by 2^-k is exact, so the double is the rational itself (the
+  /// grid points of a mesh are of this kind). Anything else goes to MPFR.
+  static bool dyadic_fast_path(const Rational& r, Double_coordinate& c) {
+    const mpq_srcptr q = r.get_mpq_t();
+    const mpz_srcptr num = mpq_numref(q), den = mpq_denref(q);
+    if (std::abs(num->_mp_size) > 1 || den->_mp_size != 1) return false;
+    const mp_limb_t d = den->_mp_d[0];
+    if ((d & (d - 1)) != 0) return false;  // not a power of two
+    const mp_limb_t m = num->_mp_size == 0 ? 0 : num->_mp_d[0];
+    if (m >= (mp_limb_t(1) << 53)) return false;
+    const int k = __builtin_ctzll(std::uint64_t(d));
+    const double v = std::ldexp(num->_mp_size < 0 ? -double(m) : double(m), -k);
+    if (m != 0 && !(std::abs(v) >= std::numeric_limits<double>::min())) return false;  // subnormal: not sure exact
+    c.nearest = c.down = v;
+    c.exact = true;
+    return true;
+  }
   mpfr_t f_;
 };
 

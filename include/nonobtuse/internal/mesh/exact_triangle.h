@@ -4,6 +4,7 @@
 #define NONOBTUSE_INTERNAL_MESH_EXACT_TRIANGLE_H
 
 #include <nonobtuse/internal/input/rational.h>
+#include <nonobtuse/internal/mesh/integer_triangle.h>
 
 #include <array>
 
@@ -30,8 +31,11 @@ inline Rational dot(const Rational_point& o, const Rational_point& a, const Rati
 
 inline int sign(const Rational& r) { return r > 0 ? 1 : (r < 0 ? -1 : 0); }
 
-/// Orientation of (a, b, c): +1 counter-clockwise.
+/// Orientation of (a, b, c): +1 counter-clockwise. In 128-bit integers
+/// when the coordinates allow it (integer_triangle.h), rationals otherwise.
 inline int orientation(const Rational_point& a, const Rational_point& b, const Rational_point& c) {
+  Integer_triangle t;
+  if (to_integer_triangle(a, b, c, t)) return classes_of(t).orientation;
   return sign(cross(a, b, c));
 }
 
@@ -44,7 +48,19 @@ enum class Triangle_verdict { ok, not_ccw, obtuse };
 
 /// Counter-clockwise with positive area and no angle above 90 degrees.
 inline Triangle_verdict check_triangle(const Exact_triangle& t, int* right_angles = nullptr) {
-  if (orientation(t.v[0], t.v[1], t.v[2]) <= 0) return Triangle_verdict::not_ccw;
+  Integer_triangle it;
+  if (to_integer_triangle(t.v[0], t.v[1], t.v[2], it)) {  // exact fast path (integer_triangle.h)
+    const Integer_triangle_classes c = classes_of(it);
+    if (c.orientation <= 0) return Triangle_verdict::not_ccw;
+    int rights = 0;
+    for (int k : c.angle) {
+      if (k > 0) return Triangle_verdict::obtuse;
+      rights += k == 0;
+    }
+    if (right_angles) *right_angles = rights;
+    return Triangle_verdict::ok;
+  }
+  if (sign(cross(t.v[0], t.v[1], t.v[2])) <= 0) return Triangle_verdict::not_ccw;
   int rights = 0;
   for (int i = 0; i < 3; ++i) {
     const int k = angle_kind(t.v[std::size_t(i)], t.v[std::size_t((i + 1) % 3)], t.v[std::size_t((i + 2) % 3)]);

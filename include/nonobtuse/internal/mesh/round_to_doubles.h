@@ -50,6 +50,7 @@
 #include <nonobtuse/Exact_mesh_2.h>
 #include <nonobtuse/internal/input/rational.h>
 #include <nonobtuse/internal/mesh/double_conversion.h>
+#include <nonobtuse/internal/mesh/integer_triangle.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -84,8 +85,15 @@ namespace round_to_doubles_detail {
 
 using Point = CGAL::Epick::Point_2;
 
-/// Counter-clockwise, positive area, no angle above 90 degrees: exact on doubles.
+/// Counter-clockwise, positive area, no angle above 90 degrees: exact on
+/// doubles. First in 128-bit integers (integer_triangle.h), which decides the
+/// right angles where Epick's filter fails and falls back to rationals.
 inline bool good(const Point& a, const Point& b, const Point& c) {
+  Integer_triangle t;
+  if (to_integer_triangle({a.x(), a.y(), b.x(), b.y(), c.x(), c.y()}, t)) {
+    const Integer_triangle_classes k = classes_of(t);
+    return k.orientation > 0 && k.angle[0] <= 0 && k.angle[1] <= 0 && k.angle[2] <= 0;
+  }
   if (CGAL::orientation(a, b, c) != CGAL::LEFT_TURN) return false;
   return CGAL::angle(c, a, b) != CGAL::OBTUSE && CGAL::angle(a, b, c) != CGAL::OBTUSE &&
          CGAL::angle(b, c, a) != CGAL::OBTUSE;

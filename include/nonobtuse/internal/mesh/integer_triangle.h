@@ -1,0 +1,127 @@
+// Exact triangle classes in 128-bit integers, the fast path of every
+// orientation and right/obtuse test on a triangle.
+//
+// Orientation and the angle classes are signs of cross and dot products of
+// coordinate differences; both signs are unchanged when all six coordinates
+// are multiplied by the same positive number. So a triangle whose
+// coordinates, brought to one common denominator (rationals) or one common
+// binary exponent (doubles), are integers of at most 61 bits is decided
+// exactly in __int128: differences below 2^62, products below 2^124, a sum
+// of two below 2^125. When the coordinates do not fit (large numerators,
+// denominators without a small common multiple, doubles whose exponents are
+// far apart), the caller falls back to its general exact arithmetic. Nothing
+// is ever rounded: the fast path either applies exactly or not at all.
+//
+// Why it matters: most mesh triangles have a right angle, where a floating
+// point filter always fails (the dot product is exactly zero) and CGAL's
+// Epick falls back to GMP rationals; and the leaf cases check every triangle
+// in GMP rationals whose values are small.
+#ifndef NONOBTUSE_INTERNAL_MESH_INTEGER_TRIANGLE_H
+#define NONOBTUSE_INTERNAL_MESH_INTEGER_TRIANGLE_H
+
+#include <nonobtuse/internal/input/grid.h>
+#include <nonobtuse/internal/input/rational.h>
+
+#include <gmpxx.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+
+namespace nonobtuse {
+namespace internal {
+
+/// Six integer coordinates x0, y0, x1, y1, x2, y2, each of magnitude below 2^61.
+using Integer_triangle = std::array<std::int64_t, 6>;
+
+constexpr std::int64_t integer_triangle_bound = std::int64_t(1) << 61;
+
+/// Orientation (+1 counter-clockwise) and the class of the angle at each
+/// corner (-1 acute, 0 right, +1 obtuse), exact.
+struct Integer_triangle_classes {
+  int orientation = 0;
+  std::array<int, 3> angle{};
+};
+
+inline Integer_triangle_classes classes_of(const Integer_triangle& t) {
+  auto sgn = [](Int128 v) { return (v > 0) - (v < 0); };
+  Integer_triangle_classes c;
+  const Int128 ux = Int128(t[2]) - t[0], uy = Int128(t[3]) - t[1];  // p1 - p0
+  const Int128 vx = Int128(t[4]) - t[0], vy = Int128(t[5]) - t[1];  // p2 - p0
+  const Int128 wx = Int128(t[4]) - t[2], wy = Int128(t[5]) - t[3];  // p2 - p1
+  c.orientation = sgn(ux * vy - uy * vx);
+  c.angle[0] = -sgn(ux * vx + uy * vy);     // at p0: (p1 - p0) . (p2 - p0)
+  c.angle[1] = -sgn(-ux * wx - uy * wy);    // at p1: (p2 - p1) . (p0 - p1)
+  c.angle[2] = -sgn(vx * wx + vy * wy);     // at p2: (p0 - p2) . (p1 - p2)
+  return c;
+}
+
+/// Rationals to integers over their least common denominator; false when a
+/// numerator, the denominator or a scaled value does not fit.
+inline bool to_integer_triangle(const std::array<const Rational*, 6>& r, Integer_triangle& out) {
+  std::array<std::uint64_t, 6> den{};
+  std::array<std::int64_t, 6> num{};
+  std::uint64_t lcm = 1;
+  for (std::size_t i = 0; i < 6; ++i) {
+    const mpq_srcptr q = r[i]->get_mpq_t();
+    if (!mpz_fits_slong_p(mpq_numref(q)) || !mpz_fits_ulong_p(mpq_denref(q))) return false;
+    num[i] = mpz_get_si(mpq_numref(q));
+    den[i] = mpz_get_ui(mpq_denref(q));
+    if (den[i] != 1 && lcm % den[i] != 0) {
+      const unsigned __int128 l = (unsigned __int128)(lcm / std::gcd(lcm, den[i])) * den[i];
+      if (l >= (unsigned __int128)integer_triangle_bound) return false;
+      lcm = std::uint64_t(l);
+    }
+  }
+  for (std::size_t i = 0; i < 6; ++i) {
+    const Int128 v = Int128(num[i]) * Int128(lcm / den[i]);
+    if (v >= integer_triangle_bound || v <= -integer_triangle_bound) return false;
+    out[i] = std::int64_t(v);
+  }
+  return true;
+}
+
+inline bool to_integer_triangle(const Rational_point& a, const Rational_point& b, const Rational_point& c,
+                                Integer_triangle& out) {
+  return to_integer_triangle({&a.x, &a.y, &b.x, &b.y, &c.x, &c.y}, out);
+}
+
+/// Doubles (each exactly m * 2^e) to integers over 2^(smallest e); false
+/// when the exponents are too far apart for 61 bits, or a value is not finite.
+inline bool to_integer_triangle(const std::array<double, 6>& d, Integer_triangle& out) {
+  std::array<std::int64_t, 6> m{};
+  std::array<int, 6> e{};
+  int emin = 1 << 20;
+  for (std::size_t i = 0; i < 6; ++i) {
+    if (d[i] == 0) continue;
+    if (!std::isfinite(d[i])) return false;
+    int k = 0;
+    const double f = std::frexp(d[i], &k);          // d = f * 2^k, 0.5 <= |f| < 1: exact
+    std::int64_t mi = std::int64_t(std::ldexp(f, 53));  // an integer of at most 53 bits: exact
+    int ei = k - 53;
+    const int tz = __builtin_ctzll(std::uint64_t(mi < 0 ? -mi : mi));
+    mi >>= tz;  // exact: the low tz bits are zero (an arithmetic shift keeps the sign)
+    ei += tz;
+    m[i] = mi;
+    e[i] = ei;
+    if (ei < emin) emin = ei;
+  }
+  for (std::size_t i = 0; i < 6; ++i) {
+    if (m[i] == 0) {
+      out[i] = 0;
+      continue;
+    }
+    const int shift = e[i] - emin;
+    const std::uint64_t mag = std::uint64_t(m[i] < 0 ? -m[i] : m[i]);
+    const int bits = 64 - __builtin_clzll(mag);
+    if (bits + shift > 60) return false;  // |value| < 2^60 < 2^61
+    out[i] = m[i] * (std::int64_t(1) << shift);
+  }
+  return true;
+}
+
+}  // namespace internal
+}  // namespace nonobtuse
+
+#endif
