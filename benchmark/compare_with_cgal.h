@@ -462,6 +462,69 @@ inline std::string side_by_side(const std::string& left, const std::string& righ
   return os.str();
 }
 
+/// refine_Delaunay_mesh_2 with the size bound whose vertex count is closest
+/// to `target` among the probes: bracketed from the equilateral estimate,
+/// then `steps` bisections. `say` gets a line per probe.
+struct Sized_run {
+  double size, ms;
+  Cgal_mesh m;
+};
+
+template <class Say>
+Sized_run sized_mesh_2(const Cgal_input& in, const std::vector<Point>& seeds, std::size_t target, int steps,
+                       Say&& say) {
+  auto run = [&](double size) {
+    Sized_run r{size, 0, {}};
+    r.m = run_cgal(in, Cgal_method::mesh_2, seeds, size, r.ms);
+    return r;
+  };
+  auto gap = [&](const Sized_run& r) {
+    const double n = double(r.m.vertices.size());
+    return std::abs(n - double(target));
+  };
+  // Start from the edge length that equilateral triangles would need for
+  // `target` vertices, and bracket the target stepping the size by 1.5
+  // (about 2.25x in vertices): no probe lies far above the target, which
+  // matters on p2t_debug2 (14M vertices: a 16x probe would not fit in 24 GB).
+  // Then bisect (geometric mean) between lo (>= target) and hi (< target).
+  const double step = 1.5;
+  const double s0 = std::sqrt(2 * std::abs(in.area) / (std::sqrt(3.0) * double(target)));
+  auto probe = [&](double size) {
+    Sized_run r = run(size);
+    say("size bound " + std::to_string(size) + ": " + std::to_string(r.m.vertices.size()) + " vertices, " +
+        std::to_string(long(r.ms)) + " ms");
+    return r;
+  };
+  Sized_run best = probe(s0);
+  double lo = s0, hi = s0;
+  bool bracketed = false;
+  if (best.m.vertices.size() < target) {
+    for (int k = 0; k < 8 && !bracketed; ++k) {
+      hi = lo;
+      lo /= step;
+      Sized_run r = probe(lo);
+      bracketed = r.m.vertices.size() >= target;
+      if (gap(r) < gap(best)) best = std::move(r);
+    }
+  } else {
+    for (int k = 0; k < 8 && !bracketed; ++k) {
+      lo = hi;
+      hi *= step;
+      Sized_run r = probe(hi);
+      bracketed = r.m.vertices.size() < target;
+      if (gap(r) < gap(best)) best = std::move(r);
+    }
+  }
+  for (int k = 0; bracketed && k < steps; ++k) {
+    const double mid = std::sqrt(lo * hi);
+    Sized_run r = probe(mid);
+    if (r.m.vertices.size() >= target) lo = mid;
+    else hi = mid;
+    if (gap(r) < gap(best)) best = std::move(r);
+  }
+  return best;
+}
+
 // ---------------------------------------------------------------- driver
 
 /// All rows for one prepared domain: ours first, then CGAL's.
@@ -529,60 +592,7 @@ std::vector<Compare_row> compare_domain(const std::string& name, const nonobtuse
 
   const std::size_t target = mesh.vertices.size();
   if (opt.sized && n0 < target) {
-    // Bisection (geometric) on the size bound: small bounds give many vertices.
-    struct Run {
-      double size, ms;
-      Cgal_mesh m;
-    };
-    auto run = [&](double size) {
-      Run r{size, 0, {}};
-      r.m = run_cgal(in, Cgal_method::mesh_2, seeds, size, r.ms);
-      return r;
-    };
-    auto gap = [&](const Run& r) {
-      const double n = double(r.m.vertices.size());
-      return std::abs(n - double(target));
-    };
-    // Start from the edge length that equilateral triangles would need for
-    // `target` vertices, and bracket the target stepping the size by 1.5
-    // (about 2.25x in vertices): no probe lies far above the target, which
-    // matters on p2t_debug2 (14M vertices: a 16x probe would not fit in 24 GB).
-    // Then bisect (geometric mean) between lo (>= target) and hi (< target).
-    const double step = 1.5;
-    const double s0 = std::sqrt(2 * std::abs(in.area) / (std::sqrt(3.0) * double(target)));
-    auto probe = [&](double size) {
-      Run r = run(size);
-      say("size bound " + std::to_string(size) + ": " + std::to_string(r.m.vertices.size()) + " vertices, " +
-          std::to_string(long(r.ms)) + " ms");
-      return r;
-    };
-    Run best = probe(s0);
-    double lo = s0, hi = s0;
-    bool bracketed = false;
-    if (best.m.vertices.size() < target) {
-      for (int k = 0; k < 8 && !bracketed; ++k) {
-        hi = lo;
-        lo /= step;
-        Run r = probe(lo);
-        bracketed = r.m.vertices.size() >= target;
-        if (gap(r) < gap(best)) best = std::move(r);
-      }
-    } else {
-      for (int k = 0; k < 8 && !bracketed; ++k) {
-        lo = hi;
-        hi *= step;
-        Run r = probe(hi);
-        bracketed = r.m.vertices.size() < target;
-        if (gap(r) < gap(best)) best = std::move(r);
-      }
-    }
-    for (int k = 0; bracketed && k < opt.bisection_steps; ++k) {
-      const double mid = std::sqrt(lo * hi);
-      Run r = probe(mid);
-      if (r.m.vertices.size() >= target) lo = mid;
-      else hi = mid;
-      if (gap(r) < gap(best)) best = std::move(r);
-    }
+    Sized_run best = sized_mesh_2(in, seeds, target, opt.bisection_steps, say);
     add("cgal_mesh_2_sized", std::move(best.m), best.ms, best.size);
   } else if (opt.sized) {
     say("cgal_mesh_2 already has " + std::to_string(n0) + " >= " + std::to_string(target) +
