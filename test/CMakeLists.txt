@@ -53,6 +53,7 @@ nonobtuse_test(test_mesh test_mesh_domains.cpp test_mesh_checker.cpp test_format
 nonobtuse_test(test_cgal SLOW test_cgal_triangulation.cpp test_make_mesh.cpp)
 nonobtuse_test(test_fem_formats test_fem_formats.cpp)
 nonobtuse_test(test_compare test_compare_smoke.cpp)
+nonobtuse_test(test_parallel test_parallel.cpp)
 
 # A kernel with inexact constructions is rejected at compile time, readably.
 add_test(NAME traits_epick_rejected_at_compile_time

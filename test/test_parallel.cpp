@@ -1,0 +1,185 @@
+// Issue 9: leaves triangulated on several threads give the same mesh, byte
+// for byte, as one thread; the task runner stops where a sequential loop
+// would; the 128-bit fast path of the triangle predicates agrees with exact
+// rationals; the visitor sees every stage in order.
+#include "support/domain_table.h"
+
+#include <nonobtuse/Mesher_visitor.h>
+#include <nonobtuse/Quadtree_mesher_2.h>
+#include <nonobtuse/internal/mesh/check_mesh.h>
+#include <nonobtuse/internal/mesh/integer_triangle.h>
+#include <nonobtuse/internal/mesh/parallel_chunks.h>
+
+#include <catch2/catch.hpp>
+
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+using namespace nonobtuse;
+
+namespace {
+
+Polygonal_domain_2<> shared(const std::string& file, int precision) {
+  Domain_options o;
+  if (precision > 0) o.precision = precision;
+  return Polygonal_domain_2<>(read_domain_file(test::shared_dir() + "/domains/" + file), o);
+}
+
+void require_same(const Exact_mesh_2& a, const Exact_mesh_2& b) {
+  REQUIRE(a.vertices.size() == b.vertices.size());
+  for (std::size_t i = 0; i < a.vertices.size(); ++i) REQUIRE(a.vertices[i] == b.vertices[i]);
+  REQUIRE(a.triangles == b.triangles);
+  REQUIRE(a.triangle_case == b.triangle_case);
+  REQUIRE(a.triangle_level == b.triangle_level);
+  REQUIRE(a.case_names == b.case_names);
+  REQUIRE(a.rounded_vertices == b.rounded_vertices);
+  REQUIRE(a.vertex_origin.size() == b.vertex_origin.size());
+  for (std::size_t i = 0; i < a.vertex_origin.size(); ++i) {
+    REQUIRE(a.vertex_origin[i].kind == b.vertex_origin[i].kind);
+    REQUIRE(a.vertex_origin[i].case_index == b.vertex_origin[i].case_index);
+  }
+}
+
+struct Recorder : Mesher_visitor {
+  std::thread::id owner = std::this_thread::get_id();
+  bool other_thread = false;
+  std::vector<std::string> events;
+  std::size_t progress_calls = 0, last_done = 0, total = 0;
+  void stage_begin(Mesher_stage s) override {
+    other_thread = other_thread || std::this_thread::get_id() != owner;
+    events.push_back(std::string("begin ") + to_string(s));
+  }
+  void stage_end(Mesher_stage s, double ms, const std::string&) override {
+    events.push_back(std::string("end ") + to_string(s));
+    if (ms < 0) events.push_back("negative time");
+  }
+  void leaves_done(std::size_t done, std::size_t all) override {
+    other_thread = other_thread || std::this_thread::get_id() != owner;
+    ++progress_calls;
+    if (done < last_done) events.push_back("progress went back");
+    last_done = done;
+    total = all;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("issue 9: 1, 2 and 3 threads give the same mesh, checked exactly", "[parallel][mesh]") {
+  // Several chunks of 1024 leaves each, interior and boundary leaves, rational crossings.
+  for (const auto& [file, precision] : std::vector<std::pair<std::string, int>>{
+           {"triangle_A.poly", 16}, {"burkardt_p08_pie_notch.poly", 16}, {"cgshop_simple_polygon_250.poly", 0}}) {
+    INFO(file);
+    const Polygonal_domain_2<> d = shared(file, precision);
+    Mesher_options one;
+    one.threads = 1;
+    const Quadtree_mesher_2 m1(d, one);
+    const Mesh_check_result r = check_mesh(m1.mesh(), m1.rings());
+    INFO(r.why);
+    REQUIRE(r.ok);
+    REQUIRE(m1.statistics().threads == 1);
+    REQUIRE(m1.quadtree().statistics().leaves > 2 * 1024);  // more than two chunks: the merge is exercised
+    for (int t : {2, 3}) {
+      Mesher_options many;
+      many.threads = t;
+      const Quadtree_mesher_2 mt(d, many);
+      REQUIRE(mt.statistics().threads == unsigned(t));
+      require_same(m1.mesh(), mt.mesh());
+      REQUIRE(mt.statistics().cases == m1.statistics().cases);
+      REQUIRE(check_mesh(mt.mesh(), mt.rings()).ok);
+    }
+  }
+}
+
+TEST_CASE("issue 9: the task runner stops at the lowest stopping task, whatever the threads", "[parallel]") {
+  for (unsigned threads : {1u, 2u, 4u}) {
+    INFO(threads);
+    std::vector<int> ran(40, 0);
+    const std::size_t stopped = internal::run_tasks(
+        40, threads,
+        [&](std::size_t i) {
+          ran[i] = 1;
+          return i != 23 && i != 31;  // two failing tasks: 23 is the one a loop meets first
+        },
+        [](std::size_t) {});
+    REQUIRE(stopped == 23);
+    for (std::size_t i = 0; i < 23; ++i) REQUIRE(ran[i] == 1);  // every task below it completed
+    // An exception of the lowest stopping task is rethrown; a higher one's is not.
+    REQUIRE_THROWS_WITH(internal::run_tasks(
+                            40, threads,
+                            [&](std::size_t i) {
+                              if (i == 7) throw std::runtime_error("task 7");
+                              if (i == 30) throw std::runtime_error("task 30");
+                              return true;
+                            },
+                            [](std::size_t) {}),
+                        "task 7");
+    REQUIRE(internal::run_tasks(
+                40, threads, [&](std::size_t i) { return i != 5; }, [](std::size_t) {}) == 5);
+    REQUIRE(internal::run_tasks(40, threads, [](std::size_t) { return true; }, [](std::size_t) {}) == 40);
+  }
+}
+
+TEST_CASE("issue 9: 128-bit triangle classes agree with exact rationals", "[parallel][exact]") {
+  std::mt19937_64 rng(9);
+  auto rational = [&](int den_bits) {
+    const long n = long(rng() % 2001) - 1000;
+    const long d = 1L << (rng() % std::uint64_t(den_bits + 1));
+    return ratio(n, rng() % 4 == 0 ? 3 * d : d);
+  };
+  std::size_t fast = 0, rights = 0;
+  for (int k = 0; k < 20000; ++k) {
+    Rational_point a{rational(20), rational(20)}, b{rational(20), rational(20)}, c{rational(20), rational(20)};
+    if (k % 3 == 0) c = {a.x - (b.y - a.y), a.y + (b.x - a.x)};  // a right angle at a, on purpose
+    internal::Integer_triangle t;
+    if (!internal::to_integer_triangle(a, b, c, t)) continue;
+    ++fast;
+    const internal::Integer_triangle_classes k1 = internal::classes_of(t);
+    REQUIRE(k1.orientation == internal::sign(internal::cross(a, b, c)));
+    REQUIRE(k1.angle[0] == internal::angle_kind(a, b, c));
+    REQUIRE(k1.angle[1] == internal::angle_kind(b, c, a));
+    REQUIRE(k1.angle[2] == internal::angle_kind(c, a, b));
+    rights += k1.angle[0] == 0;
+    // The same points as doubles, where they are doubles (all of them here: dyadic, small).
+    const std::array<double, 6> d{CGAL::to_double(a.x), CGAL::to_double(a.y), CGAL::to_double(b.x),
+                                  CGAL::to_double(b.y), CGAL::to_double(c.x), CGAL::to_double(c.y)};
+    bool all_doubles = true;
+    const std::array<const Rational*, 6> r{&a.x, &a.y, &b.x, &b.y, &c.x, &c.y};
+    for (std::size_t i = 0; i < 6; ++i) all_doubles = all_doubles && Rational(d[i]) == *r[i];
+    internal::Integer_triangle td;
+    if (all_doubles && internal::to_integer_triangle(d, td)) {
+      const internal::Integer_triangle_classes k2 = internal::classes_of(td);
+      REQUIRE(k2.orientation == k1.orientation);
+      REQUIRE(k2.angle == k1.angle);
+    }
+  }
+  REQUIRE(fast > 10000);   // the fast path applies to most small rationals
+  REQUIRE(rights > 3000);  // and decides the right angles
+  // Too far apart for 61 bits: refused, never rounded.
+  internal::Integer_triangle t;
+  REQUIRE_FALSE(internal::to_integer_triangle(std::array<double, 6>{1e300, 0, 1e-300, 0, 0, 1}, t));
+  // Four primes near 2^20: no common denominator below 2^61.
+  REQUIRE_FALSE(internal::to_integer_triangle(Rational_point{ratio(1, 1000003), ratio(1, 1000033)},
+                                              Rational_point{ratio(1, 999983), ratio(1, 1000037)},
+                                              Rational_point{Rational(0), Rational(1)}, t));
+}
+
+TEST_CASE("issue 9: the visitor sees every stage in order, from the constructing thread", "[parallel][mesh]") {
+  const Polygonal_domain_2<> d = shared("triangle_A.poly", 16);
+  Recorder rec;
+  Mesher_options o;
+  o.threads = 2;
+  o.visitor = &rec;
+  const Quadtree_mesher_2 m(d, o);
+  REQUIRE(check_mesh(m.mesh(), m.rings()).ok);
+  const std::vector<std::string> expected = {"begin quadtree",   "end quadtree", "begin triangulate",
+                                             "end triangulate",  "begin assemble", "end assemble",
+                                             "begin statistics", "end statistics", "begin verify",
+                                             "end verify"};
+  REQUIRE(rec.events == expected);
+  REQUIRE(rec.progress_calls > 0);
+  REQUIRE_FALSE(rec.other_thread);
+  REQUIRE(rec.total == m.quadtree().statistics().leaves);
+}
