@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -106,10 +107,12 @@ class Quadtree_mesher_2 {
       stats_.statistics_ms = ms_since(t);
       visitor_->stage_end(Mesher_stage::statistics, stats_.statistics_ms, "statistics and doubles for the writers");
     }
+    if (!opt_.verify) nearest_ = internal::Vertex_doubles();
     if (opt_.verify) {
       visitor_->stage_begin(Mesher_stage::verify);
       const auto t = std::chrono::steady_clock::now();
-      const Mesh_check_result r = check_mesh(mesh_, rings_);
+      const Mesh_check_result r = check_mesh(mesh_, rings_, nearest_);
+      nearest_ = internal::Vertex_doubles();
       stats_.verify_ms += ms_since(t);
       visitor_->stage_end(Mesher_stage::verify, stats_.verify_ms, "mesh checked exactly");
       if (!r.ok) throw Error("mesh check failed: " + r.why);
@@ -141,36 +144,57 @@ class Quadtree_mesher_2 {
     const unsigned threads = internal::resolve_threads(opt_.threads);
     stats_.threads = threads;
 
+    // The constructing thread merges finished chunks, in order, between its
+    // own chunks: a chunk's buffers are freed soon after it is done, so the
+    // chunks never hold a second copy of the whole mesh.
+    std::unique_ptr<std::atomic<bool>[]> ready(new std::atomic<bool>[chunks]);
+    for (std::size_t i = 0; i < chunks; ++i) ready[i].store(false);
+    internal::Chunk_merger merger(mesh_, stats_.cases, leaves);
+    std::size_t merged = 0;
+    double merge_ms = 0;
+    auto merge_ready = [&](bool all) {
+      const auto t = std::chrono::steady_clock::now();
+      while (merged < chunks && (all || ready[merged].load(std::memory_order_acquire)) && !out[merged].failed)
+        merger.merge(out[merged++]);
+      merge_ms += ms_since(t);
+    };
+
     visitor_->stage_begin(Mesher_stage::triangulate);
     const auto t0 = std::chrono::steady_clock::now();
     const std::size_t stopped = internal::run_tasks(
         chunks, threads,
         [&](std::size_t i) {
           const std::size_t b = i * chunk_leaves, e = std::min(leaves, b + chunk_leaves);
-          return fill_chunk(out[i], leaf_list, b, e, world);
+          const bool ok = fill_chunk(out[i], leaf_list, b, e, world);
+          ready[i].store(true, std::memory_order_release);
+          return ok;
         },
-        [&](std::size_t done) { visitor_->leaves_done(std::min(leaves, done * chunk_leaves), leaves); });
-    stats_.triangulate_ms = ms_since(t0);
+        [&](std::size_t done) {
+          merge_ready(false);
+          visitor_->leaves_done(std::min(leaves, done * chunk_leaves), leaves);
+        });
+    const double phase_ms = ms_since(t0);
+    if (stopped < chunks) {
+      stats_.triangulate_ms = phase_ms;
+      visitor_->stage_end(Mesher_stage::triangulate, phase_ms, "stopped at a failing leaf");
+      throw Leaf_failure(out[stopped].failure, out[stopped].failed_leaf);
+    }
+    // Triangulate: the per-leaf phase less the merging the constructing
+    // thread did meanwhile; assemble: all merging. They add up to wall time.
+    stats_.triangulate_ms = phase_ms - merge_ms;
     visitor_->stage_end(Mesher_stage::triangulate, stats_.triangulate_ms,
                         std::to_string(leaves) + " leaves on " + std::to_string(threads) + " thread(s)");
-    if (stopped < chunks) throw Leaf_failure(out[stopped].failure, out[stopped].failed_leaf);
 
     visitor_->stage_begin(Mesher_stage::assemble);
+    merge_ready(true);
     const auto t1 = std::chrono::steady_clock::now();
-    std::size_t nt = 0, nv = 0;
-    for (const auto& c : out) nt += c.triangles.size(), nv += c.vertices.size();
-    mesh_.triangles.reserve(nt);
-    mesh_.triangle_case.reserve(nt);
-    mesh_.triangle_level.reserve(nt);
-    mesh_.vertices.reserve(nv);  // an upper bound: chunk-border vertices are counted twice
-    mesh_.vertex_origin.reserve(nv);
-    {
-      internal::Chunk_merger merger(mesh_, stats_.cases, nv);
-      for (auto& c : out) merger.merge(c);
-    }
+    // Exact capacities for the mesh's lifetime (the vectors grew by doubling).
     mesh_.vertices.shrink_to_fit();
     mesh_.vertex_origin.shrink_to_fit();
-    stats_.assemble_ms = ms_since(t1);
+    mesh_.triangles.shrink_to_fit();
+    mesh_.triangle_case.shrink_to_fit();
+    mesh_.triangle_level.shrink_to_fit();
+    stats_.assemble_ms = merge_ms + ms_since(t1);
     visitor_->stage_end(Mesher_stage::assemble, stats_.assemble_ms,
                         std::to_string(mesh_.triangles.size()) + " triangles");
   }
@@ -238,7 +262,8 @@ class Quadtree_mesher_2 {
     // Angle classes exactly (classify_mesh_triangle.h: double predicates when
     // the vertices are doubles, rationals otherwise); angle values from the
     // nearest doubles, for reporting only.
-    const internal::Vertex_doubles& d = dr.nearest;
+    nearest_ = std::move(dr.nearest);  // check_mesh needs them too: one conversion pass for both
+    const internal::Vertex_doubles& d = nearest_;
     for (const auto& f : mesh_.triangles) {
       const internal::Triangle_classes c = internal::classify_mesh_triangle(mesh_.vertices, d, f);
       int rights = 0;
@@ -305,6 +330,7 @@ class Quadtree_mesher_2 {
   Mesher_visitor* visitor_ = &silent_;
   std::unique_ptr<Quadtree_2> qt_;
   Exact_mesh_2 mesh_;
+  internal::Vertex_doubles nearest_;  ///< between the statistics and the check only
   Mesh_statistics stats_;
 };
 

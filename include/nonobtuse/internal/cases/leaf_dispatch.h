@@ -29,6 +29,27 @@ namespace cases {
 
 inline bool is_frame_corner(const Point& p) { return (p.x == 0 || p.x == 2) && (p.y == 0 || p.y == 2); }
 
+/// Square_symmetry applied to a case's triangles, with one rational
+/// operation a coordinate at most: each row of its matrix has a single
+/// entry +-1, so a coordinate maps to x, y, 2 - x or 2 - y (the same exact
+/// values as Square_symmetry::operator(), which multiplies and adds).
+inline void apply_fast(const Square_symmetry& s, Case_result& r) {
+  auto coordinate = [](int a, int b, const Point& p) -> Rational {
+    if (a == 1) return p.x;
+    if (a == -1) return 2 - p.x;
+    if (b == 1) return p.y;
+    return 2 - p.y;
+  };
+  const bool reverse = s.reverses_orientation();
+  for (Exact_triangle& t : r.triangles) {
+    for (Point& p : t.v) {
+      Point q{coordinate(s.a, s.b, p), coordinate(s.c, s.d, p)};
+      p = std::move(q);
+    }
+    if (reverse) std::swap(t.v[1], t.v[2]);
+  }
+}
+
 /// Any one-edge leaf in the 2x2 frame (flags already restricted to its region).
 inline Case_result triangulate_one_edge(const One_edge_leaf& leaf) {
   const bool corner = is_frame_corner(leaf.e1) || is_frame_corner(leaf.e2);
@@ -52,7 +73,7 @@ inline Case_result triangulate_one_edge(const One_edge_leaf& leaf) {
     s = Square_symmetry::rotation(turns);
   }
   Case_result r = opposite_family ? triangulate_opposite(s(leaf)) : triangulate_adjacent(s(leaf));
-  s.inverse().apply(r);
+  apply_fast(s.inverse(), r);
   return r;
 }
 
@@ -98,7 +119,7 @@ inline Case_result triangulate_two_edge_frame(const Point& v, const Point& q, co
   std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& x : pts) leaf.side_points.push_back(x.second);
   Case_result r = triangulate_two_edge(leaf);
-  s.inverse().apply(r);
+  apply_fast(s.inverse(), r);
   return r;
 }
 
@@ -321,12 +342,14 @@ inline Leaf_triangulation triangulate_leaf(const Quadtree_2& qt, std::int32_t n,
     }
   }
   Leaf_triangulation out;
+  std::size_t count = 0;
+  for (const auto& p : pieces) count += p.triangles.size();
+  out.triangles.reserve(count);
   for (auto& p : pieces) {
     out.case_name += (out.case_name.empty() ? "" : "+") + p.name;
-    for (auto& t : p.triangles) {
-      Exact_triangle g = t;
-      for (auto& v : g.v) v = map.to_grid(v);
-      out.triangles.push_back(std::move(g));
+    for (auto& t : p.triangles) {  // the pieces are not needed afterwards: move, map in place
+      for (auto& v : t.v) v = map.to_grid(v);
+      out.triangles.push_back(std::move(t));
     }
   }
   return out;

@@ -77,7 +77,11 @@ inline std::uint32_t to(std::uint64_t k) { return std::uint32_t(k & 0xffffffffu)
 }  // namespace internal
 
 /// `rings`: the domain's rings in exact world coordinates, oriented (outer CCW, holes CW).
-inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<std::vector<Rational_point>>& rings) {
+/// `d`: the nearest doubles of mesh.vertices and their exactness
+/// (internal::vertex_doubles(mesh.vertices); a caller that has them already,
+/// like Quadtree_mesher_2 after round_to_doubles, passes them).
+inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<std::vector<Rational_point>>& rings,
+                                    const internal::Vertex_doubles& d) {
   using namespace internal::check_mesh_detail;
   Mesh_check_result r;
   auto fail = [&](std::string why) {
@@ -89,7 +93,7 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
   const std::size_t nv = V.size();
   if (nv >= std::numeric_limits<std::uint32_t>::max())
     return fail(std::to_string(nv) + " vertices: more than 32-bit vertex indices can name");
-  const internal::Vertex_doubles d = internal::vertex_doubles(V);
+  if (d.xy.size() != nv || d.exact.size() != nv) return fail("internal: vertex doubles of another mesh");
 
   // 1. Pairwise distinct vertices.
   const Vertex_order order_of(V, d);
@@ -160,7 +164,7 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
           if (used[j]) continue;
           const Rational_point& w = V[to(*it)];
           // w must lie on the segment, strictly beyond `at` towards b, not beyond b.
-          if (internal::cross(a, b, w) != 0) continue;
+          if (internal::orientation(a, b, w) != 0) continue;
           if (internal::dot(V[at], w, b) <= 0 && w != b) continue;
           if (internal::dot(w, V[at], b) > 0) continue;
           found = j;
@@ -178,6 +182,16 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
       return fail(not_tiled + "edge " + internal::show(V[from(rest[j])]) + " -> " + internal::show(V[to(rest[j])]) +
                   " is on the triangles' boundary but not on the region's (gap or overlap)");
   return r;
+}
+
+inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<std::vector<Rational_point>>& rings) {
+  if (mesh.vertices.size() >= std::numeric_limits<std::uint32_t>::max()) {
+    Mesh_check_result r;
+    r.ok = false;
+    r.why = std::to_string(mesh.vertices.size()) + " vertices: more than 32-bit vertex indices can name";
+    return r;
+  }
+  return check_mesh(mesh, rings, internal::vertex_doubles(mesh.vertices));
 }
 
 }  // namespace nonobtuse

@@ -61,6 +61,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 namespace nonobtuse {
@@ -159,13 +160,17 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   };
 
   // Vertex -> triangles, flat (CSR).
-  std::vector<std::size_t> first(nv + 1, 0);
+  // 32-bit offsets (3 per triangle): half the memory of size_t; a mesh too
+  // big for them (over 1.4 billion triangles) is refused rather than wrapped.
+  if (3 * std::uint64_t(nt) >= std::uint64_t(std::numeric_limits<std::uint32_t>::max()))
+    throw std::length_error("round_to_doubles: too many triangles for 32-bit offsets");
+  std::vector<std::uint32_t> first(nv + 1, 0);
   for (const auto& f : m.triangles)
     for (std::uint32_t v : f) ++first[v + 1];
   for (std::size_t i = 0; i < nv; ++i) first[i + 1] += first[i];
   std::vector<std::uint32_t> incident(first[nv]);
   {
-    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+    std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
     for (std::size_t t = 0; t < nt; ++t)
       for (std::uint32_t v : m.triangles[t]) incident[fill[v]++] = std::uint32_t(t);
   }
