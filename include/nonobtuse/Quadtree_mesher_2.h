@@ -149,13 +149,13 @@ class Quadtree_mesher_2 {
     // chunks never hold a second copy of the whole mesh.
     std::unique_ptr<std::atomic<bool>[]> ready(new std::atomic<bool>[chunks]);
     for (std::size_t i = 0; i < chunks; ++i) ready[i].store(false);
-    internal::Chunk_merger merger(mesh_, stats_.cases, leaves);
+    auto merger = std::make_unique<internal::Chunk_merger>(mesh_, stats_.cases, leaves);
     std::size_t merged = 0;
     double merge_ms = 0;
     auto merge_ready = [&](bool all) {
       const auto t = std::chrono::steady_clock::now();
       while (merged < chunks && (all || ready[merged].load(std::memory_order_acquire)) && !out[merged].failed)
-        merger.merge(out[merged++]);
+        merger->merge(out[merged++]);
       merge_ms += ms_since(t);
     };
 
@@ -188,6 +188,9 @@ class Quadtree_mesher_2 {
     visitor_->stage_begin(Mesher_stage::assemble);
     merge_ready(true);
     const auto t1 = std::chrono::steady_clock::now();
+    merger.reset();
+    std::vector<internal::Leaf_chunk>().swap(out);
+    internal::release_free_memory();
     // Exact capacities for the mesh's lifetime (the vectors grew by doubling).
     mesh_.vertices.shrink_to_fit();
     mesh_.vertex_origin.shrink_to_fit();

@@ -15,6 +15,10 @@
 #ifndef NONOBTUSE_INTERNAL_MESH_PARALLEL_CHUNKS_H
 #define NONOBTUSE_INTERNAL_MESH_PARALLEL_CHUNKS_H
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
@@ -24,6 +28,16 @@
 
 namespace nonobtuse {
 namespace internal {
+
+/// Gives the pages of freed heap memory back to the system (glibc; a no-op
+/// elsewhere). The leaf loop frees millions of small temporaries between the
+/// mesh's own allocations; without this they stay resident and add to the
+/// peak of the stages after it.
+inline void release_free_memory() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+}
 
 /// 0 = one thread per hardware thread (at least 1).
 inline unsigned resolve_threads(int requested) {
