@@ -150,6 +150,11 @@ class Quadtree_mesher_2 {
     std::unique_ptr<std::atomic<bool>[]> ready(new std::atomic<bool>[chunks]);
     for (std::size_t i = 0; i < chunks; ++i) ready[i].store(false);
     auto merger = std::make_unique<internal::Chunk_merger>(mesh_, stats_.cases, leaves);
+    // mpq_class's move constructor is not noexcept, so a growing
+    // vector<Rational_point> deep-copies every vertex when it reallocates:
+    // reserve about what the shared domains need (1.3-1.4 vertices a leaf).
+    mesh_.vertices.reserve(leaves + leaves / 2);
+    mesh_.vertex_origin.reserve(leaves + leaves / 2);
     std::size_t merged = 0;
     double merge_ms = 0;
     auto merge_ready = [&](bool all) {
@@ -191,8 +196,9 @@ class Quadtree_mesher_2 {
     merger.reset();
     std::vector<internal::Leaf_chunk>().swap(out);
     internal::release_free_memory();
-    // Exact capacities for the mesh's lifetime (the vectors grew by doubling).
-    mesh_.vertices.shrink_to_fit();
+    // Exact capacities for the mesh's lifetime. The vertices only when the
+    // reserve was far off: shrinking them copies every rational (see above).
+    if (mesh_.vertices.capacity() > mesh_.vertices.size() + mesh_.vertices.size() / 4) mesh_.vertices.shrink_to_fit();
     mesh_.vertex_origin.shrink_to_fit();
     mesh_.triangles.shrink_to_fit();
     mesh_.triangle_case.shrink_to_fit();

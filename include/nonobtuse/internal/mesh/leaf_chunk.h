@@ -136,7 +136,12 @@ struct Leaf_chunk {
 class Leaf_chunk_builder {
  public:
   Leaf_chunk_builder(Leaf_chunk& out, const World_coordinates& world, std::size_t expected_vertices)
-      : c_(out), world_(world), grid_(expected_vertices) {}
+      : c_(out), world_(world), grid_(expected_vertices) {
+    // Reserved: a vector of rationals copies them all when it grows (mpq_class
+    // has no noexcept move).
+    c_.vertices.reserve(expected_vertices);
+    c_.world.reserve(expected_vertices);
+  }
 
   std::uint32_t vertex(Grid_point g, Vertex_origin::Kind kind, std::uint16_t ci) {
     const auto [v, fresh] = grid_.insert(g, std::uint32_t(c_.vertices.size()));
