@@ -29,6 +29,27 @@ namespace cases {
 
 inline bool is_frame_corner(const Point& p) { return (p.x == 0 || p.x == 2) && (p.y == 0 || p.y == 2); }
 
+/// Square_symmetry applied to a case's triangles, with one rational
+/// operation a coordinate at most: each row of its matrix has a single
+/// entry +-1, so a coordinate maps to x, y, 2 - x or 2 - y (the same exact
+/// values as Square_symmetry::operator(), which multiplies and adds).
+inline void apply_fast(const Square_symmetry& s, Case_result& r) {
+  auto coordinate = [](int a, int b, const Point& p) -> Rational {
+    if (a == 1) return p.x;
+    if (a == -1) return 2 - p.x;
+    if (b == 1) return p.y;
+    return 2 - p.y;
+  };
+  const bool reverse = s.reverses_orientation();
+  for (Exact_triangle& t : r.triangles) {
+    for (Point& p : t.v) {
+      Point q{coordinate(s.a, s.b, p), coordinate(s.c, s.d, p)};
+      p = std::move(q);
+    }
+    if (reverse) std::swap(t.v[1], t.v[2]);
+  }
+}
+
 /// Any one-edge leaf in the 2x2 frame (flags already restricted to its region).
 inline Case_result triangulate_one_edge(const One_edge_leaf& leaf) {
   const bool corner = is_frame_corner(leaf.e1) || is_frame_corner(leaf.e2);
@@ -52,7 +73,7 @@ inline Case_result triangulate_one_edge(const One_edge_leaf& leaf) {
     s = Square_symmetry::rotation(turns);
   }
   Case_result r = opposite_family ? triangulate_opposite(s(leaf)) : triangulate_adjacent(s(leaf));
-  s.inverse().apply(r);
+  apply_fast(s.inverse(), r);
   return r;
 }
 
@@ -98,7 +119,7 @@ inline Case_result triangulate_two_edge_frame(const Point& v, const Point& q, co
   std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& x : pts) leaf.side_points.push_back(x.second);
   Case_result r = triangulate_two_edge(leaf);
-  s.inverse().apply(r);
+  apply_fast(s.inverse(), r);
   return r;
 }
 
@@ -153,6 +174,26 @@ inline const Interior_pattern& interior_pattern(unsigned mask) {
   return table[mask & 15u];
 }
 
+/// Is the midpoint of side s of interior leaf n a vertex? The answer of
+/// Quadtree_2::side_points without its three vectors: the leaf across is a
+/// leaf (no point) or a same-size node whose two children on the shared side
+/// are leaves (their common corner, the midpoint, counts when one of them is
+/// in the domain). Returns false when the node across is deeper than that,
+/// which balance excludes: the caller then asks side_points, which reports it.
+inline bool interior_side_has_midpoint(const Quadtree_2& qt, std::int32_t n, int s, bool& has) {
+  has = false;
+  const std::int32_t m = qt.neighbour(n, s);
+  if (m < 0 || qt.node(m).is_leaf()) return true;
+  // Children of m on its side facing n (m's side s + 2): bottom, right, top, left.
+  static constexpr int on_side[4][2] = {{0, 1}, {1, 3}, {2, 3}, {0, 2}};
+  const int opposite = (s + 2) & 3;
+  const Quad_node& a = qt.node(qt.node(m).first_child + on_side[opposite][0]);
+  const Quad_node& b = qt.node(qt.node(m).first_child + on_side[opposite][1]);
+  if (!a.is_leaf() || !b.is_leaf()) return false;
+  has = a.in_domain() || b.in_domain();
+  return true;
+}
+
 /// The midpoint set of interior leaf n from its side points (grid units).
 inline unsigned interior_midpoint_mask(const Quadtree_2& qt, std::int32_t n) {
   const Cell& c = qt.node(n).cell;
@@ -161,29 +202,41 @@ inline unsigned interior_midpoint_mask(const Quadtree_2& qt, std::int32_t n) {
   static constexpr unsigned bit_of_side[4] = {8u, 4u, 2u, 1u};
   const Grid_point mid_of_side[4] = {{x0 + h, y0}, {x0 + 2 * h, y0 + h}, {x0 + h, y0 + 2 * h}, {x0, y0 + h}};
   unsigned mask = 0;
-  for (int s = 0; s < 4; ++s)
+  for (int s = 0; s < 4; ++s) {
+    bool has = false;
+    if (interior_side_has_midpoint(qt, n, s, has)) {
+      if (has) mask |= bit_of_side[s];
+      continue;
+    }
     for (Grid_point p : qt.side_points(n, s)) {
       if (p != mid_of_side[s])
         throw Error("internal: balanced " + qt.describe_cell(c) + " has a side point (" + std::to_string(p.x) + ", " +
                     std::to_string(p.y) + ") (grid) that is not a midpoint");
       mask |= bit_of_side[s];
     }
+  }
   return mask;
 }
 
-/// Places the interior pattern of leaf n on the grid: appends its triangles
-/// (grid points, counter-clockwise) to `out` and returns the pattern.
-inline const Interior_pattern& triangulate_interior_leaf_on_grid(const Quadtree_2& qt, std::int32_t n,
+/// Places interior pattern `mask` on leaf n: appends its triangles (grid
+/// points, counter-clockwise) to `out` and returns the pattern.
+inline const Interior_pattern& triangulate_interior_leaf_on_grid(const Quadtree_2& qt, std::int32_t n, unsigned mask,
                                                                   std::vector<std::array<Grid_point, 3>>& out) {
   const Cell& c = qt.node(n).cell;
   const std::int64_t h = c.size() / 2, x0 = c.xmin(), y0 = c.ymin();
-  const Interior_pattern& pat = interior_pattern(interior_midpoint_mask(qt, n));
+  const Interior_pattern& pat = interior_pattern(mask);
   for (const auto& f : pat.triangles) {
     std::array<Grid_point, 3> g;
     for (std::size_t i = 0; i < 3; ++i) g[i] = {x0 + f[i][0] * h, y0 + f[i][1] * h};
     out.push_back(g);
   }
   return pat;
+}
+
+/// The same with the leaf's own midpoint set.
+inline const Interior_pattern& triangulate_interior_leaf_on_grid(const Quadtree_2& qt, std::int32_t n,
+                                                                  std::vector<std::array<Grid_point, 3>>& out) {
+  return triangulate_interior_leaf_on_grid(qt, n, interior_midpoint_mask(qt, n), out);
 }
 
 /// The triangulation of one in-domain leaf, in grid units, with the case
@@ -195,15 +248,32 @@ struct Leaf_triangulation {
   std::vector<Exact_triangle> triangles;
 };
 
+/// Grid units <-> the leaf's 2x2 frame. Half the side is a power of two,
+/// 2^k, so the maps are a subtraction and a shift (mpq_div_2exp and
+/// mpq_mul_2exp keep the rationals canonical without a gcd of products).
 class Leaf_mapper {
  public:
-  explicit Leaf_mapper(const Cell& c) : x0_(c.xmin()), y0_(c.ymin()), half_(c.size() / 2) {}
-  Point to_frame(const Rational_point& g) const { return {(g.x - x0_) / half_, (g.y - y0_) / half_}; }
-  Point to_frame(Grid_point g) const { return to_frame(Rational_point{Rational(g.x), Rational(g.y)}); }
-  Rational_point to_grid(const Point& f) const { return {x0_ + f.x * half_, y0_ + f.y * half_}; }
+  explicit Leaf_mapper(const Cell& c)
+      : x0_(c.xmin()), y0_(c.ymin()), ix0_(c.xmin()), iy0_(c.ymin()), k_(mp_bitcnt_t(grid_bits - c.level - 1)) {}
+  Point to_frame(const Rational_point& g) const { return {down(g.x - x0_), down(g.y - y0_)}; }
+  Point to_frame(Grid_point g) const {
+    // Grid differences inside the cell are below 2^62: exact in int64.
+    return {down(Rational(static_cast<long>(g.x - ix0_))), down(Rational(static_cast<long>(g.y - iy0_)))};
+  }
+  Rational_point to_grid(const Point& f) const { return {up(f.x) + x0_, up(f.y) + y0_}; }
 
  private:
-  Rational x0_, y0_, half_;
+  Rational down(Rational v) const {
+    mpq_div_2exp(v.get_mpq_t(), v.get_mpq_t(), k_);
+    return v;
+  }
+  Rational up(Rational v) const {
+    mpq_mul_2exp(v.get_mpq_t(), v.get_mpq_t(), k_);
+    return v;
+  }
+  Rational x0_, y0_;
+  std::int64_t ix0_, iy0_;
+  mp_bitcnt_t k_;
 };
 
 inline Leaf_triangulation triangulate_leaf(const Quadtree_2& qt, std::int32_t n, bool verify) {
@@ -272,12 +342,14 @@ inline Leaf_triangulation triangulate_leaf(const Quadtree_2& qt, std::int32_t n,
     }
   }
   Leaf_triangulation out;
+  std::size_t count = 0;
+  for (const auto& p : pieces) count += p.triangles.size();
+  out.triangles.reserve(count);
   for (auto& p : pieces) {
     out.case_name += (out.case_name.empty() ? "" : "+") + p.name;
-    for (auto& t : p.triangles) {
-      Exact_triangle g = t;
-      for (auto& v : g.v) v = map.to_grid(v);
-      out.triangles.push_back(std::move(g));
+    for (auto& t : p.triangles) {  // the pieces are not needed afterwards: move, map in place
+      for (auto& v : t.v) v = map.to_grid(v);
+      out.triangles.push_back(std::move(t));
     }
   }
   return out;

@@ -50,6 +50,7 @@
 #include <nonobtuse/Exact_mesh_2.h>
 #include <nonobtuse/internal/input/rational.h>
 #include <nonobtuse/internal/mesh/double_conversion.h>
+#include <nonobtuse/internal/mesh/integer_triangle.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -60,6 +61,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 namespace nonobtuse {
@@ -84,8 +86,15 @@ namespace round_to_doubles_detail {
 
 using Point = CGAL::Epick::Point_2;
 
-/// Counter-clockwise, positive area, no angle above 90 degrees: exact on doubles.
+/// Counter-clockwise, positive area, no angle above 90 degrees: exact on
+/// doubles. First in 128-bit integers (integer_triangle.h), which decides the
+/// right angles where Epick's filter fails and falls back to rationals.
 inline bool good(const Point& a, const Point& b, const Point& c) {
+  Integer_triangle t;
+  if (to_integer_triangle({a.x(), a.y(), b.x(), b.y(), c.x(), c.y()}, t)) {
+    const Integer_triangle_classes k = classes_of(t);
+    return k.orientation > 0 && k.angle[0] <= 0 && k.angle[1] <= 0 && k.angle[2] <= 0;
+  }
   if (CGAL::orientation(a, b, c) != CGAL::LEFT_TURN) return false;
   return CGAL::angle(c, a, b) != CGAL::OBTUSE && CGAL::angle(a, b, c) != CGAL::OBTUSE &&
          CGAL::angle(b, c, a) != CGAL::OBTUSE;
@@ -151,13 +160,17 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   };
 
   // Vertex -> triangles, flat (CSR).
-  std::vector<std::size_t> first(nv + 1, 0);
+  // 32-bit offsets (3 per triangle): half the memory of size_t; a mesh too
+  // big for them (over 1.4 billion triangles) is refused rather than wrapped.
+  if (3 * std::uint64_t(nt) >= std::uint64_t(std::numeric_limits<std::uint32_t>::max()))
+    throw std::length_error("round_to_doubles: too many triangles for 32-bit offsets");
+  std::vector<std::uint32_t> first(nv + 1, 0);
   for (const auto& f : m.triangles)
     for (std::uint32_t v : f) ++first[v + 1];
   for (std::size_t i = 0; i < nv; ++i) first[i + 1] += first[i];
   std::vector<std::uint32_t> incident(first[nv]);
   {
-    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+    std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
     for (std::size_t t = 0; t < nt; ++t)
       for (std::uint32_t v : m.triangles[t]) incident[fill[v]++] = std::uint32_t(t);
   }
