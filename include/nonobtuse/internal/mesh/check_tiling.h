@@ -51,12 +51,20 @@ inline std::string show(const Rational_point& p) { return to_string(p); }
 namespace check_tiling_detail {
 
 /// Hash of a canonical rational's limbs: equal values have equal limbs.
-inline std::uint64_t hash(const Rational& r, std::uint64_t h) {
+/// (Templated so that the prover's symbolic copy of this header, whose
+/// numbers have no limbs, takes the overload below: one bucket, exact
+/// equality decides.)
+template <class R>
+auto hash(const R& r, std::uint64_t h, int) -> decltype(r.get_mpq_t(), std::uint64_t()) {
   const mpq_srcptr q = r.get_mpq_t();
   for (const mpz_srcptr z : {mpq_numref(q), mpq_denref(q)}) {
     h = (h ^ std::uint64_t(std::int64_t(z->_mp_size))) * 0x100000001B3ULL;
     for (int i = 0, n = std::abs(z->_mp_size); i < n; ++i) h = (h ^ std::uint64_t(z->_mp_d[i])) * 0x9E3779B97F4A7C15ULL;
   }
+  return h;
+}
+template <class R>
+std::uint64_t hash(const R&, std::uint64_t h, long) {
   return h;
 }
 
@@ -72,7 +80,7 @@ class Point_table {
   /// Index of p, adding it if `add`; -1 if absent and not added.
   int find(const Rational_point& p, bool add) {
     const std::size_t mask = slot_.size() - 1;
-    std::size_t i = std::size_t(hash(p.y, hash(p.x, 0xCBF29CE484222325ULL)) >> 7) & mask;
+    std::size_t i = std::size_t(hash(p.y, hash(p.x, 0xCBF29CE484222325ULL, 0), 0) >> 7) & mask;
     for (;; i = (i + 1) & mask) {
       const int k = slot_[i];
       if (k < 0) break;
