@@ -473,7 +473,7 @@ void check_shared_domains(bool quick) {
   for (const auto& d : test::shared_polygon_domains()) {
     if (d.slow || quick_domain(d.file) != quick) continue;
     INFO(d.file);
-    const Meshed m(Polygonal_domain_2<>(read_domain_file(test::shared_dir() + "/domains/" + d.file), test::options_for(d)));
+    const Meshed m(Polygonal_domain_2<>(read_domain_file(test::domain_path(d.file)), test::options_for(d)));
     check_all(m.mesher.mesh(), m.mesher.rings(), false);
     ++n;
   }
@@ -516,7 +516,7 @@ TEST_CASE("CGAL output: the 35 CG:SHOP 2025 instances, against the CT2 oracle", 
 TEST_CASE("CGAL output: ne50_afroeurasia, against the CT2 oracle", "[cgal][domains][slow]") {
   for (const auto& d : test::shared_polygon_domains()) {
     if (std::string(d.file) != "ne50_afroeurasia.poly") continue;
-    const Meshed m(Polygonal_domain_2<>(read_domain_file(test::shared_dir() + "/domains/" + d.file), test::options_for(d)));
+    const Meshed m(Polygonal_domain_2<>(read_domain_file(test::domain_path(d.file)), test::options_for(d)));
     check_all(m.mesher.mesh(), m.mesher.rings(), false);
     return;
   }
@@ -687,7 +687,7 @@ TEST_CASE("CGAL output: vertex info is the mesh's vertex origin (kind and case);
     INFO(f);
     for (const auto& d : test::shared_polygon_domains())
       if (std::string(d.file) == f) {
-        const Meshed m(Polygonal_domain_2<>(read_domain_file(test::shared_dir() + "/domains/" + d.file), test::options_for(d)));
+        const Meshed m(Polygonal_domain_2<>(read_domain_file(test::domain_path(d.file)), test::options_for(d)));
         REQUIRE(m.mesher.rings().size() > 1);  // holes
         check_mesh(m.mesher.mesh(), m.mesher.rings());
       }

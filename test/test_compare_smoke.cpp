@@ -50,7 +50,7 @@ TEST_CASE("compare with CGAL: two small shared domains", "[compare]") {
   for (const char* file : {"triangle_A.poly", "p2t_deadly_quad.poly"}) {
     INFO(file);
     const auto& entry = table_entry(file);
-    const std::string path = nonobtuse::test::shared_dir() + "/domains/" + file;
+    const std::string path = nonobtuse::test::domain_path(file);
     const std::vector<Compare_row> rows = compare_file(path, entry.precision, opt);
     REQUIRE(rows.size() >= 4);
     const Compare_row& ours = rows.front();
@@ -101,7 +101,7 @@ TEST_CASE("compare with CGAL: hole seeds keep triangle_A's hole empty", "[compar
   nonobtuse::Domain_options o;
   o.precision = entry.precision;
   const nonobtuse::Polygonal_domain_2<> d(
-      nonobtuse::read_domain_file(nonobtuse::test::shared_dir() + "/domains/triangle_A.poly"), o);
+      nonobtuse::read_domain_file(nonobtuse::test::domain_path("triangle_A.poly")), o);
   const Rings rings = d.rational_rings();
   REQUIRE(rings.size() == 2);
   const Cgal_input in = cgal_input(rings);

@@ -64,7 +64,7 @@ const std::vector<Sample>& samples() {
     for (const char* f : {"gmsh_t1_rectangle.poly", "cgal_lettre_A_2.poly", "burkardt_double_hex.poly"}) {
       for (const auto& sd : test::shared_polygon_domains()) {
         if (std::string(sd.file) != f) continue;
-        const Polygonal_domain_2<> d(read_domain_file(test::shared_dir() + "/domains/" + sd.file), test::options_for(sd));
+        const Polygonal_domain_2<> d(read_domain_file(test::domain_path(sd.file)), test::options_for(sd));
         const Quadtree_mesher_2 q(d);
         out.push_back({f, q.mesh(), q.rings()});
       }

@@ -37,7 +37,7 @@ TEST_CASE("mesh sections 3-5: shared polygon domains", "[mesh][domains]") {
   for (const auto& d : test::shared_polygon_domains()) {
     if (d.slow) continue;
     INFO(d.file);
-    mesh_and_check(Polygonal_domain_2<>(read_domain_file(test::shared_dir() + "/domains/" + d.file), test::options_for(d)));
+    mesh_and_check(Polygonal_domain_2<>(read_domain_file(test::domain_path(d.file)), test::options_for(d)));
   }
 }
 
@@ -45,7 +45,7 @@ TEST_CASE("mesh sections 3-5: large shared domains", "[mesh][domains][slow]") {
   for (const auto& d : test::shared_polygon_domains()) {
     if (!d.slow) continue;
     INFO(d.file);
-    mesh_and_check(Polygonal_domain_2<>(read_domain_file(test::shared_dir() + "/domains/" + d.file), test::options_for(d)));
+    mesh_and_check(Polygonal_domain_2<>(read_domain_file(test::domain_path(d.file)), test::options_for(d)));
   }
 }
 

@@ -31,13 +31,13 @@ void check_file(const std::string& path, const Domain_options& opt) {
 TEST_CASE("quadtree sections 3-4: shared polygon domains", "[quadtree][domains]") {
   for (const auto& d : test::shared_polygon_domains()) {
     if (d.slow) continue;
-    check_file(test::shared_dir() + "/domains/" + d.file, test::options_for(d));
+    check_file(test::domain_path(d.file), test::options_for(d));
   }
 }
 
 TEST_CASE("quadtree sections 3-4: large shared domains", "[quadtree][domains][slow]") {
   for (const auto& d : test::shared_polygon_domains())
-    if (d.slow) check_file(test::shared_dir() + "/domains/" + d.file, test::options_for(d));
+    if (d.slow) check_file(test::domain_path(d.file), test::options_for(d));
 }
 
 TEST_CASE("quadtree sections 3-4: CG:SHOP 2025 instances, unsnapped", "[quadtree][domains][cgshop]") {

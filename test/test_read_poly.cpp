@@ -1,6 +1,8 @@
 // Triangle .poly reader (io/read_poly.h) and the extension dispatch of
 // io/read_domain.h: shared domains parse, PSLGs are refused with the vertex
 // that makes them one, and every error says "file:line:".
+#include "support/domain_table.h"
+
 #include <catch2/catch.hpp>
 
 #include <nonobtuse/io/read_domain.h>
@@ -53,7 +55,8 @@ std::size_t header_vertex_count(const fs::path& file) {
   return 0;
 }
 
-const fs::path shared_domains = fs::path(NONOBTUSE_SHARED_DIR) / "domains";
+// The repository's copy of the shared domains (all but the two large slow-only ones).
+const fs::path shared_domains = fs::path(nonobtuse::test::test_data_dir()) / "domains";
 
 const char* const unit_square_1 =
     "4 2 0 0\n"
@@ -73,7 +76,7 @@ const char* const unit_square_1 =
 TEST_CASE("read_poly: every shared polygonal domain parses into closed rings", "[io]") {
   std::vector<fs::path> files = poly_files(shared_domains);
   const std::vector<fs::path> cgshop = poly_files(shared_domains / "cgshop2025");
-  REQUIRE(files.size() == 22);
+  REQUIRE(files.size() == 20);  // the 22 polygon domains less the two slow-only ones kept outside
   REQUIRE(cgshop.size() == 35);
   files.insert(files.end(), cgshop.begin(), cgshop.end());
   for (const fs::path& file : files) {

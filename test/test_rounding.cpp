@@ -119,7 +119,7 @@ TEST_CASE("rounding: random domains and shared domains; never worse than nearest
       if (std::string(d.file) == f) {
         INFO(f);
         const Quadtree_mesher_2 mesher(
-            Polygonal_domain_2<>(read_domain_file(test::shared_dir() + "/domains/" + d.file), test::options_for(d)));
+            Polygonal_domain_2<>(read_domain_file(test::domain_path(d.file)), test::options_for(d)));
         const internal::Double_rounding dr = check_rounding(mesher.mesh());
         CHECK(mesher.mesh().rounded_vertices == dr.xy);
         if (std::string(f) == "cgal_lettre_A_2.poly") {

@@ -1,5 +1,7 @@
 // Exact .poly writer (io/write_poly.h): the file layout, and the round trip
 // read_poly(write_poly(x)) == x with exact rationals.
+#include "support/domain_table.h"
+
 #include <catch2/catch.hpp>
 
 #include <nonobtuse/io/read_poly.h>
@@ -96,7 +98,7 @@ TEST_CASE("write_poly: round trip read_poly(write_poly(x)) is exact", "[io]") {
 }
 
 TEST_CASE("write_poly: every shared polygonal domain survives write and read unchanged", "[io]") {
-  const fs::path dir = fs::path(NONOBTUSE_SHARED_DIR) / "domains";
+  const fs::path dir = fs::path(nonobtuse::test::test_data_dir()) / "domains";
   std::size_t files = 0;
   for (const fs::path& sub : {dir, dir / "cgshop2025"})
     for (const fs::directory_entry& e : fs::directory_iterator(sub)) {
@@ -108,7 +110,7 @@ TEST_CASE("write_poly: every shared polygonal domain survives write and read unc
       CHECK(again.hole_points == original.hole_points);
       ++files;
     }
-  CHECK(files == 57);
+  CHECK(files == 55);  // 20 + 35: the two slow-only domains are not in the repository
 }
 
 TEST_CASE("write_poly: no rings or a ring of fewer than 3 points is refused", "[io]") {

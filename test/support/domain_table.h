@@ -1,4 +1,12 @@
-// The shared test domains and the precision each is meshed with.
+// The test domains, where they are, and the precision each is meshed with.
+//
+// The repository carries the domains the default (fast) tests read, in
+// test/data/domains/ (a copy of the project's shared domains, SOURCES.md lists
+// their origins and licences). The two large slow-only domains
+// (ne50_afroeurasia, p2t_debug2: 0.85 MB together) stay outside the
+// repository, in the shared folder (../shared/domains beside the clone, or
+// -DNONOBTUSE_SHARED_DIR=...); a test that needs one of them and cannot find it
+// fails and names the file and the option, it never passes silently.
 //
 // Files with decimal coordinates are snapped to the 2^-precision grid of
 // their root square (--precision); dyadic and integer files are used as they
@@ -10,7 +18,9 @@
 #include <nonobtuse/Polygonal_domain_2.h>
 #include <nonobtuse/io/read_domain.h>
 
+#include <filesystem>
 #include <iterator>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -18,7 +28,7 @@ namespace nonobtuse {
 namespace test {
 
 struct Shared_domain {
-  const char* file;  ///< relative to ../shared/domains/
+  const char* file;  ///< relative to test/data/domains/ (or the shared domains/ folder, if slow)
   int precision;     ///< 0 = exact, unsnapped
   /// Meshed only under the CTest label "slow": ne50_afroeurasia (788 469
   /// triangles, 30 s) and p2t_debug2 (10^4 vertices, 0.08 degree spikes,
@@ -47,7 +57,31 @@ inline const std::vector<Shared_domain>& shared_polygon_domains() {
 #ifndef NONOBTUSE_SHARED_DIR
 #define NONOBTUSE_SHARED_DIR "../shared"  // programs outside the tests run from the repository
 #endif
+#ifndef NONOBTUSE_TEST_DATA_DIR
+#define NONOBTUSE_TEST_DATA_DIR "test/data"  // programs outside the tests run from the repository
+#endif
+/// The optional shared data (holding domains/): large domains the repository does not carry.
 inline std::string shared_dir() { return NONOBTUSE_SHARED_DIR; }
+/// The repository's own test data (holding domains/): everything the default tests read.
+inline std::string test_data_dir() { return NONOBTUSE_TEST_DATA_DIR; }
+
+/// Thrown (and so failing the test that asked) when a domain is in neither folder.
+struct Missing_test_data : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// The path of domains/NAME: the repository's copy if it has one, else the
+/// shared folder's; if neither has it, throws Missing_test_data naming both
+/// folders and the CMake option, so the test fails instead of passing on nothing.
+inline std::string domain_path(const std::string& name, const std::string& data_dir = test_data_dir(),
+                               const std::string& optional_dir = shared_dir()) {
+  const std::string bundled = data_dir + "/domains/" + name, optional = optional_dir + "/domains/" + name;
+  if (std::filesystem::is_regular_file(bundled)) return bundled;
+  if (std::filesystem::is_regular_file(optional)) return optional;
+  throw Missing_test_data("test domain " + name + " is missing: it is not in the repository (" + bundled +
+                          ") and the optional large domains are not at " + optional +
+                          "; configure with -DNONOBTUSE_SHARED_DIR=<folder holding domains/> to run this test");
+}
 
 /// The 35 CG:SHOP 2025 instances (cgshop2025/NAME.poly), integer coordinates.
 inline const std::vector<std::string>& cgshop2025_names() {
@@ -68,7 +102,7 @@ inline const std::vector<std::string>& cgshop2025_names() {
 
 inline std::vector<std::string> cgshop2025_files() {
   std::vector<std::string> out;
-  for (const std::string& n : cgshop2025_names()) out.push_back(shared_dir() + "/domains/cgshop2025/" + n + ".poly");
+  for (const std::string& n : cgshop2025_names()) out.push_back(domain_path("cgshop2025/" + n + ".poly"));
   return out;
 }
 
