@@ -16,14 +16,29 @@ set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 option(NONOBTUSE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(NONOBTUSE_BUILD_TESTS "Build the Catch2 test suite" ON)
 
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# nonobtuse works on GMP's mpq_class as CGAL::Exact_rational, which CGAL 5.5
+# selects only with gmpxx (CGAL_USE_GMPXX, set by CGAL::CGAL when
+# CGAL_WITH_GMPXX is on; it is by default when gmpxx is installed).
+if(NOT DEFINED CGAL_WITH_GMPXX)
+  set(CGAL_WITH_GMPXX ON)
+endif()
 find_package(CGAL 5.5 REQUIRED)
 find_package(Boost REQUIRED)
+if(NOT CGAL_WITH_GMPXX)
+  message(FATAL_ERROR "nonobtuse needs CGAL with gmpxx (CGAL_WITH_GMPXX=ON, Debian: libgmp-dev)")
+endif()
 
 add_library(nonobtuse INTERFACE)
+# The name a find_package(nonobtuse) user links to, the same in-tree.
+add_library(nonobtuse::nonobtuse ALIAS nonobtuse)
 target_include_directories(nonobtuse INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(nonobtuse INTERFACE CGAL::CGAL Boost::boost)
+target_compile_definitions(nonobtuse INTERFACE CGAL_USE_GMPXX=1)
 target_compile_features(nonobtuse INTERFACE cxx_std_17)
 
 # Warnings for our own targets (not exported with the interface library).
@@ -60,4 +75,18 @@ if(NONOBTUSE_BUILD_TESTS)
   add_subdirectory(test)
 endif()
 
-install(DIRECTORY include/nonobtuse DESTINATION include)
+# Installation: the headers and a CMake package (find_package(nonobtuse),
+# target nonobtuse::nonobtuse) in the component "devel"; the tools in the
+# default component. `cmake --install build --component devel` installs the
+# library alone (what test/install/ checks).
+install(DIRECTORY include/nonobtuse DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT devel)
+install(TARGETS nonobtuse EXPORT nonobtuseTargets COMPONENT devel)
+set(NONOBTUSE_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/nonobtuse/cmake)  # header-only: no lib/ path
+install(EXPORT nonobtuseTargets NAMESPACE nonobtuse:: DESTINATION ${NONOBTUSE_CMAKE_DIR} COMPONENT devel)
+configure_package_config_file(cmake/nonobtuseConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/nonobtuseConfig.cmake
+  INSTALL_DESTINATION ${NONOBTUSE_CMAKE_DIR})
+# 0.x: a minor release may change the interface.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/nonobtuseConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/nonobtuseConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/nonobtuseConfigVersion.cmake
+  DESTINATION ${NONOBTUSE_CMAKE_DIR} COMPONENT devel)

@@ -35,8 +35,8 @@ const char* usage =
     "                         cell), .msh (gmsh 4.1, boundary as physical group 1), .node (Triangle\n"
     "                         .node + .ele), .svg (picture); may be repeated\n"
     "  --no-verify            skip the exact per-leaf and whole-mesh checks (on by default)\n"
-    "  --quadtree-only        build and draw the quadtree, do not triangulate\n"
-    "  --svg FILE.svg         picture of the domain over the quadtree (default: quadtree.svg; \"\" for none)\n"
+    "  --quadtree-only        build the quadtree (statistics, --svg), do not triangulate\n"
+    "  --svg FILE.svg         picture of the domain over the quadtree (none unless asked for)\n"
     "  --stats FILE.json      statistics as JSON\n"
     "  --write-domain F.poly  the domain actually used (after snapping), exact, with its root square\n"
     "  --quiet                no statistics on stdout\n"
@@ -54,7 +54,8 @@ int parse_int(const std::string& flag, const char* v) {
 
 int main(int argc, char** argv) {
   using namespace nonobtuse;
-  std::string input, svg = "quadtree.svg", stats_file, domain_out;
+  // Nothing is written unless an option names it: no default picture in the working folder.
+  std::string input, svg, stats_file, domain_out;
   Domain_options opt;
   Mesher_options mopt;
   std::vector<std::string> outputs;
@@ -84,6 +85,15 @@ int main(int argc, char** argv) {
       else throw Error("more than one DOMAIN given: " + input + " and " + a);
     }
     if (input.empty()) throw Error(std::string("no DOMAIN given\n") + usage);
+    // Refuse bad output requests before any work, so a failed run leaves no partial set of files.
+    for (const std::string& out : outputs) {
+      if (quadtree_only) throw Error("-o needs a mesh: drop --quadtree-only");
+      const auto dot = out.rfind('.');
+      const std::string ext = dot == std::string::npos ? "" : out.substr(dot);
+      if (ext != ".eoff" && ext != ".off" && ext != ".svg" && ext != ".vtu" && ext != ".msh" && ext != ".node")
+        throw Error("unknown output format '" + ext + "' for " + out +
+                    " (use .eoff, .off, .vtu, .msh, .node or .svg)");
+    }
     if (!quiet) mopt.progress = &std::cerr;  // long runs say what they do (stages of a second or more)
 
     const auto t0 = std::chrono::steady_clock::now();

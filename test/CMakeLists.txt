@@ -6,9 +6,14 @@ include(Catch)
 add_library(nonobtuse_catch_main OBJECT catch_main.cpp)
 target_link_libraries(nonobtuse_catch_main PUBLIC Catch2::Catch2)
 
-# Where the shared domains live; tests read them in place.
+# The repository carries the domains the default tests read (test/data/); the
+# two large slow-only domains are optional, read from the shared folder (by
+# default ../shared beside the clone). A test needing a missing one fails and
+# says so (support/domain_table.h).
+set(NONOBTUSE_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 get_filename_component(NONOBTUSE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
-set(NONOBTUSE_SHARED_DIR "${NONOBTUSE_SHARED_DIR}" CACHE PATH "Folder holding domains/ (the project's shared data)")
+set(NONOBTUSE_SHARED_DIR "${NONOBTUSE_SHARED_DIR}" CACHE PATH
+    "Folder holding domains/ with the optional large test domains (ne50_afroeurasia, p2t_debug2)")
 
 # nonobtuse_test(name [SLOW] sources...): SLOW if some test cases are tagged [slow].
 function(nonobtuse_test name)
@@ -28,6 +33,7 @@ function(nonobtuse_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     NONOBTUSE_SHARED_DIR="${NONOBTUSE_SHARED_DIR}"
+    NONOBTUSE_TEST_DATA_DIR="${NONOBTUSE_TEST_DATA_DIR}"
     NONOBTUSE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_precompile_headers(${name} REUSE_FROM nonobtuse_pch)
   # Test cases tagged [slow] get the CTest label "slow"; the default run skips them.
@@ -40,9 +46,9 @@ endfunction()
 
 add_custom_target(nonobtuse_tests)
 
-nonobtuse_test(test_io
-  test_exact_number.cpp test_read_poly.cpp test_read_wkt.cpp test_write_poly.cpp)
-nonobtuse_test(test_validation SLOW test_validation.cpp)
+nonobtuse_test(test_io SLOW
+  test_exact_number.cpp test_read_poly.cpp test_read_wkt.cpp test_write_poly.cpp test_test_data.cpp)
+nonobtuse_test(test_validation SLOW test_validation.cpp test_messages.cpp)
 nonobtuse_test(test_domain test_domain.cpp test_random_domains.cpp)
 nonobtuse_test(test_quadtree SLOW
   test_cells.cpp test_quadtree_conditions.cpp test_exterior.cpp test_quadtree_domains.cpp)
@@ -60,3 +66,15 @@ add_test(NAME traits_epick_rejected_at_compile_time
           -I${CMAKE_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/epick_rejected.cpp)
 set_tests_properties(traits_epick_rejected_at_compile_time PROPERTIES
   LABELS "fast" PASS_REGULAR_EXPRESSION "needs a kernel with exact constructions")
+
+# The command-line tool as a user runs it (exit status, messages, files written).
+nonobtuse_test(test_cli test_cli.cpp)
+target_compile_definitions(test_cli PRIVATE NONOBTUSE_MESH_EXE="$<TARGET_FILE:nonobtuse-mesh>")
+add_dependencies(test_cli nonobtuse-mesh)
+
+# Install into a temporary prefix and build an example through find_package (and with the bare compiler).
+add_test(NAME install_find_package
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -DCXX=${CMAKE_CXX_COMPILER}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
+set_tests_properties(install_find_package PROPERTIES LABELS "fast;install" TIMEOUT 900)

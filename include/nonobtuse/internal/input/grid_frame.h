@@ -28,9 +28,6 @@
 
 namespace nonobtuse {
 
-static_assert(std::is_same<Rational, mpq_class>::value,
-              "nonobtuse expects CGAL::Exact_rational to be GMP's mpq_class (CGAL with GMP and gmpxx)");
-
 namespace internal {
 
 /// 2^e as an exact rational, for any integer e.

@@ -69,7 +69,8 @@ inline int rational_point_in_ring(const Rational& px, const Rational& py, const 
   return inside ? 1 : 0;
 }
 
-inline std::string describe_world(const Rational_point& p) { return to_decimal_string(p); }
+/// A point in the file's coordinates, exactly: "(4, 4)", "(0.1, 1e999)", "(1/3 (about 0.33333333333333333), 2)".
+inline std::string describe_world(const Rational_point& p) { return to_user_string(p); }
 
 inline Prepared_domain prepare_domain(const Raw_domain& raw, const Domain_options& opt) {
   const std::string where = raw.source.empty() ? std::string() : raw.source + ": ";
@@ -147,9 +148,14 @@ inline Prepared_domain prepare_domain(const Raw_domain& raw, const Domain_option
 
   const std::string snap_note =
       opt.precision ? "after snapping to the 2^-" + std::to_string(*opt.precision) + " grid of the root square, " : "";
+  // Places the validator finds (crossings may be rational) are grid units; say them in the file's coordinates.
+  auto place = [&](const Rational_point& grid_units) {
+    return describe_world({f.world_x(grid_units.x), f.world_y(grid_units.y)});
+  };
   Ring_nesting nesting;
   try {
-    nesting = validate_rings(rings, label);
+    // Unsnapped, a label's coordinates are where the vertex is; snapped, the validator says where it went.
+    nesting = validate_rings(rings, label, place, !opt.precision);
   } catch (const Domain_error& e) {
     throw Domain_error(where + snap_note + e.what());
   }

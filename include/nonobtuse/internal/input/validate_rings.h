@@ -50,6 +50,9 @@ struct Ring_nesting {
 
 /// `describe(ring, vertex)` names a vertex in messages, e.g. "vertex 17 (line 23) at (0.1, 2)".
 using Vertex_describer = std::function<std::string(std::size_t ring, std::size_t vertex)>;
+/// `place(p)` names a point given in grid units (a crossing may be rational), e.g. "(4, 4)" in the
+/// file's coordinates; without one, messages name grid points (the grid is all the validator knows).
+using Place_describer = std::function<std::string(const Rational_point& grid_units)>;
 
 namespace ring_validation {
 
@@ -94,8 +97,9 @@ struct Below {
 
 class Ring_validator {
  public:
-  Ring_validator(const std::vector<std::vector<Grid_point>>& rings, const Vertex_describer& describe)
-      : rings_(rings), describe_(describe) {}
+  Ring_validator(const std::vector<std::vector<Grid_point>>& rings, const Vertex_describer& describe,
+                 const Place_describer& place, bool names_give_places)
+      : rings_(rings), describe_(describe), place_(place), names_give_places_(names_give_places) {}
 
   Ring_nesting run() {
     check_rings();
@@ -115,6 +119,12 @@ class Ring_validator {
   int next(int r, int i) const { return i + 1 == ring_size(r) ? 0 : i + 1; }
   std::string name(int r, int i) const { return describe_(std::size_t(r), std::size_t(i)); }
   std::string ring_name(int r) const { return "ring " + std::to_string(r); }
+  std::string place(const Rational_point& p) const { return place_ ? place_(p) : grid_place(p); }
+  std::string place(Grid_point p) const {
+    return place_ ? place_(Rational_point{Rational(p.x), Rational(p.y)}) : grid_place(p);
+  }
+  /// ", (x, y)" after a vertex's name, unless the name says where the vertex is already.
+  std::string vertex_place(Grid_point p) const { return names_give_places_ ? std::string() : ", " + place(p); }
   std::string segment_name(int s) const {
     const Sweep_segment& g = segments_[s];
     return "segment from " + name(g.ring, g.vertex) + " to " + name(g.ring, next(g.ring, g.vertex));
@@ -137,7 +147,7 @@ class Ring_validator {
           throw Domain_error(ring_name(r) + ": " + name(r, i) + " is off the grid [0, 2^62]^2");
         if (p == rings_[r][next(r, i)])
           throw Domain_error(ring_name(r) + " has a zero-length edge from " + name(r, i) + " to " +
-                             name(r, next(r, i)) + " (both at " + grid_place(p) + ")" +
+                             name(r, next(r, i)) + " (both at " + place(p) + ")" +
                              (next(r, i) == 0 ? "; is the first vertex repeated at the end? Rings are closed implicitly"
                                               : ""));
       }
@@ -173,7 +183,7 @@ class Ring_validator {
                                                      std::to_string(b.ring) + " touch";
       throw Domain_error(who + ": duplicate vertex: " + name(a.ring, a.vertex) + " of " + ring_name(a.ring) +
                          " and " + name(b.ring, b.vertex) + " of " + ring_name(b.ring) +
-                         " are at the same point, " + grid_place(a.p));
+                         " are at the same point, " + place(a.p));
     }
     return v;
   }
@@ -222,14 +232,14 @@ class Ring_validator {
       msg = "rings " + std::to_string(a->ring) + " and " + std::to_string(b->ring) + (cross ? " cross: " : " touch: ");
     msg += segment_name(s) + " and " + segment_name(t);
     if (cross) {
-      msg += " cross at " + grid_place(line_intersection(p[0], p[1], p[2], p[3]));
+      msg += " cross at " + place(line_intersection(p[0], p[1], p[2], p[3]));
     } else if (c.kind == Contact_kind::touch) {
       const int k = c.touching_endpoint;
-      msg += " touch at " + endpoint_name(s, t, k) + ", " + grid_place(p[k]) + ", which lies inside the " +
+      msg += " touch at " + endpoint_name(s, t, k) + vertex_place(p[k]) + ", which lies inside the " +
              (k < 2 ? "second" : "first") + " segment";
     } else {
-      msg += " overlap (collinear) from " + endpoint_name(s, t, c.overlap_from) + ", " + grid_place(p[c.overlap_from]) +
-             ", to " + endpoint_name(s, t, c.overlap_to) + ", " + grid_place(p[c.overlap_to]);
+      msg += " overlap (collinear) from " + endpoint_name(s, t, c.overlap_from) + vertex_place(p[c.overlap_from]) +
+             ", to " + endpoint_name(s, t, c.overlap_to) + vertex_place(p[c.overlap_to]);
     }
     throw Domain_error(msg);
   }
@@ -295,6 +305,8 @@ class Ring_validator {
 
   const std::vector<std::vector<Grid_point>>& rings_;
   const Vertex_describer& describe_;
+  const Place_describer& place_;
+  const bool names_give_places_;
   std::vector<int> offset_;  ///< segment id of edge (ring r, vertex i) is offset_[r] + i
   std::vector<Sweep_segment> segments_;
 };
@@ -306,10 +318,14 @@ class Ring_validator {
 /// same point, no two segments meeting except consecutive ones at their shared endpoint
 /// (consecutive collinear vertices are fine; folding back is not). Throws Domain_error
 /// naming the ring(s) (0-based indices), the segments via `describe` and the place, else
-/// returns the nesting. O(n log n), exact; coordinates must lie in [0, 2^62].
+/// returns the nesting. O(n log n), exact; coordinates must lie in [0, 2^62]. Places in
+/// messages go through `place` (grid units in, the user's coordinates out) when given;
+/// `names_give_places`: `describe` already says where each vertex is (so a touching or
+/// overlapping vertex is not followed by its place a second time).
 inline Ring_nesting validate_rings(const std::vector<std::vector<Grid_point>>& rings,
-                                   const Vertex_describer& describe) {
-  return ring_validation::Ring_validator(rings, describe).run();
+                                   const Vertex_describer& describe, const Place_describer& place = {},
+                                   bool names_give_places = false) {
+  return ring_validation::Ring_validator(rings, describe, place, names_give_places).run();
 }
 
 }  // namespace nonobtuse::internal
