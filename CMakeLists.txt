@@ -14,6 +14,9 @@ endif()
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 
 option(NONOBTUSE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# -Werror only on the project's own targets (through nonobtuse_warnings), never
+# on the exported library target: a user's compiler may warn where ours does not.
+option(NONOBTUSE_WERROR "Treat warnings as errors in the project's own targets (scripts/test turns it on)" OFF)
 option(NONOBTUSE_BUILD_TESTS "Build the Catch2 test suite" ON)
 
 include(GNUInstallDirs)
@@ -44,8 +47,13 @@ target_compile_features(nonobtuse INTERFACE cxx_std_17)
 # Warnings for our own targets (not exported with the interface library).
 add_library(nonobtuse_warnings INTERFACE)
 target_compile_options(nonobtuse_warnings INTERFACE -Wall -Wextra)
+if(NONOBTUSE_WERROR)
+  target_compile_options(nonobtuse_warnings INTERFACE -Werror)
+endif()
 if(NONOBTUSE_SANITIZE)
-  target_compile_options(nonobtuse_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  # No recovery: the first undefined-behaviour report ends the program, so no report goes unnoticed.
+  target_compile_options(nonobtuse_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                      -fno-sanitize-recover=all)
   target_link_options(nonobtuse_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 

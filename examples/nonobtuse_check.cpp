@@ -41,8 +41,8 @@ int main(int argc, char** argv) {
       return 1;
     }
     std::cout << "OK " << mesh_file << ": " << mesh.vertices.size() << " vertices, " << r.triangles
-              << " triangles, no angle above 90 degrees (" << r.right_angles
-              << " right angles), tiles the domain of " << domain_file << " exactly\n";
+              << " triangles, no angle above 90 degrees (" << r.right_angles << " right angles), tiles the domain of "
+              << domain_file << " exactly\n";
   } catch (const Error& e) {
     std::cerr << "nonobtuse-check: " << e.what() << "\n";
     return 2;

@@ -15,6 +15,12 @@ get_filename_component(NONOBTUSE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSO
 set(NONOBTUSE_SHARED_DIR "${NONOBTUSE_SHARED_DIR}" CACHE PATH
     "Folder holding domains/ with the optional large test domains (ne50_afroeurasia, p2t_debug2)")
 
+# Per-test time limits (seconds). A fast test case takes well under a minute in
+# Release (the largest, CG:SHOP and shared-domain meshing, about 20 s); a slow
+# one up to 16 min (p2t_debug2), so the limits leave room for a loaded machine.
+set(NONOBTUSE_FAST_TIMEOUT 300 CACHE STRING "CTest TIMEOUT of each fast test (s)")
+set(NONOBTUSE_SLOW_TIMEOUT 3600 CACHE STRING "CTest TIMEOUT of each slow test (s)")
+
 # nonobtuse_test(name [SLOW] sources...): SLOW if some test cases are tagged [slow].
 function(nonobtuse_test name)
   set(sources)
@@ -37,9 +43,11 @@ function(nonobtuse_test name)
     NONOBTUSE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_precompile_headers(${name} REUSE_FROM nonobtuse_pch)
   # Test cases tagged [slow] get the CTest label "slow"; the default run skips them.
-  catch_discover_tests(${name} TEST_SPEC "~[slow]" PROPERTIES LABELS "fast")
+  # Every test has a time limit, so a hang fails the run instead of stalling CI.
+  catch_discover_tests(${name} TEST_SPEC "~[slow]" PROPERTIES LABELS "fast" TIMEOUT ${NONOBTUSE_FAST_TIMEOUT})
   if(has_slow)
-    catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_PREFIX "slow:" PROPERTIES LABELS "slow")
+    catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_PREFIX "slow:" PROPERTIES LABELS "slow"
+                         TIMEOUT ${NONOBTUSE_SLOW_TIMEOUT})
   endif()
   add_dependencies(nonobtuse_tests ${name})
 endfunction()
@@ -65,7 +73,7 @@ add_test(NAME traits_epick_rejected_at_compile_time
   COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -DCGAL_USE_GMPXX=1
           -I${CMAKE_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/epick_rejected.cpp)
 set_tests_properties(traits_epick_rejected_at_compile_time PROPERTIES
-  LABELS "fast" PASS_REGULAR_EXPRESSION "needs a kernel with exact constructions")
+  LABELS "fast" PASS_REGULAR_EXPRESSION "needs a kernel with exact constructions" TIMEOUT 300)
 
 # The command-line tool as a user runs it (exit status, messages, files written).
 nonobtuse_test(test_cli test_cli.cpp)
@@ -78,3 +86,10 @@ add_test(NAME install_find_package
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -DCXX=${CMAKE_CXX_COMPILER}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
 set_tests_properties(install_find_package PROPERTIES LABELS "fast;install" TIMEOUT 900)
+
+# Every fuzz seed and saved finding replayed through the fuzz targets' code (fuzz/fuzz_targets.h).
+nonobtuse_test(test_fuzz_regressions test_fuzz_regressions.cpp)
+
+# Each fuzz target for 20 s (scripts/fuzz builds them with clang); labelled, not in the default run.
+add_test(NAME fuzz_bounded COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz --time 20)
+set_tests_properties(fuzz_bounded PROPERTIES LABELS "fuzz" TIMEOUT 2400)

@@ -13,8 +13,8 @@
 #include <string>
 
 using nonobtuse::Domain_error;
-using nonobtuse::Rational;
 using nonobtuse::ratio;
+using nonobtuse::Rational;
 using nonobtuse::internal::approximate_text;
 using nonobtuse::internal::exact_text;
 
@@ -28,9 +28,7 @@ std::string refusal(const std::string& poly, nonobtuse::Domain_options opt = {})
   std::istringstream is(poly);
   try {
     const nonobtuse::Polygonal_domain_2<> d(nonobtuse::read_poly(is, "t.poly"), opt);
-  } catch (const nonobtuse::Error& e) {
-    return e.what();
-  }
+  } catch (const nonobtuse::Error& e) { return e.what(); }
   return {};
 }
 
@@ -58,7 +56,8 @@ TEST_CASE("number text: exact values as the file would write them", "[io][messag
   // Not a short decimal: p/q, with a correctly rounded 17-digit decimal beside it.
   CHECK(exact(ratio(1, 3)) == "1/3 (about 0.33333333333333333)");
   CHECK(exact(ratio(-2, 3)) == "-2/3 (about -0.66666666666666667)");
-  CHECK(exact(Rational(1) / power_of_ten(40) / 3) == "1/30000000000000000000000000000000000000000 (about 3.3333333333333333e-41)");
+  CHECK(exact(Rational(1) / power_of_ten(40) / 3) ==
+        "1/30000000000000000000000000000000000000000 (about 3.3333333333333333e-41)");
   // 2^-100 has 100 decimal places: exact as p/q, since 31+ significant digits are not "short".
   Rational tiny(1);
   for (int i = 0; i < 100; ++i) tiny /= 2;
@@ -73,7 +72,7 @@ TEST_CASE("number text: approximations round correctly and never overflow", "[io
   CHECK(approx(-power_of_ten(-999)) == "-1e-999");
   CHECK(approx(ratio(2, 3)) == "0.66666666666666667");
   CHECK(approx(Rational(99999999999999999) / 10) == "9999999999999999.9");
-  CHECK(approx(Rational(999999999999999999)) == "1000000000000000000");  // the carry makes a new digit
+  CHECK(approx(Rational(999999999999999999)) == "1000000000000000000");      // the carry makes a new digit
   CHECK(approx(Rational(999999999999999995) / 10000) == "100000000000000");  // a tie rounds away from zero
   CHECK(approx(Rational(999999999999999994) / 10000) == "99999999999999.999");
   CHECK(nonobtuse::to_decimal_string(power_of_ten(999)) == "1e999");
@@ -82,8 +81,9 @@ TEST_CASE("number text: approximations round correctly and never overflow", "[io
 TEST_CASE("messages: a bow-tie's crossing in file coordinates, no grid integers", "[domain][messages]") {
   // Side 8: the two diagonals cross at (4, 4); the grid point is (2^61, 2^61).
   const std::string m = refusal("4 2 0 0\n1 0 0\n2 8 8\n3 8 0\n4 0 8\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n");
-  CHECK(m == "t.poly: ring 0 crosses itself: segment from vertex 1 (line 2) at (0, 0) to vertex 2 (line 3) at (8, 8) "
-             "and segment from vertex 3 (line 4) at (8, 0) to vertex 4 (line 5) at (0, 8) cross at (4, 4)");
+  CHECK(m ==
+        "t.poly: ring 0 crosses itself: segment from vertex 1 (line 2) at (0, 0) to vertex 2 (line 3) at (8, 8) "
+        "and segment from vertex 3 (line 4) at (8, 0) to vertex 4 (line 5) at (0, 8) cross at (4, 4)");
   CHECK(m.find("grid") == std::string::npos);
   CHECK(m.find("2305843009213693952") == std::string::npos);
 }
@@ -101,17 +101,19 @@ TEST_CASE("messages: touching rings, duplicate vertices, zero-length and folded 
   const std::string touch = refusal(
       "7 2 0 0\n1 0 0\n2 2 0\n3 2 2\n4 0 2\n5 2 0.5\n6 1 1\n7 1 0.25\n"
       "7 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n6 6 7\n7 7 5\n1\n1 1.25 0.75\n");
-  CHECK_THAT(touch, Catch::Contains("rings 0 and 1 touch: ") &&
-                        Catch::Contains("touch at vertex 5 (line 6) at (2, 0.5), which lies inside the first segment") &&
-                        !Catch::Contains("grid"));
+  CHECK_THAT(touch,
+             Catch::Contains("rings 0 and 1 touch: ") &&
+                 Catch::Contains("touch at vertex 5 (line 6) at (2, 0.5), which lies inside the first segment") &&
+                 !Catch::Contains("grid"));
   const std::string duplicate = refusal("4 2 0 0\n1 0 0\n2 1 0\n3 0 0\n4 0 1\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n");
   CHECK_THAT(duplicate, Catch::Contains("are at the same point, (0, 0)") && !Catch::Contains("grid"));
   // With a precision, the place is where snapping put the vertices, and the message says it was snapped.
   nonobtuse::Domain_options snap;
   snap.precision = 4;
   const std::string zero = refusal("3 2 0 0\n1 0 0\n2 0.001 0\n3 0 1\n3 0\n1 1 2\n2 2 3\n3 3 1\n0\n", snap);
-  CHECK_THAT(zero, Catch::Contains("after snapping to the 2^-4 grid of the root square, ring 0 has a zero-length edge "
-                                   "from vertex 1 (line 2) at (0, 0) to vertex 2 (line 3) at (0.001, 0) (both at (0, 0))"));
+  CHECK_THAT(zero,
+             Catch::Contains("after snapping to the 2^-4 grid of the root square, ring 0 has a zero-length edge "
+                             "from vertex 1 (line 2) at (0, 0) to vertex 2 (line 3) at (0.001, 0) (both at (0, 0))"));
   // A spike: the ring runs out along y = 0 and back over itself.
   const std::string fold = refusal("4 2 0 0\n1 0 0\n2 4 0\n3 2 0\n4 0 2\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n");
   CHECK_THAT(fold, Catch::Contains("folds back on itself") && Catch::Contains("overlap (collinear) from ") &&
@@ -120,6 +122,7 @@ TEST_CASE("messages: touching rings, duplicate vertices, zero-length and folded 
 
 TEST_CASE("messages: a coordinate written 1e999 is printed 1e999, not inf", "[domain][messages]") {
   const std::string m = refusal("3 2 0 0\n1 0 0\n2 1e999 0\n3 0 1\n3 0\n1 1 2\n2 2 3\n3 3 1\n0\n");
-  CHECK(m == "t.poly: vertex 2 (line 3) at (1e999, 0) needs quadtree depth 2320 to sit on a quad corner, above the "
-             "depth limit 48; raise --max-depth (at most 61) or snap with --precision");
+  CHECK(m ==
+        "t.poly: vertex 2 (line 3) at (1e999, 0) needs quadtree depth 2320 to sit on a quad corner, above the "
+        "depth limit 48; raise --max-depth (at most 61) or snap with --precision");
 }

@@ -120,8 +120,8 @@ class Polygonal_domain_2 {
              name + " outer ring", int(k));
     std::size_t h = 0;
     for (auto it = pwh.holes_begin(); it != pwh.holes_end(); ++it, ++h)
-      add_ring(raw, it->vertices_begin(), it->vertices_end(), Raw_ring::Role::hole,
-               name + " hole " + std::to_string(h), int(k));
+      add_ring(raw, it->vertices_begin(), it->vertices_end(), Raw_ring::Role::hole, name + " hole " + std::to_string(h),
+               int(k));
   }
 
   static void add(Raw_domain& raw, const CGAL::Polygon_2<Kernel>& poly, std::size_t k) {

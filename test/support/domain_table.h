@@ -38,6 +38,8 @@ struct Shared_domain {
 };
 
 inline const std::vector<Shared_domain>& shared_polygon_domains() {
+  // Two entries a line, aligned: easier to read than one a line.
+  // clang-format off
   static const std::vector<Shared_domain> table = {
       {"gmsh_t1_rectangle.poly", 16, false},       {"p2t_deadly_quad.poly", 16, false},
       {"cgal_issue781_tiny_edge.poly", 16, false},  {"triangle_A.poly", 16, false},
@@ -51,6 +53,7 @@ inline const std::vector<Shared_domain>& shared_polygon_domains() {
       {"cgshop_simple_polygon_250.poly", 0, false}, {"ne50_greenland.poly", 16, false},
       {"ne50_afroeurasia.poly", 16, true},         {"p2t_debug2.poly", 16, true},
   };
+  // clang-format on
   return table;
 }
 
@@ -86,16 +89,18 @@ inline std::string domain_path(const std::string& name, const std::string& data_
 /// The 35 CG:SHOP 2025 instances (cgshop2025/NAME.poly), integer coordinates.
 inline const std::vector<std::string>& cgshop2025_names() {
   static const char* names[] = {
-      "ortho_100_bd1e4a14", "ortho_10_d2723dcc", "ortho_150_53eb4022", "ortho_20_5a9e8244", "ortho_20_e2aff192",
-      "ortho_250_3b977f7e", "ortho_250_6e6a66c2", "ortho_40_56a6f463", "ortho_40_df58ce3b", "ortho_60_5c5796a0",
-      "ortho_60_c423f527", "ortho_60_f744490d", "ortho_80_06ee55d4", "simple-polygon_100_4b4ba391",
-      "simple-polygon_100_4ee8f447", "simple-polygon_100_6101abad", "simple-polygon_100_cb23308c",
-      "simple-polygon_10_272aa6ea", "simple-polygon_10_297edd18", "simple-polygon_10_f2c8d74a",
-      "simple-polygon_150_743d6b9c", "simple-polygon_150_b42a5724", "simple-polygon_150_c0cf1e9c",
-      "simple-polygon_150_f24b0f8e", "simple-polygon_20_0dda68ed", "simple-polygon_20_35585ee3",
-      "simple-polygon_20_4bd3c2e5", "simple-polygon_250_432b4814", "simple-polygon_250_6e9d9c26",
-      "simple-polygon_250_c02755d7", "simple-polygon_40_12969fc3", "simple-polygon_60_0347cd75",
-      "simple-polygon_60_17af118a", "simple-polygon_80_48c9df87", "simple-polygon_80_7b8f6c4c"};
+      "ortho_100_bd1e4a14",          "ortho_10_d2723dcc",           "ortho_150_53eb4022",
+      "ortho_20_5a9e8244",           "ortho_20_e2aff192",           "ortho_250_3b977f7e",
+      "ortho_250_6e6a66c2",          "ortho_40_56a6f463",           "ortho_40_df58ce3b",
+      "ortho_60_5c5796a0",           "ortho_60_c423f527",           "ortho_60_f744490d",
+      "ortho_80_06ee55d4",           "simple-polygon_100_4b4ba391", "simple-polygon_100_4ee8f447",
+      "simple-polygon_100_6101abad", "simple-polygon_100_cb23308c", "simple-polygon_10_272aa6ea",
+      "simple-polygon_10_297edd18",  "simple-polygon_10_f2c8d74a",  "simple-polygon_150_743d6b9c",
+      "simple-polygon_150_b42a5724", "simple-polygon_150_c0cf1e9c", "simple-polygon_150_f24b0f8e",
+      "simple-polygon_20_0dda68ed",  "simple-polygon_20_35585ee3",  "simple-polygon_20_4bd3c2e5",
+      "simple-polygon_250_432b4814", "simple-polygon_250_6e9d9c26", "simple-polygon_250_c02755d7",
+      "simple-polygon_40_12969fc3",  "simple-polygon_60_0347cd75",  "simple-polygon_60_17af118a",
+      "simple-polygon_80_48c9df87",  "simple-polygon_80_7b8f6c4c"};
   static const std::vector<std::string> out(std::begin(names), std::end(names));
   return out;
 }

@@ -69,7 +69,10 @@ inline std::string parse_exact_number_impl(std::string_view s, Rational& value) 
 
   std::string digits;  // integer and fraction digits: the mantissa
   std::size_t int_digits = 0, frac_digits = 0;
-  while (i < n && is_ascii_digit(s[i])) { digits += s[i++]; ++int_digits; }
+  while (i < n && is_ascii_digit(s[i])) {
+    digits += s[i++];
+    ++int_digits;
+  }
 
   if (i < n && s[i] == '/') {
     if (int_digits == 0) return "no digits before '/'";
@@ -87,7 +90,10 @@ inline std::string parse_exact_number_impl(std::string_view s, Rational& value) 
 
   if (i < n && s[i] == '.') {
     ++i;
-    while (i < n && is_ascii_digit(s[i])) { digits += s[i++]; ++frac_digits; }
+    while (i < n && is_ascii_digit(s[i])) {
+      digits += s[i++];
+      ++frac_digits;
+    }
   }
   if (int_digits + frac_digits == 0) {
     std::string word(s.substr(i, 3));
@@ -132,8 +138,7 @@ inline std::string parse_exact_number_impl(std::string_view s, Rational& value) 
 inline std::string quote_token(std::string_view token) {
   constexpr std::size_t max_shown = 40;
   if (token.size() <= max_shown) return "\"" + std::string(token) + "\"";
-  return "\"" + std::string(token.substr(0, max_shown)) + "...\" (" + std::to_string(token.size()) +
-         " characters)";
+  return "\"" + std::string(token.substr(0, max_shown)) + "...\" (" + std::to_string(token.size()) + " characters)";
 }
 
 }  // namespace internal

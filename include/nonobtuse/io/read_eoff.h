@@ -59,7 +59,9 @@ inline Exact_mesh_2 read_eoff(std::istream& is, const std::string& source) {
     std::array<std::uint32_t, 3> f{};
     for (auto& v : f) {
       const long x = integer(what);
-      if (x >= nv) throw Parse_error(where(k - 1) + ": " + what + " names vertex " + std::to_string(x) + " of " + std::to_string(nv));
+      if (x >= nv)
+        throw Parse_error(where(k - 1) + ": " + what + " names vertex " + std::to_string(x) + " of " +
+                          std::to_string(nv));
       v = std::uint32_t(x);
     }
     m.triangles.push_back(f);

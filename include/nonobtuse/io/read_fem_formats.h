@@ -35,7 +35,7 @@ struct Fem_mesh_2 {
   std::vector<std::string> case_names;  ///< vtu only (from the case_names comment)
   std::vector<int> vertex_origin;       ///< vtu PointData "vertex_origin", empty if absent
   std::vector<int> boundary_marker;     ///< .node markers, empty if absent
-  std::vector<std::array<std::uint32_t, 2>> segments;  ///< msh line elements, in file order
+  std::vector<std::array<std::uint32_t, 2>> segments;    ///< msh line elements, in file order
   std::vector<int> segment_physical, triangle_physical;  ///< msh: physical tag of each element's entity (0 if none)
   std::map<int, std::string> physical_names;             ///< msh: (dim * 1000000 + tag) -> name
 };
@@ -61,8 +61,7 @@ class Fem_tokens {
       last_line_ = ln;
     }
   }
-  Fem_tokens(const std::string& text, std::size_t first_line, std::string source)
-      : source_(std::move(source)) {
+  Fem_tokens(const std::string& text, std::size_t first_line, std::string source) : source_(std::move(source)) {
     std::size_t ln = first_line;
     std::string t;
     for (char c : text) {
@@ -78,9 +77,7 @@ class Fem_tokens {
     last_line_ = ln;
   }
   bool done() const { return k_ >= toks_.size(); }
-  std::string where() const {
-    return source_ + ":" + std::to_string(k_ < toks_.size() ? toks_[k_].line : last_line_);
-  }
+  std::string where() const { return source_ + ":" + std::to_string(k_ < toks_.size() ? toks_[k_].line : last_line_); }
   [[noreturn]] void fail(const std::string& what) const { throw Parse_error(where() + ": " + what); }
   const std::string& peek(const std::string& what) const {
     if (done()) fail("file ends before " + what);
@@ -185,8 +182,10 @@ inline std::vector<Vtu_array> vtu_arrays(const std::string& s, const std::string
     return out;
   }
   const std::size_t close = s.find("</" + section + ">", open);
-  if (close == std::string::npos) throw Parse_error(source + ":" + std::to_string(line_of(s, open)) + ": <" + section + "> is not closed");
-  for (std::size_t p = s.find("<DataArray", open); p != std::string::npos && p < close; p = s.find("<DataArray", p + 1)) {
+  if (close == std::string::npos)
+    throw Parse_error(source + ":" + std::to_string(line_of(s, open)) + ": <" + section + "> is not closed");
+  for (std::size_t p = s.find("<DataArray", open); p != std::string::npos && p < close;
+       p = s.find("<DataArray", p + 1)) {
     const std::size_t gt = s.find('>', p);
     if (gt == std::string::npos) throw Parse_error(source + ":" + std::to_string(line_of(s, p)) + ": unterminated tag");
     const std::string tag = s.substr(p, gt - p + 1);
@@ -241,7 +240,8 @@ inline Fem_mesh_2 read_vtu(std::istream& is, const std::string& source) {
   }
   const std::size_t piece = s.find("<Piece");
   if (piece == std::string::npos) throw Parse_error(source + ": no <Piece> element");
-  if (s.find("<Piece", piece + 1) != std::string::npos) throw Parse_error(source + ": more than one <Piece> (not read)");
+  if (s.find("<Piece", piece + 1) != std::string::npos)
+    throw Parse_error(source + ": more than one <Piece> (not read)");
   const std::string ptag = s.substr(piece, s.find('>', piece) - piece + 1);
   const long long np = std::atoll(internal::xml_attribute(ptag, "NumberOfPoints").c_str());
   const long long nc = std::atoll(internal::xml_attribute(ptag, "NumberOfCells").c_str());
@@ -291,14 +291,16 @@ inline Fem_mesh_2 read_vtu(std::istream& is, const std::string& source) {
     throw Parse_error(where + ": offsets / types do not have NumberOfCells entries");
   long long prev = 0;
   for (long long k = 0; k < nc; ++k) {
-    if (ty[std::size_t(k)] != 5) throw Parse_error(where + ": cell " + std::to_string(k) + " is not a VTK_TRIANGLE (5)");
+    if (ty[std::size_t(k)] != 5)
+      throw Parse_error(where + ": cell " + std::to_string(k) + " is not a VTK_TRIANGLE (5)");
     if (o[std::size_t(k)] != prev + 3 || std::size_t(o[std::size_t(k)]) > c.size())
       throw Parse_error(where + ": offset of cell " + std::to_string(k) + " is not that of a triangle");
     std::array<std::uint32_t, 3> tri{};
     for (int j = 0; j < 3; ++j) {
       const long long v = c[std::size_t(prev + j)];
       if (v < 0 || v >= np)
-        throw Parse_error(where + ": cell " + std::to_string(k) + " names point " + std::to_string(v) + " of " + std::to_string(np));
+        throw Parse_error(where + ": cell " + std::to_string(k) + " names point " + std::to_string(v) + " of " +
+                          std::to_string(np));
       tri[std::size_t(j)] = std::uint32_t(v);
     }
     m.triangles.push_back(tri);
@@ -310,7 +312,9 @@ inline Fem_mesh_2 read_vtu(std::istream& is, const std::string& source) {
     const internal::Vtu_array* a = internal::find_array(arrays, name);
     if (!a) return out;
     for (long long v : internal::vtu_integers(*a, source)) out.push_back(int(v));
-    if (out.size() != std::size_t(n)) throw Parse_error(where + ": DataArray \"" + name + "\" has " + std::to_string(out.size()) + " values, expected " + std::to_string(n));
+    if (out.size() != std::size_t(n))
+      throw Parse_error(where + ": DataArray \"" + name + "\" has " + std::to_string(out.size()) +
+                        " values, expected " + std::to_string(n));
     return out;
   };
   const auto cell_data = internal::vtu_arrays(s, "CellData", source, false);
@@ -337,18 +341,21 @@ inline Fem_mesh_2 read_msh(std::istream& is, const std::string& source) {
     const std::string name = lines[i].substr(1);
     std::size_t j = i + 1;
     while (j < lines.size() && lines[j] != "$End" + name) ++j;
-    if (j == lines.size()) throw Parse_error(source + ":" + std::to_string(i + 1) + ": section $" + name + " is not closed");
+    if (j == lines.size())
+      throw Parse_error(source + ":" + std::to_string(i + 1) + ": section $" + name + " is not closed");
     if (name == "PhysicalNames") {
       std::istringstream hs(i + 1 < j ? lines[i + 1] : std::string());
       long n = -1;
       hs >> n;
-      if (n < 0 || std::size_t(n) != j - i - 2) throw Parse_error(source + ":" + std::to_string(i + 2) + ": bad $PhysicalNames count");
+      if (n < 0 || std::size_t(n) != j - i - 2)
+        throw Parse_error(source + ":" + std::to_string(i + 2) + ": bad $PhysicalNames count");
       for (std::size_t k = i + 2; k < j; ++k) {
         std::istringstream ls(lines[k]);
         int dim = -1, tag = -1;
         ls >> dim >> tag;
         const std::size_t q0 = lines[k].find('"'), q1 = lines[k].rfind('"');
-        if (!ls || q0 == std::string::npos || q1 == q0) throw Parse_error(source + ":" + std::to_string(k + 1) + ": bad physical name");
+        if (!ls || q0 == std::string::npos || q1 == q0)
+          throw Parse_error(source + ":" + std::to_string(k + 1) + ": bad physical name");
         m.physical_names[dim * 1000000 + tag] = lines[k].substr(q0 + 1, q1 - q0 - 1);
       }
       i = j;
@@ -442,7 +449,8 @@ inline Fem_mesh_2 read_msh(std::istream& is, const std::string& source) {
       }
       have_elements = true;
     }
-    if (name != "PhysicalNames" && name != "Entities" && name != "MeshFormat" && name != "Nodes" && name != "Elements") {
+    if (name != "PhysicalNames" && name != "Entities" && name != "MeshFormat" && name != "Nodes" &&
+        name != "Elements") {
       // unknown sections are skipped, as gmsh does
     } else if (!t.done()) {
       t.fail("unexpected data at the end of $" + name);

@@ -90,8 +90,7 @@ class Poly_record_reader {
     const std::string text = to_string(number(k, what));
     if (text.find('/') != std::string::npos)
       fail("\"" + std::string(tokens_[k]) + "\" for " + what + " is not an integer");
-    if (text.size() > 10 + (text[0] == '-'))
-      fail("\"" + std::string(tokens_[k]) + "\" for " + what + " is too large");
+    if (text.size() > 10 + (text[0] == '-')) fail("\"" + std::string(tokens_[k]) + "\" for " + what + " is too large");
     return std::stol(text);
   }
 
@@ -161,7 +160,8 @@ inline Raw_domain read_poly(std::istream& is, const std::string& source_name) {
       if (id != 0 && id != 1) in.fail("first vertex id is " + std::to_string(id) + ", expected 0 or 1");
       base = id;
     } else if (id != base + i) {
-      in.fail("vertex id " + std::to_string(id) + ", expected " + std::to_string(base + i) + " (ids must be consecutive)");
+      in.fail("vertex id " + std::to_string(id) + ", expected " + std::to_string(base + i) +
+              " (ids must be consecutive)");
     }
     const std::string id_name = "vertex " + std::to_string(id);
     points.push_back({in.number(1, "x of " + id_name), in.number(2, "y of " + id_name)});
@@ -184,7 +184,8 @@ inline Raw_domain read_poly(std::istream& is, const std::string& source_name) {
     in.require_fields(3, 3 + std::size_t(nsegment_markers), name);
     const long id = in.integer(0, "the segment id");
     if (id != base + i)
-      in.fail("segment id " + std::to_string(id) + ", expected " + std::to_string(base + i) + " (ids must be consecutive)");
+      in.fail("segment id " + std::to_string(id) + ", expected " + std::to_string(base + i) +
+              " (ids must be consecutive)");
     std::size_t ends[2];
     for (int e = 0; e < 2; ++e) {
       const long v = in.integer(1 + e, "an endpoint of " + name);
@@ -222,7 +223,8 @@ inline Raw_domain read_poly(std::istream& is, const std::string& source_name) {
   for (std::size_t s = 0; s < segments.size(); ++s) {
     const internal::Poly_segment& seg = segments[s];
     const std::string name = "segment " + std::to_string(long(s) + base);
-    if (seg.a == seg.b) fail_at(seg.line, "zero-length segment: " + name + " joins " + vertex_name(seg.a) + " to itself");
+    if (seg.a == seg.b)
+      fail_at(seg.line, "zero-length segment: " + name + " joins " + vertex_name(seg.a) + " to itself");
     const auto inserted = seen.emplace(std::minmax(seg.a, seg.b), s);
     if (!inserted.second)
       fail_at(seg.line, "duplicate segment: " + name + " joins " + vertex_name(seg.a) + " and " + vertex_name(seg.b) +

@@ -82,7 +82,10 @@ class Wkt_parser {
   void advance() {
     while (pos_ < text_.size() && is_space(text_[pos_])) line_ += (text_[pos_++] == '\n');
     word_.clear();
-    if (pos_ == text_.size()) { kind_ = end; return; }
+    if (pos_ == text_.size()) {
+      kind_ = end;
+      return;
+    }
     const char c = text_[pos_];
     if (c == '(' || c == ')' || c == ',') {
       kind_ = c == '(' ? lparen : c == ')' ? rparen : comma;
@@ -108,8 +111,14 @@ class Wkt_parser {
 
   /// After an element of a list: true on ',' (another follows), false on ')'.
   bool separator(const std::string& element) {
-    if (kind_ == comma) { advance(); return true; }
-    if (kind_ == rparen) { advance(); return false; }
+    if (kind_ == comma) {
+      advance();
+      return true;
+    }
+    if (kind_ == rparen) {
+      advance();
+      return false;
+    }
     fail("expected ',' or ')' after a " + element + ", got " + quote());
   }
 
@@ -185,9 +194,7 @@ inline Raw_domain read_wkt(std::istream& is, const std::string& source) {
     // The buffer iterators bypass the stream's error state: a failing read
     // (a directory, an I/O error) throws from the stream buffer itself.
     text.assign(std::istreambuf_iterator<char>(is), std::istreambuf_iterator<char>());
-  } catch (const std::exception& e) {
-    throw Parse_error(source + ": read error: " + e.what());
-  }
+  } catch (const std::exception& e) { throw Parse_error(source + ": read error: " + e.what()); }
   if (is.bad()) throw Parse_error(source + ": read error");
   return internal::Wkt_parser(std::move(text), source).parse();
 }

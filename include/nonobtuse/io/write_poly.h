@@ -75,8 +75,7 @@ inline void write_poly_body(std::ostream& os, const std::vector<std::vector<Rati
 /// which no reader could recover. read_poly of the output gives `rings` back
 /// in the same order, each starting at the same point.
 inline void write_poly(std::ostream& os, const std::vector<std::vector<Rational_point>>& rings,
-                       const std::vector<Rational_point>& hole_points,
-                       const std::vector<std::string>& comment_lines) {
+                       const std::vector<Rational_point>& hole_points, const std::vector<std::string>& comment_lines) {
   // Format into a fresh stream: flags the caller left on `os` (hex,
   // showpos, ...) would otherwise change the numbers.
   std::ostringstream out;

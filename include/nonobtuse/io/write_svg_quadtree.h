@@ -17,14 +17,20 @@ struct Svg_quadtree_options {
 
 inline const char* svg_fill(const Quad_node& q) {
   switch (q.cls) {
-    case Quad_class::interior: return "#cfe8cf";
-    case Quad_class::exterior: return "#eeeeee";
-    default: break;
+    case Quad_class::interior:
+      return "#cfe8cf";
+    case Quad_class::exterior:
+      return "#eeeeee";
+    default:
+      break;
   }
   switch (q.kind) {
-    case Boundary_kind::one_edge: return "#fde9a9";
-    case Boundary_kind::separate_edges: return "#f9c98f";
-    default: return "#f4a0a0";
+    case Boundary_kind::one_edge:
+      return "#fde9a9";
+    case Boundary_kind::separate_edges:
+      return "#f9c98f";
+    default:
+      return "#f4a0a0";
   }
 }
 

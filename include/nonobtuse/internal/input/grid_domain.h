@@ -14,17 +14,17 @@
 namespace nonobtuse {
 
 struct Grid_ring {
-  std::vector<Grid_point> points;  ///< oriented: domain on the left of points[i] -> points[i+1]
-  std::vector<std::string> labels; ///< how messages name each vertex
+  std::vector<Grid_point> points;   ///< oriented: domain on the left of points[i] -> points[i+1]
+  std::vector<std::string> labels;  ///< how messages name each vertex
   bool is_hole = false;
-  int polygon = 0;                 ///< index of the polygon (outer ring plus its holes)
-  std::size_t first_edge = 0;      ///< edges[first_edge + i] runs from points[i] to points[i+1]
+  int polygon = 0;             ///< index of the polygon (outer ring plus its holes)
+  std::size_t first_edge = 0;  ///< edges[first_edge + i] runs from points[i] to points[i+1]
 };
 
 struct Grid_edge {
   Grid_point source, target;  ///< domain on the left
   std::int32_t ring = 0;
-  std::int32_t index = 0;     ///< source is rings[ring].points[index]
+  std::int32_t index = 0;  ///< source is rings[ring].points[index]
 };
 
 struct Grid_domain {

@@ -132,8 +132,12 @@ class Grid_frame {
   }
 
   /// World coordinates of a grid point, exact.
-  Rational world_x(std::int64_t gx) const { return x0_ + Rational(gx) * internal::power_of_two(side_exponent_ - grid_bits); }
-  Rational world_y(std::int64_t gy) const { return y0_ + Rational(gy) * internal::power_of_two(side_exponent_ - grid_bits); }
+  Rational world_x(std::int64_t gx) const {
+    return x0_ + Rational(gx) * internal::power_of_two(side_exponent_ - grid_bits);
+  }
+  Rational world_y(std::int64_t gy) const {
+    return y0_ + Rational(gy) * internal::power_of_two(side_exponent_ - grid_bits);
+  }
   Rational_point world(Grid_point g) const { return {world_x(g.x), world_y(g.y)}; }
   /// World coordinates of a rational grid-unit value.
   Rational world_x(const Rational& gx) const { return x0_ + gx * internal::power_of_two(side_exponent_ - grid_bits); }

@@ -95,7 +95,8 @@ inline Prepared_domain prepare_domain(const Raw_domain& raw, const Domain_option
 
   auto label = [&](std::size_t r, std::size_t i) {
     const auto& ring = raw.rings[r];
-    std::string l = i < ring.labels.size() ? ring.labels[i] : "ring " + std::to_string(r) + " vertex " + std::to_string(i);
+    std::string l =
+        i < ring.labels.size() ? ring.labels[i] : "ring " + std::to_string(r) + " vertex " + std::to_string(i);
     return l + " at " + describe_world(ring.points[i]);
   };
 
@@ -156,9 +157,7 @@ inline Prepared_domain prepare_domain(const Raw_domain& raw, const Domain_option
   try {
     // Unsnapped, a label's coordinates are where the vertex is; snapped, the validator says where it went.
     nesting = validate_rings(rings, label, place, !opt.precision);
-  } catch (const Domain_error& e) {
-    throw Domain_error(where + snap_note + e.what());
-  }
+  } catch (const Domain_error& e) { throw Domain_error(where + snap_note + e.what()); }
 
   // Roles: declared roles must agree with the nesting; hole points must mark holes.
   const std::size_t n_rings = rings.size();
@@ -198,7 +197,8 @@ inline Prepared_domain prepare_domain(const Raw_domain& raw, const Domain_option
       int innermost = -1;
       for (std::size_t r = 0; r < n_rings; ++r) {
         const int in = rational_point_in_ring(gx, gy, rings[r]);
-        if (in < 0) throw Domain_error(where + "hole point " + describe_world(hp) + " lies on ring " + std::to_string(r));
+        if (in < 0)
+          throw Domain_error(where + "hole point " + describe_world(hp) + " lies on ring " + std::to_string(r));
         if (in > 0 && (innermost < 0 || nesting.depth[r] > nesting.depth[std::size_t(innermost)])) innermost = int(r);
       }
       if (innermost < 0 || nesting.depth[std::size_t(innermost)] % 2 == 0)
@@ -210,8 +210,8 @@ inline Prepared_domain prepare_domain(const Raw_domain& raw, const Domain_option
     }
     for (std::size_t r = 0; r < n_rings; ++r)
       if (nesting.depth[r] % 2 == 1 && !marked[r])
-        throw Domain_error(where + "ring " + std::to_string(r) + " (first vertex " + label(r, 0) + ") lies inside ring " +
-                           std::to_string(nesting.parent[r]) +
+        throw Domain_error(where + "ring " + std::to_string(r) + " (first vertex " + label(r, 0) +
+                           ") lies inside ring " + std::to_string(nesting.parent[r]) +
                            " but no hole point marks it as a hole: internal interfaces (general PSLGs) are not "
                            "polygonal domains");
   }

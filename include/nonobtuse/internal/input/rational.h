@@ -45,9 +45,7 @@ inline Rational ratio(long n, long d) {
 /// An exact point read from text or converted from a kernel point.
 struct Rational_point {
   Rational x, y;
-  friend bool operator==(const Rational_point& a, const Rational_point& b) {
-    return a.x == b.x && a.y == b.y;
-  }
+  friend bool operator==(const Rational_point& a, const Rational_point& b) { return a.x == b.x && a.y == b.y; }
   friend bool operator!=(const Rational_point& a, const Rational_point& b) { return !(a == b); }
 };
 
@@ -58,9 +56,7 @@ inline std::string to_string(const Rational& r) {
   return os.str();
 }
 
-inline std::string to_string(const Rational_point& p) {
-  return "(" + to_string(p.x) + ", " + to_string(p.y) + ")";
-}
+inline std::string to_string(const Rational_point& p) { return "(" + to_string(p.x) + ", " + to_string(p.y) + ")"; }
 
 /// Short human-readable decimal approximation (17 significant digits, correctly
 /// rounded from the exact value, never inf), for messages only.

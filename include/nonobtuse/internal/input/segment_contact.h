@@ -29,7 +29,7 @@ enum class Contact_kind {
 /// Endpoints are numbered 0, 1 (first segment a-b) and 2, 3 (second segment c-d).
 struct Segment_contact {
   Contact_kind kind = Contact_kind::none;
-  int touching_endpoint = -1;            ///< touch: the endpoint lying inside the other segment
+  int touching_endpoint = -1;              ///< touch: the endpoint lying inside the other segment
   int overlap_from = -1, overlap_to = -1;  ///< overlap: the endpoints bounding the shared stretch
 };
 

@@ -146,10 +146,10 @@ class Ring_validator {
         if (p.x < 0 || p.x > grid_size || p.y < 0 || p.y > grid_size)
           throw Domain_error(ring_name(r) + ": " + name(r, i) + " is off the grid [0, 2^62]^2");
         if (p == rings_[r][next(r, i)])
-          throw Domain_error(ring_name(r) + " has a zero-length edge from " + name(r, i) + " to " +
-                             name(r, next(r, i)) + " (both at " + place(p) + ")" +
-                             (next(r, i) == 0 ? "; is the first vertex repeated at the end? Rings are closed implicitly"
-                                              : ""));
+          throw Domain_error(
+              ring_name(r) + " has a zero-length edge from " + name(r, i) + " to " + name(r, next(r, i)) +
+              " (both at " + place(p) + ")" +
+              (next(r, i) == 0 ? "; is the first vertex repeated at the end? Rings are closed implicitly" : ""));
       }
     }
   }
@@ -178,12 +178,11 @@ class Ring_validator {
     for (std::size_t k = 1; k < v.size(); ++k) {
       if (v[k].p != v[k - 1].p) continue;
       const Vertex_ref &a = v[k - 1], &b = v[k];
-      const std::string who = a.ring == b.ring ? ring_name(a.ring) + " touches itself"
-                                               : "rings " + std::to_string(a.ring) + " and " +
-                                                     std::to_string(b.ring) + " touch";
-      throw Domain_error(who + ": duplicate vertex: " + name(a.ring, a.vertex) + " of " + ring_name(a.ring) +
-                         " and " + name(b.ring, b.vertex) + " of " + ring_name(b.ring) +
-                         " are at the same point, " + place(a.p));
+      const std::string who = a.ring == b.ring
+                                  ? ring_name(a.ring) + " touches itself"
+                                  : "rings " + std::to_string(a.ring) + " and " + std::to_string(b.ring) + " touch";
+      throw Domain_error(who + ": duplicate vertex: " + name(a.ring, a.vertex) + " of " + ring_name(a.ring) + " and " +
+                         name(b.ring, b.vertex) + " of " + ring_name(b.ring) + " are at the same point, " + place(a.p));
     }
     return v;
   }
@@ -221,13 +220,11 @@ class Ring_validator {
     }
 
     const bool cross = c.kind == Contact_kind::cross;
-    const bool consecutive = a->ring == b->ring && (next(a->ring, a->vertex) == b->vertex ||
-                                                    next(b->ring, b->vertex) == a->vertex);
+    const bool consecutive =
+        a->ring == b->ring && (next(a->ring, a->vertex) == b->vertex || next(b->ring, b->vertex) == a->vertex);
     std::string msg;
-    if (consecutive)
-      msg = ring_name(a->ring) + " folds back on itself: consecutive ";
-    else if (a->ring == b->ring)
-      msg = ring_name(a->ring) + (cross ? " crosses itself: " : " touches itself: ");
+    if (consecutive) msg = ring_name(a->ring) + " folds back on itself: consecutive ";
+    else if (a->ring == b->ring) msg = ring_name(a->ring) + (cross ? " crosses itself: " : " touches itself: ");
     else
       msg = "rings " + std::to_string(a->ring) + " and " + std::to_string(b->ring) + (cross ? " cross: " : " touch: ");
     msg += segment_name(s) + " and " + segment_name(t);
@@ -322,9 +319,8 @@ class Ring_validator {
 /// messages go through `place` (grid units in, the user's coordinates out) when given;
 /// `names_give_places`: `describe` already says where each vertex is (so a touching or
 /// overlapping vertex is not followed by its place a second time).
-inline Ring_nesting validate_rings(const std::vector<std::vector<Grid_point>>& rings,
-                                   const Vertex_describer& describe, const Place_describer& place = {},
-                                   bool names_give_places = false) {
+inline Ring_nesting validate_rings(const std::vector<std::vector<Grid_point>>& rings, const Vertex_describer& describe,
+                                   const Place_describer& place = {}, bool names_give_places = false) {
   return ring_validation::Ring_validator(rings, describe, place, names_give_places).run();
 }
 
