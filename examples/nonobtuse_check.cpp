@@ -16,6 +16,21 @@
 #include <iostream>
 #include <string>
 
+namespace {
+
+const char* const usage = "usage: nonobtuse-check MESH.eoff DOMAIN.poly [--precision B] [--max-depth D]";
+
+int parse_int(const std::string& flag, const char* v) {
+  char* end = nullptr;
+  const long x = std::strtol(v, &end, 10);
+  if (end == v || *end != '\0' || x < -1000000 || x > 1000000)
+    throw nonobtuse::Error(flag + " expects an integer, got '" + v + "'");
+  return int(x);
+}
+
+}  // namespace
+
+// Exit status: 0 the mesh passes, 1 it fails the check, 2 the run could not check (usage, unreadable input).
 int main(int argc, char** argv) {
   using namespace nonobtuse;
   std::string mesh_file, domain_file;
@@ -23,16 +38,28 @@ int main(int argc, char** argv) {
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
+      auto value = [&]() -> const char* {
+        if (i + 1 >= argc) throw Error(a + " needs a value");
+        return argv[++i];
+      };
       if (a == "--help" || a == "-h") {
-        std::cout << "usage: nonobtuse-check MESH.eoff DOMAIN.poly [--precision B] [--max-depth D]\n";
+        std::cout << usage << "\n";
         return 0;
-      } else if (a == "--precision" && i + 1 < argc) opt.precision = std::atoi(argv[++i]);
-      else if (a == "--max-depth" && i + 1 < argc) opt.max_depth = std::atoi(argv[++i]);
-      else if (mesh_file.empty()) mesh_file = a;
-      else if (domain_file.empty()) domain_file = a;
-      else throw Error("unexpected argument " + a);
+      } else if (a == "--precision") {
+        opt.precision = parse_int(a, value());
+      } else if (a == "--max-depth") {
+        opt.max_depth = parse_int(a, value());
+      } else if (!a.empty() && a[0] == '-') {
+        throw Error("unknown option " + a + "\n" + usage);
+      } else if (mesh_file.empty()) {
+        mesh_file = a;
+      } else if (domain_file.empty()) {
+        domain_file = a;
+      } else {
+        throw Error("unexpected argument " + a);
+      }
     }
-    if (domain_file.empty()) throw Error("usage: nonobtuse-check MESH.eoff DOMAIN.poly [--precision B]");
+    if (domain_file.empty()) throw Error(usage);
     const Exact_mesh_2 mesh = read_eoff_file(mesh_file);
     const Polygonal_domain_2<> domain(read_domain_file(domain_file), opt);
     const Mesh_check_result r = check_mesh(mesh, domain.rational_rings());

@@ -77,8 +77,9 @@ set_tests_properties(traits_epick_rejected_at_compile_time PROPERTIES
 
 # The command-line tool as a user runs it (exit status, messages, files written).
 nonobtuse_test(test_cli test_cli.cpp)
-target_compile_definitions(test_cli PRIVATE NONOBTUSE_MESH_EXE="$<TARGET_FILE:nonobtuse-mesh>")
-add_dependencies(test_cli nonobtuse-mesh)
+target_compile_definitions(test_cli PRIVATE NONOBTUSE_MESH_EXE="$<TARGET_FILE:nonobtuse-mesh>"
+                                            NONOBTUSE_CHECK_EXE="$<TARGET_FILE:nonobtuse-check>")
+add_dependencies(test_cli nonobtuse-mesh nonobtuse-check)
 
 # Install into a temporary prefix and build an example through find_package (and with the bare compiler).
 add_test(NAME install_find_package

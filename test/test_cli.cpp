@@ -22,9 +22,9 @@ struct Run {
   std::string output;  ///< stdout and stderr together
 };
 
-/// Runs nonobtuse-mesh with `args` in folder `dir`.
-Run mesh(const fs::path& dir, const std::string& args) {
-  const std::string cmd = "cd '" + dir.string() + "' && '" NONOBTUSE_MESH_EXE "' " + args + " 2>&1";
+/// Runs the program `exe` with `args` in folder `dir`.
+Run run(const char* exe, const fs::path& dir, const std::string& args) {
+  const std::string cmd = "cd '" + dir.string() + "' && '" + exe + "' " + args + " 2>&1";
   Run r;
   FILE* p = ::popen(cmd.c_str(), "r");
   REQUIRE(p != nullptr);
@@ -35,6 +35,9 @@ Run mesh(const fs::path& dir, const std::string& args) {
   r.status = WIFEXITED(w) ? WEXITSTATUS(w) : -1;
   return r;
 }
+
+Run mesh(const fs::path& dir, const std::string& args) { return run(NONOBTUSE_MESH_EXE, dir, args); }
+Run check(const fs::path& dir, const std::string& args) { return run(NONOBTUSE_CHECK_EXE, dir, args); }
 
 std::set<std::string> files_in(const fs::path& dir) {
   std::set<std::string> out;
@@ -98,5 +101,26 @@ TEST_CASE("nonobtuse-mesh: a bad option value and an unknown format exit 1 with 
   CHECK(r.status == 1);
   CHECK_THAT(r.output, Catch::StartsWith("nonobtuse-mesh: ") && Catch::Contains("missing.poly"));
   CHECK(files_in(dir) == std::set<std::string>{"domain.poly"});
+  fs::remove_all(dir);
+}
+
+TEST_CASE("nonobtuse-check: 0 for a mesh that passes, 1 for one that fails, 2 when it cannot check", "[cli]") {
+  const fs::path dir = folder_with("check", square);
+  REQUIRE(mesh(dir, "domain.poly --quiet -o mesh.eoff").status == 0);
+  Run r = check(dir, "mesh.eoff domain.poly");
+  CHECK(r.status == 0);
+  CHECK_THAT(r.output,
+             Catch::StartsWith("OK mesh.eoff: ") && Catch::Contains("tiles the domain of domain.poly exactly"));
+  // One obtuse triangle: (0,0), (1,0), (0.5,0.1) has a 157-degree angle.
+  std::ofstream(dir / "obtuse.eoff") << "OFF\n3 1 0\n0 0 0\n1 0 0\n0.5 0.1 0\n3 0 1 2\n";
+  r = check(dir, "obtuse.eoff domain.poly");
+  CHECK(r.status == 1);
+  CHECK_THAT(r.output, Catch::StartsWith("FAIL obtuse.eoff: "));
+  r = check(dir, "mesh.eoff domain.poly --precision x");
+  CHECK(r.status == 2);
+  CHECK(r.output == "nonobtuse-check: --precision expects an integer, got 'x'\n");
+  r = check(dir, "mesh.eoff domain.poly --max-depth");
+  CHECK(r.status == 2);
+  CHECK(r.output == "nonobtuse-check: --max-depth needs a value\n");
   fs::remove_all(dir);
 }
