@@ -15,10 +15,11 @@ get_filename_component(NONOBTUSE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSO
 set(NONOBTUSE_SHARED_DIR "${NONOBTUSE_SHARED_DIR}" CACHE PATH
     "Folder holding domains/ with the optional large test domains (ne50_afroeurasia, p2t_debug2)")
 
-# Per-test time limits (seconds). A fast test case takes well under a minute in
-# Release (the largest, CG:SHOP and shared-domain meshing, about 20 s); a slow
-# one up to 16 min (p2t_debug2), so the limits leave room for a loaded machine.
-set(NONOBTUSE_FAST_TIMEOUT 300 CACHE STRING "CTest TIMEOUT of each fast test (s)")
+# Per-test time limits (seconds), there to turn a hang into a failure. Most fast
+# test cases take seconds; the largest (the CG:SHOP instances against the CT2
+# oracle) took over 300 s on a machine shared by five builds, hence 900 s. A
+# slow one takes up to 16 min (p2t_debug2).
+set(NONOBTUSE_FAST_TIMEOUT 900 CACHE STRING "CTest TIMEOUT of each fast test (s)")
 set(NONOBTUSE_SLOW_TIMEOUT 3600 CACHE STRING "CTest TIMEOUT of each slow test (s)")
 
 # nonobtuse_test(name [SLOW] sources...): SLOW if some test cases are tagged [slow].
