@@ -48,7 +48,7 @@ endif()
 message(STATUS "find_package consumer: ${last_output}")
 
 # No CMake: the headers define CGAL_USE_GMPXX themselves when they come first.
-run("compile without CMake" ${CXX} -std=c++17 -O1 -I${prefix}/include ${SOURCE_DIR}/examples/cgal_three_lines.cpp
+run("compile without CMake" ${CXX} -std=c++17 -I${prefix}/include ${SOURCE_DIR}/examples/cgal_three_lines.cpp
     -o ${WORK_DIR}/three_lines_plain -lgmpxx -lmpfr -lgmp)
 run("run the plain build" ${WORK_DIR}/three_lines_plain)
 if(NOT last_output MATCHES "is_valid\\(\\) = true")
