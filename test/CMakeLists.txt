@@ -6,9 +6,21 @@ include(Catch)
 add_library(nonobtuse_catch_main OBJECT catch_main.cpp)
 target_link_libraries(nonobtuse_catch_main PUBLIC Catch2::Catch2)
 
-# Where the shared domains live; tests read them in place.
+# The repository carries the domains the default tests read (test/data/); the
+# two large slow-only domains are optional, read from the shared folder (by
+# default ../shared beside the clone). A test needing a missing one fails and
+# says so (support/domain_table.h).
+set(NONOBTUSE_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 get_filename_component(NONOBTUSE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
-set(NONOBTUSE_SHARED_DIR "${NONOBTUSE_SHARED_DIR}" CACHE PATH "Folder holding domains/ (the project's shared data)")
+set(NONOBTUSE_SHARED_DIR "${NONOBTUSE_SHARED_DIR}" CACHE PATH
+    "Folder holding domains/ with the optional large test domains (ne50_afroeurasia, p2t_debug2)")
+
+# Per-test time limits (seconds), there to turn a hang into a failure. Most fast
+# test cases take seconds; the largest (the CG:SHOP instances against the CT2
+# oracle) took over 300 s on a machine shared by five builds, hence 900 s. A
+# slow one takes up to 16 min (p2t_debug2).
+set(NONOBTUSE_FAST_TIMEOUT 900 CACHE STRING "CTest TIMEOUT of each fast test (s)")
+set(NONOBTUSE_SLOW_TIMEOUT 3600 CACHE STRING "CTest TIMEOUT of each slow test (s)")
 
 # nonobtuse_test(name [SLOW] sources...): SLOW if some test cases are tagged [slow].
 function(nonobtuse_test name)
@@ -28,21 +40,24 @@ function(nonobtuse_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     NONOBTUSE_SHARED_DIR="${NONOBTUSE_SHARED_DIR}"
+    NONOBTUSE_TEST_DATA_DIR="${NONOBTUSE_TEST_DATA_DIR}"
     NONOBTUSE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_precompile_headers(${name} REUSE_FROM nonobtuse_pch)
   # Test cases tagged [slow] get the CTest label "slow"; the default run skips them.
-  catch_discover_tests(${name} TEST_SPEC "~[slow]" PROPERTIES LABELS "fast")
+  # Every test has a time limit, so a hang fails the run instead of stalling CI.
+  catch_discover_tests(${name} TEST_SPEC "~[slow]" PROPERTIES LABELS "fast" TIMEOUT ${NONOBTUSE_FAST_TIMEOUT})
   if(has_slow)
-    catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_PREFIX "slow:" PROPERTIES LABELS "slow")
+    catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_PREFIX "slow:" PROPERTIES LABELS "slow"
+                         TIMEOUT ${NONOBTUSE_SLOW_TIMEOUT})
   endif()
   add_dependencies(nonobtuse_tests ${name})
 endfunction()
 
 add_custom_target(nonobtuse_tests)
 
-nonobtuse_test(test_io
-  test_exact_number.cpp test_read_poly.cpp test_read_wkt.cpp test_write_poly.cpp)
-nonobtuse_test(test_validation SLOW test_validation.cpp)
+nonobtuse_test(test_io SLOW
+  test_exact_number.cpp test_read_poly.cpp test_read_wkt.cpp test_write_poly.cpp test_test_data.cpp)
+nonobtuse_test(test_validation SLOW test_validation.cpp test_messages.cpp)
 nonobtuse_test(test_domain test_domain.cpp test_random_domains.cpp)
 nonobtuse_test(test_quadtree SLOW
   test_cells.cpp test_quadtree_conditions.cpp test_exterior.cpp test_quadtree_domains.cpp)
@@ -61,7 +76,27 @@ add_test(NAME traits_epick_rejected_at_compile_time
   COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -DCGAL_USE_GMPXX=1
           -I${CMAKE_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/epick_rejected.cpp)
 set_tests_properties(traits_epick_rejected_at_compile_time PROPERTIES
-  LABELS "fast" PASS_REGULAR_EXPRESSION "needs a kernel with exact constructions")
+  LABELS "fast" PASS_REGULAR_EXPRESSION "needs a kernel with exact constructions" TIMEOUT 300)
+
+# The command-line tool as a user runs it (exit status, messages, files written).
+nonobtuse_test(test_cli test_cli.cpp)
+target_compile_definitions(test_cli PRIVATE NONOBTUSE_MESH_EXE="$<TARGET_FILE:nonobtuse-mesh>"
+                                            NONOBTUSE_CHECK_EXE="$<TARGET_FILE:nonobtuse-check>")
+add_dependencies(test_cli nonobtuse-mesh nonobtuse-check)
+
+# Install into a temporary prefix and build an example through find_package (and with the bare compiler).
+add_test(NAME install_find_package
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -DCXX=${CMAKE_CXX_COMPILER}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
+set_tests_properties(install_find_package PROPERTIES LABELS "fast;install" TIMEOUT 900)
+
+# Every fuzz seed and saved finding replayed through the fuzz targets' code (fuzz/fuzz_targets.h).
+nonobtuse_test(test_fuzz_regressions test_fuzz_regressions.cpp)
+
+# Each fuzz target for 20 s (scripts/fuzz builds them with clang); labelled, not in the default run.
+add_test(NAME fuzz_bounded COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz --time 20)
+set_tests_properties(fuzz_bounded PROPERTIES LABELS "fuzz" TIMEOUT 2400)
 
 # The adaptivity command lines as a user runs them (section 6).
 foreach(script adapt_front max_size)

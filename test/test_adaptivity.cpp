@@ -69,7 +69,7 @@ std::vector<std::int32_t> in_domain_leaves(const Mesh& m) {
   return out;
 }
 
-Raw_domain shared(const char* file) { return read_domain_file(test::shared_dir() + "/domains/" + file); }
+Raw_domain shared(const char* file) { return read_domain_file(test::domain_path(file)); }
 
 Domain_options precision(int b) {
   Domain_options o;

@@ -33,7 +33,7 @@ TEST_CASE("section 6: a CGAL triangulation follows every change set", "[adaptivi
   {
     Domain_options o;
     o.precision = 14;
-    domains.emplace_back(read_domain_file(test::shared_dir() + "/domains/cgal_lettre_A_2.poly"), o);
+    domains.emplace_back(read_domain_file(test::domain_path("cgal_lettre_A_2.poly")), o);
   }
   for (const auto& d : domains) {
     Mesh m(d);

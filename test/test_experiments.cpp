@@ -134,8 +134,7 @@ TEST_CASE("experiments, section 7 finding: Lemma 5 as stated is broken by a wide
   // smaller than min(2^(d-b), 2^(d+f)) = 2^-13, while the vertex condition
   // alone needs 2^-b = 2^-16 (b = 16). Lemma 5 can only weaken Lemma 4's
   // bound: with d capped at 0 the fork is within it.
-  const Polygonal_domain_2<> d(nonobtuse::read_domain_file(nonobtuse::test::shared_dir() +
-                                                           "/domains/burkardt_p13_sandia_fork.poly"),
+  const Polygonal_domain_2<> d(nonobtuse::read_domain_file(nonobtuse::test::domain_path("burkardt_p13_sandia_fork.poly")),
                                [] {
                                  nonobtuse::Domain_options o;
                                  o.precision = 16;

@@ -25,7 +25,7 @@ namespace {
 Polygonal_domain_2<> shared(const std::string& file, int precision) {
   Domain_options o;
   if (precision > 0) o.precision = precision;
-  return Polygonal_domain_2<>(read_domain_file(test::shared_dir() + "/domains/" + file), o);
+  return Polygonal_domain_2<>(read_domain_file(test::domain_path(file)), o);
 }
 
 void require_same(const Exact_mesh_2& a, const Exact_mesh_2& b) {

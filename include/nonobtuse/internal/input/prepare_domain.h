@@ -69,7 +69,8 @@ inline int rational_point_in_ring(const Rational& px, const Rational& py, const 
   return inside ? 1 : 0;
 }
 
-inline std::string describe_world(const Rational_point& p) { return to_decimal_string(p); }
+/// A point in the file's coordinates, exactly: "(4, 4)", "(0.1, 1e999)", "(1/3 (about 0.33333333333333333), 2)".
+inline std::string describe_world(const Rational_point& p) { return to_user_string(p); }
 
 inline Prepared_domain prepare_domain(const Raw_domain& raw, const Domain_options& opt) {
   const std::string where = raw.source.empty() ? std::string() : raw.source + ": ";
@@ -94,7 +95,8 @@ inline Prepared_domain prepare_domain(const Raw_domain& raw, const Domain_option
 
   auto label = [&](std::size_t r, std::size_t i) {
     const auto& ring = raw.rings[r];
-    std::string l = i < ring.labels.size() ? ring.labels[i] : "ring " + std::to_string(r) + " vertex " + std::to_string(i);
+    std::string l =
+        i < ring.labels.size() ? ring.labels[i] : "ring " + std::to_string(r) + " vertex " + std::to_string(i);
     return l + " at " + describe_world(ring.points[i]);
   };
 
@@ -147,12 +149,15 @@ inline Prepared_domain prepare_domain(const Raw_domain& raw, const Domain_option
 
   const std::string snap_note =
       opt.precision ? "after snapping to the 2^-" + std::to_string(*opt.precision) + " grid of the root square, " : "";
+  // Places the validator finds (crossings may be rational) are grid units; say them in the file's coordinates.
+  auto place = [&](const Rational_point& grid_units) {
+    return describe_world({f.world_x(grid_units.x), f.world_y(grid_units.y)});
+  };
   Ring_nesting nesting;
   try {
-    nesting = validate_rings(rings, label);
-  } catch (const Domain_error& e) {
-    throw Domain_error(where + snap_note + e.what());
-  }
+    // Unsnapped, a label's coordinates are where the vertex is; snapped, the validator says where it went.
+    nesting = validate_rings(rings, label, place, !opt.precision);
+  } catch (const Domain_error& e) { throw Domain_error(where + snap_note + e.what()); }
 
   // Roles: declared roles must agree with the nesting; hole points must mark holes.
   const std::size_t n_rings = rings.size();
@@ -192,7 +197,8 @@ inline Prepared_domain prepare_domain(const Raw_domain& raw, const Domain_option
       int innermost = -1;
       for (std::size_t r = 0; r < n_rings; ++r) {
         const int in = rational_point_in_ring(gx, gy, rings[r]);
-        if (in < 0) throw Domain_error(where + "hole point " + describe_world(hp) + " lies on ring " + std::to_string(r));
+        if (in < 0)
+          throw Domain_error(where + "hole point " + describe_world(hp) + " lies on ring " + std::to_string(r));
         if (in > 0 && (innermost < 0 || nesting.depth[r] > nesting.depth[std::size_t(innermost)])) innermost = int(r);
       }
       if (innermost < 0 || nesting.depth[std::size_t(innermost)] % 2 == 0)
@@ -204,8 +210,8 @@ inline Prepared_domain prepare_domain(const Raw_domain& raw, const Domain_option
     }
     for (std::size_t r = 0; r < n_rings; ++r)
       if (nesting.depth[r] % 2 == 1 && !marked[r])
-        throw Domain_error(where + "ring " + std::to_string(r) + " (first vertex " + label(r, 0) + ") lies inside ring " +
-                           std::to_string(nesting.parent[r]) +
+        throw Domain_error(where + "ring " + std::to_string(r) + " (first vertex " + label(r, 0) +
+                           ") lies inside ring " + std::to_string(nesting.parent[r]) +
                            " but no hole point marks it as a hole: internal interfaces (general PSLGs) are not "
                            "polygonal domains");
   }
