@@ -263,9 +263,10 @@ TEST_CASE("Lemma 3 and Theorem 2 on every leaf (deepening and undeepening)", "[a
     for (std::int32_t n : qt.leaves()) {
       const Quad_node& q = qt.node(n);
       if (!q.in_domain() || q.kind == Boundary_kind::two_edge_case || q.cell.level >= qt.max_depth_limit()) continue;
+      const Cell cell = q.cell;  // copied: the measurement's splits may move the node array
       const internal::Propagation p = internal::measure_propagation(qt, n);
       ++tried;
-      INFO("leaf " << qt.describe_cell(q.cell));
+      INFO("leaf " << qt.describe_cell(cell));
       // Lemma 3: a constant per level ("at most 7"), so O(d) in all.
       for (const auto& [level, count] : p.further_by_level) {
         CHECK(level < p.depth);
