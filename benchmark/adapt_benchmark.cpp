@@ -2,7 +2,7 @@
 // against rebuilding the whole mesh and against CGAL's Delaunay refinement
 // run again with a locally finer size criterion, in the same process.
 //
-//   build/bin/bench-adapt [DOMAIN] [--precision B] [--triangles N] [--operations K] [--no-cgal]
+//   build/bin/bench-adapt [DOMAIN] [--precision B] [--triangles N] [--operations K] [--no-cgal] [--no-rebuild] [--no-cdt]
 //
 // The mesh is the base mesh refined by a uniform sizing field until it has
 // about N triangles (default 1,000,000). Then K times (default 1000, fixed
@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fstream>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
@@ -31,6 +32,16 @@ namespace {
 
 using namespace nonobtuse;
 using Clock = std::chrono::steady_clock;
+
+/// Profiling only the operations: `perf record -D -1 --control fifo:CTL,ACK`
+/// with NONOBTUSE_PERF_CTL=CTL in the environment; perf is enabled around
+/// the refine/coarsen loop and disabled after it.
+void perf_control(const char* command) {
+  if (const char* fifo = std::getenv("NONOBTUSE_PERF_CTL")) {
+    std::ofstream ctl(fifo);
+    ctl << command << "\n";
+  }
+}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -74,7 +85,7 @@ int main(int argc, char** argv) {
   std::string file = std::string(NONOBTUSE_SOURCE_DIR) + "/../shared/domains/ne50_greenland.poly";
   int precision = 16, operations = 1000;
   double target = 1e6;
-  bool cgal = true, rebuild = true;
+  bool cgal = true, rebuild = true, cdt = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -89,8 +100,9 @@ int main(int argc, char** argv) {
     else if (a == "--operations") operations = std::atoi(value().c_str());
     else if (a == "--no-cgal") cgal = false;
     else if (a == "--no-rebuild") rebuild = false;
+    else if (a == "--no-cdt") cdt = false;
     else if (a == "--help" || a == "-h") {
-      std::cout << "usage: bench-adapt [DOMAIN] [--precision B] [--triangles N] [--operations K] [--no-cgal] [--no-rebuild]\n";
+      std::cout << "usage: bench-adapt [DOMAIN] [--precision B] [--triangles N] [--operations K] [--no-cgal] [--no-rebuild] [--no-cdt]\n";
       return 0;
     } else file = a;
   }
@@ -127,6 +139,7 @@ int main(int argc, char** argv) {
     for (std::int32_t n : mesh.quadtree().leaves())
       if (mesh.quadtree().node(n).in_domain() && mesh.quadtree().node(n).cell.level < domain.options().max_depth)
         leaves.push_back(n);
+    perf_control("enable");
     for (int k = 0; k < operations; ++k) {
       std::int32_t n = leaves[rng() % leaves.size()];
       if (!mesh.quadtree().node(n).is_leaf() || mesh.quadtree().node(n).freed) continue;
@@ -138,6 +151,7 @@ int main(int argc, char** argv) {
       const Mesh_changes down = mesh.coarsen_leaves({mesh.quadtree().node(n).first_child});
       coarsen_us.push_back(down.microseconds);
     }
+    perf_control("disable");
     const Mesh_check_result check = mesh.check();
     std::cout << std::fixed << std::setprecision(1);
     std::cout << "domain                 " << compare_with_cgal::base_name(file) << " (precision " << precision << ")\n"
@@ -155,7 +169,7 @@ int main(int argc, char** argv) {
               << "rebuild / refine       " << rebuild_ms * 1000 / std::max(median(refine_us), 1e-9) << "x\n";
 
     // Our CGAL triangulation kept in step: update from each change set, against a full re-export.
-    {
+    if (cdt) {
       using Exact_cdt = CGAL::Constrained_Delaunay_triangulation_2<
           CGAL::Epeck, CGAL::Triangulation_data_structure_2<CGAL::Triangulation_vertex_base_2<CGAL::Epeck>,
                                                             CGAL::Delaunay_mesh_face_base_2<CGAL::Epeck>>,

@@ -289,3 +289,35 @@ TEST_CASE("Lemma 3 and Theorem 2 on every leaf (deepening and undeepening)", "[a
   }
   CHECK(tried > 1000);
 }
+
+TEST_CASE("the live mesh's grid point index agrees with std::map under inserts and erasures", "[adaptivity][index]") {
+  // Backward-shift deletion must keep every other key reachable: a small key
+  // range on a table that starts at 64 slots gives long probe runs, wrap-around
+  // at the end of the array, and many deletions inside runs.
+  internal::Grid_point_index index;
+  std::map<std::pair<std::int64_t, std::int64_t>, std::uint32_t> model;
+  std::mt19937_64 rng(7);
+  for (int step = 0; step < 200000; ++step) {
+    const Grid_point p{std::int64_t(rng() % 40) << 20, std::int64_t(rng() % 40) << 20};
+    const auto key = std::make_pair(p.x, p.y);
+    switch (rng() % 3) {
+      case 0: {
+        const auto r = index.insert(p, std::uint32_t(step));
+        const auto m = model.emplace(key, std::uint32_t(step));
+        REQUIRE(r.second == m.second);
+        REQUIRE(r.first == m.first->second);
+        break;
+      }
+      case 1:
+        index.erase(p);
+        model.erase(key);
+        break;
+      default: {
+        const auto it = model.find(key);
+        REQUIRE(index.find(p) == (it == model.end() ? internal::Grid_point_index::none : it->second));
+      }
+    }
+    REQUIRE(index.size() == model.size());
+  }
+  for (const auto& [k, v] : model) REQUIRE(index.find(Grid_point{k.first, k.second}) == v);
+}

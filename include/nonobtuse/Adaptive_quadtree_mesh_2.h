@@ -39,7 +39,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
-#include <functional>
 #include <map>
 #include <string>
 #include <unordered_set>
@@ -54,9 +53,9 @@ struct Mesh_changes {
   std::vector<std::uint32_t> triangles_removed, triangles_added;
   std::vector<std::int32_t> leaf_of_removed, leaf_of_added;  ///< quadtree node of each (ids at that time)
   std::vector<std::uint32_t> vertices_removed, vertices_added;
-  std::size_t leaves_refined = 0;        ///< splits, the balance ripple's included
-  std::size_t leaves_coarsened = 0;      ///< merges of four leaves into their parent
-  std::size_t balance_splits = 0;        ///< of leaves_refined, those the balance condition forced
+  std::size_t leaves_refined = 0;         ///< splits, the balance ripple's included
+  std::size_t leaves_coarsened = 0;       ///< merges of four leaves into their parent
+  std::size_t balance_splits = 0;         ///< of leaves_refined, those the balance condition forced
   std::size_t leaves_retriangulated = 0;  ///< new leaves and neighbours whose side points changed
   double microseconds = 0;                ///< the whole operation, checks included
   bool empty() const { return triangles_removed.empty() && triangles_added.empty(); }
@@ -73,8 +72,8 @@ inline Mesh_changes combine(const Mesh_changes& first, const Mesh_changes& then)
                   const std::vector<std::uint32_t>& added1, const std::vector<std::int32_t>* added_leaf1,
                   const std::vector<std::uint32_t>& removed2, const std::vector<std::int32_t>* leaf2,
                   const std::vector<std::uint32_t>& added2, const std::vector<std::int32_t>* added_leaf2,
-                  std::vector<std::uint32_t>& removed, std::vector<std::int32_t>* leaf, std::vector<std::uint32_t>& added,
-                  std::vector<std::int32_t>* added_leaf) {
+                  std::vector<std::uint32_t>& removed, std::vector<std::int32_t>* leaf,
+                  std::vector<std::uint32_t>& added, std::vector<std::int32_t>* added_leaf) {
     const std::unordered_set<std::uint32_t> a1(added1.begin(), added1.end()), r2(removed2.begin(), removed2.end());
     for (std::size_t k = 0; k < removed1.size(); ++k) {
       removed.push_back(removed1[k]);
@@ -111,7 +110,7 @@ inline Mesh_changes combine(const Mesh_changes& first, const Mesh_changes& then)
 /// Where an exact point lies in the mesh.
 struct Mesh_location {
   enum Kind { outside, in_face, on_edge, on_vertex } kind = outside;
-  std::int32_t leaf = -1;                              ///< the leaf holding it (half-open cells), -1 outside the root
+  std::int32_t leaf = -1;                               ///< the leaf holding it (half-open cells), -1 outside the root
   std::uint32_t triangle = internal::Mesh_store::none;  ///< a triangle containing it (closed)
   int index = -1;  ///< on_vertex: the vertex (0..2); on_edge: the edge opposite vertex `index`
 };
@@ -132,10 +131,10 @@ class Adaptive_quadtree_mesh_2 {
         std::vector<std::int32_t> all;
         for (std::int32_t n : qt_.leaves())
           if (qt_.node(n).in_domain()) all.push_back(n);
-        std::vector<Staged> staged;
-        for (std::int32_t n : all) staged.push_back(stage(n));
+        std::vector<Staged> staged(all.size());
+        for (std::size_t k = 0; k < all.size(); ++k) stage(all[k], staged[k]);
         Mesh_changes ignored;
-        apply(staged, {}, ignored, /*check_conformity=*/false);
+        apply(staged, staged.size(), {}, ignored, /*check_conformity=*/false);
         break;
       } catch (const Leaf_failure& f) {
         // Safety net, as Quadtree_mesher_2's: deepen the failing leaf (0 times on every test domain).
@@ -238,9 +237,8 @@ class Adaptive_quadtree_mesh_2 {
 
   /// Every selected in-domain leaf refined to `levels` below its base level.
   Mesh_changes refine_below_base(const Cell_selection& sel, int levels) {
-    return refine_until(sel, [this, levels](std::int32_t n, const Quad_node& q) {
-      return q.cell.level < base_level(n) + levels;
-    });
+    return refine_until(
+        sel, [this, levels](std::int32_t n, const Quad_node& q) { return q.cell.level < base_level(n) + levels; });
   }
 
   /// Sizing field: refine until every in-domain leaf's side is at most
@@ -275,7 +273,8 @@ class Adaptive_quadtree_mesh_2 {
     return adapt([&](Mesh_changes&) {
       std::vector<std::int32_t> parents;
       for (std::int32_t n : leaves)
-        if (n > 0 && std::size_t(n) < qt_.number_of_nodes() && !qt_.node(n).freed) parents.push_back(qt_.node(n).parent);
+        if (n > 0 && std::size_t(n) < qt_.number_of_nodes() && !qt_.node(n).freed)
+          parents.push_back(qt_.node(n).parent);
       std::sort(parents.begin(), parents.end());
       parents.erase(std::unique(parents.begin(), parents.end()), parents.end());
       qt_.coarsen_nodes(parents);
@@ -334,18 +333,15 @@ class Adaptive_quadtree_mesh_2 {
     std::int32_t leaf = -1;
     std::uint16_t case_index = 0;
     std::vector<std::array<Grid_point, 3>> grid;  ///< interior leaves
-    std::vector<Exact_triangle> exact;             ///< boundary leaves (grid units)
+    std::vector<Exact_triangle> exact;            ///< boundary leaves (grid units)
     std::vector<Grid_point> side_points;
     std::vector<std::array<std::uint32_t, 3>> ids;
   };
 
-  std::vector<Grid_point> side_points_of(std::int32_t n) const {
-    std::vector<Grid_point> out;
-    for (int s = 0; s < 4; ++s) {
-      const std::vector<Grid_point> p = qt_.side_points(n, s);
-      out.insert(out.end(), p.begin(), p.end());
-    }
-    return out;
+  /// The side points of leaf n, all four sides in order, into `out`.
+  void side_points_of(std::int32_t n, std::vector<Grid_point>& out) const {
+    out.clear();
+    for (int s = 0; s < 4; ++s) qt_.append_side_points(n, s, out, scratch_.across);
   }
 
   std::uint16_t index_of_case(const std::string& name) {
@@ -357,11 +353,14 @@ class Adaptive_quadtree_mesh_2 {
     return it->second;
   }
 
-  /// Triangulates leaf n and checks it exactly (leaf_dispatch.h), without touching the mesh.
-  Staged stage(std::int32_t n) {
-    Staged s;
+  /// Triangulates leaf n and checks it exactly (leaf_dispatch.h), without
+  /// touching the mesh. `s` is reused: its buffers keep their capacity.
+  void stage(std::int32_t n, Staged& s) {
     s.leaf = n;
-    s.side_points = side_points_of(n);
+    s.grid.clear();
+    s.exact.clear();
+    s.ids.clear();
+    side_points_of(n, s.side_points);
     try {
       if (qt_.node(n).cls == Quad_class::interior) {
         const auto& pat = internal::cases::triangulate_interior_leaf_on_grid(qt_, n, s.grid);
@@ -371,22 +370,20 @@ class Adaptive_quadtree_mesh_2 {
         s.case_index = index_of_case(lt.case_name);
         s.exact = std::move(lt.triangles);
       }
-    } catch (const Leaf_failure&) {
-      throw;
-    } catch (const Error& e) {
+    } catch (const Leaf_failure&) { throw; } catch (const Error& e) {
       throw Leaf_failure(e.what(), n);
     }
-    return s;
   }
 
   /// Replaces the triangles of the staged leaves and of the `cleared` nodes
   /// (which are no longer in-domain leaves) by the staged triangulations.
   /// The store's undo log makes it all-or-nothing.
-  void apply(std::vector<Staged>& staged, const std::vector<std::int32_t>& cleared, Mesh_changes& ch,
-             bool check_conformity) {
+  void apply(std::vector<Staged>& staged_pool, std::size_t count, const std::vector<std::int32_t>& cleared,
+             Mesh_changes& ch, bool check_conformity) {
     store_.begin();
+    const auto staged = [&]() { return Staged_range{staged_pool.data(), staged_pool.data() + count}; };
     // New vertices first, so that a vertex that stays keeps its id.
-    for (Staged& s : staged) {
+    for (Staged& s : staged()) {
       const Quad_node& q = qt_.node(s.leaf);
       for (const auto& t : s.grid) {
         std::array<std::uint32_t, 3> f{};
@@ -402,10 +399,17 @@ class Adaptive_quadtree_mesh_2 {
       }
     }
     if (check_conformity) {
-      const std::string why = internal::check_local_conformity(qt_, store_, staged_view(staged), leaf_triangles_view());
+      std::vector<internal::Staged_leaf>& view = scratch_.view;
+      view.clear();
+      for (const Staged& s : staged()) view.push_back({s.leaf, &s.ids});
+      const std::string why = internal::check_local_conformity(
+          qt_, store_, view,
+          [this](std::int32_t n) -> const std::vector<std::uint32_t>& { return triangles_of_leaf(n); },
+          scratch_.conformity);
       if (!why.empty()) {
         store_.rollback();
-        throw Leaf_failure("adaptation: the changed region does not conform: " + why, staged.empty() ? 0 : staged[0].leaf);
+        throw Leaf_failure("adaptation: the changed region does not conform: " + why,
+                           count == 0 ? 0 : staged_pool[0].leaf);
       }
     }
     auto clear_leaf = [&](std::int32_t n) {
@@ -422,9 +426,9 @@ class Adaptive_quadtree_mesh_2 {
       r.side_points.clear();
     };
     for (std::int32_t n : cleared) clear_leaf(n);
-    for (const Staged& s : staged) clear_leaf(s.leaf);
+    for (const Staged& s : staged()) clear_leaf(s.leaf);
     if (leaf_.size() < qt_.number_of_nodes()) leaf_.resize(qt_.number_of_nodes());
-    for (Staged& s : staged) {
+    for (Staged& s : staged()) {
       Leaf_record& r = leaf_[std::size_t(s.leaf)];
       for (const auto& f : s.ids) {
         const std::uint32_t t = store_.add_triangle(f, s.leaf, s.case_index);
@@ -432,22 +436,19 @@ class Adaptive_quadtree_mesh_2 {
         ch.triangles_added.push_back(t);
         ch.leaf_of_added.push_back(s.leaf);
       }
-      r.side_points = std::move(s.side_points);
+      r.side_points.swap(s.side_points);  // the staged buffer takes the old one's capacity
     }
     ch.vertices_added = store_.added_vertices();
     ch.vertices_removed = store_.removed_vertices();
-    ch.leaves_retriangulated = staged.size();
+    ch.leaves_retriangulated = count;
     store_.commit();
   }
 
-  std::vector<internal::Staged_leaf> staged_view(const std::vector<Staged>& staged) const {
-    std::vector<internal::Staged_leaf> out;
-    for (const Staged& s : staged) out.push_back({s.leaf, &s.ids});
-    return out;
-  }
-  std::function<const std::vector<std::uint32_t>&(std::int32_t)> leaf_triangles_view() const {
-    return [this](std::int32_t n) -> const std::vector<std::uint32_t>& { return triangles_of_leaf(n); };
-  }
+  struct Staged_range {
+    Staged *b, *e;
+    Staged* begin() const { return b; }
+    Staged* end() const { return e; }
+  };
 
   /// One transaction: tree operations, then the mesh brought up to date.
   template <class Tree_ops>
@@ -523,52 +524,65 @@ class Adaptive_quadtree_mesh_2 {
   /// new leaves and the neighbours whose side points changed, apply.
   void update_mesh(Mesh_changes& ch) {
     const auto& journal = qt_.adaptation_journal();
-    std::vector<std::int32_t> cleared, fresh, touched;
+    Scratch& w = scratch_;
+    w.cleared.clear();
+    w.fresh.clear();
+    w.touched.clear();
     for (const auto& st : journal) {
-      touched.push_back(st.node);
+      w.touched.push_back(st.node);
       if (st.split) {
         ++ch.leaves_refined;
         ch.balance_splits += st.origin == Split_origin::balance;
-        cleared.push_back(st.node);
-        for (int i = 0; i < 4; ++i) fresh.push_back(st.block + i);
+        w.cleared.push_back(st.node);
+        for (int i = 0; i < 4; ++i) w.fresh.push_back(st.block + i);
       } else {
         ++ch.leaves_coarsened;
-        for (int i = 0; i < 4; ++i) cleared.push_back(st.block + i);
-        fresh.push_back(st.node);
+        for (int i = 0; i < 4; ++i) w.cleared.push_back(st.block + i);
+        w.fresh.push_back(st.node);
       }
     }
     auto live_leaf = [&](std::int32_t n) {
       const Quad_node& q = qt_.node(n);
       return !q.freed && q.is_leaf();
     };
+    auto sort_unique = [](std::vector<std::int32_t>& v) {
+      std::sort(v.begin(), v.end());
+      v.erase(std::unique(v.begin(), v.end()), v.end());
+    };
     // Only nodes that are not in-domain leaves now lose their triangles here;
     // the staged leaves replace theirs in apply().
-    std::vector<std::int32_t> gone;
-    for (std::int32_t n : cleared)
-      if (!(live_leaf(n) && qt_.node(n).in_domain())) gone.push_back(n);
-    std::sort(gone.begin(), gone.end());
-    gone.erase(std::unique(gone.begin(), gone.end()), gone.end());
-    std::unordered_set<std::int32_t> to_stage;
-    for (std::int32_t n : fresh)
-      if (live_leaf(n) && qt_.node(n).in_domain()) to_stage.insert(n);
-    std::vector<std::int32_t> across;
-    for (std::int32_t x : touched) {
+    w.gone.clear();
+    for (std::int32_t n : w.cleared)
+      if (!(live_leaf(n) && qt_.node(n).in_domain())) w.gone.push_back(n);
+    sort_unique(w.gone);
+    // The leaves to stage: the new in-domain leaves, and the in-domain
+    // neighbours of every touched node whose side points are no longer the
+    // ones their triangulation was built against. Sorted: deterministic ids.
+    w.order.clear();
+    for (std::int32_t n : w.fresh)
+      if (live_leaf(n) && qt_.node(n).in_domain()) w.order.push_back(n);
+    sort_unique(w.order);
+    const std::size_t fresh_count = w.order.size();
+    w.candidates.clear();
+    for (std::int32_t x : w.touched) {
       if (qt_.node(x).freed) continue;
       for (int s = 0; s < 4; ++s) {
-        qt_.leaves_across(x, s, across);
-        for (std::int32_t m : across) {
-          if (to_stage.count(m) || !qt_.node(m).in_domain()) continue;
-          const std::vector<Grid_point> now = side_points_of(m);
-          if (std::size_t(m) >= leaf_.size() || now != leaf_[std::size_t(m)].side_points) to_stage.insert(m);
-        }
+        qt_.leaves_across(x, s, w.across_touched);
+        for (std::int32_t m : w.across_touched)
+          if (qt_.node(m).in_domain() &&
+              !std::binary_search(w.order.begin(), w.order.begin() + std::ptrdiff_t(fresh_count), m))
+            w.candidates.push_back(m);
       }
     }
-    std::vector<std::int32_t> order(to_stage.begin(), to_stage.end());
-    std::sort(order.begin(), order.end());  // deterministic ids
-    std::vector<Staged> staged;
-    staged.reserve(order.size());
-    for (std::int32_t n : order) staged.push_back(stage(n));
-    apply(staged, gone, ch, /*check_conformity=*/true);
+    sort_unique(w.candidates);
+    for (std::int32_t m : w.candidates) {
+      side_points_of(m, w.side_now);
+      if (std::size_t(m) >= leaf_.size() || w.side_now != leaf_[std::size_t(m)].side_points) w.order.push_back(m);
+    }
+    sort_unique(w.order);
+    if (w.staged.size() < w.order.size()) w.staged.resize(w.order.size());
+    for (std::size_t k = 0; k < w.order.size(); ++k) stage(w.order[k], w.staged[k]);
+    apply(w.staged, w.order.size(), w.gone, ch, /*check_conformity=*/true);
   }
 
   bool find_in_leaf(std::int32_t n, const Rational_point& g, Mesh_location& loc) const {
@@ -603,6 +617,17 @@ class Adaptive_quadtree_mesh_2 {
   std::vector<std::string> case_names_;
   std::map<std::string, std::uint16_t> case_index_;
   std::size_t fallbacks_ = 0;
+  /// Buffers one adaptation reuses from the last (their capacity stays):
+  /// with them an operation allocates almost nothing but what its new
+  /// triangles need. Mutable: side_points_of is const and uses `across`.
+  struct Scratch {
+    std::vector<std::int32_t> cleared, fresh, touched, gone, order, candidates, across, across_touched;
+    std::vector<Grid_point> side_now;
+    std::vector<Staged> staged;
+    std::vector<internal::Staged_leaf> view;
+    internal::Conformity_scratch conformity;
+  };
+  mutable Scratch scratch_;
 };
 
 template <class K>

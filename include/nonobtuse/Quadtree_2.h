@@ -116,11 +116,14 @@ class Quadtree_2 {
     const std::int32_t m = neighbour(n, s);
     if (m < 0) return;
     // Descend to the leaves of m that touch the shared side (side s + 2 of m).
-    std::vector<std::int32_t> stack{m};
+    // Each step pops one node and pushes at most two, so the stack never
+    // holds more than one node per level plus one: a fixed array, no allocation.
+    std::array<std::int32_t, 2 * max_supported_depth + 4> stack;
+    std::size_t top = 0;
+    stack[top++] = m;
     const int opposite = (s + 2) & 3;
-    while (!stack.empty()) {
-      const std::int32_t a = stack.back();
-      stack.pop_back();
+    while (top > 0) {
+      const std::int32_t a = stack[--top];
       if (node(a).is_leaf()) {
         out.push_back(a);
         continue;
@@ -131,8 +134,8 @@ class Quadtree_2 {
       // n walks side s counter-clockwise; along the shared line that is the reverse of a's walk.
       const bool increasing = (s == bottom || s == right);
       const int first = increasing ? c0 : c1, second = increasing ? c1 : c0;
-      stack.push_back(node(a).first_child + second);
-      stack.push_back(node(a).first_child + first);
+      stack[top++] = node(a).first_child + second;
+      stack[top++] = node(a).first_child + first;
     }
   }
 
@@ -144,6 +147,12 @@ class Quadtree_2 {
   std::vector<Grid_point> side_points(std::int32_t n, int s) const {
     std::vector<Grid_point> out;
     std::vector<std::int32_t> across;
+    append_side_points(n, s, out, across);
+    return out;
+  }
+  /// The same, appended to `out`; `across` is scratch space (no allocation
+  /// once it has grown, for callers that ask for many sides).
+  void append_side_points(std::int32_t n, int s, std::vector<Grid_point>& out, std::vector<std::int32_t>& across) const {
     leaves_across(n, s, across);
     const Cell& c = node(n).cell;
     // Deeper leaves tile the side; their breakpoints are the candidate points.
@@ -160,7 +169,6 @@ class Quadtree_2 {
       }
       if (point_in_closed_domain(n, p)) out.push_back(p);
     }
-    return out;
   }
 
   /// Is a point of the closed leaf n in the closed domain? Decided locally

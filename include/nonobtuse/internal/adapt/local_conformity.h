@@ -22,7 +22,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,14 +33,40 @@ struct Staged_leaf {
   const std::vector<std::array<std::uint32_t, 3>>* triangles;
 };
 
+/// Buffers the check reuses from one adaptation to the next (no allocation
+/// once they have grown).
+struct Conformity_scratch {
+  std::vector<std::int32_t> staged_ids, neighbours, across;
+  std::vector<std::pair<std::int32_t, std::int32_t>> touching;
+  std::vector<std::uint64_t> edges;
+};
+
+/// Is coordinate value v (floor f; an integer iff `integer`) in [lo, hi]?
+/// Exact: a non-integer v lies strictly between f and f + 1.
+inline bool coordinate_within(std::int64_t f, bool integer, std::int64_t lo, std::int64_t hi) {
+  return integer ? (lo <= f && f <= hi) : (lo <= f && f < hi);
+}
+
+/// Is vertex v in the closed box [x0, x1] x [y0, y1] (grid units)? Exact, from the store's floors.
+inline bool vertex_in_box(const Mesh_store& store, std::uint32_t v, std::int64_t x0, std::int64_t x1, std::int64_t y0,
+                          std::int64_t y1) {
+  const Grid_point f = store.vertex_floor(v);
+  return coordinate_within(f.x, store.vertex_x_is_integer(v), x0, x1) &&
+         coordinate_within(f.y, store.vertex_y_is_integer(v), y0, y1);
+}
+
 /// Does the segment from vertex a to vertex b lie on an input edge of leaf q,
-/// in its direction? Integer predicates when both are grid points (almost
-/// always), exact rationals otherwise.
+/// in its direction? Both ends must lie in the edge's bounding box (exact,
+/// from the floors) and on its line: integer predicates when both are grid
+/// points (almost always), exact rationals otherwise.
 inline bool on_input_edge(const Quadtree_2& qt, const Mesh_store& store, const Quad_node& q, std::uint32_t a,
                           std::uint32_t b) {
   const bool grid = !store.vertex_is_rational(a) && !store.vertex_is_rational(b);
   for (std::int32_t e : q.edges) {
     const Grid_edge& g = qt.domain().edges[std::size_t(e)];
+    const std::int64_t x0 = std::min(g.source.x, g.target.x), x1 = std::max(g.source.x, g.target.x);
+    const std::int64_t y0 = std::min(g.source.y, g.target.y), y1 = std::max(g.source.y, g.target.y);
+    if (!vertex_in_box(store, a, x0, x1, y0, y1) || !vertex_in_box(store, b, x0, x1, y0, y1)) continue;
     if (grid) {
       const Grid_point pa = store.vertex_grid(a), pb = store.vertex_grid(b);
       if (orientation(g.source, g.target, pa) != 0 || orientation(g.source, g.target, pb) != 0) continue;
@@ -59,36 +84,36 @@ inline bool on_input_edge(const Quadtree_2& qt, const Mesh_store& store, const Q
 }
 
 /// Is the segment between vertices a and b on the border of cell c (both
-/// ends on one side line, within the side)?
+/// ends on one side line, within the side)? Exact, from the floors.
 inline bool on_cell_border(const Cell& c, const Mesh_store& store, std::uint32_t a, std::uint32_t b) {
-  if (!store.vertex_is_rational(a) && !store.vertex_is_rational(b)) {
-    const Grid_point p = store.vertex_grid(a), r = store.vertex_grid(b);
-    if (!c.contains_closed(p) || !c.contains_closed(r)) return false;
-    return (p.x == c.xmin() && r.x == c.xmin()) || (p.x == c.xmax() && r.x == c.xmax()) ||
-           (p.y == c.ymin() && r.y == c.ymin()) || (p.y == c.ymax() && r.y == c.ymax());
-  }
-  const Rational_point pa = store.vertex_point(a), pb = store.vertex_point(b);
-  const Rational x0(c.xmin()), x1(c.xmax()), y0(c.ymin()), y1(c.ymax());
-  auto within = [&](const Rational_point& p) { return x0 <= p.x && p.x <= x1 && y0 <= p.y && p.y <= y1; };
-  if (!within(pa) || !within(pb)) return false;
-  return (pa.x == x0 && pb.x == x0) || (pa.x == x1 && pb.x == x1) || (pa.y == y0 && pb.y == y0) ||
-         (pa.y == y1 && pb.y == y1);
+  const std::int64_t x0 = c.xmin(), x1 = c.xmax(), y0 = c.ymin(), y1 = c.ymax();
+  if (!vertex_in_box(store, a, x0, x1, y0, y1) || !vertex_in_box(store, b, x0, x1, y0, y1)) return false;
+  const Grid_point fa = store.vertex_floor(a), fb = store.vertex_floor(b);
+  const bool xs = store.vertex_x_is_integer(a) && store.vertex_x_is_integer(b) && fa.x == fb.x;
+  const bool ys = store.vertex_y_is_integer(a) && store.vertex_y_is_integer(b) && fa.y == fb.y;
+  return (xs && (fa.x == x0 || fa.x == x1)) || (ys && (fa.y == y0 || fa.y == y1));
 }
 
-/// "" if the staged leaves conform to each other and their neighbours, else why not.
-inline std::string check_local_conformity(
-    const Quadtree_2& qt, const Mesh_store& store, const std::vector<Staged_leaf>& staged,
-    const std::function<const std::vector<std::uint32_t>&(std::int32_t)>& triangles_of_leaf) {
+/// "" if the staged leaves conform to each other and their neighbours, else
+/// why not. `triangles_of_leaf(n)` gives the current triangle ids of leaf n.
+template <class Triangles_of_leaf>
+std::string check_local_conformity(const Quadtree_2& qt, const Mesh_store& store,
+                                   const std::vector<Staged_leaf>& staged, const Triangles_of_leaf& triangles_of_leaf,
+                                   Conformity_scratch& w) {
   auto key = [](std::uint32_t a, std::uint32_t b) { return (std::uint64_t(a) << 32) | b; };
-  std::vector<std::int32_t> staged_ids;
+  std::vector<std::int32_t>& staged_ids = w.staged_ids;
+  staged_ids.clear();
   for (const Staged_leaf& s : staged) staged_ids.push_back(s.leaf);
   std::sort(staged_ids.begin(), staged_ids.end());
   auto is_staged = [&](std::int32_t n) { return std::binary_search(staged_ids.begin(), staged_ids.end(), n); };
   // The unchanged neighbours of the staged leaves, each with the staged
   // leaves it touches (sorted by neighbour; a batch can stage many leaves,
   // so each neighbour edge is tested against its own few staged cells only).
-  std::vector<std::pair<std::int32_t, std::int32_t>> touching;  // (neighbour, staged leaf)
-  std::vector<std::int32_t> neighbours, across;
+  auto& touching = w.touching;  // (neighbour, staged leaf)
+  auto& neighbours = w.neighbours;
+  auto& across = w.across;
+  touching.clear();
+  neighbours.clear();
   for (std::int32_t n : staged_ids)
     for (int s = 0; s < 4; ++s) {
       qt.leaves_across(n, s, across);
@@ -100,7 +125,8 @@ inline std::string check_local_conformity(
   for (const auto& p : touching)
     if (neighbours.empty() || neighbours.back() != p.first) neighbours.push_back(p.first);
   // Every directed edge once, sorted: a repeated key is an overlap.
-  std::vector<std::uint64_t> edges;
+  auto& edges = w.edges;
+  edges.clear();
   for (const Staged_leaf& s : staged)
     for (const auto& f : *s.triangles)
       for (std::size_t i = 0; i < 3; ++i) edges.push_back(key(f[i], f[(i + 1) % 3]));
@@ -116,7 +142,9 @@ inline std::string check_local_conformity(
   };
   for (std::size_t i = 1; i < edges.size(); ++i)
     if (edges[i] == edges[i - 1]) return "two triangles on the same side of edge " + edge_text(edges[i]);
-  auto has = [&](std::uint32_t a, std::uint32_t b) { return std::binary_search(edges.begin(), edges.end(), key(a, b)); };
+  auto has = [&](std::uint32_t a, std::uint32_t b) {
+    return std::binary_search(edges.begin(), edges.end(), key(a, b));
+  };
   auto fail = [&](std::uint32_t a, std::uint32_t b, std::int32_t leaf, const char* what) {
     return std::string(what) + " " + edge_text(key(a, b)) + " of " + qt.describe_cell(qt.node(leaf).cell) +
            " has no neighbour triangle";

@@ -7,8 +7,12 @@
 // - Vertices: grid coordinates (int64 pairs) for the grid points that almost
 //   every vertex is; the few genuinely rational vertices (perpendicular feet,
 //   chord intersections) keep their exact grid-unit rational beside it.
-//   Integer vertices are keyed by a hash of the two int64, rational ones by an
-//   ordered map of exact points. A reference count (the triangles using the
+//   Integer vertices are keyed in a flat open-addressing table of the two
+//   int64 (grid_point_index.h: no allocation per vertex), rational ones by an
+//   ordered map of exact points. A rational vertex also keeps the floors of
+//   its coordinates and which of them are integers, so that the exact
+//   "is it on this grid line / in this cell" questions of the conformity
+//   check are answered without rational arithmetic. A reference count (the triangles using the
 //   vertex) decides when a vertex leaves the mesh.
 // - Triangles: three vertex ids, the leaf (quadtree node id) that emitted it
 //   and its case; slot `leaf < 0` is free.
@@ -24,6 +28,7 @@
 #include <nonobtuse/internal/input/grid.h>
 #include <nonobtuse/internal/input/rational.h>
 #include <nonobtuse/internal/mesh/check_tiling.h>
+#include <nonobtuse/internal/mesh/grid_point_index.h>
 
 #include <array>
 #include <cstdint>
@@ -45,27 +50,39 @@ class Mesh_store {
   bool vertex_is_rational(std::uint32_t v) const { return vrational_[v] != 0; }
   /// Exact grid-unit coordinates (valid only when !vertex_is_rational).
   Grid_point vertex_grid(std::uint32_t v) const { return vgrid_[v]; }
+  /// The floors of the grid-unit coordinates of any vertex (exact).
+  Grid_point vertex_floor(std::uint32_t v) const { return vgrid_[v]; }
+  /// Is the x (y) coordinate an integer? Then it equals vertex_floor's.
+  bool vertex_x_is_integer(std::uint32_t v) const { return (vrational_[v] & 2) == 0; }
+  bool vertex_y_is_integer(std::uint32_t v) const { return (vrational_[v] & 4) == 0; }
   /// Exact grid-unit coordinates of any vertex.
   Rational_point vertex_point(std::uint32_t v) const {
     if (vrational_[v]) return rational_.at(v);
     return {Rational(vgrid_[v].x), Rational(vgrid_[v].y)};
   }
+  /// Exact grid-unit coordinates of a rational vertex, without a copy.
+  const Rational_point& vertex_rational(std::uint32_t v) const { return rational_.at(v); }
   const Vertex_origin& vertex_origin(std::uint32_t v) const { return vorigin_[v]; }
 
   /// The vertex at grid point g, created if new; one reference more.
   std::uint32_t acquire(Grid_point g, Vertex_origin origin) {
-    auto [it, fresh] = by_grid_.try_emplace(g, none);
-    if (fresh) it->second = new_slot(g, false, origin);
-    else refine_origin(it->second, origin.kind);
-    add_ref(it->second);
-    return it->second;
+    std::uint32_t v = by_grid_.find(g);
+    if (v == none) {
+      v = new_slot(g, 0, origin);
+      by_grid_.insert(g, v);
+    } else {
+      refine_origin(v, origin.kind);
+    }
+    add_ref(v);
+    return v;
   }
   std::uint32_t acquire(const Rational_point& p, Vertex_origin origin) {
     if (p.x.get_den() == 1 && p.y.get_den() == 1)  // grid points fit in int64 (62-bit grid)
       return acquire(Grid_point{p.x.get_num().get_si(), p.y.get_num().get_si()}, origin);
     auto [it, fresh] = by_rational_.try_emplace(p, none);
     if (fresh) {
-      it->second = new_slot(Grid_point{0, 0}, true, origin);
+      const std::uint8_t flags = std::uint8_t(1 | (p.x.get_den() != 1 ? 2 : 0) | (p.y.get_den() != 1 ? 4 : 0));
+      it->second = new_slot(Grid_point{floor_of(p.x), floor_of(p.y)}, flags, origin);
       rational_[it->second] = p;
     } else {
       refine_origin(it->second, origin.kind);
@@ -189,21 +206,36 @@ class Mesh_store {
   std::size_t bytes() const {
     return vgrid_.capacity() * sizeof(Grid_point) + vrational_.capacity() + vrefs_.capacity() * 4 +
            vorigin_.capacity() * sizeof(Vertex_origin) + tvert_.capacity() * 12 + tleaf_.capacity() * 4 +
-           tcase_.capacity() * 2 + by_grid_.size() * 40 + by_grid_.bucket_count() * 8;
+           tcase_.capacity() * 2 + by_grid_.bytes();
   }
 
  private:
   struct Undo {
     enum What : std::uint8_t {
-      vertex_appended, vertex_from_free_list, add_ref, release,
-      triangle_appended, triangle_from_free_list, triangle_removed
+      vertex_appended,
+      vertex_from_free_list,
+      add_ref,
+      release,
+      triangle_appended,
+      triangle_from_free_list,
+      triangle_removed
     } what;
     std::uint32_t id;
     std::uint32_t arg;
     std::uint16_t arg2 = 0;
   };
 
-  std::uint32_t new_slot(Grid_point g, bool rational, Vertex_origin origin) {
+  /// floor(r) for a grid-unit coordinate (below 2^62 in magnitude: fits int64).
+  static std::int64_t floor_of(const Rational& r) {
+    mpz_t q;
+    mpz_init(q);
+    mpz_fdiv_q(q, r.get_num_mpz_t(), r.get_den_mpz_t());
+    const std::int64_t f = mpz_get_si(q);
+    mpz_clear(q);
+    return f;
+  }
+
+  std::uint32_t new_slot(Grid_point g, std::uint8_t rational, Vertex_origin origin) {
     std::uint32_t v;
     if (!free_vertices_.empty()) {
       v = free_vertices_.back();
@@ -236,7 +268,7 @@ class Mesh_store {
   }
   void rekey(std::uint32_t v) {
     if (vrational_[v]) by_rational_[rational_.at(v)] = v;
-    else by_grid_[vgrid_[v]] = v;
+    else by_grid_.assign(vgrid_[v], v);
   }
 
   std::vector<Grid_point> vgrid_;
@@ -244,7 +276,7 @@ class Mesh_store {
   std::vector<std::uint32_t> vrefs_;
   std::vector<Vertex_origin> vorigin_;
   std::unordered_map<std::uint32_t, Rational_point> rational_;
-  std::unordered_map<Grid_point, std::uint32_t, Grid_point_hash> by_grid_;
+  Grid_point_index by_grid_;
   std::map<Rational_point, std::uint32_t, Point_less> by_rational_;
   std::vector<std::uint32_t> free_vertices_;
   std::size_t vertices_ = 0;

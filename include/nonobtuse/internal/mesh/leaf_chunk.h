@@ -17,6 +17,7 @@
 #include <nonobtuse/internal/input/grid.h>
 #include <nonobtuse/internal/input/grid_frame.h>
 #include <nonobtuse/internal/mesh/check_tiling.h>
+#include <nonobtuse/internal/mesh/grid_point_index.h>
 
 #include <gmpxx.h>
 
@@ -30,62 +31,6 @@
 
 namespace nonobtuse {
 namespace internal {
-
-/// Grid point -> index, open addressing with linear probing: 24 bytes a slot,
-/// no node allocation (std::unordered_map costs a node of about 40 bytes plus
-/// a bucket per entry). Grid coordinates of coarse leaves have many trailing
-/// zero bits, so the hash mixes all bits (splitmix64) before the mask.
-class Grid_point_index {
- public:
-  static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
-
-  explicit Grid_point_index(std::size_t expected = 0) { rehash(capacity_for(expected)); }
-
-  /// The index stored for p, or `value` stored now (second = true).
-  std::pair<std::uint32_t, bool> insert(Grid_point p, std::uint32_t value) {
-    if (2 * (size_ + 1) > slots_.size()) rehash(2 * slots_.size());
-    std::size_t i = hash(p) & mask_;
-    for (;; i = (i + 1) & mask_) {
-      Slot& s = slots_[i];
-      if (s.value == none) {
-        s = {p, value};
-        ++size_;
-        return {value, true};
-      }
-      if (s.p == p) return {s.value, false};
-    }
-  }
-  std::size_t size() const { return size_; }
-  std::size_t bytes() const { return slots_.capacity() * sizeof(Slot); }
-
- private:
-  struct Slot {
-    Grid_point p;
-    std::uint32_t value = none;
-  };
-  static std::uint64_t mix(std::uint64_t z) {
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-  static std::size_t hash(Grid_point p) { return std::size_t(mix(std::uint64_t(p.x) ^ mix(std::uint64_t(p.y) + 0x9E3779B97F4A7C15ULL))); }
-  static std::size_t capacity_for(std::size_t n) {
-    std::size_t c = 16;
-    while (c < 2 * n) c *= 2;
-    return c;
-  }
-  void rehash(std::size_t capacity) {
-    std::vector<Slot> old;
-    old.swap(slots_);
-    slots_.assign(capacity, Slot{});
-    mask_ = capacity - 1;
-    size_ = 0;
-    for (const Slot& s : old)
-      if (s.value != none) insert(s.p, s.value);
-  }
-  std::vector<Slot> slots_;
-  std::size_t mask_ = 0, size_ = 0;
-};
 
 /// Exact world coordinates of grid values: x0 + g * 2^(side_exponent - grid_bits),
 /// by a power-of-two shift of the rational (mpq_mul_2exp / mpq_div_2exp keep
