@@ -180,20 +180,12 @@ int main(int argc, char** argv) {
       const double export_ms = compare_with_cgal::ms_since(t0);
       std::vector<double> update_us;
       std::size_t in_place = 0, updates = 0;
-      // Interior leaves whose side neighbours are interior too: their ripple
-      // practically never reaches the boundary, so the update stays in place
-      // (a change that splits boundary pieces re-exports, which on a mesh
-      // this size costs about the full export above).
-      std::vector<std::int32_t> inner, across;
-      for (std::int32_t n : leaves) {
-        if (mesh.quadtree().node(n).cls != Quad_class::interior) continue;
-        bool all = true;
-        for (int s = 0; s < 4 && all; ++s) {
-          mesh.quadtree().leaves_across(n, s, across);
-          for (std::int32_t m : across) all &= mesh.quadtree().node(m).cls == Quad_class::interior;
-        }
-        if (all) inner.push_back(n);
-      }
+      // The same random in-domain leaves as above, boundary leaves included:
+      // their changes split and join boundary pieces, which the update
+      // handles in place too (fill faces replaced and flipped Delaunay).
+      const std::vector<std::int32_t>& inner = leaves;
+      std::vector<double> split_us;
+      std::size_t splits_or_joins = 0;
       for (int k = 0; k < std::min(operations, 300) && !inner.empty(); ++k) {
         std::int32_t n = inner[rng() % inner.size()];
         if (!mesh.quadtree().node(n).is_leaf() || mesh.quadtree().node(n).freed) continue;
@@ -204,12 +196,16 @@ int main(int argc, char** argv) {
           ++updates;
           in_place += r.in_place;
           if (r.in_place) update_us.push_back(r.microseconds);
+          if (r.in_place && r.pieces_split + r.pieces_joined > 0) {
+            ++splits_or_joins;
+            split_us.push_back(r.microseconds);
+          }
         }
       }
       std::cout << "CGAL triangulation     full export " << export_ms << " ms; update from a change set: "
-                << in_place << " of " << updates << " in place, median " << median(update_us)
-                << " us (the others re-exported: the boundary pieces changed); is_valid "
-                << (ct.is_valid() ? "true" : "FALSE") << "\n";
+                << in_place << " of " << updates << " in place, median " << median(update_us) << " us; "
+                << splits_or_joins << " of them split or joined boundary pieces, median " << median(split_us)
+                << " us; is_valid " << (ct.is_valid() ? "true" : "FALSE") << "\n";
     }
     if (!cgal) return check.ok ? 0 : 1;
 

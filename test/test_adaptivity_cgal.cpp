@@ -19,11 +19,10 @@
 
 using namespace nonobtuse;
 using nonobtuse::test::Cdt;
-using nonobtuse::test::K;
 using nonobtuse::test::exact_point;
+using nonobtuse::test::K;
 using nonobtuse::test::require_same;
 using Mesh = Adaptive_quadtree_mesh_2<K>;
-
 
 TEST_CASE("section 6: a CGAL triangulation follows every change set", "[adaptivity][cgal]") {
   test::Random_domain_options holes;
@@ -41,7 +40,7 @@ TEST_CASE("section 6: a CGAL triangulation follows every change set", "[adaptivi
     Triangulation_updater_2<Cdt> link(m, cdt);
     require_same(m, cdt);
     std::mt19937_64 rng(99);
-    std::size_t in_place = 0, rebuilt = 0;
+    std::size_t in_place = 0, rebuilt = 0, split = 0, joined = 0;
     for (int op = 0; op < 120; ++op) {
       std::vector<std::int32_t> leaves;
       for (std::int32_t n : m.quadtree().leaves())
@@ -52,17 +51,25 @@ TEST_CASE("section 6: a CGAL triangulation follows every change set", "[adaptivi
       else c = m.coarsen_leaves({n});
       const Triangulation_update_report r = link.update(m, c);
       (r.in_place ? in_place : rebuilt) += 1;
+      INFO("operation " << op << (r.in_place ? "" : ": rebuilt because ") << r.rebuilt_because);
+      split += r.pieces_split;
+      joined += r.pieces_joined;
       for (std::uint32_t t : c.triangles_added) {
         const auto& f = m.triangle(t);
         const auto h = link.face(t);
         REQUIRE(h->is_in_domain());
         for (int i = 0; i < 3; ++i) REQUIRE(exact_point(h->vertex(i)->point()) == m.point(f[std::size_t(i)]));
       }
-      if (op % 40 == 39) require_same(m, cdt);
+      if (op % 10 == 9) require_same(m, cdt);  // is_valid() (constrained Delaunay), our faces, the boundary pieces
     }
     require_same(m, cdt);
-    CHECK(in_place > 20);  // most changes leave the boundary pieces as they were
-    INFO("in place " << in_place << ", rebuilt " << rebuilt);
-    CHECK(in_place + rebuilt == 120);
+    INFO("in place " << in_place << ", rebuilt " << rebuilt << ", boundary pieces split " << split << ", joined "
+                     << joined);
+    // Every change in place, those that split or join boundary pieces too
+    // (the fill faces outside are replaced and flipped Delaunay again).
+    CHECK(in_place == 120);
+    CHECK(rebuilt == 0);
+    CHECK(split > 10);
+    CHECK(joined > 5);
   }
 }
