@@ -33,6 +33,12 @@ function(nonobtuse_test name)
     endif()
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
       list(APPEND sources ${f})
+      # catch_discover_tests splits a test name at ';' (a CMake list): the
+      # halves match no test case and pass without running anything.
+      file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${f} semicolon_names REGEX "TEST_CASE\\(\"[^\"]*;")
+      if(semicolon_names)
+        message(FATAL_ERROR "${f}: a TEST_CASE name contains ';', which CTest would split into tests that run nothing: ${semicolon_names}")
+      endif()
     endif()
   endforeach()
   add_executable(${name} ${sources} $<TARGET_OBJECTS:nonobtuse_catch_main>)

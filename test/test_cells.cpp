@@ -41,7 +41,7 @@ TEST_CASE("cells: corners, children, anchors and neighbours are exact integers",
   CHECK(deepest.xmax() == grid_size);
 }
 
-TEST_CASE("cells: an edge from a corner into the quad properly intersects it; along a side or at a corner it does not",
+TEST_CASE("cells: an edge from a corner into the quad properly intersects it: along a side or at a corner it does not",
           "[cells][open-sets]") {
   const Cell& c = unit_cell;  // [4, 8] x [4, 8]
   CHECK(internal::meets_open_box(c, G(4, 4), G(9, 6)));   // from the corner inwards

@@ -651,7 +651,7 @@ TEST_CASE("CGAL output: the vertex info traits", "[cgal][info]") {
   STATIC_REQUIRE_FALSE(internal::Has_vertex_origin_info<Cdt_epick::Vertex>::value);
 }
 
-TEST_CASE("CGAL output: vertex info is the mesh's vertex origin (kind and case); every kind on domains with holes",
+TEST_CASE("CGAL output: vertex info is the mesh's vertex origin (kind and case): every kind on domains with holes",
           "[cgal][info]") {
   std::map<Vertex_origin::Kind, std::size_t> kinds;
   auto check_mesh = [&](const Exact_mesh_2& mesh, const Rings& rings) {
@@ -698,11 +698,15 @@ TEST_CASE("CGAL output: vertex info is the mesh's vertex origin (kind and case);
     const Meshed m{Polygonal_domain_2<>(raw)};
     check_mesh(m.mesher.mesh(), m.mesher.rings());
   }
-  for (auto k : {Vertex_origin::input_vertex, Vertex_origin::quad_corner, Vertex_origin::side_point,
-                 Vertex_origin::edge_crossing, Vertex_origin::steiner}) {
+  for (auto k : {Vertex_origin::input_vertex, Vertex_origin::quad_corner, Vertex_origin::edge_crossing,
+                 Vertex_origin::steiner}) {
     INFO(to_string(k));
     CHECK(kinds[k] > 0);
   }
+  // A side point of a leaf is a corner of the deeper in-domain neighbour that
+  // put it there, and the more specific origin wins (quad corner before side
+  // point): after the merge no vertex is left a side point.
+  CHECK(kinds[Vertex_origin::side_point] == 0);
 }
 
 TEST_CASE("CGAL output: a hand-built mesh without origins leaves the info default", "[cgal][info]") {

@@ -921,7 +921,7 @@ TEST_CASE("domain: every constructor gives the same grid, for Epeck and an exact
 // from_rings is documented "nesting decides which are holes". It passes Role::unknown
 // rings and no hole points to prepare_domain, which then applies Triangle .poly
 // semantics (a nested ring must be marked by a hole point) and throws: see the report.
-TEST_CASE("domain: from_rings lets nesting decide the holes; an island in a hole is a second polygon", "[domain]") {
+TEST_CASE("domain: from_rings lets nesting decide the holes: an island in a hole is a second polygon", "[domain]") {
   using SC = CGAL::Simple_cartesian<nonobtuse::Rational>;
   const std::vector<Rational_point> outer = box(0, 0, 8, 8, false), hole = box(1, 1, 7, 7, true),
                                     island = box(2, 2, 6, 6, false), island_hole = box(3, 3, 5, 5, true);

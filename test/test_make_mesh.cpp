@@ -63,7 +63,7 @@ TEST_CASE("make_nonobtuse_mesh_2: every domain type, named parameters, valid CGA
   CHECK(sb.triangles < sa.triangles);  // no hole: fewer constraints, fewer triangles
 }
 
-TEST_CASE("make_nonobtuse_mesh_2: precision reaches the domain; a non-dyadic input without it is an error",
+TEST_CASE("make_nonobtuse_mesh_2: precision reaches the domain: a non-dyadic input without it is an error",
           "[cgal][make]") {
   using K = CGAL::Epeck;
   CGAL::Polygon_2<K> p;

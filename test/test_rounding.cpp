@@ -102,7 +102,7 @@ TEST_CASE("rounding: a right angle at a rational vertex is kept acute by a brack
   CHECK(bad_nearest > 0);  // nearest rounding really does break some of them
 }
 
-TEST_CASE("rounding: random domains and shared domains; never worse than nearest, better on lettre_A",
+TEST_CASE("rounding: random domains and shared domains: never worse than nearest, better on lettre_A",
           "[rounding]") {
   for (std::uint64_t seed = 0; seed < 30; ++seed) {
     const Polygonal_domain_2<> domain(test::random_domain(seed));

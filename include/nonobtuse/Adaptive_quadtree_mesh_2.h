@@ -32,7 +32,7 @@
 #include <nonobtuse/internal/adapt/cell_selection.h>
 #include <nonobtuse/internal/adapt/local_conformity.h>
 #include <nonobtuse/internal/adapt/mesh_store.h>
-#include <nonobtuse/internal/adapt/vertex_origin_in_leaf.h>
+#include <nonobtuse/internal/mesh/vertex_origin_in_leaf.h>
 #include <nonobtuse/internal/cases/leaf_dispatch.h>
 #include <nonobtuse/internal/mesh/check_mesh.h>
 

@@ -19,6 +19,11 @@ namespace nonobtuse {
 /// vertex, a corner of a quadtree leaf, a point a deeper neighbour put on a
 /// leaf's side, the crossing of an input edge with a leaf's border, or a
 /// Steiner point a leaf case added (inside the leaf or on an input edge).
+/// Where a vertex came from. When leaves sharing a vertex say different
+/// things, the most specific (the lowest) kind wins; so a side point of one
+/// leaf, which is a corner of the deeper neighbour that put it there, ends up
+/// a quad corner. side_point is what a leaf alone reports (the live mesh's
+/// per-leaf rule), not a kind left in a merged mesh.
 struct Vertex_origin {
   enum Kind : std::uint8_t { input_vertex, quad_corner, side_point, edge_crossing, steiner } kind = steiner;
   std::uint16_t case_index = 0;  ///< the leaf case that first emitted the vertex (index into case_names)

@@ -19,6 +19,7 @@
 #include <nonobtuse/internal/mesh/leaf_chunk.h>
 #include <nonobtuse/internal/mesh/parallel_chunks.h>
 #include <nonobtuse/internal/mesh/round_to_doubles.h>
+#include <nonobtuse/internal/mesh/vertex_origin_in_leaf.h>
 #include <nonobtuse/internal/mesh/rounding.h>
 
 #include <algorithm>
@@ -300,41 +301,10 @@ class Quadtree_mesher_2 {
     if (s.triangles == 0) s.min_angle = 0;
   }
 
-  /// Origin of an integer grid vertex emitted by leaf q, before priorities.
-  Vertex_origin::Kind origin_in_leaf(const Quad_node& q, Grid_point p) const {
-    if (input_vertices_.count(p)) return Vertex_origin::input_vertex;
-    if (q.cell.is_corner(p)) return Vertex_origin::quad_corner;
-    const Cell& c = q.cell;
-    if (p.x != c.xmin() && p.x != c.xmax() && p.y != c.ymin() && p.y != c.ymax()) return Vertex_origin::steiner;
-    for (std::int32_t k = 0; k < q.proper_edges; ++k) {
-      const Grid_edge& e = qt_->domain().edges[std::size_t(q.edges[std::size_t(k)])];
-      if (orientation(e.source, e.target, p) == 0) return Vertex_origin::edge_crossing;
-    }
-    return Vertex_origin::side_point;
-  }
-
-  /// Origin of a vertex emitted by leaf q (grid units), before priorities.
-  Vertex_origin::Kind origin_in_leaf(const Quad_node& q, const Rational_point& g) const {
-    const Cell& c = q.cell;
-    const bool integral = g.x.get_den() == 1 && g.y.get_den() == 1;
-    if (integral) {
-      const Grid_point p{g.x.get_num().get_si(), g.y.get_num().get_si()};
-      if (input_vertices_.count(p)) return Vertex_origin::input_vertex;
-      if (c.is_corner(p)) return Vertex_origin::quad_corner;
-    }
-    // Cell bounds are below 2^62: they fit a long, and mpq_cmp_si builds no temporary.
-    auto is = [](const Rational& r, std::int64_t v) { return mpq_cmp_si(r.get_mpq_t(), long(v), 1) == 0; };
-    const bool on_border = is(g.x, c.xmin()) || is(g.x, c.xmax()) || is(g.y, c.ymin()) || is(g.y, c.ymax());
-    if (on_border) {
-      for (std::int32_t k = 0; k < q.proper_edges; ++k) {
-        const Grid_edge& e = qt_->domain().edges[std::size_t(q.edges[std::size_t(k)])];
-        const Rational cr = Rational(e.target.x - e.source.x) * (g.y - Rational(e.source.y)) -
-                            Rational(e.target.y - e.source.y) * (g.x - Rational(e.source.x));
-        if (cr == 0) return Vertex_origin::edge_crossing;
-      }
-      return Vertex_origin::side_point;
-    }
-    return Vertex_origin::steiner;
+  /// Origin of a vertex emitted by leaf q, before priorities (internal/mesh/vertex_origin_in_leaf.h).
+  template <class P>
+  Vertex_origin::Kind origin_in_leaf(const Quad_node& q, const P& p) const {
+    return internal::origin_in_leaf(*qt_, input_vertices_, q, p);
   }
 
   Grid_frame frame_;

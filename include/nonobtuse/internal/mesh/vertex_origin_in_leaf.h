@@ -1,9 +1,11 @@
 // Where a vertex emitted by a leaf came from (Vertex_origin), decided from
 // the leaf alone: an input vertex, a corner of the leaf, a point on its side
 // (a side point a deeper neighbour put there, or an input edge crossing the
-// side), or a Steiner point inside it.
-#ifndef NONOBTUSE_INTERNAL_ADAPT_VERTEX_ORIGIN_IN_LEAF_H
-#define NONOBTUSE_INTERNAL_ADAPT_VERTEX_ORIGIN_IN_LEAF_H
+// side), or a Steiner point inside it. One rule for the mesher's leaf loop
+// (Quadtree_mesher_2) and the live mesh (Adaptive_quadtree_mesh_2), before
+// the priorities that merge what two leaves say of a shared vertex.
+#ifndef NONOBTUSE_INTERNAL_MESH_VERTEX_ORIGIN_IN_LEAF_H
+#define NONOBTUSE_INTERNAL_MESH_VERTEX_ORIGIN_IN_LEAF_H
 
 #include <nonobtuse/Exact_mesh_2.h>
 #include <nonobtuse/Quadtree_2.h>
@@ -33,8 +35,9 @@ inline Vertex_origin::Kind origin_in_leaf(const Quadtree_2& qt, const Grid_point
   if (g.x.get_den() == 1 && g.y.get_den() == 1)
     return origin_in_leaf(qt, input_vertices, q, Grid_point{g.x.get_num().get_si(), g.y.get_num().get_si()});
   const Cell& c = q.cell;
-  const bool on_border = (g.x == Rational(c.xmin()) || g.x == Rational(c.xmax()) || g.y == Rational(c.ymin()) ||
-                          g.y == Rational(c.ymax()));
+  // Cell bounds are below 2^62: they fit a long, and mpq_cmp_si builds no temporary.
+  auto is = [](const Rational& r, std::int64_t v) { return mpq_cmp_si(r.get_mpq_t(), long(v), 1) == 0; };
+  const bool on_border = is(g.x, c.xmin()) || is(g.x, c.xmax()) || is(g.y, c.ymin()) || is(g.y, c.ymax());
   if (!on_border) return Vertex_origin::steiner;
   for (std::int32_t k = 0; k < q.proper_edges; ++k) {
     const Grid_edge& e = qt.domain().edges[std::size_t(q.edges[std::size_t(k)])];
