@@ -30,3 +30,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/speed_table.cpp)
   get_filename_component(_nonobtuse_shared "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
   target_compile_definitions(speed-table PRIVATE NONOBTUSE_SHARED_DIR="${_nonobtuse_shared}")
 endif()
+# The balanced quadtree's build rate, one core: build/bin/bench-quadtree.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/quadtree_benchmark.cpp)
+  nonobtuse_executable(bench-quadtree quadtree_benchmark.cpp)
+endif()

@@ -196,6 +196,16 @@ class Quadtree_2 {
 
   const Quadtree_statistics& statistics() const { return stats_; }
 
+  /// Bytes held by the node array (its capacity) and the nodes' edge lists on
+  /// the heap (each block counted as glibc's malloc rounds it: 16-byte
+  /// multiples with an 8-byte header, at least 32 bytes).
+  std::size_t memory_bytes() const {
+    std::size_t b = nodes_.capacity() * sizeof(Quad_node);
+    for (const Quad_node& q : nodes_)
+      if (q.edges.capacity() > 0) b += std::max<std::size_t>(32, (q.edges.capacity() * 4 + 8 + 15) / 16 * 16);
+    return b;
+  }
+
   // ---- Section 6: adaptation after the base level ---------------------------
   //
   // Every adaptation is a transaction. Splits and merges are journaled; an

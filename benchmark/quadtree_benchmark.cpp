@@ -1,0 +1,109 @@
+// bench-quadtree: the balanced quadtree's build rate on one core (paper
+// sections 3 and 4), beside p4est's 1.5-3 M quadrants per second per core.
+//
+//   build/bin/bench-quadtree [--runs N] [--max-depth D] DOMAIN[:PRECISION]...
+//
+// For each domain (a .poly or WKT file, optionally ":B" to snap to 2^-B of
+// the root side) the quadtree is built N times (default 3) from the
+// validated domain; the median run is printed: leaves, nodes, ms for the
+// vertex/edge conditions (with the exterior classification of every new
+// child), the balance ripple, and the exterior classification alone
+// (re-run on every non-boundary child of a boundary quad, timed apart),
+// leaves per second of build plus balance, and bytes per leaf (node array
+// plus the nodes' edge lists).
+#include <nonobtuse/Polygonal_domain_2.h>
+#include <nonobtuse/Quadtree_2.h>
+#include <nonobtuse/io/read_domain.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace nonobtuse;
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+struct Run {
+  double build_ms = 0, balance_ms = 0, exterior_ms = 0;
+};
+
+/// Time of the exterior classification alone: Theorem 1's walk for every
+/// child of a boundary quad that no edge enters. Returns a checksum too, so
+/// the work is not optimised away.
+double exterior_ms(const Quadtree_2& qt, std::size_t& checksum) {
+  const Clock::time_point t = Clock::now();
+  for (std::size_t i = 1; i < qt.number_of_nodes(); ++i) {
+    const Quad_node& q = qt.node(std::int32_t(i));
+    if (q.freed || q.parent < 0) continue;
+    const Quad_node& p = qt.node(q.parent);
+    if (p.cls != Quad_class::boundary || q.cls == Quad_class::boundary) continue;
+    checksum += std::size_t(internal::non_boundary_child_class(p.cell, p.border_class, qt.domain(), p.edges, q.cell));
+  }
+  return ms_since(t);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = 3, max_depth = -1;
+  std::vector<std::string> specs;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--runs" && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--max-depth" && i + 1 < argc) max_depth = std::atoi(argv[++i]);
+    else if (a == "--help") {
+      std::cout << "usage: bench-quadtree [--runs N] [--max-depth D] DOMAIN[:PRECISION]...\n";
+      return 0;
+    } else specs.push_back(a);
+  }
+  if (specs.empty()) {
+    std::cerr << "bench-quadtree: no domain given (try --help)\n";
+    return 2;
+  }
+  std::printf("median of %d run(s), one core; p4est 2.2: 1.5-3 M quadrants/s/core\n", runs);
+  std::printf("%-28s %10s %10s %9s %9s %9s %9s %10s %8s\n", "domain", "leaves", "nodes", "cond_ms", "balance_ms",
+              "exter_ms", "total_ms", "leaves/s", "B/leaf");
+  for (const std::string& spec : specs) {
+    std::string file = spec;
+    Domain_options opt;
+    const std::size_t colon = spec.rfind(':');
+    if (colon != std::string::npos && colon + 1 < spec.size() &&
+        spec.find_first_not_of("0123456789", colon + 1) == std::string::npos) {
+      file = spec.substr(0, colon);
+      opt.precision = std::atoi(spec.c_str() + colon + 1);
+    }
+    if (max_depth >= 0) opt.max_depth = max_depth;
+    try {
+      const Polygonal_domain_2<> domain(read_domain_file(file), opt);
+      std::vector<Run> r;
+      std::size_t leaves = 0, nodes = 0, bytes = 0, checksum = 0;
+      for (int k = 0; k < runs; ++k) {
+        const Quadtree_2 qt(domain);
+        Run x;
+        x.build_ms = qt.statistics().build_ms;
+        x.balance_ms = qt.statistics().balance_ms;
+        x.exterior_ms = exterior_ms(qt, checksum);
+        r.push_back(x);
+        leaves = qt.statistics().leaves;
+        nodes = qt.number_of_nodes();
+        bytes = qt.memory_bytes();
+      }
+      std::sort(r.begin(), r.end(),
+                [](const Run& a, const Run& b) { return a.build_ms + a.balance_ms < b.build_ms + b.balance_ms; });
+      const Run& m = r[r.size() / 2];
+      const double total = m.build_ms + m.balance_ms;
+      std::string name = spec.substr(spec.find_last_of('/') + 1);
+      std::printf("%-28s %10zu %10zu %9.1f %9.1f %9.1f %9.1f %10.0f %8.1f\n", name.c_str(), leaves, nodes, m.build_ms,
+                  m.balance_ms, m.exterior_ms, total, total > 0 ? double(leaves) / total * 1000 : 0,
+                  double(bytes) / double(leaves));
+      if (checksum == std::size_t(-1)) std::printf("\n");
+    } catch (const std::exception& e) { std::printf("%-28s error: %s\n", spec.c_str(), e.what()); }
+  }
+}
