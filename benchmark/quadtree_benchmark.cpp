@@ -5,12 +5,14 @@
 //
 // For each domain (a .poly or WKT file, optionally ":B" to snap to 2^-B of
 // the root side) the quadtree is built N times (default 3) from the
-// validated domain; the median run is printed: leaves, nodes, ms for the
+// validated domain; the run of median CPU time is printed: leaves, nodes, ms for the
 // vertex/edge conditions (with the exterior classification of every new
 // child), the balance ripple, and the exterior classification alone
 // (re-run on every non-boundary child of a boundary quad, timed apart),
-// leaves per second of build plus balance, and bytes per leaf (node array
-// plus the nodes' edge lists).
+// the constructor's CPU time (this thread's clock: the wall times count
+// other processes on a loaded machine), leaves per second of build plus
+// balance by wall and by CPU time, and bytes per leaf (node array plus the
+// nodes' edge lists).
 #include <nonobtuse/Polygonal_domain_2.h>
 #include <nonobtuse/Quadtree_2.h>
 #include <nonobtuse/io/read_domain.h>
@@ -19,6 +21,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -31,8 +34,16 @@ using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 struct Run {
-  double build_ms = 0, balance_ms = 0, exterior_ms = 0;
+  double build_ms = 0, balance_ms = 0, exterior_ms = 0, cpu_ms = 0;
 };
+
+/// This thread's CPU time, ms: on a loaded machine the wall time also counts
+/// the time other processes had the core.
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
 
 /// Time of the exterior classification alone: Theorem 1's walk for every
 /// child of a boundary quad that no edge enters. Returns a checksum too, so
@@ -67,9 +78,9 @@ int main(int argc, char** argv) {
     std::cerr << "bench-quadtree: no domain given (try --help)\n";
     return 2;
   }
-  std::printf("median of %d run(s), one core; p4est 2.2: 1.5-3 M quadrants/s/core\n", runs);
-  std::printf("%-28s %10s %10s %9s %9s %9s %9s %10s %8s\n", "domain", "leaves", "nodes", "cond_ms", "balance_ms",
-              "exter_ms", "total_ms", "leaves/s", "B/leaf");
+  std::printf("run of median CPU time of %d, one core; p4est 2.2: 1.5-3 M quadrants/s/core\n", runs);
+  std::printf("%-26s %9s %9s %8s %10s %8s %8s %8s %10s %10s %7s\n", "domain", "leaves", "nodes", "cond_ms",
+              "balance_ms", "exter_ms", "total_ms", "cpu_ms", "leaves/s", "leaves/cpu-s", "B/leaf");
   for (const std::string& spec : specs) {
     std::string file = spec;
     Domain_options opt;
@@ -85,8 +96,10 @@ int main(int argc, char** argv) {
       std::vector<Run> r;
       std::size_t leaves = 0, nodes = 0, bytes = 0, checksum = 0;
       for (int k = 0; k < runs; ++k) {
+        const double c0 = thread_cpu_ms();
         const Quadtree_2 qt(domain);
         Run x;
+        x.cpu_ms = thread_cpu_ms() - c0;
         x.build_ms = qt.statistics().build_ms;
         x.balance_ms = qt.statistics().balance_ms;
         x.exterior_ms = exterior_ms(qt, checksum);
@@ -95,13 +108,13 @@ int main(int argc, char** argv) {
         nodes = qt.number_of_nodes();
         bytes = qt.memory_bytes();
       }
-      std::sort(r.begin(), r.end(),
-                [](const Run& a, const Run& b) { return a.build_ms + a.balance_ms < b.build_ms + b.balance_ms; });
+      std::sort(r.begin(), r.end(), [](const Run& a, const Run& b) { return a.cpu_ms < b.cpu_ms; });
       const Run& m = r[r.size() / 2];
       const double total = m.build_ms + m.balance_ms;
       std::string name = spec.substr(spec.find_last_of('/') + 1);
-      std::printf("%-28s %10zu %10zu %9.1f %9.1f %9.1f %9.1f %10.0f %8.1f\n", name.c_str(), leaves, nodes, m.build_ms,
-                  m.balance_ms, m.exterior_ms, total, total > 0 ? double(leaves) / total * 1000 : 0,
+      std::printf("%-26s %9zu %9zu %8.1f %10.1f %8.1f %8.1f %8.1f %10.0f %10.0f %7.1f\n", name.c_str(), leaves, nodes,
+                  m.build_ms, m.balance_ms, m.exterior_ms, total, m.cpu_ms,
+                  total > 0 ? double(leaves) / total * 1000 : 0, m.cpu_ms > 0 ? double(leaves) / m.cpu_ms * 1000 : 0,
                   double(bytes) / double(leaves));
       if (checksum == std::size_t(-1)) std::printf("\n");
     } catch (const std::exception& e) { std::printf("%-28s error: %s\n", spec.c_str(), e.what()); }

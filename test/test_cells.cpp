@@ -43,10 +43,10 @@ TEST_CASE("cells: corners, children, anchors and neighbours are exact integers",
 
 TEST_CASE("cells: an edge from a corner into the quad properly intersects it; along a side or at a corner it does not",
           "[cells][open-sets]") {
-  const Cell& c = unit_cell;  // [4, 8] x [4, 8]
-  CHECK(internal::meets_open_box(c, G(4, 4), G(9, 6)));   // from the corner inwards
-  CHECK(internal::meets_open_box(c, G(4, 4), G(8, 8)));   // the diagonal
-  CHECK_FALSE(internal::meets_open_box(c, G(4, 4), G(8, 4)));  // along the bottom side
+  const Cell& c = unit_cell;                                    // [4, 8] x [4, 8]
+  CHECK(internal::meets_open_box(c, G(4, 4), G(9, 6)));         // from the corner inwards
+  CHECK(internal::meets_open_box(c, G(4, 4), G(8, 8)));         // the diagonal
+  CHECK_FALSE(internal::meets_open_box(c, G(4, 4), G(8, 4)));   // along the bottom side
   CHECK_FALSE(internal::meets_open_box(c, G(2, 4), G(12, 4)));  // along the side, longer
   CHECK_FALSE(internal::meets_open_box(c, G(2, 6), G(6, 2)));   // touches the corner (4, 4) only
   CHECK_FALSE(internal::meets_open_box(c, G(0, 0), G(4, 4)));   // ends at the corner from outside
@@ -88,8 +88,45 @@ TEST_CASE("cells: border parameters run counter-clockwise from the lower-left co
   std::vector<internal::Border_contact> contacts;
   internal::border_contacts(c, G(2, 6), G(10, 7), contacts);  // crosses left and right sides
   REQUIRE(contacts.size() == 2);
-  internal::border_contacts(c, G(5, 4), G(7, 4), contacts);   // along the bottom: both ends
+  internal::border_contacts(c, G(5, 4), G(7, 4), contacts);  // along the bottom: both ends
   REQUIRE(contacts.size() == 4);
   CHECK(contacts[2].param == 1);
   CHECK(contacts[3].param == 3);
+}
+
+TEST_CASE("box_contact: one pass agrees with meets_closed_box and meets_open_box", "[quadtree][cells]") {
+  // Random cells at every level and segments with ends on the cell's corners,
+  // on its side lines, near it or anywhere on the 2^62 grid (fixed seed).
+  std::mt19937_64 rng(11);
+  auto any = [&](std::int64_t lo, std::int64_t hi) { return lo + std::int64_t(rng() % std::uint64_t(hi - lo + 1)); };
+  std::size_t seen[3] = {0, 0, 0};
+  for (int i = 0; i < 100000; ++i) {
+    const int level = int(rng() % std::uint64_t(max_supported_depth + 1));
+    const std::int64_t n = (std::int64_t(1) << level) - 1;
+    const Cell c{level, any(0, n), any(0, n)};
+    auto point = [&]() -> Grid_point {
+      const std::int64_t lo = std::max<std::int64_t>(0, c.xmin() - c.size()),
+                         hi = std::min(grid_size, c.xmax() + c.size());
+      const std::int64_t ylo = std::max<std::int64_t>(0, c.ymin() - c.size()),
+                         yhi = std::min(grid_size, c.ymax() + c.size());
+      switch (rng() % 4) {
+        case 0:
+          return c.corner(int(rng() % 4));
+        case 1:
+          return {any(lo, hi), rng() % 2 ? c.ymin() : c.ymax()};
+        case 2:
+          return {rng() % 2 ? c.xmin() : c.xmax(), any(ylo, yhi)};
+        default:
+          return rng() % 4 ? Grid_point{any(lo, hi), any(ylo, yhi)} : Grid_point{any(0, grid_size), any(0, grid_size)};
+      }
+    };
+    const Grid_point p = point(), q = point();
+    const int want = internal::meets_open_box(c, p, q) ? 2 : internal::meets_closed_box(c, p, q) ? 1 : 0;
+    INFO("level " << level);
+    REQUIRE(internal::box_contact(c, p, q) == want);
+    ++seen[want];
+  }
+  CHECK(seen[0] > 1000);
+  CHECK(seen[1] > 1000);
+  CHECK(seen[2] > 1000);
 }

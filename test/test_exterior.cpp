@@ -1,8 +1,10 @@
 // Paper section 4, Theorem 1 generalised (doc/exterior.md): children are
 // classified from the parent's border alone, with several rings, contacts at
 // corners and along sides, the anchor on the curve, and no contact at all.
+#include "support/domain_table.h"
 #include "support/make_domain.h"
 #include "support/quadtree_checks.h"
+#include "support/random_domains.h"
 
 #include <nonobtuse/Polygonal_domain_2.h>
 #include <nonobtuse/Quadtree_2.h>
@@ -48,7 +50,8 @@ TEST_CASE("section 4: contacts through corners and along sides", "[exterior]") {
   check_domain(test::make_domain({{{0, 0}, {32, 0}, {32, 8}, {16, 8}, {8, 16}, {8, 32}, {0, 32}}}), 4);
   // Two polygons, one an island inside the other's hole, all touching grid lines.
   check_domain(test::make_domain({{{0, 0}, {32, 0}, {32, 32}, {0, 32}}, {{8, 8}, {24, 8}, {24, 24}, {8, 24}}}), 1);
-  Raw_domain island = test::make_domain({{{0, 0}, {32, 0}, {32, 32}, {0, 32}}, {{8, 8}, {24, 8}, {24, 24}, {8, 24}},
+  Raw_domain island = test::make_domain({{{0, 0}, {32, 0}, {32, 32}, {0, 32}},
+                                         {{8, 8}, {24, 8}, {24, 24}, {8, 24}},
                                          {{12, 12}, {20, 12}, {20, 20}, {12, 20}}},
                                         false);
   island.hole_points.push_back({Rational(10), Rational(10)});
@@ -91,4 +94,49 @@ TEST_CASE("section 4: the anchor test at the deepest supported level (61)", "[ex
   const auto res = test::check_quadtree(qt);
   INFO(res.why);
   CHECK(res.ok);
+}
+
+TEST_CASE("section 4: the integer border walk agrees with the rational one on every child and corner", "[exterior]") {
+  // border_walk.h decides Theorem 1's walk with 128-bit integers; the
+  // rational reference (exterior_test.h) is the definition. Every child of
+  // every boundary quad, and every corner of it off the curve, of 200 random
+  // domains with holes and of a snapped shared domain.
+  std::size_t children = 0, corners = 0;
+  auto compare = [&](const Quadtree_2& qt) {
+    const Grid_domain& g = qt.domain();
+    for (std::size_t i = 0; i < qt.number_of_nodes(); ++i) {
+      const Quad_node& p = qt.node(std::int32_t(i));
+      if (p.freed || p.is_leaf() || p.cls != Quad_class::boundary) continue;
+      const std::vector<std::int32_t> edges(p.edges.begin(), p.edges.end());
+      for (int k = 0; k < 4; ++k) {
+        const Quad_node& q = qt.node(p.first_child + k);
+        if (q.proper_edges == 0) {
+          INFO(qt.describe_cell(q.cell));
+          REQUIRE(internal::non_boundary_child_class(p.cell, p.border_class, g, edges, q.cell) ==
+                  internal::non_boundary_child_class_rational(p.cell, p.border_class, g, edges, q.cell));
+          ++children;
+        }
+        bool on_curve = false;
+        for (std::int32_t e : edges)
+          on_curve |= on_segment(g.edges[std::size_t(e)].source, g.edges[std::size_t(e)].target, p.cell.corner(k));
+        if (on_curve) continue;
+        INFO(qt.describe_cell(p.cell) << " corner " << k);
+        REQUIRE(internal::border_point_class(p.cell, p.border_class, g, edges, k) ==
+                internal::border_point_class_rational(p.cell, p.border_class, g, edges, k));
+        ++corners;
+      }
+    }
+  };
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    const Raw_domain raw = test::random_domain(seed);
+    INFO(test::describe(raw));
+    const Polygonal_domain_2<> domain(raw);
+    compare(Quadtree_2(domain));
+  }
+  Domain_options opt;
+  opt.precision = 12;
+  const Polygonal_domain_2<> lake(read_domain_file(test::domain_path("ne50_lake_superior.poly")), opt);
+  compare(Quadtree_2(lake));
+  CHECK(children > 10000);
+  CHECK(corners > 10000);
 }

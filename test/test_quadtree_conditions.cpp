@@ -8,7 +8,11 @@
 #include <nonobtuse/Polygonal_domain_2.h>
 #include <nonobtuse/Quadtree_2.h>
 
+#include <gmpxx.h>
 #include <catch2/catch.hpp>
+
+#include <random>
+#include <string>
 
 using namespace nonobtuse;
 
@@ -52,8 +56,9 @@ TEST_CASE("section 3 open sets: a reflex vertex at a corner with both edges in o
   CHECK(qt.statistics().max_depth == 3);
 }
 
-TEST_CASE("section 3 two-edge case: an acute domain angle at a quad corner stops subdivision, and balance does not apply",
-          "[quadtree][two-edge]") {
+TEST_CASE(
+    "section 3 two-edge case: an acute domain angle at a quad corner stops subdivision, and balance does not apply",
+    "[quadtree][two-edge]") {
   // A triangle with a 23 degree angle at (0,0): the wedge leaf [0,32]^2 is a
   // two-edge case. A small hole inside the spike just past x = 32 makes the
   // neighbours across its right side deep, and balance may not split it.
@@ -109,8 +114,7 @@ TEST_CASE("section 3 depth limit: the error names the acute angle that forced it
   // (0,4) keeps the two-edge leaf at the apex small ([0,4]^2): beyond it the
   // two edges share quads down to about 8 levels below the vertices' depth
   // 10 (Lemma 5), so a limit of 12 is hit.
-  const Raw_domain raw =
-      test::make_domain({{{0, 0}, {1024, 1}, {1024, 2}}, {{0, 4}, {1, 4}, {1, 5}, {0, 5}}}, false);
+  const Raw_domain raw = test::make_domain({{{0, 0}, {1024, 1}, {1024, 2}}, {{0, 4}, {1, 4}, {1, 5}, {0, 5}}}, false);
   Domain_options opt;
   opt.max_depth = 12;
   const Polygonal_domain_2<> domain(raw, opt);
@@ -152,4 +156,68 @@ TEST_CASE("section 6: deepening a leaf restores balance locally", "[quadtree][ad
   const auto r = test::check_quadtree(qt);
   INFO(r.why);
   CHECK(r.ok);
+}
+
+TEST_CASE("section 3 edge condition: the integer half-plane test agrees with the rational oracle up to 2^62",
+          "[quadtree][edge-condition]") {
+  // half_planes_meet_in works in 128-bit side values and 256-bit products;
+  // half_planes_meet_oracle in rationals. Random cells at every level, edges
+  // with endpoints anywhere on the grid or on the cell's corners and sides
+  // (where the open/closed distinction decides), fixed seed.
+  std::mt19937_64 rng(9);
+  auto any = [&](std::int64_t lo, std::int64_t hi) { return lo + std::int64_t(rng() % std::uint64_t(hi - lo + 1)); };
+  std::size_t met = 0, missed = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const int level = int(rng() % std::uint64_t(max_supported_depth + 1));
+    const std::int64_t n = (std::int64_t(1) << level) - 1;
+    const Cell c{level, any(0, n), any(0, n)};
+    auto point = [&]() -> Grid_point {
+      switch (rng() % 4) {
+        case 0:
+          return c.corner(int(rng() % 4));
+        case 1:
+          return {c.xmin() + any(0, c.size()), rng() % 2 ? c.ymin() : c.ymax()};
+        case 2:
+          return {any(std::max<std::int64_t>(0, c.xmin() - c.size()), std::min(grid_size, c.xmax() + c.size())),
+                  any(std::max<std::int64_t>(0, c.ymin() - c.size()), std::min(grid_size, c.ymax() + c.size()))};
+        default:
+          return {any(0, grid_size), any(0, grid_size)};
+      }
+    };
+    Grid_edge e, f;
+    e.source = point();
+    e.target = point();
+    f.source = point();
+    f.target = point();
+    if (e.source == e.target || f.source == f.target) continue;
+    const bool want = test::half_planes_meet_oracle(c, e, f);
+    INFO("level " << level << " cell " << c.ix << "," << c.iy);
+    REQUIRE(internal::half_planes_meet_in(c, e, f) == want);
+    (want ? met : missed) += 1;
+  }
+  CHECK(met > 1000);
+  CHECK(missed > 1000);
+}
+
+TEST_CASE("exact 256-bit sign of a*b - c*d against GMP", "[quadtree][edge-condition]") {
+  std::mt19937_64 rng(10);
+  auto value = [&]() {
+    const int bits = int(rng() % 126);
+    const unsigned __int128 u = ((unsigned __int128)(rng()) << 64) | rng();
+    const Int128 v = Int128(u & (((unsigned __int128)(1) << bits) - 1));
+    return rng() % 2 ? -v : v;
+  };
+  auto mpz = [](Int128 v) {
+    const bool neg = v < 0;
+    unsigned __int128 m = neg ? (unsigned __int128)(-v) : (unsigned __int128)v;
+    mpz_class z(std::to_string(std::uint64_t(m >> 64)));
+    z <<= 64;
+    z += mpz_class(std::to_string(std::uint64_t(m)));
+    return neg ? mpz_class(-z) : z;
+  };
+  for (int i = 0; i < 20000; ++i) {
+    const Int128 a = value(), b = value(), c = i % 7 == 0 ? a : value(), d = i % 7 == 0 ? b : value();
+    const mpz_class r = mpz(a) * mpz(b) - mpz(c) * mpz(d);
+    REQUIRE(internal::sign_of_product_difference(a, b, c, d) == sgn(r));
+  }
 }

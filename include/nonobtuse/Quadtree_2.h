@@ -20,9 +20,11 @@
 #include <nonobtuse/Polygonal_domain_2.h>
 #include <nonobtuse/internal/input/grid_domain.h>
 #include <nonobtuse/internal/input/grid_frame.h>
+#include <nonobtuse/internal/quadtree/border_walk.h>
 #include <nonobtuse/internal/quadtree/cell.h>
 #include <nonobtuse/internal/quadtree/conditions.h>
 #include <nonobtuse/internal/quadtree/exterior_test.h>
+#include <nonobtuse/internal/quadtree/node_store.h>
 #include <nonobtuse/internal/quadtree/quad_node.h>
 #include <nonobtuse/internal/quadtree/segment_box.h>
 
@@ -57,8 +59,7 @@ class Quadtree_2 {
   template <class K>
   explicit Quadtree_2(const Polygonal_domain_2<K>& d) : Quadtree_2(d.grid(), d.frame(), d.options().max_depth) {}
 
-  Quadtree_2(const Grid_domain& g, const Grid_frame& f, int max_depth)
-      : domain_(&g), frame_(f), max_depth_(max_depth) {
+  Quadtree_2(const Grid_domain& g, const Grid_frame& f, int max_depth) : domain_(&g), frame_(f), max_depth_(max_depth) {
     build();
   }
 
@@ -153,10 +154,18 @@ class Quadtree_2 {
       const Cell& mc = m.cell;
       Grid_point p;
       switch (s) {
-        case bottom: p = {mc.xmax(), c.ymin()}; break;
-        case right: p = {c.xmax(), mc.ymax()}; break;
-        case top: p = {mc.xmin(), c.ymax()}; break;
-        default: p = {c.xmin(), mc.ymin()}; break;
+        case bottom:
+          p = {mc.xmax(), c.ymin()};
+          break;
+        case right:
+          p = {c.xmax(), mc.ymax()};
+          break;
+        case top:
+          p = {mc.xmin(), c.ymax()};
+          break;
+        default:
+          p = {c.xmin(), mc.ymin()};
+          break;
       }
       if (point_in_closed_domain(n, p)) out.push_back(p);
     }
@@ -174,9 +183,12 @@ class Quadtree_2 {
       return orientation(g.source, g.target, p) >= 0;
     };
     switch (q.kind) {
-      case Boundary_kind::one_edge: return left(q.edges[0]);
-      case Boundary_kind::separate_edges: return left(q.edges[0]) || left(q.edges[1]);
-      default: return left(q.edges[0]) && left(q.edges[1]);
+      case Boundary_kind::one_edge:
+        return left(q.edges[0]);
+      case Boundary_kind::separate_edges:
+        return left(q.edges[0]) || left(q.edges[1]);
+      default:
+        return left(q.edges[0]) && left(q.edges[1]);
     }
   }
 
@@ -201,8 +213,7 @@ class Quadtree_2 {
   /// multiples with an 8-byte header, at least 32 bytes).
   std::size_t memory_bytes() const {
     std::size_t b = nodes_.capacity() * sizeof(Quad_node);
-    for (const Quad_node& q : nodes_)
-      if (q.edges.capacity() > 0) b += std::max<std::size_t>(32, (q.edges.capacity() * 4 + 8 + 15) / 16 * 16);
+    for (std::size_t i = 0; i < nodes_.size(); ++i) b += nodes_[i].edges.heap_bytes();
     return b;
   }
 
@@ -261,7 +272,7 @@ class Quadtree_2 {
         n.first_child = -1;
         n.split_origin = Split_origin::none;
         count_leaf(n, +1);
-        if (it->appended) nodes_.resize(std::size_t(it->block));  // newest block is the last one
+        if (it->appended) nodes_.shrink_to(std::size_t(it->block));  // newest block is the last one
         else free_blocks_.push_back(it->block);
       } else {
         count_leaf(n, -1);
@@ -408,15 +419,17 @@ class Quadtree_2 {
   void classify_child(std::int32_t child, std::int32_t parent) {
     Quad_node& q = nodes_[std::size_t(child)];
     const Quad_node& p = nodes_[std::size_t(parent)];
-    std::vector<std::int32_t> proper, touching;
+    std::vector<std::int32_t>&proper = scratch_proper_, &touching = scratch_touching_;
+    proper.clear();
+    touching.clear();
     for (std::int32_t e : p.edges) {
       const Grid_edge& g = domain_->edges[std::size_t(e)];
-      if (!internal::meets_closed_box(q.cell, g.source, g.target)) continue;
-      (internal::meets_open_box(q.cell, g.source, g.target) ? proper : touching).push_back(e);
+      const int contact = internal::box_contact(q.cell, g.source, g.target);
+      if (contact == 2) proper.push_back(e);
+      else if (contact == 1) touching.push_back(e);
     }
     q.proper_edges = std::int32_t(proper.size());
-    q.edges = std::move(proper);
-    q.edges.insert(q.edges.end(), touching.begin(), touching.end());
+    q.edges.assign(proper.data(), proper.data() + proper.size(), touching.data(), touching.data() + touching.size());
     if (p.cls != Quad_class::boundary) {
       q.cls = p.cls;
       q.border_class = p.cls;
@@ -435,11 +448,10 @@ class Quadtree_2 {
           break;
         }
       }
-      q.border_class = !border_free ? Quad_class::boundary
-                       : q.cls != Quad_class::boundary
-                           ? q.cls
-                           : internal::border_point_class(p.cell, p.border_class, *domain_, p.edges,
-                                                          q.cell.anchor_corner());
+      q.border_class = !border_free                    ? Quad_class::boundary
+                       : q.cls != Quad_class::boundary ? q.cls
+                                                       : internal::border_point_class(p.cell, p.border_class, *domain_,
+                                                                                      p.edges, q.cell.anchor_corner());
     }
     set_kind(q);
   }
@@ -464,7 +476,8 @@ class Quadtree_2 {
     if (q.proper_edges == 2 && q.kind != Boundary_kind::two_edge_case) {
       const Grid_edge& e = domain_->edges[std::size_t(q.edges[0])];
       const Grid_edge& f = domain_->edges[std::size_t(q.edges[1])];
-      if (internal::half_planes_meet_in(q.cell, e, f)) return {internal::Split_reason::edge_pair, q.edges[0], q.edges[1]};
+      if (internal::half_planes_meet_in(q.cell, e, f))
+        return {internal::Split_reason::edge_pair, q.edges[0], q.edges[1]};
     }
     return r;
   }
@@ -472,7 +485,9 @@ class Quadtree_2 {
   [[noreturn]] void depth_limit(const Quad_node& q, const internal::Split_reason& r) const {
     std::string what;
     switch (r.kind) {
-      case internal::Split_reason::vertex: what = "vertex " + domain_->source_label(std::size_t(r.a)) + " lies on it, not at a corner"; break;
+      case internal::Split_reason::vertex:
+        what = "vertex " + domain_->source_label(std::size_t(r.a)) + " lies on it, not at a corner";
+        break;
       case internal::Split_reason::too_many_edges:
         what = "three edges cross it: " + describe_edge(r.a) + "; " + describe_edge(r.b) + "; " + describe_edge(r.c);
         break;
@@ -481,8 +496,7 @@ class Quadtree_2 {
         if (s.exists)
           what = "the acute angle at vertex " + domain_->target_label(s.in) + " between " + describe_edge(long(s.in)) +
                  " and " + describe_edge(long(s.out)) + " needs smaller quads";
-        else
-          what = "two edges whose domain sides meet cross it: " + describe_edge(r.a) + "; " + describe_edge(r.b);
+        else what = "two edges whose domain sides meet cross it: " + describe_edge(r.a) + "; " + describe_edge(r.b);
       }
     }
     throw Depth_limit_error("depth limit " + std::to_string(max_depth_) + " reached at " + describe_cell(q.cell) +
@@ -497,7 +511,7 @@ class Quadtree_2 {
       free_blocks_.pop_back();
     } else {
       first = std::int32_t(nodes_.size());
-      nodes_.resize(nodes_.size() + 4);
+      nodes_.grow_by(4);
       appended = true;
     }
     count_leaf(nodes_[std::size_t(n)], -1);
@@ -576,13 +590,19 @@ class Quadtree_2 {
   void count_leaf(const Quad_node& q, int sign) {
     Quadtree_statistics& s = stats_;
     auto add = [sign](std::size_t& c) { c = std::size_t(std::int64_t(c) + sign); };
-    if (level_count_.size() < std::size_t(max_supported_depth) + 2) level_count_.resize(std::size_t(max_supported_depth) + 2, 0);
+    if (level_count_.size() < std::size_t(max_supported_depth) + 2)
+      level_count_.resize(std::size_t(max_supported_depth) + 2, 0);
     add(s.leaves);
     add(level_count_[std::size_t(q.cell.level)]);
     switch (q.cls) {
-      case Quad_class::interior: add(s.interior); break;
-      case Quad_class::exterior: add(s.exterior); break;
-      default: add(s.boundary);
+      case Quad_class::interior:
+        add(s.interior);
+        break;
+      case Quad_class::exterior:
+        add(s.exterior);
+        break;
+      default:
+        add(s.boundary);
     }
     if (q.kind == Boundary_kind::one_edge) add(s.one_edge);
     if (q.kind == Boundary_kind::separate_edges) add(s.separate_edges);
@@ -612,16 +632,65 @@ class Quadtree_2 {
         const std::int32_t n = buckets[std::size_t(level)][k];
         if (!node(n).is_leaf()) continue;
         for (int s = 0; s < 4; ++s) {
+          if (across_is_sibling(node(n).cell, s)) continue;  // a node of n's own level: never too shallow
           for (;;) {
             const std::int32_t m = neighbour(n, s);
             if (m < 0 || !node(m).is_leaf() || node(m).cell.level >= level - 1 || !balanceable(node(m))) break;
             split(m, Split_origin::balance, open_ > 0 ? chain_of(n) + 1 : 0);
             ++stats_.balance_splits;
-            for (int i = 0; i < 4; ++i)
-              buckets[std::size_t(node(m).cell.level + 1)].push_back(node(m).first_child + i);
+            for (int i = 0; i < 4; ++i) buckets[std::size_t(node(m).cell.level + 1)].push_back(node(m).first_child + i);
           }
         }
       }
+    }
+  }
+
+  /// Does side s of c face a sibling (a child of the same parent)?
+  static bool across_is_sibling(const Cell& c, int s) {
+    const int i = c.child_index();
+    switch (s) {
+      case bottom:
+        return (i & 2) != 0;
+      case right:
+        return (i & 1) == 0;
+      case top:
+        return (i & 2) == 0;
+      default:
+        return (i & 1) != 0;
+    }
+  }
+
+  /// The base tree's balance ripple. The balance condition holds iff no
+  /// internal node has a leaf shallower than itself across a side (a leaf two
+  /// levels deeper than its side neighbour has a parent on that side whose
+  /// neighbour is that leaf), so internal nodes are visited, deepest level
+  /// first, and a too-shallow balanceable leaf across a side is split until
+  /// the node across has the visitor's level; each split makes an internal
+  /// node of a shallower level, visited later. The result is the one the leaf
+  /// ripple gives (the least refinement in which every violation is at an
+  /// exempt leaf), with a sixth of its neighbour searches (a third of the nodes,
+  /// two of four sides: the others face siblings); node ids may differ.
+  /// Adaptation keeps the leaf ripple (rebalance), which records chains.
+  void balance_base() {
+    std::vector<std::vector<std::int32_t>> buckets(std::size_t(max_supported_depth) + 2);
+    for (std::size_t i = 0; i < nodes_.size(); ++i)
+      if (!nodes_[i].is_leaf()) buckets[std::size_t(nodes_[i].cell.level)].push_back(std::int32_t(i));
+    for (int level = int(buckets.size()) - 1; level >= 1; --level) {
+      std::vector<std::int32_t>& bucket = buckets[std::size_t(level)];
+      for (std::size_t k = 0; k < bucket.size(); ++k) {
+        const std::int32_t p = bucket[k];
+        for (int s = 0; s < 4; ++s) {
+          if (across_is_sibling(node(p).cell, s)) continue;  // a node of p's own level
+          for (;;) {
+            const std::int32_t m = neighbour(p, s);
+            if (m < 0 || !node(m).is_leaf() || node(m).cell.level >= level || !balanceable(node(m))) break;
+            split(m, Split_origin::balance, 0);
+            ++stats_.balance_splits;
+            buckets[std::size_t(node(m).cell.level)].push_back(m);
+          }
+        }
+      }
+      std::vector<std::int32_t>().swap(bucket);
     }
   }
 
@@ -647,28 +716,25 @@ class Quadtree_2 {
     nodes_.clear();
     Quad_node r;
     r.cell = Cell{0, 0, 0};
-    for (std::size_t e = 0; e < domain_->edges.size(); ++e) r.edges.push_back(std::int32_t(e));
     std::vector<std::int32_t> proper, touching;
-    for (std::int32_t e : r.edges) {
-      const Grid_edge& g = domain_->edges[std::size_t(e)];
-      (internal::meets_open_box(r.cell, g.source, g.target) ? proper : touching).push_back(e);
+    for (std::size_t e = 0; e < domain_->edges.size(); ++e) {
+      const Grid_edge& g = domain_->edges[e];
+      (internal::meets_open_box(r.cell, g.source, g.target) ? proper : touching).push_back(std::int32_t(e));
     }
     r.proper_edges = std::int32_t(proper.size());
-    r.edges = proper;
-    r.edges.insert(r.edges.end(), touching.begin(), touching.end());
+    r.edges.assign(proper.data(), proper.data() + proper.size(), touching.data(), touching.data() + touching.size());
     // The domain lies in the closed root. If no edge meets the open root the
     // domain fills it; the root's border is exterior (or on the curve).
     r.cls = r.proper_edges > 0 ? Quad_class::boundary : Quad_class::interior;
     r.border_class = Quad_class::exterior;
     set_kind(r);
-    nodes_.push_back(std::move(r));
+    nodes_.grow_by(1);
+    nodes_[0] = std::move(r);
 
     enforce_conditions({root()});
     const auto t1 = std::chrono::steady_clock::now();
 
-    std::vector<std::vector<std::int32_t>> buckets(std::size_t(max_depth_) + 2);
-    for (std::int32_t n : leaves()) buckets[std::size_t(node(n).cell.level)].push_back(n);
-    rebalance(buckets);
+    balance_base();
     const auto t2 = std::chrono::steady_clock::now();
     stats_.build_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
     stats_.balance_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
@@ -683,8 +749,8 @@ class Quadtree_2 {
     level_count_.assign(std::size_t(max_supported_depth) + 2, 0);
     const int saved = open_;
     open_ = 0;
-    for (const Quad_node& q : nodes_)
-      if (q.is_leaf() && !q.freed) count_leaf(q, +1);
+    for (std::size_t i = 0; i < nodes_.size(); ++i)
+      if (nodes_[i].is_leaf() && !nodes_[i].freed) count_leaf(nodes_[i], +1);
     open_ = saved;
     finish_statistics();
   }
@@ -699,7 +765,7 @@ class Quadtree_2 {
   const Grid_domain* domain_;
   Grid_frame frame_;
   int max_depth_;
-  std::vector<Quad_node> nodes_;
+  internal::Chunked_array<Quad_node> nodes_;
   Quadtree_statistics stats_;
   std::vector<std::size_t> level_count_;
   // Section 6 adaptation state (see begin_adaptation).
@@ -709,6 +775,7 @@ class Quadtree_2 {
   std::array<std::size_t, 3> saved_splits_{};
   std::vector<std::int32_t> chain_of_block_;
   bool stats_dirty_ = false;
+  std::vector<std::int32_t> scratch_proper_, scratch_touching_;  // classify_child's buffers
 };
 
 }  // namespace nonobtuse

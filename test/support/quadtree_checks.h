@@ -108,7 +108,7 @@ inline Quadtree_check_result check_quadtree(const Quadtree_2& qt, bool check_edg
     // Edge lists: exactly the edges meeting the closed cell, proper ones first.
     const std::vector<std::int32_t> truth = index.edges_meeting_closed(c);
     if (check_edge_lists) {
-      std::vector<std::int32_t> mine = q.edges;
+      std::vector<std::int32_t> mine(q.edges.begin(), q.edges.end());
       std::sort(mine.begin(), mine.end());
       if (q.cls != Quad_class::exterior && mine != truth) r.fail("edge list of " + where(n) + " is wrong");
     }

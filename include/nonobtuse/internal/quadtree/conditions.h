@@ -17,6 +17,7 @@
 #include <nonobtuse/internal/input/grid_domain.h>
 #include <nonobtuse/internal/input/rational.h>
 #include <nonobtuse/internal/quadtree/cell.h>
+#include <nonobtuse/internal/quadtree/wide_product.h>
 
 #include <cstddef>
 #include <vector>
@@ -25,7 +26,8 @@ namespace nonobtuse {
 namespace internal {
 
 /// An input vertex (source of edge `edge`) inside the closed quad but not at a corner, or -1.
-inline long vertex_condition(const Cell& c, const Grid_domain& d, const std::vector<std::int32_t>& closed_edges) {
+template <class Edges>
+long vertex_condition(const Cell& c, const Grid_domain& d, const Edges& closed_edges) {
   for (std::int32_t e : closed_edges) {
     const Grid_edge& g = d.edges[std::size_t(e)];
     for (Grid_point v : {g.source, g.target})
@@ -62,39 +64,35 @@ inline bool is_two_edge_case(const Cell& c, const Grid_domain& d, std::size_t e,
 }
 
 /// Do the open domain half-planes of edges e and f meet inside the open square?
-/// Clips the closed square by both closed half-planes (exact rationals) and asks
-/// for positive area: open convex sets meet iff their closures overlap in area.
+/// A = open square and open half-plane of e is convex; it meets the open
+/// half-plane of f iff some vertex of A's closure lies strictly on f's side
+/// (an affine function's maximum over a polygon is at a vertex, and f's side
+/// is open). The vertices of A's closure are the square's corners on e's
+/// closed side and the crossings of e's line with the sides; f's sign at a
+/// crossing is that of (E_k F_j - E_j F_k) / (E_k - E_j), with E, F the
+/// side values (below 2^125) at the side's ends: an exact 256-bit product.
 inline bool half_planes_meet_in(const Cell& c, const Grid_edge& e, const Grid_edge& f) {
-  std::vector<Rational_point> poly;
+  auto side = [](const Grid_edge& g, Grid_point p) {
+    return (Int128(g.target.x) - g.source.x) * (Int128(p.y) - g.source.y) -
+           (Int128(g.target.y) - g.source.y) * (Int128(p.x) - g.source.x);
+  };
+  Int128 E[4], F[4];
+  bool open = false;
   for (int k = 0; k < 4; ++k) {
     const Grid_point p = c.corner(k);
-    poly.push_back({Rational(p.x), Rational(p.y)});
+    E[k] = side(e, p);
+    F[k] = side(f, p);
+    open |= E[k] > 0;
   }
-  for (const Grid_edge* g : {&e, &f}) {
-    const Rational ax(g->source.x), ay(g->source.y);
-    const Rational dx(g->target.x - g->source.x), dy(g->target.y - g->source.y);
-    auto side = [&](const Rational_point& p) -> Rational { return dx * (p.y - ay) - dy * (p.x - ax); };
-    std::vector<Rational_point> out;
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-      const Rational_point& P = poly[i];
-      const Rational_point& Q = poly[(i + 1) % poly.size()];
-      const Rational fp = side(P), fq = side(Q);
-      if (fp >= 0) out.push_back(P);
-      if ((fp > 0 && fq < 0) || (fp < 0 && fq > 0)) {
-        const Rational t = fp / (fp - fq);
-        out.push_back({P.x + t * (Q.x - P.x), P.y + t * (Q.y - P.y)});
-      }
-    }
-    poly.swap(out);
-    if (poly.size() < 3) return false;
+  if (!open) return false;  // the open square misses e's open half-plane
+  for (int k = 0; k < 4; ++k)
+    if (E[k] >= 0 && F[k] > 0) return true;
+  for (int k = 0; k < 4; ++k) {
+    const int j = (k + 1) & 3;
+    if (!((E[k] > 0 && E[j] < 0) || (E[k] < 0 && E[j] > 0))) continue;
+    if (sign_of_product_difference(E[k], F[j], E[j], F[k]) * sign_of(E[k] - E[j]) > 0) return true;
   }
-  Rational area2 = 0;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const Rational_point& P = poly[i];
-    const Rational_point& Q = poly[(i + 1) % poly.size()];
-    area2 += P.x * Q.y - P.y * Q.x;
-  }
-  return area2 > 0;
+  return false;
 }
 
 /// Why a quad must be subdivided (for the depth-limit message and statistics).

@@ -49,9 +49,9 @@ inline bool direction_in_vertex_sector(const Grid_domain& g, std::size_t in, std
   const Grid_point A{g.edges[out].target.x - v.x, g.edges[out].target.y - v.y};
   const Grid_point B{g.edges[in].source.x - v.x, g.edges[in].source.y - v.y};
   const int ab = cross_sign(A, B);
-  if (ab > 0) return cross_sign(A, d) > 0 && cross_sign(d, B) > 0;   // convex sector
-  if (ab < 0) return cross_sign(A, d) > 0 || cross_sign(d, B) > 0;   // reflex sector
-  return cross_sign(A, d) > 0;                                        // straight angle
+  if (ab > 0) return cross_sign(A, d) > 0 && cross_sign(d, B) > 0;  // convex sector
+  if (ab < 0) return cross_sign(A, d) > 0 || cross_sign(d, B) > 0;  // reflex sector
+  return cross_sign(A, d) > 0;                                      // straight angle
 }
 
 /// Domain side of direction d at a point b of the curve: b is either a vertex
@@ -81,8 +81,9 @@ inline bool direction_in_domain_at(const Grid_domain& g, const std::vector<std::
 
 /// Class of a border point a of P (a corner of P, not on the curve): walk the
 /// border counter-clockwise from a to the first contact and look back.
-inline Quad_class border_point_class(const Cell& P, Quad_class P_border_class, const Grid_domain& g,
-                                     const std::vector<std::int32_t>& P_edges, int corner) {
+/// Rational reference of border_point_class (border_walk.h), kept for the tests.
+inline Quad_class border_point_class_rational(const Cell& P, Quad_class P_border_class, const Grid_domain& g,
+                                              const std::vector<std::int32_t>& P_edges, int corner) {
   std::vector<Border_contact> contacts;
   for (std::int32_t e : P_edges) {
     const Grid_edge& ge = g.edges[std::size_t(e)];
@@ -113,8 +114,9 @@ inline Quad_class border_point_class(const Cell& P, Quad_class P_border_class, c
 }
 
 /// Class of a child Q of P that no edge enters (Theorem 1, generalised).
-inline Quad_class non_boundary_child_class(const Cell& P, Quad_class P_border_class, const Grid_domain& g,
-                                           const std::vector<std::int32_t>& P_edges, const Cell& Q) {
+/// Rational reference of non_boundary_child_class (border_walk.h), kept for the tests.
+inline Quad_class non_boundary_child_class_rational(const Cell& P, Quad_class P_border_class, const Grid_domain& g,
+                                                    const std::vector<std::int32_t>& P_edges, const Cell& Q) {
   const int anchor = Q.anchor_corner();
   const Grid_point a = P.corner(anchor);
   bool anchor_on_curve = false;
@@ -131,7 +133,7 @@ inline Quad_class non_boundary_child_class(const Cell& P, Quad_class P_border_cl
     const Grid_point d{o.x > a.x ? 1 : -1, o.y > a.y ? 1 : -1};
     return direction_in_domain_at(g, P_edges, to_rational_point(a), d) ? Quad_class::interior : Quad_class::exterior;
   }
-  return border_point_class(P, P_border_class, g, P_edges, anchor);
+  return border_point_class_rational(P, P_border_class, g, P_edges, anchor);
 }
 
 }  // namespace internal

@@ -5,6 +5,8 @@
 
 #include <nonobtuse/internal/quadtree/cell.h>
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -23,43 +25,110 @@ enum class Boundary_kind : std::uint8_t {
 
 inline const char* to_string(Quad_class c) {
   switch (c) {
-    case Quad_class::interior: return "interior";
-    case Quad_class::exterior: return "exterior";
-    default: return "boundary";
+    case Quad_class::interior:
+      return "interior";
+    case Quad_class::exterior:
+      return "exterior";
+    default:
+      return "boundary";
   }
 }
 
 inline const char* to_string(Boundary_kind k) {
   switch (k) {
-    case Boundary_kind::one_edge: return "one-edge";
-    case Boundary_kind::separate_edges: return "separate-edges";
-    case Boundary_kind::two_edge_case: return "two-edge";
-    default: return "none";
+    case Boundary_kind::one_edge:
+      return "one-edge";
+    case Boundary_kind::separate_edges:
+      return "separate-edges";
+    case Boundary_kind::two_edge_case:
+      return "two-edge";
+    default:
+      return "none";
   }
 }
+
+/// The input edges of a quad: up to two held inline (nearly every leaf), more
+/// in one heap block. Read like a const std::vector<std::int32_t>.
+class Edge_list {
+ public:
+  static constexpr std::size_t inline_capacity = 2;
+
+  Edge_list() = default;
+  Edge_list(const Edge_list& o) { assign(o.begin(), o.end()); }
+  Edge_list(Edge_list&& o) noexcept : size_(o.size_), data_(o.data_) { o.size_ = 0; }
+  Edge_list& operator=(const Edge_list& o) {
+    if (this != &o) assign(o.begin(), o.end());
+    return *this;
+  }
+  Edge_list& operator=(Edge_list&& o) noexcept {
+    if (this != &o) {
+      release();
+      size_ = o.size_;
+      data_ = o.data_;
+      o.size_ = 0;
+    }
+    return *this;
+  }
+  ~Edge_list() { release(); }
+
+  /// Replaces the list by [first, last) followed by [first2, last2).
+  void assign(const std::int32_t* first, const std::int32_t* last, const std::int32_t* first2 = nullptr,
+              const std::int32_t* last2 = nullptr) {
+    release();
+    const std::size_t n = std::size_t(last - first), m = std::size_t(last2 - first2);
+    size_ = std::uint32_t(n + m);
+    if (size_ > inline_capacity) data_.heap = new std::int32_t[size_];
+    std::int32_t* out = size_ > inline_capacity ? data_.heap : data_.local;
+    std::copy(first, last, out);
+    if (m > 0) std::copy(first2, last2, out + n);
+  }
+
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  const std::int32_t* begin() const { return size_ > inline_capacity ? data_.heap : data_.local; }
+  const std::int32_t* end() const { return begin() + size_; }
+  std::int32_t operator[](std::size_t i) const { return begin()[i]; }
+  /// Bytes on the heap (0 when inline), as glibc's malloc rounds a block.
+  std::size_t heap_bytes() const {
+    return size_ > inline_capacity ? std::max<std::size_t>(32, (size_ * 4 + 8 + 15) / 16 * 16) : 0;
+  }
+
+ private:
+  void release() {
+    if (size_ > inline_capacity) delete[] data_.heap;
+    size_ = 0;
+  }
+  std::uint32_t size_ = 0;
+  union Data {
+    std::int32_t local[inline_capacity];
+    std::int32_t* heap;
+  } data_{};
+};
 
 /// Why an internal node was split (section 6 needs it to undo splits): the
 /// vertex or edge condition, the balance condition, or a refinement asked for
 /// after the base level.
 enum class Split_origin : std::uint8_t { none, condition, balance, refinement };
 
+/// 64 bytes: the cell, links, class bytes, and the edge list (inline for up to two edges).
 struct Quad_node {
   Cell cell;
   std::int32_t parent = -1;
   std::int32_t first_child = -1;  ///< children are first_child + child index (0..3); -1 for a leaf
+  /// The first `proper_edges` entries of `edges` meet the open square.
+  std::int32_t proper_edges = 0;
   Quad_class cls = Quad_class::boundary;
   Boundary_kind kind = Boundary_kind::none;
   /// Class of every point of the border when no edge meets the border; boundary otherwise.
   Quad_class border_class = Quad_class::boundary;
-  /// Input edges meeting the closed square; the first `proper_edges` of them meet the open square.
-  std::vector<std::int32_t> edges;
-  std::int32_t proper_edges = 0;
   Split_origin split_origin = Split_origin::none;
   /// Created after the base level (section 6): its sibling group may be
   /// merged away again. The base tree's nodes never are.
   bool adapted = false;
   /// A slot on the free list (its sibling group was merged away); not in the tree.
   bool freed = false;
+  /// Input edges meeting the closed square; the first `proper_edges` of them meet the open square.
+  Edge_list edges;
 
   bool is_leaf() const { return first_child < 0; }
   bool in_domain() const { return cls != Quad_class::exterior; }

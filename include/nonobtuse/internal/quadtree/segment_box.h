@@ -44,6 +44,24 @@ inline bool meets_closed_box(const Cell& c, Grid_point p, Grid_point q) {
   return !(plus == 4 || minus == 4);
 }
 
+/// How the closed segment pq meets cell c: 0 not at all, 1 the closed square
+/// only (touching), 2 the open square (meets_open_box). One pass: the four
+/// corners' signs from one determinant and two steps of it (the side value
+/// is affine; every corner value is a grid determinant, below 2^125).
+inline int box_contact(const Cell& c, Grid_point p, Grid_point q) {
+  const std::int64_t xlo = std::min(p.x, q.x), xhi = std::max(p.x, q.x), ylo = std::min(p.y, q.y),
+                     yhi = std::max(p.y, q.y);
+  if (xhi < c.xmin() || xlo > c.xmax() || yhi < c.ymin() || ylo > c.ymax()) return 0;
+  const Int128 dx = Int128(q.x) - p.x, dy = Int128(q.y) - p.y, L = c.size();
+  const Int128 v00 = dx * (Int128(c.ymin()) - p.y) - dy * (Int128(c.xmin()) - p.x);
+  const Int128 v10 = v00 - dy * L, v01 = v00 + dx * L, v11 = v10 + dx * L;
+  const int plus = (v00 > 0) + (v10 > 0) + (v01 > 0) + (v11 > 0);
+  const int minus = (v00 < 0) + (v10 < 0) + (v01 < 0) + (v11 < 0);
+  if (plus == 4 || minus == 4) return 0;
+  if (xhi <= c.xmin() || xlo >= c.xmax() || yhi <= c.ymin() || ylo >= c.ymax()) return 1;
+  return plus > 0 && minus > 0 ? 2 : 1;
+}
+
 /// An exact point in grid units (rational: crossings of edges with quad sides).
 using Grid_rational_point = Rational_point;
 
@@ -89,8 +107,8 @@ inline Rational border_parameter(const Cell& c, const Grid_rational_point& b) {
 /// for a stretch along a side both of its ends (the exterior walk only needs
 /// the first contact it meets, which is always one of these points).
 struct Border_contact {
-  Rational param;            ///< counter-clockwise border parameter of the first point
-  Grid_rational_point point; ///< that point
+  Rational param;             ///< counter-clockwise border parameter of the first point
+  Grid_rational_point point;  ///< that point
 };
 
 inline void border_contacts(const Cell& c, Grid_point p, Grid_point q, std::vector<Border_contact>& out) {
