@@ -8,7 +8,9 @@
 // validated domain; the run of median CPU time is printed: leaves, nodes, ms for the
 // vertex/edge conditions (with the exterior classification of every new
 // child), the balance ripple, and the exterior classification alone
-// (re-run on every non-boundary child of a boundary quad, timed apart),
+// (re-run as the build does it on every non-boundary child of a boundary
+// quad, timed apart; `walks` counts the children that needed Theorem 1's
+// border walk),
 // the constructor's CPU time (this thread's clock: the wall times count
 // other processes on a loaded machine), leaves per second of build plus
 // balance by wall and by CPU time, and bytes per leaf (node array plus the
@@ -45,17 +47,29 @@ double thread_cpu_ms() {
   return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
 
-/// Time of the exterior classification alone: Theorem 1's walk for every
-/// child of a boundary quad that no edge enters. Returns a checksum too, so
-/// the work is not optimised away.
-double exterior_ms(const Quadtree_2& qt, std::size_t& checksum) {
+/// Time of the exterior classification alone, as the build decides it for
+/// every child of a boundary quad that no edge enters: an edge touching it
+/// (O(1)), else a non-boundary sibling across a side, else Theorem 1's walk.
+/// Returns a checksum too, so the work is not optimised away.
+double exterior_ms(const Quadtree_2& qt, std::size_t& checksum, std::size_t& walks) {
   const Clock::time_point t = Clock::now();
   for (std::size_t i = 1; i < qt.number_of_nodes(); ++i) {
     const Quad_node& q = qt.node(std::int32_t(i));
     if (q.freed || q.parent < 0) continue;
     const Quad_node& p = qt.node(q.parent);
     if (p.cls != Quad_class::boundary || q.cls == Quad_class::boundary) continue;
-    checksum += std::size_t(internal::non_boundary_child_class(p.cell, p.border_class, qt.domain(), p.edges, q.cell));
+    Quad_class c;
+    const int k = q.cell.child_index();
+    if (!q.edges.empty()) c = internal::touched_quad_class(qt.domain(), q.edges[0], q.cell);
+    else if ((k & 1) && qt.node(p.first_child + (k ^ 1)).cls != Quad_class::boundary)
+      c = qt.node(p.first_child + (k ^ 1)).cls;
+    else if ((k & 2) && qt.node(p.first_child + (k ^ 2)).cls != Quad_class::boundary)
+      c = qt.node(p.first_child + (k ^ 2)).cls;
+    else {
+      c = internal::non_boundary_child_class(p.cell, p.border_class, qt.domain(), p.edges, q.cell);
+      ++walks;
+    }
+    checksum += std::size_t(c);
   }
   return ms_since(t);
 }
@@ -79,8 +93,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::printf("run of median CPU time of %d, one core; p4est 2.2: 1.5-3 M quadrants/s/core\n", runs);
-  std::printf("%-26s %9s %9s %8s %10s %8s %8s %8s %10s %10s %7s\n", "domain", "leaves", "nodes", "cond_ms",
-              "balance_ms", "exter_ms", "total_ms", "cpu_ms", "leaves/s", "leaves/cpu-s", "B/leaf");
+  std::printf("%-26s %9s %9s %8s %10s %8s %8s %8s %10s %10s %7s %8s\n", "domain", "leaves", "nodes", "cond_ms",
+              "balance_ms", "exter_ms", "total_ms", "cpu_ms", "leaves/s", "leaves/cpu-s", "B/leaf", "walks");
   for (const std::string& spec : specs) {
     std::string file = spec;
     Domain_options opt;
@@ -94,7 +108,7 @@ int main(int argc, char** argv) {
     try {
       const Polygonal_domain_2<> domain(read_domain_file(file), opt);
       std::vector<Run> r;
-      std::size_t leaves = 0, nodes = 0, bytes = 0, checksum = 0;
+      std::size_t leaves = 0, nodes = 0, bytes = 0, checksum = 0, walks = 0;
       for (int k = 0; k < runs; ++k) {
         const double c0 = thread_cpu_ms();
         const Quadtree_2 qt(domain);
@@ -102,7 +116,8 @@ int main(int argc, char** argv) {
         x.cpu_ms = thread_cpu_ms() - c0;
         x.build_ms = qt.statistics().build_ms;
         x.balance_ms = qt.statistics().balance_ms;
-        x.exterior_ms = exterior_ms(qt, checksum);
+        walks = 0;
+        x.exterior_ms = exterior_ms(qt, checksum, walks);
         r.push_back(x);
         leaves = qt.statistics().leaves;
         nodes = qt.number_of_nodes();
@@ -112,10 +127,10 @@ int main(int argc, char** argv) {
       const Run& m = r[r.size() / 2];
       const double total = m.build_ms + m.balance_ms;
       std::string name = spec.substr(spec.find_last_of('/') + 1);
-      std::printf("%-26s %9zu %9zu %8.1f %10.1f %8.1f %8.1f %8.1f %10.0f %10.0f %7.1f\n", name.c_str(), leaves, nodes,
-                  m.build_ms, m.balance_ms, m.exterior_ms, total, m.cpu_ms,
+      std::printf("%-26s %9zu %9zu %8.1f %10.1f %8.1f %8.1f %8.1f %10.0f %10.0f %7.1f %8zu\n", name.c_str(), leaves,
+                  nodes, m.build_ms, m.balance_ms, m.exterior_ms, total, m.cpu_ms,
                   total > 0 ? double(leaves) / total * 1000 : 0, m.cpu_ms > 0 ? double(leaves) / m.cpu_ms * 1000 : 0,
-                  double(bytes) / double(leaves));
+                  double(bytes) / double(leaves), walks);
       if (checksum == std::size_t(-1)) std::printf("\n");
     } catch (const std::exception& e) { std::printf("%-28s error: %s\n", spec.c_str(), e.what()); }
   }

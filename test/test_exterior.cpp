@@ -98,10 +98,11 @@ TEST_CASE("section 4: the anchor test at the deepest supported level (61)", "[ex
 
 TEST_CASE("section 4: the integer border walk agrees with the rational one on every child and corner", "[exterior]") {
   // border_walk.h decides Theorem 1's walk with 128-bit integers; the
-  // rational reference (exterior_test.h) is the definition. Every child of
+  // rational reference (exterior_test.h) is the definition; the O(1) class of
+  // a touched child must agree too. Every child of
   // every boundary quad, and every corner of it off the curve, of 200 random
   // domains with holes and of a snapped shared domain.
-  std::size_t children = 0, corners = 0;
+  std::size_t children = 0, corners = 0, touched = 0;
   auto compare = [&](const Quadtree_2& qt) {
     const Grid_domain& g = qt.domain();
     for (std::size_t i = 0; i < qt.number_of_nodes(); ++i) {
@@ -112,9 +113,14 @@ TEST_CASE("section 4: the integer border walk agrees with the rational one on ev
         const Quad_node& q = qt.node(p.first_child + k);
         if (q.proper_edges == 0) {
           INFO(qt.describe_cell(q.cell));
-          REQUIRE(internal::non_boundary_child_class(p.cell, p.border_class, g, edges, q.cell) ==
-                  internal::non_boundary_child_class_rational(p.cell, p.border_class, g, edges, q.cell));
+          const Quad_class want = internal::non_boundary_child_class_rational(p.cell, p.border_class, g, edges, q.cell);
+          REQUIRE(internal::non_boundary_child_class(p.cell, p.border_class, g, edges, q.cell) == want);
           ++children;
+          // Every edge touching the child decides alone (touched_quad_class), vertex or not.
+          for (std::int32_t e : q.edges) {
+            REQUIRE(internal::touched_quad_class(g, e, q.cell) == want);
+            ++touched;
+          }
         }
         bool on_curve = false;
         for (std::int32_t e : edges)
@@ -139,4 +145,5 @@ TEST_CASE("section 4: the integer border walk agrees with the rational one on ev
   compare(Quadtree_2(lake));
   CHECK(children > 10000);
   CHECK(corners > 10000);
+  CHECK(touched > 1000);
 }

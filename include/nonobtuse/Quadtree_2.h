@@ -436,7 +436,20 @@ class Quadtree_2 {
     } else if (q.proper_edges > 0) {
       q.cls = Quad_class::boundary;
     } else {
-      q.cls = internal::non_boundary_child_class(p.cell, p.border_class, *domain_, p.edges, q.cell);
+      // An edge touching the child decides in O(1). A child no edge touches
+      // has the class of a non-boundary sibling across a side (the closed side
+      // misses the curve, so the two open squares connect through it).
+      // Otherwise Theorem 1's walk on the parent's border.
+      const int i = q.cell.child_index();
+      const Quad_node* sibling = nullptr;
+      for (int j : {i ^ 1, i ^ 2}) {
+        const Quad_node& sj = nodes_[std::size_t(p.first_child + j)];
+        if (j < i && sj.cls != Quad_class::boundary) sibling = &sj;
+      }
+      q.cls = !touching.empty() ? internal::touched_quad_class(*domain_, touching[0], q.cell)
+              : sibling != nullptr
+                  ? sibling->cls
+                  : internal::non_boundary_child_class(p.cell, p.border_class, *domain_, p.edges, q.cell);
     }
     if (p.cls == Quad_class::boundary) {
       // The child's border class matters only if no edge meets its border.

@@ -177,6 +177,31 @@ bool grid_direction_in_domain_at(const Grid_domain& g, const Edges& edges, Grid_
   return false;
 }
 
+/// Class of a quad Q that edge e touches (meets the closed square) but no
+/// edge enters, in O(1), without the walk. The open square is connected and
+/// misses the curve, so one point decides, and the open segment from a point
+/// b of e in the closed square to Q's centre c lies in the open square. If b
+/// is a vertex (an end of e in the closed square), the direction c - b is
+/// strictly inside or outside its domain sector (it is along no edge: that
+/// edge would enter Q). Otherwise e meets the closed square only in interior
+/// points of e, so e's line cannot enter the open square (the chord would
+/// carry e's points into it) and c is strictly on the domain side of e or not.
+inline Quad_class touched_quad_class(const Grid_domain& g, std::int32_t e, const Cell& Q) {
+  const Grid_edge& ge = g.edges[std::size_t(e)];
+  const Grid_point c = Q.center();
+  if (Q.contains_closed(ge.source))
+    return direction_in_vertex_sector(g, g.previous_edge(std::size_t(e)), std::size_t(e),
+                                      {c.x - ge.source.x, c.y - ge.source.y})
+               ? Quad_class::interior
+               : Quad_class::exterior;
+  if (Q.contains_closed(ge.target))
+    return direction_in_vertex_sector(g, std::size_t(e), g.next_edge(std::size_t(e)),
+                                      {c.x - ge.target.x, c.y - ge.target.y})
+               ? Quad_class::interior
+               : Quad_class::exterior;
+  return orientation(ge.source, ge.target, c) > 0 ? Quad_class::interior : Quad_class::exterior;
+}
+
 /// Class of a child Q of P that no edge enters (Theorem 1, generalised).
 /// Integer version of non_boundary_child_class_rational.
 template <class Edges>

@@ -134,6 +134,8 @@ struct Quad_node {
   bool in_domain() const { return cls != Quad_class::exterior; }
 };
 
+static_assert(sizeof(void*) != 8 || sizeof(Quad_node) == 64, "Quad_node should fill one 64-byte cache line");
+
 }  // namespace nonobtuse
 
 #endif
