@@ -34,8 +34,11 @@ rows=$tmp/rows.tsv
 : >"$rows"
 printf '%-10s %12s %9s %9s %9s %8s\n' max_size triangles wall_s peak_MB us/tri B/tri
 for h in "$@"; do
-  /usr/bin/time -f '%e %M' -o "$tmp/time" "$build/bin/nonobtuse-mesh" "$domain" --precision "$precision" \
-    --max-size "$h" --threads "$threads" --stats "$tmp/s.json" --quiet
+  if ! /usr/bin/time -f '%e %M' -o "$tmp/time" "$build/bin/nonobtuse-mesh" "$domain" --precision "$precision" \
+    --max-size "$h" --threads "$threads" --stats "$tmp/s.json" --quiet; then
+    echo "$h: failed (out of memory or time?); the plot shows the points before it"
+    break
+  fi
   python3 - "$h" "$tmp/s.json" "$tmp/time" >>"$rows" <<'PY'
 import json, sys
 h, stats, timing = sys.argv[1:4]
