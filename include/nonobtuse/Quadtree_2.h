@@ -3,11 +3,13 @@
 //
 // Construction is breadth-first, level by level: a quad is subdivided while
 // the vertex or edge condition holds (internal/quadtree/conditions.h); each
-// child is classified from its parent alone (internal/quadtree/exterior_test.h),
-// and exterior quads are never subdivided. Then the balance condition is
+// child is classified from its parent and siblings alone
+// (internal/quadtree/classify_child.h, exterior_test.h, border_walk.h), and
+// exterior quads are never subdivided. Then the balance condition is
 // restored by a ripple from the deepest level up: a leaf with a side
 // neighbour more than one level deeper is subdivided unless it is exterior or
-// a two-edge case (paper section 3.3).
+// a two-edge case (paper section 3.3). Everything is integer arithmetic on the
+// grid; the build uses no GMP.
 //
 // Built for what comes next: nodes live in one array with parent/child
 // links, so a leaf can be deepened later (refine_leaf) with balance
@@ -22,6 +24,7 @@
 #include <nonobtuse/internal/input/grid_frame.h>
 #include <nonobtuse/internal/quadtree/border_walk.h>
 #include <nonobtuse/internal/quadtree/cell.h>
+#include <nonobtuse/internal/quadtree/classify_child.h>
 #include <nonobtuse/internal/quadtree/conditions.h>
 #include <nonobtuse/internal/quadtree/exterior_test.h>
 #include <nonobtuse/internal/quadtree/node_store.h>
@@ -417,83 +420,16 @@ class Quadtree_2 {
 
   /// Fills edges/proper_edges/cls/kind of a fresh child from its parent's closed edge list.
   void classify_child(std::int32_t child, std::int32_t parent) {
-    Quad_node& q = nodes_[std::size_t(child)];
     const Quad_node& p = nodes_[std::size_t(parent)];
-    std::vector<std::int32_t>&proper = scratch_proper_, &touching = scratch_touching_;
-    proper.clear();
-    touching.clear();
-    for (std::int32_t e : p.edges) {
-      const Grid_edge& g = domain_->edges[std::size_t(e)];
-      const int contact = internal::box_contact(q.cell, g.source, g.target);
-      if (contact == 2) proper.push_back(e);
-      else if (contact == 1) touching.push_back(e);
-    }
-    q.proper_edges = std::int32_t(proper.size());
-    q.edges.assign(proper.data(), proper.data() + proper.size(), touching.data(), touching.data() + touching.size());
-    if (p.cls != Quad_class::boundary) {
-      q.cls = p.cls;
-      q.border_class = p.cls;
-    } else if (q.proper_edges > 0) {
-      q.cls = Quad_class::boundary;
-    } else {
-      // An edge touching the child decides in O(1). A child no edge touches
-      // has the class of a non-boundary sibling across a side (the closed side
-      // misses the curve, so the two open squares connect through it).
-      // Otherwise Theorem 1's walk on the parent's border.
-      const int i = q.cell.child_index();
-      const Quad_node* sibling = nullptr;
-      for (int j : {i ^ 1, i ^ 2}) {
-        const Quad_node& sj = nodes_[std::size_t(p.first_child + j)];
-        if (j < i && sj.cls != Quad_class::boundary) sibling = &sj;
-      }
-      q.cls = !touching.empty() ? internal::touched_quad_class(*domain_, touching[0], q.cell)
-              : sibling != nullptr
-                  ? sibling->cls
-                  : internal::non_boundary_child_class(p.cell, p.border_class, *domain_, p.edges, q.cell);
-    }
-    if (p.cls == Quad_class::boundary) {
-      // The child's border class matters only if no edge meets its border.
-      bool border_free = true;
-      for (std::int32_t e : q.edges) {
-        const Grid_edge& g = domain_->edges[std::size_t(e)];
-        if (!(q.cell.contains_open(g.source) && q.cell.contains_open(g.target))) {
-          border_free = false;
-          break;
-        }
-      }
-      q.border_class = !border_free                    ? Quad_class::boundary
-                       : q.cls != Quad_class::boundary ? q.cls
-                                                       : internal::border_point_class(p.cell, p.border_class, *domain_,
-                                                                                      p.edges, q.cell.anchor_corner());
-    }
-    set_kind(q);
+    const Quad_node* siblings[4];
+    for (int i = 0; i < 4; ++i) siblings[i] = &nodes_[std::size_t(p.first_child + i)];
+    internal::classify_child(*domain_, p, siblings, nodes_[std::size_t(child)], scratch_proper_, scratch_touching_);
   }
 
-  void set_kind(Quad_node& q) const {
-    q.kind = Boundary_kind::none;
-    if (q.cls != Quad_class::boundary) return;
-    if (q.proper_edges == 1) q.kind = Boundary_kind::one_edge;
-    else if (q.proper_edges == 2)
-      q.kind = internal::is_two_edge_case(q.cell, *domain_, std::size_t(q.edges[0]), std::size_t(q.edges[1]))
-                   ? Boundary_kind::two_edge_case
-                   : Boundary_kind::separate_edges;
-  }
+  void set_kind(Quad_node& q) const { q.kind = internal::boundary_kind(*domain_, q); }
 
   /// Why quad n must be subdivided by the vertex or edge condition.
-  internal::Split_reason split_reason(const Quad_node& q) const {
-    internal::Split_reason r;
-    if (q.cls == Quad_class::exterior) return r;
-    const long v = internal::vertex_condition(q.cell, *domain_, q.edges);
-    if (v >= 0) return {internal::Split_reason::vertex, v};
-    if (q.proper_edges >= 3) return {internal::Split_reason::too_many_edges, q.edges[0], q.edges[1], q.edges[2]};
-    if (q.proper_edges == 2 && q.kind != Boundary_kind::two_edge_case) {
-      const Grid_edge& e = domain_->edges[std::size_t(q.edges[0])];
-      const Grid_edge& f = domain_->edges[std::size_t(q.edges[1])];
-      if (internal::half_planes_meet_in(q.cell, e, f))
-        return {internal::Split_reason::edge_pair, q.edges[0], q.edges[1]};
-    }
-    return r;
-  }
+  internal::Split_reason split_reason(const Quad_node& q) const { return internal::split_reason(*domain_, q); }
 
   [[noreturn]] void depth_limit(const Quad_node& q, const internal::Split_reason& r) const {
     std::string what;

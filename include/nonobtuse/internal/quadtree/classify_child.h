@@ -1,0 +1,102 @@
+// One step of the quadtree build (paper sections 3-5), as free functions on
+// nodes: a fresh child's edge lists and class from its parent and its
+// already classified siblings, its boundary kind, and why a quad must be
+// subdivided. Quadtree_2 owns the nodes and calls these.
+#ifndef NONOBTUSE_INTERNAL_QUADTREE_CLASSIFY_CHILD_H
+#define NONOBTUSE_INTERNAL_QUADTREE_CLASSIFY_CHILD_H
+
+#include <nonobtuse/internal/input/grid_domain.h>
+#include <nonobtuse/internal/quadtree/border_walk.h>
+#include <nonobtuse/internal/quadtree/conditions.h>
+#include <nonobtuse/internal/quadtree/exterior_test.h>
+#include <nonobtuse/internal/quadtree/quad_node.h>
+#include <nonobtuse/internal/quadtree/segment_box.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace nonobtuse {
+namespace internal {
+
+/// Paper section 5's split of a boundary quad by its properly intersecting edges.
+inline Boundary_kind boundary_kind(const Grid_domain& d, const Quad_node& q) {
+  if (q.cls != Quad_class::boundary) return Boundary_kind::none;
+  if (q.proper_edges == 1) return Boundary_kind::one_edge;
+  if (q.proper_edges == 2)
+    return is_two_edge_case(q.cell, d, std::size_t(q.edges[0]), std::size_t(q.edges[1]))
+               ? Boundary_kind::two_edge_case
+               : Boundary_kind::separate_edges;
+  return Boundary_kind::none;
+}
+
+/// Why quad q must be subdivided by the vertex or edge condition (none if it need not).
+inline Split_reason split_reason(const Grid_domain& d, const Quad_node& q) {
+  Split_reason r;
+  if (q.cls == Quad_class::exterior) return r;
+  const long v = vertex_condition(q.cell, d, q.edges);
+  if (v >= 0) return {Split_reason::vertex, v};
+  if (q.proper_edges >= 3) return {Split_reason::too_many_edges, q.edges[0], q.edges[1], q.edges[2]};
+  if (q.proper_edges == 2 && q.kind != Boundary_kind::two_edge_case) {
+    const Grid_edge& e = d.edges[std::size_t(q.edges[0])];
+    const Grid_edge& f = d.edges[std::size_t(q.edges[1])];
+    if (half_planes_meet_in(q.cell, e, f)) return {Split_reason::edge_pair, q.edges[0], q.edges[1]};
+  }
+  return r;
+}
+
+/// Fills edges, proper_edges, cls, border_class and kind of the fresh child q
+/// of p from p's closed edge list. `siblings` are p's four children; those
+/// before q in child order are classified already. proper and touching are
+/// scratch buffers (kept by the caller so that no child allocates them).
+inline void classify_child(const Grid_domain& d, const Quad_node& p, const Quad_node* const siblings[4], Quad_node& q,
+                           std::vector<std::int32_t>& proper, std::vector<std::int32_t>& touching) {
+  proper.clear();
+  touching.clear();
+  for (std::int32_t e : p.edges) {
+    const Grid_edge& g = d.edges[std::size_t(e)];
+    const int contact = box_contact(q.cell, g.source, g.target);
+    if (contact == 2) proper.push_back(e);
+    else if (contact == 1) touching.push_back(e);
+  }
+  q.proper_edges = std::int32_t(proper.size());
+  q.edges.assign(proper.data(), proper.data() + proper.size(), touching.data(), touching.data() + touching.size());
+  if (p.cls != Quad_class::boundary) {
+    q.cls = p.cls;
+    q.border_class = p.cls;
+  } else if (q.proper_edges > 0) {
+    q.cls = Quad_class::boundary;
+  } else {
+    // An edge touching the child decides in O(1). A child no edge touches
+    // has the class of a non-boundary sibling across a side (the closed side
+    // misses the curve, so the two open squares connect through it).
+    // Otherwise Theorem 1's walk on the parent's border.
+    const int i = q.cell.child_index();
+    const Quad_node* sibling = nullptr;
+    for (int j : {i ^ 1, i ^ 2})
+      if (j < i && siblings[j]->cls != Quad_class::boundary) sibling = siblings[j];
+    q.cls = !touching.empty()    ? touched_quad_class(d, touching[0], q.cell)
+            : sibling != nullptr ? sibling->cls
+                                 : non_boundary_child_class(p.cell, p.border_class, d, p.edges, q.cell);
+  }
+  if (p.cls == Quad_class::boundary) {
+    // The child's border class matters only if no edge meets its border.
+    bool border_free = true;
+    for (std::int32_t e : q.edges) {
+      const Grid_edge& g = d.edges[std::size_t(e)];
+      if (!(q.cell.contains_open(g.source) && q.cell.contains_open(g.target))) {
+        border_free = false;
+        break;
+      }
+    }
+    q.border_class = !border_free ? Quad_class::boundary
+                     : q.cls != Quad_class::boundary
+                         ? q.cls
+                         : border_point_class(p.cell, p.border_class, d, p.edges, q.cell.anchor_corner());
+  }
+  q.kind = boundary_kind(d, q);
+}
+
+}  // namespace internal
+}  // namespace nonobtuse
+
+#endif
