@@ -16,6 +16,7 @@
 #include <nonobtuse/io/write_poly.h>
 #include <nonobtuse/io/write_svg_quadtree.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -33,6 +34,10 @@ const char* usage =
     "  --max-depth D          quadtree depth limit (default 48, at most 61)\n"
     "  --max-size H           on top of the base level, split every in-domain quad until its side is\n"
     "                         at most H (domain units; exact decimal or p/q)\n"
+    "  --max-leaves N         refuse a domain whose quadtree would have more than N leaves: before\n"
+    "                         building (from an estimate) or when the build reaches N\n"
+    "  --memory-budget MB     the same limit from memory: MB / 800 bytes a leaf (default: half of\n"
+    "                         physical memory; --max-leaves wins when both are given)\n"
     "  -o FILE                write the mesh; the extension chooses the format: .eoff (exact OFF,\n"
     "                         p/q coordinates), .off (doubles), .vtu (ParaView, case and level per\n"
     "                         cell), .msh (gmsh 4.1, boundary as physical group 1), .node (Triangle\n"
@@ -52,6 +57,15 @@ int parse_int(const std::string& flag, const char* v) {
   if (end == v || *end != '\0' || x < -1000000 || x > 1000000)
     throw nonobtuse::Error(flag + " expects an integer, got '" + v + "'");
   return int(x);
+}
+
+std::size_t parse_count(const std::string& flag, const char* v) {
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long x = std::strtoull(v, &end, 10);
+  if (end == v || *end != '\0' || v[0] == '-' || errno == ERANGE || x == 0)
+    throw nonobtuse::Error(flag + " expects a positive integer, got '" + v + "'");
+  return std::size_t(x);
 }
 
 }  // namespace
@@ -81,6 +95,8 @@ int main(int argc, char** argv) {
         if (!try_parse_exact_number(v, mopt.max_size) || mopt.max_size <= 0)
           throw Error(std::string("--max-size expects a positive number, got '") + v + "'");
       }
+      else if (a == "--max-leaves") mopt.limits.max_leaves = parse_count(a, value());
+      else if (a == "--memory-budget") mopt.limits.memory_budget_mb = parse_count(a, value());
       else if (a == "--svg") svg = value();
       else if (a == "-o") outputs.push_back(value());
       else if (a == "--no-verify") mopt.verify = false;
@@ -113,7 +129,7 @@ int main(int argc, char** argv) {
     const auto t2 = std::chrono::steady_clock::now();
     std::unique_ptr<Quadtree_2> own_qt;
     std::unique_ptr<Quadtree_mesher_2<>> mesher;
-    if (quadtree_only) own_qt = std::make_unique<Quadtree_2>(domain);
+    if (quadtree_only) own_qt = std::make_unique<Quadtree_2>(domain, mopt.limits);
     else mesher = std::make_unique<Quadtree_mesher_2<>>(domain, mopt);
     const Quadtree_2& qt = quadtree_only ? *own_qt : mesher->quadtree();
     const auto t3 = std::chrono::steady_clock::now();
@@ -131,7 +147,9 @@ int main(int argc, char** argv) {
                   << " vertices moved, largest displacement " << to_decimal_string(snap.max_displacement) << " ("
                   << snap.worst_vertex << ")\n";
       std::cout << "vertex depth  " << domain.grid().vertex_depth << "\n";
-      std::cout << "quadtree      " << s.leaves << " leaves, max depth " << s.max_depth << "\n";
+      const Quadtree_size_estimate& est = mesher ? mesher->size_estimate() : qt.size_estimate();
+      std::cout << "quadtree      " << s.leaves << " leaves, max depth " << s.max_depth << " (estimated before building: "
+                << internal::leaves_in_words(est.total()) << "; limit " << mopt.limits.leaf_limit() << ")\n";
       std::cout << "  interior " << s.interior << ", exterior " << s.exterior << ", boundary " << s.boundary
                 << " (one-edge " << s.one_edge << ", separate-edges " << s.separate_edges << ", two-edge "
                 << s.two_edge << ")\n";

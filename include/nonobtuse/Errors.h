@@ -37,6 +37,15 @@ class Depth_limit_error : public Error {
   using Error::Error;
 };
 
+/// The quadtree would have more leaves than the run's limit (Resource_limits):
+/// refused before building from its estimated size, or while building when a
+/// split would pass the limit. The message names the limit, the leaves
+/// reached, the quad (place and level) and the options that raise it.
+class Leaf_limit_error : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace nonobtuse
 
 #endif

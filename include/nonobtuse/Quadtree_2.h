@@ -18,6 +18,7 @@
 
 #include <nonobtuse/Errors.h>
 #include <nonobtuse/Polygonal_domain_2.h>
+#include <nonobtuse/Resource_limits.h>
 #include <nonobtuse/internal/input/grid_domain.h>
 #include <nonobtuse/internal/input/grid_frame.h>
 #include <nonobtuse/internal/quadtree/cell.h>
@@ -25,6 +26,7 @@
 #include <nonobtuse/internal/quadtree/exterior_test.h>
 #include <nonobtuse/internal/quadtree/quad_node.h>
 #include <nonobtuse/internal/quadtree/segment_box.h>
+#include <nonobtuse/internal/quadtree/size_estimate.h>
 
 #include <algorithm>
 #include <array>
@@ -53,18 +55,31 @@ struct Clipped_edge {
 
 class Quadtree_2 {
  public:
-  /// The domain must outlive the quadtree.
+  /// The domain must outlive the quadtree. Refuses (Leaf_limit_error) a
+  /// domain whose estimated tree is above the leaf limit, and stops the
+  /// build, and any later refinement, before a split would pass it.
   template <class K>
-  explicit Quadtree_2(const Polygonal_domain_2<K>& d) : Quadtree_2(d.grid(), d.frame(), d.options().max_depth) {}
+  explicit Quadtree_2(const Polygonal_domain_2<K>& d, const Resource_limits& limits = {})
+      : Quadtree_2(d.grid(), d.frame(), d.options().max_depth, limits) {}
 
-  Quadtree_2(const Grid_domain& g, const Grid_frame& f, int max_depth)
-      : domain_(&g), frame_(f), max_depth_(max_depth) {
+  Quadtree_2(const Grid_domain& g, const Grid_frame& f, int max_depth, const Resource_limits& limits = {})
+      : domain_(&g), frame_(f), max_depth_(max_depth), limits_(limits), max_leaves_(limits.leaf_limit()) {
+    estimate_ = internal::estimate_quadtree_size(g);
+    internal::refuse_if_above_limit(estimate_, limits_);
     build();
   }
 
   const Grid_domain& domain() const { return *domain_; }
   const Grid_frame& frame() const { return frame_; }
   int max_depth_limit() const { return max_depth_; }
+  /// The leaf limit every split checks (refinements after the build too).
+  const Resource_limits& limits() const { return limits_; }
+  void set_limits(const Resource_limits& limits) {
+    limits_ = limits;
+    max_leaves_ = limits.leaf_limit();
+  }
+  /// The size estimated from the domain before the build (no size bound).
+  const Quadtree_size_estimate& size_estimate() const { return estimate_; }
 
   std::size_t number_of_nodes() const { return nodes_.size(); }
   const Quad_node& node(std::int32_t i) const { return nodes_[std::size_t(i)]; }
@@ -479,7 +494,25 @@ class Quadtree_2 {
                             ": " + what + " (raise --max-depth, at most " + std::to_string(max_supported_depth) + ")");
   }
 
+  /// A split adds three leaves; refuse it, before any allocation, if that passes the limit.
+  void check_leaf_limit(std::int32_t n, Split_origin why) const {
+    if (stats_.leaves + 3 <= max_leaves_) return;
+    const char* what = why == Split_origin::balance     ? "the balance condition"
+                       : why == Split_origin::condition ? "the vertex or edge condition"
+                                                        : "a refinement";
+    throw Leaf_limit_error("leaf limit reached: the quadtree has " + std::to_string(stats_.leaves) +
+                           " leaves (max depth so far " + std::to_string(deepest_level()) + ") and splitting " +
+                           describe_cell(node(n).cell) + " for " + what + " would pass the " + limits_.describe());
+  }
+
+  int deepest_level() const {
+    for (std::size_t l = level_count_.size(); l-- > 0;)
+      if (level_count_[l] > 0) return int(l);
+    return 0;
+  }
+
   void split(std::int32_t n, Split_origin why, std::int32_t chain) {
+    check_leaf_limit(n, why);
     std::int32_t first;
     bool appended = false;
     if (!free_blocks_.empty()) {
@@ -652,6 +685,7 @@ class Quadtree_2 {
     r.border_class = Quad_class::exterior;
     set_kind(r);
     nodes_.push_back(std::move(r));
+    count_leaf(nodes_[0], +1);  // the leaf count the limit checks; compute_statistics() recounts at the end
 
     enforce_conditions({root()});
     const auto t1 = std::chrono::steady_clock::now();
@@ -689,6 +723,9 @@ class Quadtree_2 {
   const Grid_domain* domain_;
   Grid_frame frame_;
   int max_depth_;
+  Resource_limits limits_;
+  std::size_t max_leaves_;
+  Quadtree_size_estimate estimate_;
   std::vector<Quad_node> nodes_;
   Quadtree_statistics stats_;
   std::vector<std::size_t> level_count_;

@@ -50,6 +50,10 @@ struct Mesher_options {
   int threads = 0;
   /// Told of stages, progress and fallbacks (Mesher_visitor.h); not owned.
   Mesher_visitor* visitor = nullptr;
+  /// How large a quadtree the run may build (leaves, memory budget); refused
+  /// before building from the estimate, and during the build and the size
+  /// refinement by a leaf count (Leaf_limit_error). Default: half of physical memory.
+  Resource_limits limits;
   /// Convenience: when set and `visitor` is not, a Progress_printer on this
   /// stream (a line per stage of a second or more, leaves every few seconds;
   /// nothing for small domains). nonobtuse-mesh passes std::cerr.
@@ -74,8 +78,12 @@ class Quadtree_mesher_2 {
     visitor_ = opt_.visitor ? opt_.visitor : printer ? printer.get() : &silent_;
     visitor_->stage_begin(Mesher_stage::quadtree);
     const auto t0 = std::chrono::steady_clock::now();
-    qt_ = std::make_unique<Quadtree_2>(domain);
-    if (opt_.max_size > 0) internal::refine_tree_to_level(*qt_, internal::level_for_size(frame_, opt_.max_size));
+    // The size bound's level enters the estimate: refuse before building anything.
+    const int size_level = opt_.max_size > 0 ? internal::level_for_size(frame_, opt_.max_size) : 0;
+    estimate_ = internal::estimate_quadtree_size(domain.grid(), std::min(size_level, max_supported_depth));
+    internal::refuse_if_above_limit(estimate_, opt_.limits);
+    qt_ = std::make_unique<Quadtree_2>(domain, opt_.limits);
+    if (opt_.max_size > 0) internal::refine_tree_to_level(*qt_, size_level);
     stats_.quadtree_ms = ms_since(t0);
     visitor_->stage_end(Mesher_stage::quadtree, stats_.quadtree_ms, std::to_string(qt_->statistics().leaves) + " leaves");
     run();
@@ -85,6 +93,8 @@ class Quadtree_mesher_2 {
   const Quadtree_2& quadtree() const { return *qt_; }
   const Exact_mesh_2& mesh() const { return mesh_; }
   const Mesh_statistics& statistics() const { return stats_; }
+  /// The quadtree's size as estimated before building (size bound included).
+  const Quadtree_size_estimate& size_estimate() const { return estimate_; }
   /// The domain's rings in exact world coordinates (outer CCW, holes CW).
   const std::vector<std::vector<Rational_point>>& rings() const { return rings_; }
 
@@ -347,6 +357,7 @@ class Quadtree_mesher_2 {
   Exact_mesh_2 mesh_;
   internal::Vertex_doubles nearest_;  ///< between the statistics and the check only
   Mesh_statistics stats_;
+  Quadtree_size_estimate estimate_;
 };
 
 /// Class template argument deduction: Quadtree_mesher_2 m(domain).

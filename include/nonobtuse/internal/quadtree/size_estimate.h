@@ -1,0 +1,174 @@
+// A cheap estimate of the balanced quadtree's number of leaves, from the
+// input alone, made before the tree is built so that an input whose tree
+// cannot fit is refused at once (Resource_limits). Not a bound: paper
+// section 7 gives none that is useful (Lemmas 4 and 5 bound the depth, not
+// the size). It adds three parts, each what the paper says drives the size:
+//
+// * vertex depth (Lemma 4's b): every vertex of depth k needs the chain of
+//   quads above it split down to level k. The distinct cells of all chains
+//   are counted exactly (vertices close together share their upper cells);
+//   the balance ripple grows each split into about `balance_factor` more
+//   leaves (section 8: balance is 64-70% of all splits on the shared domains).
+// * acute angles (Lemma 5): the two edges of an interior angle theta below
+//   90 degrees that straddles no axis must be separated by quads of width
+//   about theta r at distance r, about 1/theta quads per halving of r, from
+//   the vertex's own quad out to the shorter edge.
+// * a size bound (--max-size, level l): area / s^2 + 3 perimeter / s leaves
+//   of side s = 2^-l, the in-domain ones plus the boundary and the exterior
+//   siblings along the edges.
+//
+// Not counted: narrow gaps between non-adjacent edges (Lemma 4's smallest
+// feature f'), which need a pairwise search; the guard during the build
+// (Quadtree_2 counts its leaves) catches what the estimate misses.
+#ifndef NONOBTUSE_INTERNAL_QUADTREE_SIZE_ESTIMATE_H
+#define NONOBTUSE_INTERNAL_QUADTREE_SIZE_ESTIMATE_H
+
+#include <nonobtuse/Errors.h>
+#include <nonobtuse/Resource_limits.h>
+#include <nonobtuse/internal/input/grid.h>
+#include <nonobtuse/internal/input/grid_domain.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <sstream>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+namespace nonobtuse {
+
+struct Quadtree_size_estimate {
+  double vertex_leaves = 0;  ///< vertex chains and their balance ripple
+  double angle_leaves = 0;   ///< quads separating the arms of acute angles
+  double size_leaves = 0;    ///< the size bound's level, if any
+  double total() const { return vertex_leaves + angle_leaves + size_leaves; }
+  /// The part that dominates, in words (the vertex with the sharpest angle, the level).
+  std::string main_cause;
+};
+
+namespace internal {
+
+/// Leaves of the ripple per vertex-condition split (fitted on the shared
+/// domains: the vertex-only tree's leaves times this is within a factor of
+/// two of the balanced tree; doc/quadtree.md).
+constexpr double balance_factor = 3.0;
+
+/// Level at which a grid coordinate is a quad corner.
+inline int coordinate_depth(std::int64_t c) {
+  if (c == 0) return 0;
+  int tz = 0;
+  while (((c >> tz) & 1) == 0) ++tz;
+  return grid_bits - std::min(tz, grid_bits);
+}
+
+/// `size_level`: the level a size bound refines every in-domain quad to (0: none).
+inline Quadtree_size_estimate estimate_quadtree_size(const Grid_domain& g, int size_level = 0) {
+  Quadtree_size_estimate est;
+  // Vertex chains: the distinct cells (level, ix, iy) above every vertex.
+  struct Key_hash {
+    std::size_t operator()(const std::pair<std::int64_t, std::int64_t>& k) const {
+      return std::size_t(std::uint64_t(k.first) * 0x9E3779B97F4A7C15ULL ^ (std::uint64_t(k.second) + (std::uint64_t(k.first) << 7)));
+    }
+  };
+  std::vector<std::unordered_set<std::pair<std::int64_t, std::int64_t>, Key_hash>> split_cells(
+      std::size_t(grid_bits) + 1);
+  double splits = 0;
+  for (const Grid_ring& r : g.rings)
+    for (const Grid_point& p : r.points) {
+      const int k = std::max(coordinate_depth(p.x), coordinate_depth(p.y));
+      for (int l = 0; l < k; ++l) {
+        const int shift = grid_bits - l;
+        const std::int64_t last = (std::int64_t(1) << l) - 1;
+        const std::pair<std::int64_t, std::int64_t> cell{std::min(p.x >> shift, last), std::min(p.y >> shift, last)};
+        if (split_cells[std::size_t(l)].insert(cell).second) splits += 1;
+      }
+    }
+  est.vertex_leaves = (1 + 3 * splits) * balance_factor;
+
+  // Acute angles that straddle no axis (Lemma 5), in doubles: an estimate.
+  double worst_angle = 10;
+  std::string worst_vertex;
+  for (const Grid_ring& r : g.rings) {
+    const std::size_t n = r.points.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Grid_point& v = r.points[i];
+      const Grid_point& next = r.points[(i + 1) % n];
+      const Grid_point& prev = r.points[(i + n - 1) % n];
+      const double ax = double(next.x - v.x), ay = double(next.y - v.y);
+      const double bx = double(prev.x - v.x), by = double(prev.y - v.y);
+      // Domain on the left of v -> next: the interior runs counter-clockwise from a to b.
+      double theta = std::atan2(ax * by - ay * bx, ax * bx + ay * by);
+      if (theta <= 0) theta += 2 * M_PI;
+      if (!(theta < M_PI / 2)) continue;
+      const double a0 = std::atan2(ay, ax);
+      bool straddles = false;
+      for (int axis = 0; axis < 4; ++axis) {
+        double d = axis * M_PI / 2 - a0;
+        while (d < 0) d += 2 * M_PI;
+        while (d >= 2 * M_PI) d -= 2 * M_PI;
+        straddles |= d > 0 && d < theta;
+      }
+      if (straddles) continue;
+      const int k = std::max(coordinate_depth(v.x), coordinate_depth(v.y));
+      const double arm = std::min(std::hypot(ax, ay), std::hypot(bx, by));
+      const double own = std::ldexp(1.0, grid_bits - std::max(k, 1));
+      const double halvings = std::max(1.0, std::log2(arm / own) + 1);
+      est.angle_leaves += 4 / std::max(theta, 1e-300) * halvings;
+      if (theta < worst_angle) {
+        worst_angle = theta;
+        worst_vertex = r.labels.empty() ? std::to_string(i) : r.labels[i];
+      }
+    }
+  }
+
+  if (size_level > 0) {
+    double area = 0, perimeter = 0;
+    for (const Grid_ring& r : g.rings) {
+      const std::size_t n = r.points.size();
+      for (std::size_t i = 0; i < n; ++i) {
+        const Grid_point &p = r.points[i], &q = r.points[(i + 1) % n];
+        area += (double(p.x) * double(q.y) - double(q.x) * double(p.y)) / 2;
+        perimeter += std::hypot(double(q.x - p.x), double(q.y - p.y));
+      }
+    }
+    const double s = std::ldexp(1.0, grid_bits - size_level);
+    est.size_leaves = std::abs(area) / (s * s) + 3 * perimeter / s;
+  }
+
+  std::ostringstream why;
+  why.precision(3);
+  if (est.size_leaves >= est.vertex_leaves && est.size_leaves >= est.angle_leaves)
+    why << "mostly the size bound (every in-domain quad down to level " << size_level << ")";
+  else if (est.angle_leaves >= est.vertex_leaves)
+    why << "mostly the acute angle of " << worst_angle << " radians at vertex " << worst_vertex
+        << " (Lemma 5: about 1/angle quads per halving of the distance to it)";
+  else
+    why << "mostly the vertex depths (deepest " << g.vertex_depth << ", Lemma 4)";
+  est.main_cause = why.str();
+  return est;
+}
+
+/// "3.2e+08": leaf counts in messages.
+inline std::string leaves_in_words(double x) {
+  std::ostringstream os;
+  os.precision(x < 1e6 ? 7 : 3);
+  os << x;
+  return os.str();
+}
+
+/// Throws Leaf_limit_error, naming the estimate and the limit, if the
+/// estimated tree is above the limit. Nothing has been built yet.
+inline void refuse_if_above_limit(const Quadtree_size_estimate& est, const Resource_limits& lim) {
+  if (!(est.total() > double(lim.leaf_limit()))) return;
+  throw Leaf_limit_error("the quadtree would have about " + leaves_in_words(est.total()) +
+                         " leaves (estimated from the input before building: " + leaves_in_words(est.vertex_leaves) +
+                         " from vertex depth, " + leaves_in_words(est.angle_leaves) + " from acute angles, " +
+                         leaves_in_words(est.size_leaves) + " from the size bound; " + est.main_cause +
+                         "), above the " + lim.describe());
+}
+
+}  // namespace internal
+}  // namespace nonobtuse
+
+#endif
