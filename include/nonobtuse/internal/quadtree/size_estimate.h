@@ -12,7 +12,8 @@
 // * acute angles (Lemma 5): the two edges of an interior angle theta below
 //   90 degrees that straddles no axis must be separated by quads of width
 //   about theta r at distance r, about 1/theta quads per halving of r, from
-//   the vertex's own quad out to the shorter edge.
+//   the vertex's own quad (of level k, its depth; inside it the two arms are
+//   a two-edge case) out to the shorter edge.
 // * a size bound (--max-size, level l): area / s^2 + 3 perimeter / s leaves
 //   of side s = 2^-l, the in-domain ones plus the boundary and the exterior
 //   siblings along the edges.
@@ -101,6 +102,9 @@ inline Quadtree_size_estimate estimate_quadtree_size(const Grid_domain& g, int s
       double theta = std::atan2(ax * by - ay * bx, ax * bx + ay * by);
       if (theta <= 0) theta += 2 * M_PI;
       if (!(theta < M_PI / 2)) continue;
+      // An arm along a grid line lies on quad sides, never properly inside
+      // a quad: the other arm alone meets the quads of the cone (no edge condition).
+      if (ax == 0 || ay == 0 || bx == 0 || by == 0) continue;
       const double a0 = std::atan2(ay, ax);
       bool straddles = false;
       for (int axis = 0; axis < 4; ++axis) {
@@ -112,9 +116,13 @@ inline Quadtree_size_estimate estimate_quadtree_size(const Grid_domain& g, int s
       if (straddles) continue;
       const int k = std::max(coordinate_depth(v.x), coordinate_depth(v.y));
       const double arm = std::min(std::hypot(ax, ay), std::hypot(bx, by));
+      // Within the quad that has v at its corner (level k at most) the two
+      // arms are a two-edge case (Definition 1) and cost nothing; beyond it
+      // the arms share quads until those are about as narrow as the cone.
       const double own = std::ldexp(1.0, grid_bits - std::max(k, 1));
-      const double halvings = std::max(1.0, std::log2(arm / own) + 1);
-      est.angle_leaves += 4 / std::max(theta, 1e-300) * halvings;
+      if (!(arm > own)) continue;
+      const double halvings = std::log2(arm / own);
+      est.angle_leaves += 2 / std::max(theta, 1e-300) * halvings;
       if (theta < worst_angle) {
         worst_angle = theta;
         worst_vertex = r.labels.empty() ? std::to_string(i) : r.labels[i];
@@ -141,7 +149,7 @@ inline Quadtree_size_estimate estimate_quadtree_size(const Grid_domain& g, int s
   if (est.size_leaves >= est.vertex_leaves && est.size_leaves >= est.angle_leaves)
     why << "mostly the size bound (every in-domain quad down to level " << size_level << ")";
   else if (est.angle_leaves >= est.vertex_leaves)
-    why << "mostly the acute angle of " << worst_angle << " radians at vertex " << worst_vertex
+    why << "mostly the acute angle of " << worst_angle << " radians at " << worst_vertex
         << " (Lemma 5: about 1/angle quads per halving of the distance to it)";
   else
     why << "mostly the vertex depths (deepest " << g.vertex_depth << ", Lemma 4)";
@@ -151,8 +159,9 @@ inline Quadtree_size_estimate estimate_quadtree_size(const Grid_domain& g, int s
 
 /// "3.2e+08": leaf counts in messages.
 inline std::string leaves_in_words(double x) {
+  if (x < 1e6) return std::to_string(std::int64_t(std::llround(x)));
   std::ostringstream os;
-  os.precision(x < 1e6 ? 7 : 3);
+  os.precision(3);
   os << x;
   return os.str();
 }
