@@ -35,6 +35,9 @@ int main(int argc, char** argv) {
   using namespace nonobtuse;
   std::string mesh_file, domain_file;
   Domain_options opt;
+  // No quadtree is built here: accept every domain a run could have meshed
+  // (--max-depth up to 61), not only those within the mesher's default 48.
+  opt.max_depth = max_supported_depth;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];

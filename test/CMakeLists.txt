@@ -68,7 +68,7 @@ nonobtuse_test(test_mesh test_mesh_domains.cpp test_mesh_checker.cpp test_format
 nonobtuse_test(test_cgal SLOW test_cgal_triangulation.cpp test_make_mesh.cpp)
 nonobtuse_test(test_fem_formats test_fem_formats.cpp)
 nonobtuse_test(test_compare test_compare_smoke.cpp)
-nonobtuse_test(test_adaptivity SLOW test_adaptivity.cpp test_adaptivity_cgal.cpp)
+nonobtuse_test(test_adaptivity SLOW test_adaptivity.cpp test_adaptivity_cgal.cpp test_limits.cpp)
 nonobtuse_test(test_parallel test_parallel.cpp)
 
 # A kernel with inexact constructions is rejected at compile time, readably.
@@ -99,11 +99,16 @@ add_test(NAME fuzz_bounded COMMAND ${CMAKE_SOURCE_DIR}/scripts/fuzz --time 20)
 set_tests_properties(fuzz_bounded PROPERTIES LABELS "fuzz" TIMEOUT 2400)
 
 # The adaptivity command lines as a user runs them (section 6).
-foreach(script adapt_front max_size)
+foreach(script adapt_front max_size limits extreme_coordinates)
   add_test(NAME cli_${script}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(cli_${script} PROPERTIES LABELS "fast" TIMEOUT 300)
 endforeach()
+# The same limits on the optional large domain p2t_debug2 (--precision 30, refused in under a second).
+add_test(NAME cli_limits_shared
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/limits.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/shared ${NONOBTUSE_SHARED_DIR})
+set_tests_properties(cli_limits_shared PROPERTIES LABELS "slow" TIMEOUT 300)
 nonobtuse_test(test_experiments test_experiments.cpp)
 
 # The case prover (doc/proofs.md): unit tests, and the committed certificates
@@ -118,3 +123,19 @@ if(TARGET prove-cases AND EXISTS ${CMAKE_SOURCE_DIR}/doc/proofs/certificates)
     COMMAND $<TARGET_FILE:prove-cases> --check ${CMAKE_SOURCE_DIR}/doc/proofs/certificates --allow-open)
   set_tests_properties(cases_certificates_recheck PROPERTIES LABELS "fast;cases;proof" TIMEOUT 300)
 endif()
+
+# The randomised differential run (test/differential_run.cpp): 10,000 random
+# domains in five families, each meshed, checked exactly and compared across
+# kernels, threads and the exact OFF round trip; failures saved with their seed
+# and .poly in the test's folder. Label "long", not in the default run; the
+# first 25 seeds run in the default one (a few seconds).
+add_executable(test_differential differential_run.cpp)
+target_link_libraries(test_differential PRIVATE nonobtuse nonobtuse_warnings)
+target_include_directories(test_differential PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_precompile_headers(test_differential REUSE_FROM nonobtuse_pch)
+add_test(NAME differential_10000
+  COMMAND test_differential --seeds 10000 --out ${CMAKE_CURRENT_BINARY_DIR}/differential_10000)
+set_tests_properties(differential_10000 PROPERTIES LABELS "long" TIMEOUT 36000)
+add_test(NAME differential_smoke
+  COMMAND test_differential --seeds 25 --out ${CMAKE_CURRENT_BINARY_DIR}/differential_smoke)
+set_tests_properties(differential_smoke PROPERTIES LABELS "fast" TIMEOUT 300)

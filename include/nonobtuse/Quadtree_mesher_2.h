@@ -298,7 +298,12 @@ class Quadtree_mesher_2 {
         const auto& o = d.xy[f[i]];
         const auto& a = d.xy[f[(i + 1) % 3]];
         const auto& b = d.xy[f[(i + 2) % 3]];
-        const double ux = a[0] - o[0], uy = a[1] - o[1], vx = b[0] - o[0], vy = b[1] - o[1];
+        double ux = a[0] - o[0], uy = a[1] - o[1], vx = b[0] - o[0], vy = b[1] - o[1];
+        // Scaled by a power of two to unit size: coordinates of 1e300 or
+        // 1e-300 would overflow or underflow the products below.
+        int e = 0;
+        std::frexp(std::max({std::abs(ux), std::abs(uy), std::abs(vx), std::abs(vy)}), &e);
+        ux = std::ldexp(ux, -e), uy = std::ldexp(uy, -e), vx = std::ldexp(vx, -e), vy = std::ldexp(vy, -e);
         double ang = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / M_PI;
         if (c.angle[i] == 0) ang = 90;
         else if (c.angle[i] < 0 && ang >= 90) ang = std::nextafter(90.0, 0.0);  // acute, decided exactly

@@ -80,7 +80,8 @@ inline Prepared_domain prepare_domain(const Raw_domain& raw, const Domain_option
                        std::to_string(max_supported_depth));
   if (opt.precision && (*opt.precision < 1 || *opt.precision > opt.max_depth))
     throw Domain_error("precision " + std::to_string(*opt.precision) + " is outside 1..max depth (" +
-                       std::to_string(opt.max_depth) + ")");
+                       std::to_string(opt.max_depth) + "): --precision B needs --max-depth B or more (at most " +
+                       std::to_string(max_supported_depth) + ")");
   for (std::size_t r = 0; r < raw.rings.size(); ++r)
     if (raw.rings[r].points.size() < 3)
       throw Domain_error(where + "ring " + std::to_string(r) + " has " + std::to_string(raw.rings[r].points.size()) +
