@@ -121,6 +121,24 @@ struct Has_in_domain_flag<F, std::void_t<decltype(std::declval<F&>().set_in_doma
                                          decltype(bool(std::declval<const F&>().is_in_domain()))>>
     : std::true_type {};
 
+/// Does the element type carry a time stamp (CGAL::Delaunay_mesh_face_base_2, Has_timestamp)?
+template <class T, class = void>
+struct Has_time_stamp : std::false_type {};
+template <class T>
+struct Has_time_stamp<T, std::void_t<decltype(std::declval<T&>().set_time_stamp(std::size_t()))>> : std::true_type {};
+
+/// Marks a freshly made element "no time stamp yet", so the container gives it
+/// a new one. Delaunay_mesh_face_base_2 leaves its stamp uninitialised, and
+/// the container keeps a stamp that is not size_t(-1) as if it had been copied
+/// (Time_stamper::set_time_stamp): an element copied from a temporary would
+/// carry stack garbage, two faces could share a stamp, and whatever orders
+/// handles by stamp (lloyd_optimize_mesh_2's sets of faces) would confuse
+/// them; with CGAL assertions on, Time_stamper::less fails.
+template <class T>
+void clear_time_stamp(T& t) {
+  if constexpr (Has_time_stamp<T>::value) t.set_time_stamp(std::size_t(-1));
+}
+
 /// Is CT a constrained Delaunay triangulation (has is_flipable(f, i, perturb))?
 template <class CT, class = void>
 struct Has_is_flipable : std::false_type {};
@@ -430,6 +448,7 @@ void convert_to_epick(const CT_exact& src, CT_epick& dst) {
     const Vertex_src* infinite;
     Vertex_tgt operator()(const Vertex_src& v) const {
       Vertex_tgt t;
+      clear_time_stamp(t);
       if (&v != infinite)
         t.set_point(Point_tgt(nearest_double(to_rational(v.point().x())), nearest_double(to_rational(v.point().y()))));
       return t;
@@ -439,6 +458,7 @@ void convert_to_epick(const CT_exact& src, CT_epick& dst) {
   struct Convert_face {
     Face_tgt operator()(const Face_src& f) const {
       Face_tgt t;
+      clear_time_stamp(t);
       for (int i = 0; i < 3; ++i) t.set_constraint(i, f.is_constrained(i));
       if constexpr (Has_in_domain_flag<Face_src>::value && Has_in_domain_flag<Face_tgt>::value)
         t.set_in_domain(f.is_in_domain());
