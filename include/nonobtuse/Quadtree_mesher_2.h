@@ -304,6 +304,10 @@ class Quadtree_mesher_2 {
         int e = 0;
         std::frexp(std::max({std::abs(ux), std::abs(uy), std::abs(vx), std::abs(vy)}), &e);
         ux = std::ldexp(ux, -e), uy = std::ldexp(uy, -e), vx = std::ldexp(vx, -e), vy = std::ldexp(vy, -e);
+        // Every triangle has positive area (checked exactly); flat in doubles
+        // means vertices closer than the doubles near them resolve (precision
+        // 61 at 1e300): the differences from the exact coordinates instead.
+        if (ux * vy - uy * vx == 0) exact_unit_differences(f[i], f[(i + 1) % 3], f[(i + 2) % 3], ux, uy, vx, vy);
         double ang = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / M_PI;
         if (c.angle[i] == 0) ang = 90;
         else if (c.angle[i] < 0 && ang >= 90) ang = std::nextafter(90.0, 0.0);  // acute, decided exactly
@@ -313,6 +317,19 @@ class Quadtree_mesher_2 {
       }
     }
     if (s.triangles == 0) s.min_angle = 0;
+  }
+
+  /// The differences a - o and b - o of mesh vertices, exactly, divided by
+  /// the largest of their absolute values, as doubles (for reporting an angle).
+  void exact_unit_differences(std::uint32_t o, std::uint32_t a, std::uint32_t b, double& ux, double& uy, double& vx,
+                              double& vy) const {
+    const Rational_point &p = mesh_.vertices[o], &q = mesh_.vertices[a], &r = mesh_.vertices[b];
+    Rational d[4] = {q.x - p.x, q.y - p.y, r.x - p.x, r.y - p.y};
+    Rational m = 0;
+    for (const Rational& x : d) m = std::max(m, Rational(abs(x)));
+    if (m == 0) return;
+    ux = Rational(d[0] / m).get_d(), uy = Rational(d[1] / m).get_d(), vx = Rational(d[2] / m).get_d(),
+    vy = Rational(d[3] / m).get_d();
   }
 
   /// Origin of an integer grid vertex emitted by leaf q, before priorities.
