@@ -82,7 +82,8 @@ Rational_point point_inside(const std::vector<std::vector<Rational_point>>& ring
   for (std::size_t k = 1; k < n; ++k)
     if (ring[k].y < ring[i].y || (ring[k].y == ring[i].y && ring[k].x < ring[i].x)) i = k;
   const Rational_point &a = ring[(i + n - 1) % n], &v = ring[i], &b = ring[(i + 1) % n];
-  auto cross = [](const Rational_point& p, const Rational_point& q, const Rational_point& s) {
+  // -> Rational: gmpxx expression templates would dangle once the lambda returns.
+  auto cross = [](const Rational_point& p, const Rational_point& q, const Rational_point& s) -> Rational {
     return (q.x - p.x) * (s.y - p.y) - (q.y - p.y) * (s.x - p.x);
   };
   const int turn = cross(a, v, b) > 0 ? 1 : -1;  // the triangle's orientation
