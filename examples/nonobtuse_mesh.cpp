@@ -94,8 +94,7 @@ int main(int argc, char** argv) {
         const char* v = value();
         if (!try_parse_exact_number(v, mopt.max_size) || mopt.max_size <= 0)
           throw Error(std::string("--max-size expects a positive number, got '") + v + "'");
-      }
-      else if (a == "--max-leaves") mopt.limits.max_leaves = parse_count(a, value());
+      } else if (a == "--max-leaves") mopt.limits.max_leaves = parse_count(a, value());
       else if (a == "--memory-budget") mopt.limits.memory_budget_mb = parse_count(a, value());
       else if (a == "--svg") svg = value();
       else if (a == "-o") outputs.push_back(value());
@@ -148,8 +147,9 @@ int main(int argc, char** argv) {
                   << snap.worst_vertex << ")\n";
       std::cout << "vertex depth  " << domain.grid().vertex_depth << "\n";
       const Quadtree_size_estimate& est = mesher ? mesher->size_estimate() : qt.size_estimate();
-      std::cout << "quadtree      " << s.leaves << " leaves, max depth " << s.max_depth << " (estimated before building: "
-                << internal::leaves_in_words(est.total()) << "; limit " << mopt.limits.leaf_limit() << ")\n";
+      std::cout << "quadtree      " << s.leaves << " leaves, max depth " << s.max_depth
+                << " (estimated before building: " << internal::leaves_in_words(est.total()) << "; limit "
+                << mopt.limits.leaf_limit() << ")\n";
       std::cout << "  interior " << s.interior << ", exterior " << s.exterior << ", boundary " << s.boundary
                 << " (one-edge " << s.one_edge << ", separate-edges " << s.separate_edges << ", two-edge "
                 << s.two_edge << ")\n";

@@ -65,7 +65,8 @@ test::Random_domain_options family_options(std::uint64_t seed) {
       o.max_grid_bits = 5;
       o.max_denominator_bits = 10;
       break;
-    default: break;
+    default:
+      break;
   }
   return o;
 }
@@ -136,7 +137,8 @@ std::string run_one(std::uint64_t seed, const std::string& dir, std::size_t& tri
   if (reread.rational_rings() != domain.rational_rings()) return "the saved .poly reads back as another domain";
   const Mesh_check_result c = check_mesh(back, reread.rational_rings());
   if (!c.ok) return "exact check of the mesh read back: " + c.why;
-  if (back.vertices != mesh.vertices || back.triangles != mesh.triangles) return "exact OFF round trip changed the mesh";
+  if (back.vertices != mesh.vertices || back.triangles != mesh.triangles)
+    return "exact OFF round trip changed the mesh";
 
   Mesher_options two;
   two.threads = 2;
@@ -174,9 +176,7 @@ int main(int argc, char** argv) {
     std::string why;
     try {
       why = run_one(seed, dir, triangles);
-    } catch (const std::exception& e) {
-      why = std::string("threw: ") + e.what();
-    }
+    } catch (const std::exception& e) { why = std::string("threw: ") + e.what(); }
     ++per_family[seed % 5];
     if (!why.empty()) {
       ++failed;
@@ -188,7 +188,8 @@ int main(int argc, char** argv) {
                     dir + "/seed_" + std::to_string(seed) + ".poly", line);
       } catch (const std::exception& e) {  // not even a valid domain: keep the generator's description
         std::ofstream(dir + "/seed_" + std::to_string(seed) + ".txt")
-            << test::describe(test::random_domain(seed, family_options(seed))) << "\n" << e.what() << "\n";
+            << test::describe(test::random_domain(seed, family_options(seed))) << "\n"
+            << e.what() << "\n";
       }
     }
     if ((seed - first + 1) % 500 == 0)

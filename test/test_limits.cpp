@@ -39,9 +39,9 @@ Resource_limits leaves_at_most(std::size_t n) {
 TEST_CASE("limits: the estimate before building is within a factor of two of the tree built", "[limits]") {
   // Shared domains of 300 to 64k leaves. Not earcut_hilbert: its 3.3x over
   // (a curve on grid lines whose vertex chains are dense but need little balancing).
-  for (const char* name : {"gmsh_t1_rectangle.poly", "cgal_lettre_A_2.poly", "triangle_A.poly",
-                           "burkardt_double_hex.poly", "naca0012.poly", "p2t_bird.poly", "burkardt_p08_pie_notch.poly",
-                           "p2t_nazca_heron.poly"}) {
+  for (const char* name :
+       {"gmsh_t1_rectangle.poly", "cgal_lettre_A_2.poly", "triangle_A.poly", "burkardt_double_hex.poly",
+        "naca0012.poly", "p2t_bird.poly", "burkardt_p08_pie_notch.poly", "p2t_nazca_heron.poly"}) {
     const Polygonal_domain_2<> d(data_domain(name), at_precision(16));
     const Quadtree_2 qt(d);
     const double estimate = qt.size_estimate().total(), actual = double(qt.statistics().leaves);
@@ -95,7 +95,8 @@ TEST_CASE("limits: a size bound's leaves enter the estimate", "[limits]") {
   } catch (const Leaf_limit_error& e) {
     const std::string w = e.what();
     INFO(w);
-    CHECK(contains(w, "from the size bound; mostly the size bound (every in-domain quad down to level 16)"));  // root side 2^11
+    CHECK(contains(
+        w, "from the size bound; mostly the size bound (every in-domain quad down to level 16)"));  // root side 2^11
   }
 }
 

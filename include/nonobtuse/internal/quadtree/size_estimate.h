@@ -69,11 +69,12 @@ inline Quadtree_size_estimate estimate_quadtree_size(const Grid_domain& g, int s
   // Vertex chains: the distinct cells (level, ix, iy) above every vertex.
   struct Key_hash {
     std::size_t operator()(const std::pair<std::int64_t, std::int64_t>& k) const {
-      return std::size_t(std::uint64_t(k.first) * 0x9E3779B97F4A7C15ULL ^ (std::uint64_t(k.second) + (std::uint64_t(k.first) << 7)));
+      return std::size_t(std::uint64_t(k.first) * 0x9E3779B97F4A7C15ULL ^
+                         (std::uint64_t(k.second) + (std::uint64_t(k.first) << 7)));
     }
   };
-  std::vector<std::unordered_set<std::pair<std::int64_t, std::int64_t>, Key_hash>> split_cells(
-      std::size_t(grid_bits) + 1);
+  std::vector<std::unordered_set<std::pair<std::int64_t, std::int64_t>, Key_hash>> split_cells(std::size_t(grid_bits) +
+                                                                                               1);
   double splits = 0;
   for (const Grid_ring& r : g.rings)
     for (const Grid_point& p : r.points) {
@@ -151,8 +152,7 @@ inline Quadtree_size_estimate estimate_quadtree_size(const Grid_domain& g, int s
   else if (est.angle_leaves >= est.vertex_leaves)
     why << "mostly the acute angle of " << worst_angle << " radians at " << worst_vertex
         << " (Lemma 5: about 1/angle quads per halving of the distance to it)";
-  else
-    why << "mostly the vertex depths (deepest " << g.vertex_depth << ", Lemma 4)";
+  else why << "mostly the vertex depths (deepest " << g.vertex_depth << ", Lemma 4)";
   est.main_cause = why.str();
   return est;
 }
