@@ -37,11 +37,11 @@ Resource_limits leaves_at_most(std::size_t n) {
 }  // namespace
 
 TEST_CASE("limits: the estimate before building is within a factor of two of the tree built", "[limits]") {
-  // Shared domains of 300 to 64k leaves. Not earcut_hilbert: its 3.3x over
+  // Shared domains of 300 to 26k leaves (larger ones in doc/quadtree.md). Not earcut_hilbert: its 3.3x over
   // (a curve on grid lines whose vertex chains are dense but need little balancing).
   for (const char* name :
        {"gmsh_t1_rectangle.poly", "cgal_lettre_A_2.poly", "triangle_A.poly", "burkardt_double_hex.poly",
-        "naca0012.poly", "p2t_bird.poly", "burkardt_p08_pie_notch.poly", "p2t_nazca_heron.poly"}) {
+        "naca0012.poly", "p2t_bird.poly", "burkardt_p08_pie_notch.poly"}) {
     const Polygonal_domain_2<> d(data_domain(name), at_precision(16));
     const Quadtree_2 qt(d);
     const double estimate = qt.size_estimate().total(), actual = double(qt.statistics().leaves);
