@@ -18,6 +18,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -225,10 +226,12 @@ int main(int argc, char** argv) {
          << f.y0() << "\"],\n  \"root_side_exponent\": " << f.side_exponent()
          << ",\n  \"precision\": " << (snap.snapped ? std::to_string(snap.precision) : std::string("null"))
          << ",\n  \"max_displacement\": \"" << snap.max_displacement << "\",\n  \"leaves\": " << s.leaves
-         << ",\n  \"max_depth\": " << s.max_depth << ",\n  \"interior\": " << s.interior
-         << ",\n  \"exterior\": " << s.exterior << ",\n  \"boundary\": " << s.boundary
-         << ",\n  \"one_edge\": " << s.one_edge << ",\n  \"separate_edges\": " << s.separate_edges
-         << ",\n  \"two_edge\": " << s.two_edge << ",\n";
+         << ",\n  \"estimated_leaves\": "
+         << std::llround((mesher ? mesher->size_estimate() : qt.size_estimate()).total())
+         << ",\n  \"leaf_limit\": " << mopt.limits.leaf_limit() << ",\n  \"max_depth\": " << s.max_depth
+         << ",\n  \"interior\": " << s.interior << ",\n  \"exterior\": " << s.exterior
+         << ",\n  \"boundary\": " << s.boundary << ",\n  \"one_edge\": " << s.one_edge
+         << ",\n  \"separate_edges\": " << s.separate_edges << ",\n  \"two_edge\": " << s.two_edge << ",\n";
       if (mesher) {
         const Mesh_statistics& m = mesher->statistics();
         os << "  \"vertices\": " << m.vertices << ",\n  \"triangles\": " << m.triangles

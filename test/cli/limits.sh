@@ -71,6 +71,10 @@ refused bad_budget "--memory-budget expects a positive integer, got '-5'" -- "$d
 grep -qF "quadtree      4018 leaves, max depth 16 (estimated before building: 3189; limit " "$out/estimate.out" ||
   { cat "$out/estimate.out"; fail "no estimate in the statistics"; }
 
+# And writes it, with the limit, into --stats.
+"$bin/nonobtuse-mesh" "$data/triangle_A.poly" --precision 16 --quadtree-only --max-leaves 5000 --stats "$out/e.json" --quiet
+python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert (s['leaves'], s['estimated_leaves'], s['leaf_limit']) == (4018, 3189, 5000), s" "$out/e.json"
+
 # p2t_debug2 at --precision 30 (the optional large domain): refused before building, in well under a second.
 if [ -n "$shared" ]; then
   test -e "$shared/domains/p2t_debug2.poly" ||
