@@ -596,6 +596,17 @@ TEST_CASE("CGAL output: the builder refuses a mesh that is not the domain, or no
   CHECK(cdt.is_valid());
 }
 
+/// is_valid() of a triangulation that may be invalid: with CGAL's assertions on
+/// (no NDEBUG) is_valid() throws at the first violation instead of returning false.
+template <class T>
+bool valid_or_false(const T& t) {
+  try {
+    return t.is_valid();
+  } catch (const CGAL::Failure_exception&) {
+    return false;
+  }
+}
+
 TEST_CASE("CGAL output: rounded Epick copy, lloyd_optimize_mesh_2 runs on it", "[cgal]") {
   std::size_t exact_copies = 0, optimized = 0;
   for (std::uint64_t seed = 0; seed < 40; ++seed) {
@@ -626,7 +637,7 @@ TEST_CASE("CGAL output: rounded Epick copy, lloyd_optimize_mesh_2 runs on it", "
       ++exact_copies;
       REQUIRE(e.is_valid());
     }
-    if (!e.is_valid() || mesh.triangles.size() > 800 || optimized >= 3) continue;
+    if (!valid_or_false(e) || mesh.triangles.size() > 800 || optimized >= 3) continue;
     const auto seeds = hole_seeds(e);
     const CGAL::Mesh_optimization_return_code rc = CGAL::lloyd_optimize_mesh_2(
         e, CGAL::parameters::max_iteration_number = 10, CGAL::parameters::seeds_begin = seeds.begin(),

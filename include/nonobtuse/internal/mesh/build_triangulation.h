@@ -83,8 +83,10 @@
 //   at a non-dyadic vertex usually becomes slightly obtuse or acute); and
 //   possibly even the validity of the triangulation (a rounded face can
 //   become flat or flipped, a hull vertex can move inside, an edge can stop
-//   being Delaunay). Call epick_ct.is_valid() before trusting the copy; when
-//   every coordinate is a double (internal::is_double) nothing is lost.
+//   being Delaunay). Call epick_ct.is_valid() before trusting the copy (with
+//   CGAL's assertions on, no NDEBUG, it throws CGAL::Failure_exception
+//   instead of returning false); when every coordinate is a double
+//   (internal::is_double) nothing is lost.
 #ifndef NONOBTUSE_INTERNAL_MESH_BUILD_TRIANGULATION_H
 #define NONOBTUSE_INTERNAL_MESH_BUILD_TRIANGULATION_H
 
