@@ -80,6 +80,7 @@ class Quadtree_mesher_2 {
     const auto t0 = std::chrono::steady_clock::now();
     // The size bound's level enters the estimate: refuse before building anything.
     const int size_level = opt_.max_size > 0 ? internal::level_for_size(frame_, opt_.max_size) : 0;
+    internal::check_size_level(size_level, domain.options().max_depth);  // a size no depth reaches: say so first
     estimate_ = internal::estimate_quadtree_size(domain.grid(), std::min(size_level, max_supported_depth));
     internal::refuse_if_above_limit(estimate_, opt_.limits);
     qt_ = std::make_unique<Quadtree_2>(domain, opt_.limits);

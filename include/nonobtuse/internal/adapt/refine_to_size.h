@@ -27,13 +27,18 @@ inline int level_for_size(const Grid_frame& f, const Rational& h) {
   return level;
 }
 
+/// Throws Depth_limit_error if a size bound needs quads of `level`, below the depth limit.
+inline void check_size_level(int level, int max_depth) {
+  if (level > max_depth)
+    throw Depth_limit_error("--max-size needs quads of level " + std::to_string(level) + ", below the depth limit " +
+                            std::to_string(max_depth) + " (raise --max-depth, at most " +
+                            std::to_string(max_supported_depth) + ", or use a larger size)");
+}
+
 /// Splits in-domain leaves shallower than `level` in batches (Quadtree_2::refine_leaves);
 /// throws Depth_limit_error, with the tree unchanged, if `level` is below the depth limit.
 inline std::size_t refine_tree_to_level(Quadtree_2& qt, int level) {
-  if (level > qt.max_depth_limit())
-    throw Depth_limit_error("--max-size needs quads of level " + std::to_string(level) + ", below the depth limit " +
-                            std::to_string(qt.max_depth_limit()) + " (raise --max-depth, at most " +
-                            std::to_string(max_supported_depth) + ", or use a larger size)");
+  check_size_level(level, qt.max_depth_limit());
   std::size_t splits = 0;
   for (;;) {
     std::vector<std::int32_t> marks;
