@@ -51,6 +51,10 @@ struct Mesher_options {
   int threads = 0;
   /// Told of stages, progress and fallbacks (Mesher_visitor.h); not owned.
   Mesher_visitor* visitor = nullptr;
+  /// How large a quadtree the run may build (leaves, memory budget); refused
+  /// before building from the estimate, and during the build and the size
+  /// refinement by a leaf count (Leaf_limit_error). Default: half of physical memory.
+  Resource_limits limits;
   /// Convenience: when set and `visitor` is not, a Progress_printer on this
   /// stream (a line per stage of a second or more, leaves every few seconds;
   /// nothing for small domains). nonobtuse-mesh passes std::cerr.
@@ -75,8 +79,13 @@ class Quadtree_mesher_2 {
     visitor_ = opt_.visitor ? opt_.visitor : printer ? printer.get() : &silent_;
     visitor_->stage_begin(Mesher_stage::quadtree);
     const auto t0 = std::chrono::steady_clock::now();
-    qt_ = std::make_unique<Quadtree_2>(domain);
-    if (opt_.max_size > 0) internal::refine_tree_to_level(*qt_, internal::level_for_size(frame_, opt_.max_size));
+    // The size bound's level enters the estimate: refuse before building anything.
+    const int size_level = opt_.max_size > 0 ? internal::level_for_size(frame_, opt_.max_size) : 0;
+    internal::check_size_level(size_level, domain.options().max_depth);  // a size no depth reaches: say so first
+    estimate_ = internal::estimate_quadtree_size(domain.grid(), std::min(size_level, max_supported_depth));
+    internal::refuse_if_above_limit(estimate_, opt_.limits);
+    qt_ = std::make_unique<Quadtree_2>(domain, opt_.limits);
+    if (opt_.max_size > 0) internal::refine_tree_to_level(*qt_, size_level);
     stats_.quadtree_ms = ms_since(t0);
     visitor_->stage_end(Mesher_stage::quadtree, stats_.quadtree_ms, std::to_string(qt_->statistics().leaves) + " leaves");
     run();
@@ -86,6 +95,8 @@ class Quadtree_mesher_2 {
   const Quadtree_2& quadtree() const { return *qt_; }
   const Exact_mesh_2& mesh() const { return mesh_; }
   const Mesh_statistics& statistics() const { return stats_; }
+  /// The quadtree's size as estimated before building (size bound included).
+  const Quadtree_size_estimate& size_estimate() const { return estimate_; }
   /// The domain's rings in exact world coordinates (outer CCW, holes CW).
   const std::vector<std::vector<Rational_point>>& rings() const { return rings_; }
 
@@ -289,7 +300,16 @@ class Quadtree_mesher_2 {
         const auto& o = d.xy[f[i]];
         const auto& a = d.xy[f[(i + 1) % 3]];
         const auto& b = d.xy[f[(i + 2) % 3]];
-        const double ux = a[0] - o[0], uy = a[1] - o[1], vx = b[0] - o[0], vy = b[1] - o[1];
+        double ux = a[0] - o[0], uy = a[1] - o[1], vx = b[0] - o[0], vy = b[1] - o[1];
+        // Scaled by a power of two to unit size: coordinates of 1e300 or
+        // 1e-300 would overflow or underflow the products below.
+        int e = 0;
+        std::frexp(std::max({std::abs(ux), std::abs(uy), std::abs(vx), std::abs(vy)}), &e);
+        ux = std::ldexp(ux, -e), uy = std::ldexp(uy, -e), vx = std::ldexp(vx, -e), vy = std::ldexp(vy, -e);
+        // Every triangle has positive area (checked exactly); flat in doubles
+        // means vertices closer than the doubles near them resolve (precision
+        // 61 at 1e300): the differences from the exact coordinates instead.
+        if (ux * vy - uy * vx == 0) exact_unit_differences(f[i], f[(i + 1) % 3], f[(i + 2) % 3], ux, uy, vx, vy);
         double ang = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / M_PI;
         if (c.angle[i] == 0) ang = 90;
         else if (c.angle[i] < 0 && ang >= 90) ang = std::nextafter(90.0, 0.0);  // acute, decided exactly
@@ -299,6 +319,19 @@ class Quadtree_mesher_2 {
       }
     }
     if (s.triangles == 0) s.min_angle = 0;
+  }
+
+  /// The differences a - o and b - o of mesh vertices, exactly, divided by
+  /// the largest of their absolute values, as doubles (for reporting an angle).
+  void exact_unit_differences(std::uint32_t o, std::uint32_t a, std::uint32_t b, double& ux, double& uy, double& vx,
+                              double& vy) const {
+    const Rational_point &p = mesh_.vertices[o], &q = mesh_.vertices[a], &r = mesh_.vertices[b];
+    Rational d[4] = {q.x - p.x, q.y - p.y, r.x - p.x, r.y - p.y};
+    Rational m = 0;
+    for (const Rational& x : d) m = std::max(m, Rational(abs(x)));
+    if (m == 0) return;
+    ux = Rational(d[0] / m).get_d(), uy = Rational(d[1] / m).get_d(), vx = Rational(d[2] / m).get_d(),
+    vy = Rational(d[3] / m).get_d();
   }
 
   /// Origin of a vertex emitted by leaf q, before priorities (internal/mesh/vertex_origin_in_leaf.h).
@@ -317,6 +350,7 @@ class Quadtree_mesher_2 {
   Exact_mesh_2 mesh_;
   internal::Vertex_doubles nearest_;  ///< between the statistics and the check only
   Mesh_statistics stats_;
+  Quadtree_size_estimate estimate_;
 };
 
 /// Class template argument deduction: Quadtree_mesher_2 m(domain).
