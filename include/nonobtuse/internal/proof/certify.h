@@ -11,7 +11,10 @@
 //      f = g q, the signs of f are products of g's recorded signs and q's
 //      possible signs (this decides conditions that are zero exactly on a
 //      selector's boundary, e.g. a right angle on the threshold curve);
-//  'Z' f identically zero (a right angle by construction).
+//  'Z' f identically zero (a right angle by construction);
+//  'C' a zero at an excluded box corner, decided in its blow-up charts;
+//  'S' f with a denominator of certified sign dropped, or after a shear
+//      along a path constraint (settled_after_shear below).
 // 'V' means the possible signs are all unwanted: violated wherever the path
 // is feasible; '?' undecided (the driver subdivides).
 #ifndef NONOBTUSE_INTERNAL_PROOF_CERTIFY_H
@@ -272,6 +275,125 @@ inline bool certify_at_vertex(const Poly& p, int want, const Reduced_path& rp, c
   return true;
 }
 
+/// Bernstein enclosure [lo, hi] of p on box (smallest and largest coefficient).
+inline void bernstein_range(const Poly& p, const Box& box, Q& lo, Q& hi) {
+  if (p.is_constant()) {
+    lo = hi = p.is_zero() ? Q(0) : p.constant();
+    return;
+  }
+  const Bernstein B = bernstein(p, box);
+  lo = hi = B.b[0];
+  for (const Q& c : B.b) {
+    if (c < lo) lo = c;
+    if (c > hi) hi = c;
+  }
+}
+
+/// Halvings allowed per shear (doc/proofs.md, verdict 'S').
+inline int& shear_budget() {
+  static int b = 48;
+  return b;
+}
+
+/// The shear along a path constraint K = a x_v + g, where x_v occurs only in
+/// the term a x_v (a a constant) and K has a definite sign (K > 0, K >= 0,
+/// ...): the new parameter k = K replaces x_v (x_v = (k - g) / a), so the
+/// selector's boundary curve K = 0 becomes the box face k = 0. k ranges over
+/// the Bernstein enclosure of K on the box, cut to K's sign; the bounds of
+/// x_v and every other constraint are carried over as constraints. This
+/// decides conditions that are positive on the region but vanish just
+/// beyond a curved boundary of it (a curve through the box that halving
+/// never separates from the boundary, e.g. two curves tangent at a corner).
+/// `settled(sub)` is asked on every sub-box of the sheared box (halved at
+/// most shear_budget() times); the result is true if every sub-box is
+/// settled or outside the path.
+template <class Settled>
+bool settled_after_shear(const Reduced_path& rp, Settled settled) {
+  const Box& box = rp.box;
+  for (const Constraint& c : rp.cs) {
+    if (c.key.is_constant()) continue;
+    const bool nonneg = (c.mask & NEG) == 0, nonpos = (c.mask & POS) == 0;
+    if (!nonneg && !nonpos) continue;
+    for (int v = 0; v < int(box.dim()); ++v) {
+      if (box.lo[std::size_t(v)] == box.hi[std::size_t(v)] || c.key.degree(v) != 1) continue;
+      Q a(0);
+      bool ok = true;
+      for (const auto& t : c.key.terms())
+        if (t.e[std::size_t(v)]) {
+          for (int i = 0; i < Poly::max_vars; ++i)
+            if (i != v && t.e[std::size_t(i)]) ok = false;
+          a = t.c;
+        }
+      if (!ok) continue;
+      const Poly g = c.key - a * Poly::var(v);
+      const Poly L = Q(1 / a) * (Poly::var(v) - g);  // x_v in terms of k
+      Box b = box;
+      Q lo, hi;
+      bernstein_range(c.key, box, lo, hi);
+      if (nonneg && lo < 0) lo = 0;
+      if (nonpos && hi > 0) hi = 0;
+      if (lo > hi) return true;  // the path misses the box
+      b.lo[std::size_t(v)] = lo, b.hi[std::size_t(v)] = hi;
+      std::vector<Constraint> cs;
+      for (const Constraint& d : rp.cs) cs.push_back({compose(d.key, v, L).sign_key(), d.mask});
+      cs.push_back({(L - Poly(box.lo[std::size_t(v)])).sign_key(), POS | ZERO});
+      cs.push_back({(Poly(box.hi[std::size_t(v)]) - L).sign_key(), POS | ZERO});
+      std::vector<Box> todo{b};
+      int budget = shear_budget();
+      bool done = true;
+      while (!todo.empty() && done) {
+        const Box sb = todo.back();
+        todo.pop_back();
+        Reduced_path sub{sb, cs, {}};
+        if (!simplify_path(sub)) continue;
+        if (settled(sub, v, L)) continue;
+        if (--budget < 0) {
+          done = false;
+          break;
+        }
+        const std::size_t k = sb.dim();
+        for (std::size_t code = 0; code < (std::size_t(1) << k); ++code) {
+          Box cb = sb;
+          bool dup = false;
+          for (std::size_t i = 0; i < k; ++i) {
+            if (sb.lo[i] == sb.hi[i]) {
+              if ((code >> i) & 1) dup = true;
+              continue;
+            }
+            const Q mid = (sb.lo[i] + sb.hi[i]) / 2;
+            if (((code >> i) & 1) == 0) cb.hi[i] = mid;
+            else cb.lo[i] = mid;
+          }
+          if (!dup) todo.push_back(cb);
+        }
+      }
+      if (done) return true;
+    }
+  }
+  return false;
+}
+
+/// p's sign polynomial with a denominator of certified sign dropped.
+inline Poly sign_poly_on_path(const Sym& f, const Reduced_path& rp) {
+  if (f.den().is_constant()) return rp.reduce(f.sign_poly());
+  const Poly d = rp.reduce(f.den());
+  const int md = possible_signs_factored(d, rp.box, rp.cs, 2, nullptr);
+  if (md == POS) return rp.reduce(f.num());
+  if (md == NEG) return -rp.reduce(f.num());
+  return rp.reduce(f.sign_poly());
+}
+
+/// Is the path empty on its box (some constraint's sign impossible after a shear)?
+inline bool path_empty_after_shear(const Reduced_path& rp) {
+  return settled_after_shear(rp, [](const Reduced_path& sub, int, const Poly&) {
+    for (const Constraint& c : sub.cs) {
+      if (c.key.is_constant()) continue;
+      if ((possible_signs_factored(c.key, sub.box, sub.cs, 1, nullptr) & c.mask) == 0) return true;
+    }
+    return false;
+  });
+}
+
 /// Verdict code of the condition "sign of f in want" (see the file comment).
 inline char certify(const Sym& f, int want, const Reduced_path& rp) {
   const Box& box = rp.box;
@@ -282,6 +404,16 @@ inline char certify(const Sym& f, int want, const Reduced_path& rp) {
   const int m = possible_signs_factored(p, box, cs, 3, &factor);
   if ((m & ~want) == 0) return factor ? 'D' : 'B';
   if ((m & want) == 0) return 'V';
+  // 'S': the denominator's sign dropped, then a shear along a constraint.
+  const Poly p2 = sign_poly_on_path(f, rp);
+  if (p2 != p) {
+    const int m2 = possible_signs_factored(p2, box, cs, 3, nullptr);
+    if ((m2 & ~want) == 0) return 'S';
+  }
+  if (settled_after_shear(rp, [&](const Reduced_path& sub, int v, const Poly& L) {
+        return (possible_signs_factored(sub.reduce(compose(p2, v, L)), sub.box, sub.cs, 2, nullptr) & ~want) == 0;
+      }))
+    return 'S';
   // A zero at an excluded vertex of a 2-parameter box: blow it up ('C').
   // (only on small boxes: on big ones halving is cheaper than the charts)
   if (box.dim() == 2 && box.lo[0] != box.hi[0] && box.lo[1] != box.hi[1] && box.hi[0] - box.lo[0] <= q_ratio(1, 2) &&

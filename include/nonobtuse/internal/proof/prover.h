@@ -180,12 +180,14 @@ inline std::vector<Path> explore(const Family& fam, const Box& box, std::size_t 
         for (const Constraint& c : ctx.constraints) std::cerr << "  " << c.key.str() << " mask " << c.mask << "\n";
       }
     }
+    // The conditions are built with the path still current, so that Sym
+    // cancels the path's divisors out of them (smaller polynomials).
+    if (feasible && !p.out.outside && p.unsupported.empty() && p.error.empty()) p.conditions = conditions_of(ctx, p.out);
     current_path() = nullptr;
     for (auto& a : ctx.alternatives) todo.push_back(std::move(a));
     if (!feasible || p.out.outside) continue;
     p.box = ctx.box;
     p.constraints = ctx.constraints;
-    if (p.unsupported.empty() && p.error.empty()) p.conditions = conditions_of(ctx, p.out);
     paths.push_back(std::move(p));
   }
   return paths;
@@ -311,6 +313,11 @@ inline std::string box_verdict(const std::vector<Path>& paths, const std::set<st
       codes += v;
       if (v == '?' || v == 'V') ok = false;
       if (!ok && stop_early) break;
+    }
+    if (!ok && path_empty_after_shear(rp)) {
+      // the path's constraints have no common point in the box (shown after a shear)
+      parts.push_back(p.out.name + ":X");
+      continue;
     }
     if (!ok) {
       all_ok = false;
