@@ -12,6 +12,7 @@
 // certificate re-checks).
 #include <nonobtuse/internal/proof/families.h>
 #include <nonobtuse/internal/proof/text_variants.h>
+#include <nonobtuse/internal/proof/two_edge_families.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -39,7 +40,7 @@ struct Summary {
 };
 
 void usage() {
-  std::cerr << "usage: prove-cases [--family SUBSTRING] [--text] [--max-level N] [--budget SECONDS] [--chart-budget N] [--out DIR]\n"
+  std::cerr << "usage: prove-cases [--family SUBSTRING] [--text] [--max-level N] [--budget SECONDS] [--chart-budget N] [--two-edge-max N] [--out DIR]\n"
                "       prove-cases --check DIR [--family SUBSTRING] [--allow-open]\n";
 }
 
@@ -48,6 +49,7 @@ void usage() {
 int main(int argc, char** argv) {
   std::string out_dir, check_dir, filter;
   bool text = false, allow_open = false;
+  int two_edge_max = 1;  // two-edge leaves with n <= this many side points (doc/proofs.md)
   int max_level = 12;
   double budget = 1e9;
   for (int i = 1; i < argc; ++i) {
@@ -56,6 +58,7 @@ int main(int argc, char** argv) {
     else if (a == "--check" && i + 1 < argc) check_dir = argv[++i];
     else if (a == "--family" && i + 1 < argc) filter = argv[++i];
     else if (a == "--text") text = true;
+    else if (a == "--two-edge-max" && i + 1 < argc) two_edge_max = std::atoi(argv[++i]);
     else if (a == "--allow-open") allow_open = true;
     else if (a == "--budget" && i + 1 < argc) budget = std::atof(argv[++i]);
     else if (a == "--chart-budget" && i + 1 < argc) chart_budget() = std::atoi(argv[++i]);
@@ -66,6 +69,7 @@ int main(int argc, char** argv) {
     }
   }
   std::vector<Checked_family> fams = dispatcher_families();
+  for (auto& f : two_edge_families(two_edge_max)) fams.push_back(f);
   if (text || !check_dir.empty())
     for (auto& f : text_variant_families()) fams.push_back(f);
   const auto t0 = std::chrono::steady_clock::now();
