@@ -41,13 +41,13 @@ struct Summary {
 
 void usage() {
   std::cerr << "usage: prove-cases [--family SUBSTRING] [--text] [--max-level N] [--budget SECONDS] [--chart-budget N] [--two-edge-max N] [--out DIR]\n"
-               "       prove-cases --check DIR [--family SUBSTRING] [--allow-open]\n";
+               "       prove-cases --check DIR [--family SUBSTRING] [--skip SUBSTRING] [--allow-open]\n";
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string out_dir, check_dir, filter;
+  std::string out_dir, check_dir, filter, skip;  // skip: leave out the families whose name contains it
   bool text = false, allow_open = false;
   int two_edge_max = 1;  // two-edge leaves with n <= this many side points (doc/proofs.md)
   int max_level = 12;
@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
     if (a == "--out" && i + 1 < argc) out_dir = argv[++i];
     else if (a == "--check" && i + 1 < argc) check_dir = argv[++i];
     else if (a == "--family" && i + 1 < argc) filter = argv[++i];
+    else if (a == "--skip" && i + 1 < argc) skip = argv[++i];
     else if (a == "--text") text = true;
     else if (a == "--two-edge-max" && i + 1 < argc) two_edge_max = std::atoi(argv[++i]);
     else if (a == "--allow-open") allow_open = true;
@@ -79,6 +80,7 @@ int main(int argc, char** argv) {
     long boxes = 0, files = 0;
     for (const Checked_family& cf : fams) {
       if (!filter.empty() && cf.fam.name.find(filter) == std::string::npos) continue;
+      if (!skip.empty() && cf.fam.name.find(skip) != std::string::npos) continue;
       std::ifstream in(check_dir + "/" + file_name(cf.fam.name));
       if (!in) {
         if (cf.text_variant) continue;  // text variants are optional
@@ -158,6 +160,7 @@ int main(int argc, char** argv) {
   lim.seconds = budget;
   for (const Checked_family& cf : fams) {
     if (!filter.empty() && cf.fam.name.find(filter) == std::string::npos) continue;
+      if (!skip.empty() && cf.fam.name.find(skip) != std::string::npos) continue;
     const Family_result r = prove_family(cf.fam, lim);
     std::ofstream cert;
     if (!out_dir.empty()) {
