@@ -134,6 +134,20 @@ struct Reduced_path {
   }
 };
 
+/// Does x_v occur in p only as a * x_v, with a constant coefficient a and in
+/// no term with another variable? Then p = a * x_v + (p without x_v), and
+/// x_v can be solved for (eliminated, or sheared along).
+inline bool isolated_linear(const Poly& p, int v, Q& a) {
+  if (p.degree(v) != 1) return false;
+  for (const auto& t : p.terms())
+    if (t.e[std::size_t(v)]) {
+      for (int i = 0; i < Poly::max_vars; ++i)
+        if (i != v && t.e[std::size_t(i)]) return false;
+      a = t.c;
+    }
+  return true;
+}
+
 /// Simplifies a path: fixed parameters substituted; an equality linear in a
 /// parameter with a constant coefficient (x1 = x0, ...) eliminates that
 /// parameter (its box bounds become constraints); every constraint linear in
@@ -164,16 +178,8 @@ inline bool simplify_path(Reduced_path& rp) {
       if (!linear && c.mask == ZERO) {
         // x_v with a constant coefficient, x_v in no other term: eliminate it.
         for (int v = 0; v < int(box.dim()); ++v) {
-          if (c.key.degree(v) != 1) continue;
           Q a(0);
-          bool ok = true;
-          for (const auto& t : c.key.terms())
-            if (t.e[std::size_t(v)]) {
-              for (int i = 0; i < Poly::max_vars; ++i)
-                if (i != v && t.e[std::size_t(i)]) ok = false;
-              a = t.c;
-            }
-          if (!ok) continue;
+          if (!isolated_linear(c.key, v, a)) continue;
           const Poly L = Q(-1 / a) * (c.key - a * Poly::var(v));
           const Q lo = box.lo[std::size_t(v)], hi = box.hi[std::size_t(v)];
           rp.subs.push_back({v, L});
@@ -315,16 +321,9 @@ bool settled_after_shear(const Reduced_path& rp, Settled settled) {
     const bool nonneg = (c.mask & NEG) == 0, nonpos = (c.mask & POS) == 0;
     if (!nonneg && !nonpos) continue;
     for (int v = 0; v < int(box.dim()); ++v) {
-      if (box.lo[std::size_t(v)] == box.hi[std::size_t(v)] || c.key.degree(v) != 1) continue;
+      if (box.lo[std::size_t(v)] == box.hi[std::size_t(v)]) continue;
       Q a(0);
-      bool ok = true;
-      for (const auto& t : c.key.terms())
-        if (t.e[std::size_t(v)]) {
-          for (int i = 0; i < Poly::max_vars; ++i)
-            if (i != v && t.e[std::size_t(i)]) ok = false;
-          a = t.c;
-        }
-      if (!ok) continue;
+      if (!isolated_linear(c.key, v, a)) continue;
       const Poly g = c.key - a * Poly::var(v);
       const Poly L = Q(1 / a) * (Poly::var(v) - g);  // x_v in terms of k
       Box b = box;
