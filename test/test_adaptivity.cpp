@@ -109,10 +109,14 @@ TEST_CASE("section 6: random refine/coarsen sequences checked exactly", "[adapti
     require_valid(m);
     Snapshot before = snapshot(m);
     // A CGAL triangulation brought up to date every 250 operations from the
-    // change sets combined (combine()), and compared with the mesh: its
-    // is_valid() and the re-exports decide Delaunay ties exactly, which is
-    // what makes this the slow part; every operation's own update is tested
-    // in test_adaptivity_cgal.cpp.
+    // change sets combined (combine()) and compared with the mesh: is_valid()
+    // with its Delaunay check, our faces, the constrained boundary pieces.
+    // Combined over many operations a change set names reused vertex slots
+    // as removed and added, which the in-place update refuses (its edge keys
+    // are ids; a check every 50 operations found that), so these updates
+    // re-export, which on these domains is what makes the comparison slow;
+    // every operation's own update, in place, is compared every 10
+    // operations in test_adaptivity_cgal.cpp.
     test::Cdt cdt;
     Triangulation_updater_2<test::Cdt> link(m, cdt);
     Mesh_changes pending;

@@ -73,3 +73,34 @@ TEST_CASE("section 6: a CGAL triangulation follows every change set", "[adaptivi
     CHECK(joined > 5);
   }
 }
+
+TEST_CASE("section 6: a combined change set that reuses vertex slots updates the CGAL triangulation correctly",
+          "[adaptivity][cgal]") {
+  // refine leaf a, then (combined) coarsen it back and refine leaf b: the
+  // coarsening frees vertex slots that b's refinement reuses, so one id is
+  // both removed (the old vertex) and added (the new one). The in-place
+  // update keys edges by id; it must notice and re-export, never mix them.
+  Domain_options o;
+  o.precision = 14;
+  const Polygonal_domain_2<K> d(read_domain_file(test::domain_path("cgal_lettre_A_2.poly")), o);
+  Mesh m(d);
+  Cdt cdt;
+  Triangulation_updater_2<Cdt> link(m, cdt);
+  std::vector<std::int32_t> leaves;
+  for (std::int32_t n : m.quadtree().leaves())
+    if (m.quadtree().node(n).in_domain()) leaves.push_back(n);
+  std::size_t reused = 0;
+  for (std::size_t k = 0; k + 1 < leaves.size() && k < 400; k += 37) {
+    const std::int32_t a = leaves[k], b = leaves[k + 1];
+    if (!m.quadtree().node(a).is_leaf() || !m.quadtree().node(b).is_leaf()) continue;
+    link.update(m, m.refine_leaf(a));
+    const Mesh_changes down = m.coarsen_leaves({m.quadtree().node(a).first_child});
+    if (!m.quadtree().node(b).is_leaf()) continue;
+    const Mesh_changes both = combine(down, m.refine_leaf(b));
+    std::set<std::uint32_t> removed(both.vertices_removed.begin(), both.vertices_removed.end());
+    for (std::uint32_t v : both.vertices_added) reused += removed.count(v);
+    link.update(m, both);
+    require_same(m, cdt);
+  }
+  CHECK(reused > 0);  // the case this test is for did occur
+}

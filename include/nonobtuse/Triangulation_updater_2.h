@@ -189,6 +189,12 @@ class Triangulation_updater_2 {
       }
     const std::unordered_set<std::uint32_t> added_vertex(c.vertices_added.begin(), c.vertices_added.end()),
         removed_vertex(c.vertices_removed.begin(), c.vertices_removed.end());
+    // Edges are keyed by vertex ids. One operation never reuses a slot it
+    // freed, but a change set combined over several (combine()) can name one
+    // id as removed (the old vertex) and added (a new one in its slot): the
+    // keys would then mix the two vertices.
+    for (std::uint32_t v : c.vertices_added)
+      if (removed_vertex.count(v)) return fail("a vertex id is both removed and added (a combined change set reused its slot)");
     // Follows pieces from a while the vertices reached are in `through`.
     auto chain = [](const std::unordered_map<std::uint32_t, std::uint32_t>& piece, std::uint32_t a,
                     const std::unordered_set<std::uint32_t>& through, std::vector<std::uint32_t>& out) {
