@@ -105,10 +105,12 @@ TEST_CASE("box_contact: one pass agrees with meets_closed_box and meets_open_box
     const std::int64_t n = (std::int64_t(1) << level) - 1;
     const Cell c{level, any(0, n), any(0, n)};
     auto point = [&]() -> Grid_point {
+      // Within one cell size of c, clamped to the grid (c.xmax() + c.size()
+      // would overflow int64 for the root: 2^62 + 2^62).
       const std::int64_t lo = std::max<std::int64_t>(0, c.xmin() - c.size()),
-                         hi = std::min(grid_size, c.xmax() + c.size());
+                         hi = c.xmax() + std::min(c.size(), grid_size - c.xmax());
       const std::int64_t ylo = std::max<std::int64_t>(0, c.ymin() - c.size()),
-                         yhi = std::min(grid_size, c.ymax() + c.size());
+                         yhi = c.ymax() + std::min(c.size(), grid_size - c.ymax());
       switch (rng() % 4) {
         case 0:
           return c.corner(int(rng() % 4));
