@@ -178,8 +178,9 @@ TEST_CASE("section 3 edge condition: the integer half-plane test agrees with the
         case 1:
           return {c.xmin() + any(0, c.size()), rng() % 2 ? c.ymin() : c.ymax()};
         case 2:
-          return {any(std::max<std::int64_t>(0, c.xmin() - c.size()), std::min(grid_size, c.xmax() + c.size())),
-                  any(std::max<std::int64_t>(0, c.ymin() - c.size()), std::min(grid_size, c.ymax() + c.size()))};
+          // Within one cell size of c, clamped to the grid (c.xmax() + c.size() overflows int64 at the root).
+          return {any(std::max<std::int64_t>(0, c.xmin() - c.size()), c.xmax() + std::min(c.size(), grid_size - c.xmax())),
+                  any(std::max<std::int64_t>(0, c.ymin() - c.size()), c.ymax() + std::min(c.size(), grid_size - c.ymax()))};
         default:
           return {any(0, grid_size), any(0, grid_size)};
       }
