@@ -6,6 +6,8 @@
 // exactly; the whole mesh is checked again after every step (--no-verify to
 // skip that). Writes DIR/domain.poly, DIR/step_NNN.eoff, DIR/step_NNN.svg and
 // DIR/steps.json.
+#include "command_line.h"
+
 #include <nonobtuse/Adaptive_quadtree_mesh_2.h>
 #include <nonobtuse/Errors.h>
 #include <nonobtuse/io/read_domain.h>
@@ -37,14 +39,6 @@ const char* usage =
     "                      changed leaves are always checked exactly)\n"
     "  --no-files          write only steps.json and domain.poly (for timing)\n"
     "  --quiet             no line per step\n";
-
-int parse_int(const std::string& flag, const char* v) {
-  char* end = nullptr;
-  const long x = std::strtol(v, &end, 10);
-  if (end == v || *end != '\0' || x < 0 || x > 1000000)
-    throw nonobtuse::Error(flag + " expects a non-negative integer, got '" + v + "'");
-  return int(x);
-}
 
 std::string step_name(int k) {
   char b[16];
@@ -86,17 +80,14 @@ int main(int argc, char** argv) {
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
-      auto value = [&]() -> const char* {
-        if (i + 1 >= argc) throw Error(a + " needs a value");
-        return argv[++i];
-      };
+      auto value = [&]() { return nonobtuse_cli::option_value(argc, argv, i); };
       if (a == "--help" || a == "-h") {
         std::cout << usage;
         return 0;
-      } else if (a == "--precision") opt.precision = parse_int(a, value());
-      else if (a == "--max-depth") opt.max_depth = parse_int(a, value());
-      else if (a == "--steps") steps = parse_int(a, value());
-      else if (a == "--levels") levels = parse_int(a, value());
+      } else if (a == "--precision") opt.precision = nonobtuse_cli::parse_int(a, value(), 0);
+      else if (a == "--max-depth") opt.max_depth = nonobtuse_cli::parse_int(a, value(), 0);
+      else if (a == "--steps") steps = nonobtuse_cli::parse_int(a, value(), 0);
+      else if (a == "--levels") levels = nonobtuse_cli::parse_int(a, value(), 0);
       else if (a == "--out") out = value();
       else if (a == "--no-verify") verify = false;
       else if (a == "--no-files") files = false;

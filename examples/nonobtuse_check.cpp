@@ -6,6 +6,8 @@
 //   MESH    .eoff (exact) or .off
 //   DOMAIN  .poly or .wkt; use the file written by nonobtuse-mesh --write-domain
 //           (exact, already snapped), or give the same --precision as the run.
+#include "command_line.h"
+
 #include <nonobtuse/Errors.h>
 #include <nonobtuse/Polygonal_domain_2.h>
 #include <nonobtuse/internal/mesh/check_mesh.h>
@@ -20,14 +22,6 @@ namespace {
 
 const char* const usage = "usage: nonobtuse-check MESH.eoff DOMAIN.poly [--precision B] [--max-depth D]";
 
-int parse_int(const std::string& flag, const char* v) {
-  char* end = nullptr;
-  const long x = std::strtol(v, &end, 10);
-  if (end == v || *end != '\0' || x < -1000000 || x > 1000000)
-    throw nonobtuse::Error(flag + " expects an integer, got '" + v + "'");
-  return int(x);
-}
-
 }  // namespace
 
 // Exit status: 0 the mesh passes, 1 it fails the check, 2 the run could not check (usage, unreadable input).
@@ -41,17 +35,14 @@ int main(int argc, char** argv) {
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
-      auto value = [&]() -> const char* {
-        if (i + 1 >= argc) throw Error(a + " needs a value");
-        return argv[++i];
-      };
+      auto value = [&]() { return nonobtuse_cli::option_value(argc, argv, i); };
       if (a == "--help" || a == "-h") {
         std::cout << usage << "\n";
         return 0;
       } else if (a == "--precision") {
-        opt.precision = parse_int(a, value());
+        opt.precision = nonobtuse_cli::parse_int(a, value());
       } else if (a == "--max-depth") {
-        opt.max_depth = parse_int(a, value());
+        opt.max_depth = nonobtuse_cli::parse_int(a, value());
       } else if (!a.empty() && a[0] == '-') {
         throw Error("unknown option " + a + "\n" + usage);
       } else if (mesh_file.empty()) {

@@ -2,6 +2,8 @@
 // quadtree of Verbrugge, Panangaden and Pucella, triangulate every leaf with
 // no angle above 90 degrees, check the mesh exactly, print statistics and
 // write the outputs chosen by the extensions of -o.
+#include "command_line.h"
+
 #include <nonobtuse/Errors.h>
 #include <nonobtuse/Polygonal_domain_2.h>
 #include <nonobtuse/Quadtree_2.h>
@@ -52,14 +54,6 @@ const char* usage =
     "  --quiet                no statistics on stdout\n"
     "  --help                 this text\n";
 
-int parse_int(const std::string& flag, const char* v) {
-  char* end = nullptr;
-  const long x = std::strtol(v, &end, 10);
-  if (end == v || *end != '\0' || x < -1000000 || x > 1000000)
-    throw nonobtuse::Error(flag + " expects an integer, got '" + v + "'");
-  return int(x);
-}
-
 std::size_t parse_count(const std::string& flag, const char* v) {
   char* end = nullptr;
   errno = 0;
@@ -82,15 +76,12 @@ int main(int argc, char** argv) {
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
-      auto value = [&]() -> const char* {
-        if (i + 1 >= argc) throw Error(a + " needs a value");
-        return argv[++i];
-      };
+      auto value = [&]() { return nonobtuse_cli::option_value(argc, argv, i); };
       if (a == "--help" || a == "-h") {
         std::cout << usage;
         return 0;
-      } else if (a == "--precision") opt.precision = parse_int(a, value());
-      else if (a == "--max-depth") opt.max_depth = parse_int(a, value());
+      } else if (a == "--precision") opt.precision = nonobtuse_cli::parse_int(a, value());
+      else if (a == "--max-depth") opt.max_depth = nonobtuse_cli::parse_int(a, value());
       else if (a == "--max-size") {
         const char* v = value();
         if (!try_parse_exact_number(v, mopt.max_size) || mopt.max_size <= 0)
@@ -100,7 +91,7 @@ int main(int argc, char** argv) {
       else if (a == "--svg") svg = value();
       else if (a == "-o") outputs.push_back(value());
       else if (a == "--no-verify") mopt.verify = false;
-      else if (a == "--threads") mopt.threads = parse_int(a, value());
+      else if (a == "--threads") mopt.threads = nonobtuse_cli::parse_int(a, value());
       else if (a == "--verify") mopt.verify = true;
       else if (a == "--quadtree-only") quadtree_only = true;
       else if (a == "--stats") stats_file = value();
