@@ -59,7 +59,21 @@ function(nonobtuse_test name)
   add_dependencies(nonobtuse_tests ${name})
 endfunction()
 
+# What the test command builds (scripts/test: `scripts/setup nonobtuse_tests`):
+# the test executables and the programs the tests run. The benchmark and
+# research programs are not built there (about ten minutes of -O3 on two
+# cores); the "compiles:" tests below check that they still compile.
+# (The sanitizer build runs the test executables alone: it builds only what
+# they need, test_cli's two tools.)
 add_custom_target(nonobtuse_tests)
+set(programs_the_tests_run nonobtuse-mesh nonobtuse-check nonobtuse-adapt prove-cases)
+if(NOT NONOBTUSE_SANITIZE)
+  foreach(tool ${programs_the_tests_run})
+    if(TARGET ${tool})
+      add_dependencies(nonobtuse_tests ${tool})
+    endif()
+  endforeach()
+endif()
 
 nonobtuse_test(test_io SLOW
   test_exact_number.cpp test_read_poly.cpp test_read_wkt.cpp test_write_poly.cpp test_test_data.cpp)
@@ -151,3 +165,33 @@ set_tests_properties(differential_10000 PROPERTIES LABELS "long" TIMEOUT 36000)
 add_test(NAME differential_smoke
   COMMAND test_differential --seeds 25 --out ${CMAKE_CURRENT_BINARY_DIR}/differential_smoke)
 set_tests_properties(differential_smoke PROPERTIES LABELS "fast" TIMEOUT 300)
+add_dependencies(nonobtuse_tests test_differential)
+
+# Every other program of benchmark/ and examples/ through the compiler's front
+# end with its own flags (-Werror included): templates instantiated, types and
+# warnings checked, no code generated (a fifth of an -O3 build's time), so a
+# change of the library's interface that breaks one fails the default run.
+# (The system folders are left out of -I: given with -I, they break
+# libstdc++'s #include_next.)
+separate_arguments(cxx_flags UNIX_COMMAND "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
+foreach(dir ${CMAKE_SOURCE_DIR}/benchmark ${CMAKE_SOURCE_DIR}/examples)
+  get_property(programs DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(t ${programs})
+    get_target_property(type ${t} TYPE)
+    if(NOT type STREQUAL "EXECUTABLE")
+      continue()
+    endif()
+    if(t IN_LIST programs_the_tests_run)
+      continue()
+    endif()
+    get_target_property(sources ${t} SOURCES)
+    list(TRANSFORM sources PREPEND ${dir}/)
+    add_test(NAME compiles:${t}
+      COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only ${cxx_flags}
+              "-D$<JOIN:$<TARGET_PROPERTY:${t},COMPILE_DEFINITIONS>,;-D>"
+              "-I$<JOIN:$<FILTER:$<TARGET_PROPERTY:${t},INCLUDE_DIRECTORIES>,EXCLUDE,^/usr/include>,;-I>"
+              "$<TARGET_PROPERTY:${t},COMPILE_OPTIONS>" ${sources}
+      COMMAND_EXPAND_LISTS)
+    set_tests_properties(compiles:${t} PROPERTIES LABELS "fast" TIMEOUT 600)
+  endforeach()
+endforeach()
