@@ -76,6 +76,24 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   bool ok = true;
 
+  // A family whose paths are delegated (verdict 'W', Family::delegates_to)
+  // is proved only if the families it delegates to are proved (or re-checked)
+  // in the same run.
+  std::map<std::string, bool> passed;
+  auto delegation_ok = [&]() {
+    bool all = true;
+    for (const Checked_family& cf : fams) {
+      if (!passed.count(cf.fam.name) || cf.text_variant) continue;
+      for (const std::string& to : cf.fam.delegates_to)
+        if (!passed.count(to) || !passed[to]) {
+          std::cout << cf.fam.name << ": its 'W' paths are delegated to " << to << ", which was "
+                    << (passed.count(to) ? "not proved" : "not run (select it too)") << "\n";
+          all = false;
+        }
+    }
+    return all;
+  };
+
   if (!check_dir.empty()) {
     long boxes = 0, files = 0;
     for (const Checked_family& cf : fams) {
@@ -144,9 +162,11 @@ int main(int argc, char** argv) {
       }
       if (fail && !cf.text_variant) ok = false;
       if (fail && cf.text_variant) ok = false;
+      passed[cf.fam.name] = !fail;
       boxes += long(lines.size());
       ++files;
     }
+    if (!delegation_ok()) ok = false;
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cout << (ok ? "certificates re-checked: " : "certificate check FAILED: ") << files << " families, " << boxes
               << " boxes, " << s << " s\n";
@@ -162,6 +182,11 @@ int main(int argc, char** argv) {
     if (!filter.empty() && cf.fam.name.find(filter) == std::string::npos) continue;
       if (!skip.empty() && cf.fam.name.find(skip) != std::string::npos) continue;
     const Family_result r = prove_family(cf.fam, lim);
+    {
+      bool proved = r.complete;
+      for (const auto& [name, rec] : r.cases) proved &= !rec.refuted;
+      passed[cf.fam.name] = proved;
+    }
     std::ofstream cert;
     if (!out_dir.empty()) {
       cert.open(out_dir + "/" + file_name(cf.fam.name));
@@ -202,6 +227,7 @@ int main(int argc, char** argv) {
       for (const auto& l : r.certificate) cert << l << "\n";
     std::cerr << cf.fam.name << ": " << r.boxes << " boxes" << (r.complete ? "" : " (incomplete)") << "\n";
   }
+  if (!delegation_ok()) ok = false;
   std::cout << "case | verdict | boxes | counterexample or gap\n";
   for (int pass = 0; pass < 2; ++pass) {
     if (pass == 1 && text) std::cout << "-- text variants (the paper's literal constructions) --\n";

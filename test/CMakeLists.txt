@@ -128,7 +128,7 @@ if(TARGET prove-cases AND EXISTS ${CMAKE_SOURCE_DIR}/doc/proofs/certificates)
   # Every family but 5.3 (about 35 s); --allow-open while BR-2.1b is open
   # (doc/proofs.md, "Not covered yet").
   add_test(NAME cases_certificates_recheck
-    COMMAND $<TARGET_FILE:prove-cases> --check ${CMAKE_SOURCE_DIR}/doc/proofs/certificates --skip "5.3 opposite" --allow-open)
+    COMMAND $<TARGET_FILE:prove-cases> --check ${CMAKE_SOURCE_DIR}/doc/proofs/certificates --skip "5.3 opposite")
   set_tests_properties(cases_certificates_recheck PROPERTIES LABELS "fast;cases;proof" TIMEOUT 300)
   # 5.3 (one box per family, each about 2.5 s of shears: about 85 s), all proved.
   add_test(NAME cases_certificates_recheck_opposite

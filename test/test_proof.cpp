@@ -122,3 +122,54 @@ TEST_CASE("cases proof: blowing up an excluded corner certifies what holds near 
   CHECK(v != 'B');
   CHECK(v != 'D');
 }
+
+TEST_CASE("cases proof: BR-2.1b is proved on its polar chart, and the adjacent families delegate it there",
+          "[cases][proof]") {
+  for (int kind = 1; kind <= 2; ++kind) {
+    INFO("chart kind " << kind);
+    Checked_family chart = br21b_chart_family(kind);
+    const Family_result r = prove_family(chart.fam, Search_limits{});
+    REQUIRE(r.complete);
+    REQUIRE(r.cases.count("BR-2.1b"));
+    CHECK(r.cases.at("BR-2.1b").boxes >= 1);
+    for (const auto& [name, rec] : r.cases) {
+      INFO(name);
+      CHECK(name == "BR-2.1b");  // every other path is outside the chart
+      CHECK(!rec.refuted);
+    }
+    CHECK(check_family(chart.fam, r.certificate, {}).empty());
+    // The adjacent family names the chart and marks its BR-2.1b paths 'W'.
+    Checked_family adj = adjacent_family(true, kind == 1 ? std::array<bool, 4>{{true, true, false, false}}
+                                                         : std::array<bool, 4>{{false, false, true, true}});
+    REQUIRE(adj.fam.delegates_to == std::vector<std::string>{chart.fam.name});
+    const Family_result ra = prove_family(adj.fam, Search_limits{});
+    REQUIRE(ra.complete);
+    bool delegated = false;
+    for (const std::string& line : ra.certificate) delegated |= line.find("BR-2.1b:W") != std::string::npos;
+    CHECK(delegated);
+    // Rational chart points map into BR-2.1b, where the concrete code passes.
+    for (int i = 1; i < 8; ++i)
+      for (int j = 1; j < 8; ++j) {
+        const std::vector<Q> p{q_ratio(i, 8), q_ratio(j, 8), Q(0), Q(0)};
+        CHECK(chart.confirm(p).empty());
+      }
+  }
+  // Not vacuous: BR-2.1a's construction (b = (x, y)) on the same chart is
+  // refuted (b inside Disk(c3, c4): the angle at b of (b, c4, c3) is obtuse).
+  Checked_family bad = br21b_chart_family(1);
+  bad.fam.run = [] {
+    const Sym r = Sym::param(0), t = Sym::param(1);
+    const Sym den = 1 + t * t;
+    const Sym x = 2 - r * (1 - t * t) / den, y = 1 - r * (2 * t) / den;
+    Run_output out;
+    if (!(y < 1 && (2 - x) * (2 - x) < y * (2 - y))) return out.outside = true, out;
+    const sym::Rational_point L{Sym(0), y}, B{x, Sym(0)};
+    const sc::One_edge_leaf leaf{L, B, {{true, true, false, false}}};
+    return sym_output(sc::triangulate_BR_2_1a(L, B), sc::region_boundary(leaf));
+  };
+  Search_limits lim;
+  lim.max_level = 4;
+  const Family_result rb = prove_family(bad.fam, lim);
+  REQUIRE(rb.cases.count("BR-2.1a"));
+  CHECK(rb.cases.at("BR-2.1a").refuted);
+}

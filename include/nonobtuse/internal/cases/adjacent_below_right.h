@@ -18,7 +18,7 @@
 //
 // Every point is an exact rational; all thresholds are exact polynomial sign
 // tests (derivations in doc/cases_BR_AR.md). The exact constructions (tri,
-// foot, note1, on_line_at_x, simplest_dyadic_from) are in constructions.h.
+// foot, note1, on_line_at_x) are in constructions.h.
 #ifndef NONOBTUSE_INTERNAL_CASES_ADJACENT_BELOW_RIGHT_H
 #define NONOBTUSE_INTERNAL_CASES_ADJACENT_BELOW_RIGHT_H
 
@@ -130,13 +130,14 @@ inline Case_result triangulate_BR_2_1a(const Point& e1, const Point& e2) {
 
 /// Height of b in BR-2.1b: the paper puts b on the circle of Disk(c3, c4)
 /// above e2, at h = 1 - sqrt(1 - (2 - x)^2), irrational in general. We take
-/// the simplest dyadic yb in [d/2, h], d = (2 - x)^2: d/2 <= h because
-/// sqrt(1 - d) <= 1 - d/2, and yb <= h is tested exactly as
-/// yb(2 - yb) <= d (t(2 - t) increases on [0, 1]). Then b = (x, yb) is on or
-/// outside Disk(c3, c4), and yb < y since BR-2.1b has y(2 - y) > d.
+/// yb = d/2, d = (2 - x)^2, a rational function of x (so the prover follows
+/// it symbolically, doc/proofs.md): d/2 <= h because sqrt(1 - d) <= 1 - d/2,
+/// i.e. yb(2 - yb) = d - d^2/4 <= d. Then b = (x, yb) is on or outside
+/// Disk(c3, c4) (dot(c4 - b, c3 - b) = d^2/4 > 0), and yb < y since BR-2.1b
+/// has y(2 - y) > d: 2y - d > y^2 > 0.
 inline Rational BR_2_1b_height(const Rational& x) {
   const Rational d = (2 - x) * (2 - x);
-  return simplest_dyadic_from(d / 2, [&](const Rational& t) -> bool { return t <= 1 && t * (2 - t) <= d; });
+  return d / 2;
 }
 
 /// BR-2.1b, midpoints m1, m2, b inside Disk(c3, c4) (paper: "Let b lie on the

@@ -61,26 +61,6 @@ inline bool note1(std::vector<Exact_triangle>& out, const Point& a, const Point&
   return true;
 }
 
-/// The dyadic k / 2^n with the smallest n and then the smallest k such that
-/// k / 2^n >= lo and fits(k / 2^n). Requires lo >= 0 and that fits() holds on
-/// a non-empty interval [lo, hi] with lo < hi (then the search ends: n never
-/// exceeds log2(1 / (hi - lo)) + 1). Exact: k = ceil(lo 2^n) is computed on
-/// the integer numerator and denominator, and fits() is the caller's exact
-/// test.
-template <class Fits>
-Rational simplest_dyadic_from(const Rational& lo, Fits fits) {
-  Rational scale(1);
-  for (;;) {
-    // k = ceil(lo * 2^n)
-    const Rational s = lo * scale;
-    mpz_class k = s.get_num() / s.get_den();  // truncation; lo >= 0 here
-    if (Rational(k) < s) k += 1;
-    const Rational cand = Rational(k) / scale;
-    if (fits(cand)) return cand;
-    scale *= 2;
-  }
-}
-
 /// The corner triangle of a chord L = (0, y) -> B = (x, 0) seen from c1
 /// (BL'-0, BR'-0, AR'-0): (B, L, c1), right at c1 because L and B lie on the
 /// two sides through c1. Exact: it copies the points, no arithmetic.

@@ -89,28 +89,101 @@ inline std::string concrete_verdict(const rc::One_edge_leaf& leaf, const std::fu
 
 inline Rational to_rational(const Q& q) { return Rational(q); }
 
+/// One run of triangulate_adjacent on the chord L = (0, yl), B = (xb, 0)
+/// (`big`: L -> B, else B -> L), xb and yl functions of the family's
+/// parameters; the dispatcher's contract first (comparisons, so it forks).
+inline Run_output adjacent_run(bool big, const std::array<bool, 4>& mids, const Sym& xb, const Sym& yl) {
+  Run_output out;
+  if (!(xb > 0 && xb < 2 && yl > 0 && yl < 2)) return out.outside = true, out;
+  const sym::Rational_point L{Sym(0), yl}, B{xb, Sym(0)};
+  sc::One_edge_leaf leaf{big ? L : B, big ? B : L, mids};
+  if (!flags_in_contract<sc::One_edge_leaf, sym::Rational_point>(
+          leaf, [](const auto& a, const auto& b, const auto& m) { return sym::internal::orientation(a, b, m); },
+          [](int i) { return sc::midpoint(i); }))
+    return out.outside = true, out;
+  return sym_output(sc::triangulate_adjacent(leaf), sc::region_boundary(leaf));
+}
+
+inline std::string adjacent_family_name(bool big, const std::array<bool, 4>& mids) {
+  return std::string("5.2 adjacent ") + (big ? "L->B " : "B->L ") + flag_string(mids);
+}
+
+/// The adjacent families whose BR-2.1b paths are proved in a chart family
+/// (br21b_chart_family below): L->B {m1, m2} (BR directly) and L->B
+/// {m3, m4} (BR after the diagonal reflection, which swaps xb and yl).
+/// 0: none, 1: direct, 2: reflected.
+inline int br21b_chart_kind(bool big, const std::array<bool, 4>& mids) {
+  if (big && mids[0] && mids[1] && !mids[2] && !mids[3]) return 1;
+  if (big && !mids[0] && !mids[1] && mids[2] && mids[3]) return 2;
+  return 0;
+}
+
+inline std::string br21b_chart_name(int kind) {
+  return adjacent_family_name(true, kind == 1 ? std::array<bool, 4>{{true, true, false, false}}
+                                              : std::array<bool, 4>{{false, false, true, true}}) +
+         " BR-2.1b chart";
+}
+
 /// Section 5.2 (triangulate_adjacent): L = (0, yl), B = (xb, 0), 0 < xb, yl < 2;
 /// `big`: chord L -> B (the domain away from c1), else B -> L (corner side).
+/// BR-2.1b's paths are delegated to its chart family (verdict 'W').
 inline Checked_family adjacent_family(bool big, const std::array<bool, 4>& mids) {
   Checked_family c;
-  c.fam.name = std::string("5.2 adjacent ") + (big ? "L->B " : "B->L ") + flag_string(mids);
+  c.fam.name = adjacent_family_name(big, mids);
   c.fam.params = {"xb", "yl"};
   c.fam.root = box2(0, 2, 0, 2);
-  c.fam.run = [big, mids]() {
-    const Sym xb = Sym::param(0), yl = Sym::param(1);
-    Run_output out;
-    if (!(xb > 0 && xb < 2 && yl > 0 && yl < 2)) return out.outside = true, out;
-    const sym::Rational_point L{Sym(0), yl}, B{xb, Sym(0)};
-    sc::One_edge_leaf leaf{big ? L : B, big ? B : L, mids};
-    if (!flags_in_contract<sc::One_edge_leaf, sym::Rational_point>(
-            leaf, [](const auto& a, const auto& b, const auto& m) { return sym::internal::orientation(a, b, m); },
-            [](int i) { return sc::midpoint(i); }))
-      return out.outside = true, out;
-    return sym_output(sc::triangulate_adjacent(leaf), sc::region_boundary(leaf));
+  const int chart = br21b_chart_kind(big, mids);
+  if (chart) c.fam.delegates_to = {br21b_chart_name(chart)};
+  c.fam.run = [big, mids, chart]() {
+    Run_output out = adjacent_run(big, mids, Sym::param(0), Sym::param(1));
+    if (chart && !out.outside && out.name == "BR-2.1b") out.delegated = br21b_chart_name(chart);
+    return out;
   };
   c.confirm = [big, mids](const std::vector<Q>& x) {
     const Rational_point L{Rational(0), to_rational(x[1])}, B{to_rational(x[0]), Rational(0)};
     const rc::One_edge_leaf leaf{big ? L : B, big ? B : L, mids};
+    return concrete_verdict(leaf, [&] { return rc::triangulate_adjacent(leaf); });
+  };
+  return c;
+}
+
+/// BR-2.1b's chart (kind 1: L->B {m1, m2}; kind 2: L->B {m3, m4}, the
+/// diagonal reflection of it). BR-2.1b is selected for e1 = (0, y),
+/// e2 = (x, 0) with 1 < x < 2, 0 < y < 1 and b = (x, y) strictly inside
+/// Disk(c3, c4): (2 - x)^2 + (1 - y)^2 < 1. Polar coordinates about the
+/// disk's centre (2, 1), rationally parametrised,
+///   x = 2 - r c,  y = 1 - r s,  c = (1 - t^2)/(1 + t^2),  s = 2t/(1 + t^2),
+/// map the box (r, t) in [0, 1]^2 onto the closed quarter disk {x <= 2,
+/// y <= 1}: for every real (x, y) of the case, r = |(x, y) - (2, 1)| in
+/// (0, 1) and t = tan(theta/2) in (0, 1) for the angle theta in (0, pi/2)
+/// with (2 - x, 1 - y) = r (cos theta, sin theta). The circle is the face
+/// r = 1 and its tangency point (2, 0) with the bottom side (where
+/// yb = (2 - x)^2 / 2 and the circle meet) the corner (1, 1), so the
+/// split becomes a box face. The same code runs on (x, y) (kind 2: on
+/// xb = y, yl = x); the paths that are not BR-2.1b are outside here (the
+/// adjacent family proves them), and the family's BR-2.1b paths (verdict
+/// 'W') are proved here: every point of theirs is the image of a point of
+/// the box, where the same code takes the same path.
+inline Checked_family br21b_chart_family(int kind) {
+  const std::array<bool, 4> mids = kind == 1 ? std::array<bool, 4>{{true, true, false, false}}
+                                             : std::array<bool, 4>{{false, false, true, true}};
+  Checked_family c;
+  c.fam.name = br21b_chart_name(kind);
+  c.fam.params = {"r", "t"};
+  c.fam.root = box2(0, 1, 0, 1);
+  c.fam.run = [kind, mids]() {
+    const Sym r = Sym::param(0), t = Sym::param(1);
+    const Sym den = 1 + t * t;
+    const Sym x = 2 - r * (1 - t * t) / den, y = 1 - r * (2 * t) / den;
+    Run_output out = kind == 1 ? adjacent_run(true, mids, x, y) : adjacent_run(true, mids, y, x);
+    if (out.name != "BR-2.1b") out.outside = true;
+    return out;
+  };
+  c.confirm = [kind, mids](const std::vector<Q>& p) {
+    const Q den = 1 + p[1] * p[1];
+    const Q x = 2 - p[0] * (1 - p[1] * p[1]) / den, y = 1 - p[0] * (2 * p[1]) / den;
+    const Rational_point L{Rational(0), to_rational(kind == 1 ? y : x)}, B{to_rational(kind == 1 ? x : y), Rational(0)};
+    const rc::One_edge_leaf leaf{L, B, mids};
     return concrete_verdict(leaf, [&] { return rc::triangulate_adjacent(leaf); });
   };
   return c;
@@ -176,6 +249,8 @@ inline std::vector<Checked_family> dispatcher_families() {
       const std::array<bool, 4> mids{{bool(m & 1), bool(m & 2), bool(m & 4), bool(m & 8)}};
       out.push_back(adjacent_family(dir == 0, mids));
     }
+  out.push_back(br21b_chart_family(1));
+  out.push_back(br21b_chart_family(2));
   for (int dir = 0; dir < 2; ++dir)
     for (unsigned m = 0; m < 16; ++m) {
       const std::array<bool, 4> mids{{bool(m & 1), bool(m & 2), bool(m & 4), bool(m & 8)}};

@@ -52,6 +52,10 @@ struct Run_output {
   std::string name;      ///< the case name (Case_result::name)
   std::vector<Sym_triangle> triangles;
   std::vector<sym::Boundary_segment> boundary;  ///< region_boundary() of the leaf
+  /// Non-empty: this path is proved by the named chart family (families.h,
+  /// a change of parameters whose image covers every point of the path),
+  /// verdict 'W'; its conditions are not certified here.
+  std::string delegated;
 };
 
 /// A case family (or a text variant) over a box of parameters.
@@ -60,6 +64,9 @@ struct Family {
   std::vector<std::string> params;  ///< parameter names, e.g. {"xb", "yl"}
   Box root;
   std::function<Run_output()> run;  ///< reads Sym::param(i); comparisons fork
+  /// The families this one's 'W' paths are delegated to (Run_output::delegated):
+  /// its proof holds only together with theirs (prove-cases checks both).
+  std::vector<std::string> delegates_to;
 };
 
 struct Condition {
@@ -182,7 +189,8 @@ inline std::vector<Path> explore(const Family& fam, const Box& box, std::size_t 
     }
     // The conditions are built with the path still current, so that Sym
     // cancels the path's divisors out of them (smaller polynomials).
-    if (feasible && !p.out.outside && p.unsupported.empty() && p.error.empty()) p.conditions = conditions_of(ctx, p.out);
+    if (feasible && !p.out.outside && p.unsupported.empty() && p.error.empty() && p.out.delegated.empty())
+      p.conditions = conditions_of(ctx, p.out);
     current_path() = nullptr;
     for (auto& a : ctx.alternatives) todo.push_back(std::move(a));
     if (!feasible || p.out.outside) continue;
@@ -285,6 +293,11 @@ inline std::string box_verdict(const std::vector<Path>& paths, const std::set<st
     const Path& p = paths[k];
     if (skip.count(p.out.name)) {
       parts.push_back(p.out.name + ":refuted");
+      continue;
+    }
+    if (!p.out.delegated.empty()) {
+      // proved by the chart family p.out.delegated (its own certificate)
+      parts.push_back(p.out.name + ":W");
       continue;
     }
     if (!p.unsupported.empty()) {

@@ -256,8 +256,8 @@ class Sym {
   friend bool operator==(const Sym& a, const Sym& b) { return decide(a - b, ZERO); }
   friend bool operator!=(const Sym& a, const Sym& b) { return !decide(a - b, ZERO); }
 
-  // Integer parts exist only for constants (the dyadic search of BR-2.1b is
-  // not followed symbolically).
+  // Integer parts exist only for constants (a construction that rounds a
+  // parameter-dependent value is not followed symbolically: Unsupported).
   mpz_class get_num() const { return constant_value().get_num(); }
   mpz_class get_den() const { return constant_value().get_den(); }
 
