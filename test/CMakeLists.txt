@@ -125,8 +125,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_proof.cpp)
   add_dependencies(test_proof nonobtuse_sym_headers)
 endif()
 if(TARGET prove-cases AND EXISTS ${CMAKE_SOURCE_DIR}/doc/proofs/certificates)
-  # Every family but 5.3 (about 35 s); --allow-open while BR-2.1b is open
-  # (doc/proofs.md, "Not covered yet").
+  # Every family but 5.3 (about 35 s), BR-2.1b's chart families included:
+  # every dispatcher case is proved, so no --allow-open.
   add_test(NAME cases_certificates_recheck
     COMMAND $<TARGET_FILE:prove-cases> --check ${CMAKE_SOURCE_DIR}/doc/proofs/certificates --skip "5.3 opposite")
   set_tests_properties(cases_certificates_recheck PROPERTIES LABELS "fast;cases;proof" TIMEOUT 300)

@@ -73,12 +73,6 @@ bool surd_triangle_ok(const Surd_point& p, const Surd_point& q, const Surd_point
          dotp(r, p, q).sign() >= 0;
 }
 
-bool is_dyadic(const Rational& r) {
-  mpz_class d = r.get_den();
-  while (d % 2 == 0) d /= 2;
-  return d == 1;
-}
-
 std::string describe(const One_edge_leaf& l) {
   std::string s = "leaf e1=" + to_string(l.e1) + " e2=" + to_string(l.e2) + " midpoints m1..m4=";
   for (bool b : l.midpoint) s += b ? '1' : '0';
@@ -591,7 +585,7 @@ TEST_CASE("BR-1.1: |m1 b| <= 1/(4x) <= 1/4 (Lemma 1) and (e2, b, c3) acute at th
 }
 
 TEST_CASE("BR-2.1b: rational b below the circle, the angle at p, and the text's bounds", "[cases][BR]") {
-  // Our b height: the simplest dyadic in [d/2, h], d = (2 - x)^2, h the circle.
+  // Our b height: yb = d/2, d = (2 - x)^2, below h, the circle (doc/cases_BR_AR.md).
   std::vector<Rational> xs{1 + 1 / pow2(50), 2 - 1 / pow2(50), 1 + Q(1, 1000000), 2 - Q(1, 1000000), Q(3, 2), Q(7, 4)};
   for (long k = 1; k < 64; ++k) xs.push_back(1 + Q(k, 64));
   for (const Rational& x : xs) {
@@ -601,7 +595,8 @@ TEST_CASE("BR-2.1b: rational b below the circle, the angle at p, and the text's 
     CHECK(yb >= d / 2);
     CHECK(yb > 0);
     CHECK(yb * (2 - yb) <= d);  // on or outside Disk(c3, c4)
-    CHECK(is_dyadic(yb));
+    CHECK(yb == d / 2);
+    CHECK(d - yb * (2 - yb) == d * d / 4);  // strictly outside for x < 2
     // The bound that keeps (b, m2, p) acute at p, for every e1 above b:
     // (x - w)(1 - w) - (1 - yb) >= g(x) = (x - 1/4)(3/4) - 1 + (2 - x)^2/2 >= 1/32.
     const Rational g = (x - Q(1, 4)) * Q(3, 4) - 1 + d / 2;

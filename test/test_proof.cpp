@@ -163,7 +163,7 @@ TEST_CASE("cases proof: BR-2.1b is proved on its polar chart, and the adjacent f
     const Sym x = 2 - r * (1 - t * t) / den, y = 1 - r * (2 * t) / den;
     Run_output out;
     if (!(y < 1 && (2 - x) * (2 - x) < y * (2 - y))) return out.outside = true, out;
-    const sym::Rational_point L{Sym(0), y}, B{x, Sym(0)};
+    const nonobtuse::sym::Rational_point L{Sym(0), y}, B{x, Sym(0)};
     const sc::One_edge_leaf leaf{L, B, {{true, true, false, false}}};
     return sym_output(sc::triangulate_BR_2_1a(L, B), sc::region_boundary(leaf));
   };
