@@ -17,9 +17,11 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -80,7 +82,8 @@ int main(int argc, char** argv) {
   // is proved only if the families it delegates to are proved (or re-checked)
   // in the same run.
   std::map<std::string, bool> passed;
-  auto delegation_ok = [&]() {
+  // failed(family): called for each family whose delegation does not hold
+  auto delegation_ok = [&](const std::function<void(const std::string&)>& failed) {
     bool all = true;
     for (const Checked_family& cf : fams) {
       if (!passed.count(cf.fam.name) || cf.text_variant) continue;
@@ -89,6 +92,7 @@ int main(int argc, char** argv) {
           std::cout << cf.fam.name << ": its 'W' paths are delegated to " << to << ", which was "
                     << (passed.count(to) ? "not proved" : "not run (select it too)") << "\n";
           all = false;
+          failed(cf.fam.name);
         }
     }
     return all;
@@ -166,7 +170,7 @@ int main(int argc, char** argv) {
       boxes += long(lines.size());
       ++files;
     }
-    if (!delegation_ok()) ok = false;
+    if (!delegation_ok([](const std::string&) {})) ok = false;
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cout << (ok ? "certificates re-checked: " : "certificate check FAILED: ") << files << " families, " << boxes
               << " boxes, " << s << " s\n";
@@ -174,6 +178,7 @@ int main(int argc, char** argv) {
   }
 
   std::map<std::string, Summary> cases;
+  std::map<std::string, std::set<std::string>> w_cases;  // family -> case names of its 'W' paths
   std::vector<std::string> order;
   Search_limits lim;
   lim.max_level = max_level;
@@ -186,6 +191,13 @@ int main(int argc, char** argv) {
       bool proved = r.complete;
       for (const auto& [name, rec] : r.cases) proved &= !rec.refuted;
       passed[cf.fam.name] = proved;
+      for (const std::string& l : r.certificate) {
+        std::istringstream parts(l.substr(l.find(" | ") + 3));
+        std::string part;
+        while (parts >> part)
+          if (part.size() > 2 && part.compare(part.size() - 2, 2, ":W") == 0)
+            w_cases[cf.fam.name].insert(part.substr(0, part.size() - 2));
+      }
     }
     std::ofstream cert;
     if (!out_dir.empty()) {
@@ -227,7 +239,14 @@ int main(int argc, char** argv) {
       for (const auto& l : r.certificate) cert << l << "\n";
     std::cerr << cf.fam.name << ": " << r.boxes << " boxes" << (r.complete ? "" : " (incomplete)") << "\n";
   }
-  if (!delegation_ok()) ok = false;
+  // the cases of 'W' paths whose chart was not proved are open
+  if (!delegation_ok([&](const std::string& fam) {
+        for (const std::string& name : w_cases[fam]) {
+          cases[name].open = true;
+          if (cases[name].detail.empty()) cases[name].detail = fam + ": delegated to a chart family that was not proved";
+        }
+      }))
+    ok = false;
   std::cout << "case | verdict | boxes | counterexample or gap\n";
   for (int pass = 0; pass < 2; ++pass) {
     if (pass == 1 && text) std::cout << "-- text variants (the paper's literal constructions) --\n";
