@@ -17,9 +17,11 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -75,6 +77,26 @@ int main(int argc, char** argv) {
     for (auto& f : text_variant_families()) fams.push_back(f);
   const auto t0 = std::chrono::steady_clock::now();
   bool ok = true;
+
+  // A family whose paths are delegated (verdict 'W', Family::delegates_to)
+  // is proved only if the families it delegates to are proved (or re-checked)
+  // in the same run.
+  std::map<std::string, bool> passed;
+  // failed(family): called for each family whose delegation does not hold
+  auto delegation_ok = [&](const std::function<void(const std::string&)>& failed) {
+    bool all = true;
+    for (const Checked_family& cf : fams) {
+      if (!passed.count(cf.fam.name) || cf.text_variant) continue;
+      for (const std::string& to : cf.fam.delegates_to)
+        if (!passed.count(to) || !passed[to]) {
+          std::cout << cf.fam.name << ": its 'W' paths are delegated to " << to << ", which was "
+                    << (passed.count(to) ? "not proved" : "not run (select it too)") << "\n";
+          all = false;
+          failed(cf.fam.name);
+        }
+    }
+    return all;
+  };
 
   if (!check_dir.empty()) {
     long boxes = 0, files = 0;
@@ -144,9 +166,11 @@ int main(int argc, char** argv) {
       }
       if (fail && !cf.text_variant) ok = false;
       if (fail && cf.text_variant) ok = false;
+      passed[cf.fam.name] = !fail;
       boxes += long(lines.size());
       ++files;
     }
+    if (!delegation_ok([](const std::string&) {})) ok = false;
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cout << (ok ? "certificates re-checked: " : "certificate check FAILED: ") << files << " families, " << boxes
               << " boxes, " << s << " s\n";
@@ -154,6 +178,7 @@ int main(int argc, char** argv) {
   }
 
   std::map<std::string, Summary> cases;
+  std::map<std::string, std::set<std::string>> w_cases;  // family -> case names of its 'W' paths
   std::vector<std::string> order;
   Search_limits lim;
   lim.max_level = max_level;
@@ -162,6 +187,18 @@ int main(int argc, char** argv) {
     if (!filter.empty() && cf.fam.name.find(filter) == std::string::npos) continue;
       if (!skip.empty() && cf.fam.name.find(skip) != std::string::npos) continue;
     const Family_result r = prove_family(cf.fam, lim);
+    {
+      bool proved = r.complete;
+      for (const auto& [name, rec] : r.cases) proved &= !rec.refuted;
+      passed[cf.fam.name] = proved;
+      for (const std::string& l : r.certificate) {
+        std::istringstream parts(l.substr(l.find(" | ") + 3));
+        std::string part;
+        while (parts >> part)
+          if (part.size() > 2 && part.compare(part.size() - 2, 2, ":W") == 0)
+            w_cases[cf.fam.name].insert(part.substr(0, part.size() - 2));
+      }
+    }
     std::ofstream cert;
     if (!out_dir.empty()) {
       cert.open(out_dir + "/" + file_name(cf.fam.name));
@@ -202,6 +239,14 @@ int main(int argc, char** argv) {
       for (const auto& l : r.certificate) cert << l << "\n";
     std::cerr << cf.fam.name << ": " << r.boxes << " boxes" << (r.complete ? "" : " (incomplete)") << "\n";
   }
+  // the cases of 'W' paths whose chart was not proved are open
+  if (!delegation_ok([&](const std::string& fam) {
+        for (const std::string& name : w_cases[fam]) {
+          cases[name].open = true;
+          if (cases[name].detail.empty()) cases[name].detail = fam + ": delegated to a chart family that was not proved";
+        }
+      }))
+    ok = false;
   std::cout << "case | verdict | boxes | counterexample or gap\n";
   for (int pass = 0; pass < 2; ++pass) {
     if (pass == 1 && text) std::cout << "-- text variants (the paper's literal constructions) --\n";
