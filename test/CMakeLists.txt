@@ -66,7 +66,7 @@ endfunction()
 # (The sanitizer build runs the test executables alone: it builds only what
 # they need, test_cli's two tools.)
 add_custom_target(nonobtuse_tests)
-set(programs_the_tests_run nonobtuse-mesh nonobtuse-check nonobtuse-adapt prove-cases)
+set(programs_the_tests_run nonobtuse-mesh nonobtuse-check nonobtuse-adapt prove-cases case-atlas)
 if(NOT NONOBTUSE_SANITIZE)
   foreach(tool ${programs_the_tests_run})
     if(TARGET ${tool})
@@ -148,6 +148,16 @@ if(TARGET prove-cases AND EXISTS ${CMAKE_SOURCE_DIR}/doc/proofs/certificates)
   add_test(NAME cases_certificates_recheck_opposite
     COMMAND $<TARGET_FILE:prove-cases> --check ${CMAKE_SOURCE_DIR}/doc/proofs/certificates --family "5.3 opposite")
   set_tests_properties(cases_certificates_recheck_opposite PROPERTIES LABELS "proof-heavy;cases;proof" TIMEOUT 600)
+endif()
+
+# The case atlas, failure atlas and parameter maps in doc/cases/ are what
+# case-atlas draws now (every picture and every map sample checked exactly;
+# the text's failures must still fail): regenerated and compared file by file.
+if(TARGET case-atlas)
+  add_test(NAME case_atlas_is_current
+    COMMAND ${CMAKE_COMMAND} -DATLAS=$<TARGET_FILE:case-atlas> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/case_atlas
+            -DDOC=${CMAKE_SOURCE_DIR}/doc/cases -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/atlas_is_current.cmake)
+  set_tests_properties(case_atlas_is_current PROPERTIES LABELS "fast;cases" TIMEOUT 300)
 endif()
 
 # The randomised differential run (test/differential_run.cpp): 10,000 random
