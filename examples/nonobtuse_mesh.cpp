@@ -237,6 +237,21 @@ int main(int argc, char** argv) {
           os << (first ? "" : ", ") << "\"" << name << "\": " << count;
           first = false;
         }
+        // Two-edge leaves (section 5.5, any number of side points): the most
+        // side points one has (points deeper neighbours put on its sides) and
+        // the triangles of that leaf, and the most triangles of any.
+        std::size_t max_points = 0, triangles_at_max = 0, max_triangles = 0;
+        for (const std::int32_t n : qt.leaves()) {
+          const Quad_node& q = qt.node(n);
+          if (!q.in_domain() || q.kind != Boundary_kind::two_edge_case) continue;
+          std::size_t points = 0;
+          for (int side = 0; side < 4; ++side) points += qt.side_points(n, side).size();
+          const std::size_t t = internal::cases::triangulate_leaf(qt, n, false).triangles.size();
+          if (points > max_points || (points == max_points && t > triangles_at_max)) max_points = points, triangles_at_max = t;
+          max_triangles = std::max(max_triangles, t);
+        }
+        os << "},\n  \"two_edge_leaves\": {\"max_side_points\": " << max_points
+           << ", \"triangles_at_max_side_points\": " << triangles_at_max << ", \"max_triangles\": " << max_triangles;
         os << "},\n  \"time_ms_mesh\": {\"triangulate\": " << m.triangulate_ms << ", \"assemble\": " << m.assemble_ms
            << ", \"verify\": " << m.verify_ms << "},\n";
       }
