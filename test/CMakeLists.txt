@@ -22,6 +22,14 @@ set(NONOBTUSE_SHARED_DIR "${NONOBTUSE_SHARED_DIR}" CACHE PATH
 set(NONOBTUSE_FAST_TIMEOUT 900 CACHE STRING "CTest TIMEOUT of each fast test (s)")
 set(NONOBTUSE_SLOW_TIMEOUT 3600 CACHE STRING "CTest TIMEOUT of each slow test (s)")
 
+# One translation unit per test executable (CMake's unity build): the library's
+# templates are instantiated and optimised once per executable instead of once
+# per file (test_mesh: 89 s -> 36 s of CPU in Release). The files below define
+# helpers under the same names as another file of their executable (each in its
+# anonymous namespace): each is a unity group of its own.
+set(nonobtuse_unity_alone test_cases_BR_AR.cpp test_cases_opposite.cpp test_cases_two_edge.cpp
+    test_random_domains.cpp)
+
 # nonobtuse_test(name [SLOW] sources...): SLOW if some test cases are tagged [slow].
 function(nonobtuse_test name)
   set(sources)
@@ -42,6 +50,14 @@ function(nonobtuse_test name)
     endif()
   endforeach()
   add_executable(${name} ${sources} $<TARGET_OBJECTS:nonobtuse_catch_main>)
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  foreach(f ${sources})
+    if(f IN_LIST nonobtuse_unity_alone)
+      set_source_files_properties(${f} PROPERTIES UNITY_GROUP ${f})
+    else()
+      set_source_files_properties(${f} PROPERTIES UNITY_GROUP ${name})
+    endif()
+  endforeach()
   target_link_libraries(${name} PRIVATE nonobtuse nonobtuse_warnings Catch2::Catch2)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
