@@ -19,6 +19,7 @@
 #ifndef NONOBTUSE_INTERNAL_CASES_CANONICAL_LEAF_H
 #define NONOBTUSE_INTERNAL_CASES_CANONICAL_LEAF_H
 
+#include <nonobtuse/internal/cases/case_number.h>
 #include <nonobtuse/internal/mesh/check_tiling.h>
 #include <nonobtuse/internal/mesh/exact_triangle.h>
 
@@ -31,7 +32,8 @@ namespace nonobtuse {
 namespace internal {
 namespace cases {
 
-using Point = Rational_point;
+// Rational, Point, Exact_triangle, Boundary_segment: the cases' exact number
+// type (case_number.h).
 
 inline Point pt(long x, long y) { return {Rational(x), Rational(y)}; }
 inline Point pt(const Rational& x, const Rational& y) { return {x, y}; }

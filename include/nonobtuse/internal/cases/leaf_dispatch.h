@@ -245,35 +245,44 @@ inline const Interior_pattern& triangulate_interior_leaf_on_grid(const Quadtree_
 /// failure throws naming the leaf and its case.
 struct Leaf_triangulation {
   std::string case_name;
-  std::vector<Exact_triangle> triangles;
+  std::vector<nonobtuse::Exact_triangle> triangles;  ///< grid units, GMP rationals
 };
 
 /// Grid units <-> the leaf's 2x2 frame. Half the side is a power of two,
-/// 2^k, so the maps are a subtraction and a shift (mpq_div_2exp and
-/// mpq_mul_2exp keep the rationals canonical without a gcd of products).
+/// 2^k, so the maps are a subtraction and a shift (Small_rational shifts
+/// its numerator or denominator; mpq_div_2exp and mpq_mul_2exp keep the
+/// rationals canonical without a gcd of products). The frame side is in
+/// the cases' number type (case_number.h), the grid side in GMP rationals,
+/// as the mesh stores them.
 class Leaf_mapper {
  public:
   explicit Leaf_mapper(const Cell& c)
-      : x0_(c.xmin()), y0_(c.ymin()), ix0_(c.xmin()), iy0_(c.ymin()), k_(mp_bitcnt_t(grid_bits - c.level - 1)) {}
-  Point to_frame(const Rational_point& g) const { return {down(g.x - x0_), down(g.y - y0_)}; }
+      : x0_(c.xmin()), y0_(c.ymin()), ix0_(c.xmin()), iy0_(c.ymin()), k_(unsigned(grid_bits - c.level - 1)) {}
+  Point to_frame(const Rational_point& g) const { return {down(Rational(g.x) - x0_), down(Rational(g.y) - y0_)}; }
   Point to_frame(Grid_point g) const {
     // Grid differences inside the cell are below 2^62: exact in int64.
     return {down(Rational(static_cast<long>(g.x - ix0_))), down(Rational(static_cast<long>(g.y - iy0_)))};
   }
-  Rational_point to_grid(const Point& f) const { return {up(f.x) + x0_, up(f.y) + y0_}; }
+  Rational_point to_grid(const Point& f) const {
+    return to_rational_point(Point{Rational(up(f.x) + x0_), Rational(up(f.y) + y0_)});
+  }
 
  private:
+  static void shift_down(Small_rational& v, unsigned k) { v.div_2exp(k); }
+  static void shift_up(Small_rational& v, unsigned k) { v.mul_2exp(k); }
+  static void shift_down(nonobtuse::Rational& v, unsigned k) { mpq_div_2exp(v.get_mpq_t(), v.get_mpq_t(), k); }
+  static void shift_up(nonobtuse::Rational& v, unsigned k) { mpq_mul_2exp(v.get_mpq_t(), v.get_mpq_t(), k); }
   Rational down(Rational v) const {
-    mpq_div_2exp(v.get_mpq_t(), v.get_mpq_t(), k_);
+    shift_down(v, k_);
     return v;
   }
   Rational up(Rational v) const {
-    mpq_mul_2exp(v.get_mpq_t(), v.get_mpq_t(), k_);
+    shift_up(v, k_);
     return v;
   }
   Rational x0_, y0_;
   std::int64_t ix0_, iy0_;
-  mp_bitcnt_t k_;
+  unsigned k_;
 };
 
 inline Leaf_triangulation triangulate_leaf(const Quadtree_2& qt, std::int32_t n, bool verify) {
@@ -347,9 +356,11 @@ inline Leaf_triangulation triangulate_leaf(const Quadtree_2& qt, std::int32_t n,
   out.triangles.reserve(count);
   for (auto& p : pieces) {
     out.case_name += (out.case_name.empty() ? "" : "+") + p.name;
-    for (auto& t : p.triangles) {  // the pieces are not needed afterwards: move, map in place
-      for (auto& v : t.v) v = map.to_grid(v);
-      out.triangles.push_back(std::move(t));
+    for (const auto& t : p.triangles) {
+      nonobtuse::Exact_triangle g;
+      for (std::size_t i = 0; i < 3; ++i) g.v[i] = map.to_grid(t.v[i]);
+      g.right_by_construction = t.right_by_construction;
+      out.triangles.push_back(std::move(g));
     }
   }
   return out;

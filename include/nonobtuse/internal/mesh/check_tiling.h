@@ -26,10 +26,12 @@
 
 namespace nonobtuse {
 
-struct Boundary_segment {
-  Rational_point a, b;       ///< the region lies to the left of a -> b
+template <class Point>
+struct Basic_boundary_segment {
+  Point a, b;                ///< the region lies to the left of a -> b
   bool may_subdivide = true; ///< false: no vertex may lie inside it
 };
+using Boundary_segment = Basic_boundary_segment<Rational_point>;
 
 struct Tiling_result {
   bool ok = true;
@@ -46,7 +48,10 @@ struct Point_less {
   }
 };
 
-inline std::string show(const Rational_point& p) { return to_string(p); }
+template <class Point>
+std::string show(const Point& p) {
+  return to_string(p);
+}
 
 namespace check_tiling_detail {
 
@@ -55,7 +60,7 @@ namespace check_tiling_detail {
 /// numbers have no limbs, takes the overload below: one bucket, exact
 /// equality decides.)
 template <class R>
-auto hash(const R& r, std::uint64_t h, int) -> decltype(r.get_mpq_t(), std::uint64_t()) {
+auto tiling_hash(const R& r, std::uint64_t h, int) -> decltype(r.get_mpq_t(), std::uint64_t()) {
   const mpq_srcptr q = r.get_mpq_t();
   for (const mpz_srcptr z : {mpq_numref(q), mpq_denref(q)}) {
     h = (h ^ std::uint64_t(std::int64_t(z->_mp_size))) * 0x100000001B3ULL;
@@ -64,12 +69,15 @@ auto hash(const R& r, std::uint64_t h, int) -> decltype(r.get_mpq_t(), std::uint
   return h;
 }
 template <class R>
-std::uint64_t hash(const R&, std::uint64_t h, long) {
+std::uint64_t tiling_hash(const R&, std::uint64_t h, long) {
   return h;
 }
 
 /// The distinct points of a few triangles, each with a small index, found by
-/// a hash of the exact values and confirmed by exact equality.
+/// a hash of the exact values and confirmed by exact equality. (A number
+/// type of its own brings tiling_hash(r, h), found by argument-dependent
+/// lookup: cases/case_number.h.)
+template <class Point>
 class Point_table {
  public:
   explicit Point_table(std::size_t expected) {
@@ -78,9 +86,9 @@ class Point_table {
     slot_.assign(c, -1);
   }
   /// Index of p, adding it if `add`; -1 if absent and not added.
-  int find(const Rational_point& p, bool add) {
+  int find(const Point& p, bool add) {
     const std::size_t mask = slot_.size() - 1;
-    std::size_t i = std::size_t(hash(p.y, hash(p.x, 0xCBF29CE484222325ULL, 0), 0) >> 7) & mask;
+    std::size_t i = std::size_t(tiling_hash(p.y, tiling_hash(p.x, 0xCBF29CE484222325ULL, 0), 0) >> 7) & mask;
     for (;; i = (i + 1) & mask) {
       const int k = slot_[i];
       if (k < 0) break;
@@ -88,21 +96,21 @@ class Point_table {
     }
     if (!add) return -1;
     if (2 * (points_.size() + 1) > slot_.size()) {  // grow and re-insert
-      std::vector<const Rational_point*> old;
+      std::vector<const Point*> old;
       old.swap(points_);
       slot_.assign(2 * slot_.size(), -1);
-      for (const Rational_point* q : old) find(*q, true);
+      for (const Point* q : old) find(*q, true);
       return find(p, true);
     }
     slot_[i] = int(points_.size());
     points_.push_back(&p);
     return slot_[i];
   }
-  const Rational_point& operator[](int k) const { return *points_[std::size_t(k)]; }
+  const Point& operator[](int k) const { return *points_[std::size_t(k)]; }
 
  private:
   std::vector<int> slot_;
-  std::vector<const Rational_point*> points_;
+  std::vector<const Point*> points_;
 };
 
 inline std::uint64_t key(std::uint32_t u, std::uint32_t v) { return (std::uint64_t(u) << 32) | v; }
@@ -112,8 +120,9 @@ inline std::uint64_t key(std::uint32_t u, std::uint32_t v) { return (std::uint64
 /// Checks `triangles` (which must all be counter-clockwise: check_triangle first)
 /// against the boundary. Points get small indices (exact equality), edges
 /// become 64-bit keys, sorted: O(n log n) with no rational copied.
-inline Tiling_result check_tiling(const std::vector<Exact_triangle>& triangles,
-                                  const std::vector<Boundary_segment>& boundary) {
+template <class Point>
+Tiling_result check_tiling(const std::vector<Basic_exact_triangle<Point>>& triangles,
+                           const std::vector<Basic_boundary_segment<Point>>& boundary) {
   using namespace check_tiling_detail;
   Tiling_result r;
   auto fail = [&](std::string why) {
@@ -121,7 +130,7 @@ inline Tiling_result check_tiling(const std::vector<Exact_triangle>& triangles,
     r.why = std::move(why);
     return r;
   };
-  Point_table pts(3 * triangles.size());
+  Point_table<Point> pts(3 * triangles.size());
   std::vector<std::uint64_t> edges;
   edges.reserve(3 * triangles.size());
   for (const auto& t : triangles) {
@@ -159,7 +168,7 @@ inline Tiling_result check_tiling(const std::vector<Exact_triangle>& triangles,
         const std::size_t j = std::size_t(it - rest.begin());
         if (used[j]) continue;
         const int wi = int(*it & 0xffffffffu);
-        const Rational_point& w = pts[wi];
+        const Point& w = pts[wi];
         // w must lie on the segment, strictly beyond `at` towards b.
         if (orientation(s.a, s.b, w) != 0) continue;
         if (wi != end && dot(pts[at], w, s.b) <= 0) continue;

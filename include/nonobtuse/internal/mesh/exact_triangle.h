@@ -10,14 +10,20 @@
 
 namespace nonobtuse {
 
-/// A mesh triangle with exact vertices, counter-clockwise.
-struct Exact_triangle {
-  std::array<Rational_point, 3> v;
+/// A triangle with exact vertices, counter-clockwise. The point type is a
+/// parameter so that the leaf cases can use their own exact number type
+/// (cases/case_number.h); the mesh uses Exact_triangle.
+template <class Point>
+struct Basic_exact_triangle {
+  std::array<Point, 3> v;
   /// Set by constructions that make a right angle on purpose (a perpendicular
   /// foot, an axis-parallel corner), so verification can report it; the check
   /// itself never trusts the flag.
   bool right_by_construction = false;
 };
+
+/// A mesh triangle with exact vertices, counter-clockwise.
+using Exact_triangle = Basic_exact_triangle<Rational_point>;
 
 namespace internal {
 
@@ -47,7 +53,10 @@ inline int angle_kind(const Rational_point& o, const Rational_point& a, const Ra
 enum class Triangle_verdict { ok, not_ccw, obtuse };
 
 /// Counter-clockwise with positive area and no angle above 90 degrees.
-inline Triangle_verdict check_triangle(const Exact_triangle& t, int* right_angles = nullptr) {
+/// (The integer fast path and the rational predicates are found for the
+/// triangle's point type, by argument-dependent lookup for the cases' own.)
+template <class Point>
+Triangle_verdict check_triangle(const Basic_exact_triangle<Point>& t, int* right_angles = nullptr) {
   Integer_triangle it;
   if (to_integer_triangle(t.v[0], t.v[1], t.v[2], it)) {  // exact fast path (integer_triangle.h)
     const Integer_triangle_classes c = classes_of(it);

@@ -1,0 +1,392 @@
+// An exact rational that lives in two machine words while it fits, and in
+// GMP when it does not: the number type of the leaf cases (case_number.h).
+//
+// Why: the case constructions work in the paper's [0,2]^2 frame on points
+// whose coordinates are small dyadics or quotients of a few of them, so
+// nearly every value fits a 64-bit numerator over a 64-bit denominator. With
+// mpq_class every temporary is two heap blocks and a gcd; here it is 16
+// bytes on the stack. Nothing is ever rounded:
+//  * a small value is num / den with den > 0, gcd(|num|, den) = 1 and both
+//    of magnitude at most 2^63 - 1 (INT64_MIN is excluded so that negation
+//    cannot overflow);
+//  * every operation on two small values is done in __int128, where its
+//    intermediate products (below 2^126) and sums (below 2^127) cannot
+//    overflow, and the canonical result is kept small when it fits;
+//  * otherwise the value is a canonical mpq_class on the heap ("big").
+// A value that fits is always stored small (results are demoted), so the
+// representation is canonical: two values are equal iff their
+// representations are. The result of every operation is the exact rational
+// mpq_class would compute; test_cases checks it against GMP on random
+// operands, the overflow paths included.
+#ifndef NONOBTUSE_INTERNAL_INPUT_SMALL_RATIONAL_H
+#define NONOBTUSE_INTERNAL_INPUT_SMALL_RATIONAL_H
+
+#include <nonobtuse/internal/input/rational.h>
+
+#include <gmpxx.h>
+
+#include <cstdint>
+#include <limits>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+namespace nonobtuse {
+namespace internal {
+
+static_assert(sizeof(long) == 8, "Small_rational passes int64 values to GMP's long functions");
+
+namespace small_rational_detail {
+
+using I128 = __int128;
+using U128 = unsigned __int128;
+
+constexpr std::int64_t limit = std::numeric_limits<std::int64_t>::max();  // |num|, den <= limit
+
+inline std::uint64_t gcd64(std::uint64_t u, std::uint64_t v) {  // binary gcd; gcd(0, v) = v
+  if (u == 0) return v;
+  if (v == 0) return u;
+  const int shift = __builtin_ctzll(u | v);
+  u >>= __builtin_ctzll(u);
+  do {
+    v >>= __builtin_ctzll(v);
+    if (u > v) std::swap(u, v);
+    v -= u;
+  } while (v != 0);
+  return u << shift;
+}
+
+inline U128 gcd128(U128 u, U128 v) {
+  auto ctz = [](U128 x) {
+    const std::uint64_t lo = std::uint64_t(x);
+    return lo != 0 ? __builtin_ctzll(lo) : 64 + __builtin_ctzll(std::uint64_t(x >> 64));
+  };
+  if (u == 0) return v;
+  if (v == 0) return u;
+  if ((u >> 64) == 0 && (v >> 64) == 0) return gcd64(std::uint64_t(u), std::uint64_t(v));
+  const int shift = ctz(u | v);
+  u >>= ctz(u);
+  do {
+    v >>= ctz(v);
+    if (u > v) std::swap(u, v);
+    v -= u;
+  } while (v != 0);
+  return u << shift;
+}
+
+inline U128 magnitude(I128 v) { return v < 0 ? U128(0) - U128(v) : U128(v); }
+
+/// z = v exactly (any 128-bit value).
+inline void set_mpz(mpz_ptr z, I128 v) {
+  const U128 m = magnitude(v);
+  const std::uint64_t w[2] = {std::uint64_t(m), std::uint64_t(m >> 64)};
+  mpz_import(z, 2, -1, sizeof(std::uint64_t), 0, 0, w);
+  if (v < 0) mpz_neg(z, z);
+}
+
+}  // namespace small_rational_detail
+
+class Small_rational {
+  using I128 = small_rational_detail::I128;
+
+ public:
+  Small_rational() noexcept : num_(0), den_(1) {}
+  template <class I, std::enable_if_t<std::is_integral<I>::value && !std::is_same<I, bool>::value && sizeof(I) <= 8,
+                                      int> = 0>
+  Small_rational(I v) {  // NOLINT: implicit, as mpq_class is from integers
+    if constexpr (std::is_signed<I>::value && sizeof(I) <= 8) {
+      if (std::int64_t(v) != std::numeric_limits<std::int64_t>::min()) {
+        num_ = std::int64_t(v), den_ = 1;
+        return;
+      }
+    } else {
+      if (static_cast<unsigned long long>(v) <= static_cast<unsigned long long>(small_rational_detail::limit)) {
+        num_ = std::int64_t(v), den_ = 1;
+        return;
+      }
+    }
+    init_from_int128(I128(v), 1);
+  }
+  Small_rational(const Rational& q) { init_from_mpq(q.get_mpq_t()); }  // NOLINT: implicit, exact
+  template <class T, class U>
+  Small_rational(const __gmp_expr<T, U>& e) {  // NOLINT: an mpq/mpz expression, evaluated exactly
+    const Rational q(e);
+    init_from_mpq(q.get_mpq_t());
+  }
+  Small_rational(const Small_rational& o) : num_(o.num_), den_(o.den_) {
+    if (o.den_ == 0) big_ = new Rational(*o.big_);
+  }
+  Small_rational(Small_rational&& o) noexcept : num_(o.num_), den_(o.den_) { o.den_ = 1, o.num_ = 0; }
+  Small_rational& operator=(const Small_rational& o) {
+    if (this != &o) {
+      if (o.den_ == 0) {
+        if (den_ == 0) *big_ = *o.big_;
+        else big_ = new Rational(*o.big_), den_ = 0;
+      } else {
+        release();
+        num_ = o.num_, den_ = o.den_;
+      }
+    }
+    return *this;
+  }
+  Small_rational& operator=(Small_rational&& o) noexcept {
+    if (this != &o) {
+      release();
+      num_ = o.num_, den_ = o.den_;
+      o.den_ = 1, o.num_ = 0;
+    }
+    return *this;
+  }
+  ~Small_rational() { release(); }
+
+  /// num / den, both int64, den != 0, canonicalised (as nonobtuse::ratio does).
+  static Small_rational fraction(std::int64_t n, std::int64_t d) {
+    if (d == 0) throw std::domain_error("Small_rational: zero denominator");
+    Small_rational r;
+    r.init_from_int128(I128(n), I128(d));
+    return r;
+  }
+
+  bool is_small() const { return den_ != 0; }
+  /// The numerator and denominator of a small value.
+  std::int64_t small_num() const { return num_; }
+  std::int64_t small_den() const { return den_; }
+  /// The value as mpq_class (exact; canonical).
+  Rational to_mpq() const {
+    if (den_ == 0) return *big_;
+    Rational q;
+    mpq_set_si(q.get_mpq_t(), num_, static_cast<unsigned long>(den_));  // already canonical
+    return q;
+  }
+  mpz_class get_num() const { return den_ == 0 ? mpz_class(big_->get_num()) : mpz_class(static_cast<long>(num_)); }
+  mpz_class get_den() const { return den_ == 0 ? mpz_class(big_->get_den()) : mpz_class(static_cast<long>(den_)); }
+  int sign() const {
+    if (den_ == 0) return mpq_sgn(big_->get_mpq_t());
+    return (num_ > 0) - (num_ < 0);
+  }
+  /// The big value (only when !is_small()).
+  const Rational& big() const { return *big_; }
+
+  /// this * 2^k (k >= 0), exact: the trailing zeros of the denominator go first.
+  Small_rational& mul_2exp(unsigned k) {
+    if (den_ == 0) return mpq_mul_2exp(big_->get_mpq_t(), big_->get_mpq_t(), k), demote(), *this;
+    if (num_ == 0) return *this;
+    const unsigned t = unsigned(__builtin_ctzll(std::uint64_t(den_)));
+    const unsigned s = k < t ? k : t;
+    den_ >>= s;
+    k -= s;
+    if (k == 0) return *this;
+    if (k < 63) {
+      const I128 n = I128(num_) * (I128(1) << k);
+      if (n <= small_rational_detail::limit && n >= -small_rational_detail::limit) return num_ = std::int64_t(n), *this;
+    }
+    Rational q = to_mpq();
+    mpq_mul_2exp(q.get_mpq_t(), q.get_mpq_t(), k);
+    return assign_mpq(q);
+  }
+  /// this / 2^k (k >= 0), exact: the trailing zeros of the numerator go first.
+  Small_rational& div_2exp(unsigned k) {
+    if (den_ == 0) return mpq_div_2exp(big_->get_mpq_t(), big_->get_mpq_t(), k), demote(), *this;
+    if (num_ == 0) return *this;
+    const unsigned t = unsigned(__builtin_ctzll(std::uint64_t(num_)));
+    const unsigned s = k < t ? k : t;
+    num_ >>= s;  // exact: the low s bits are zero (arithmetic shift keeps the sign)
+    k -= s;
+    if (k == 0) return *this;
+    if (k < 63) {
+      const I128 d = I128(den_) * (I128(1) << k);
+      if (d <= small_rational_detail::limit) return den_ = std::int64_t(d), *this;
+    }
+    Rational q = to_mpq();
+    mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), k);
+    return assign_mpq(q);
+  }
+
+  friend Small_rational operator+(const Small_rational& a, const Small_rational& b) { return add(a, b, false); }
+  friend Small_rational operator-(const Small_rational& a, const Small_rational& b) { return add(a, b, true); }
+  friend Small_rational operator*(const Small_rational& a, const Small_rational& b) {
+    if (a.den_ != 0 && b.den_ != 0) {
+      Small_rational r;
+      if (a.num_ == 0 || b.num_ == 0) return r;
+      const std::uint64_t g1 = small_rational_detail::gcd64(magnitude64(a.num_), std::uint64_t(b.den_));
+      const std::uint64_t g2 = small_rational_detail::gcd64(magnitude64(b.num_), std::uint64_t(a.den_));
+      const I128 n = I128(a.num_ / std::int64_t(g1)) * I128(b.num_ / std::int64_t(g2));
+      const I128 d = I128(a.den_ / std::int64_t(g2)) * I128(b.den_ / std::int64_t(g1));
+      r.set_canonical(n, d);  // coprime by construction (Knuth 4.5.1)
+      return r;
+    }
+    return from_mpq(a.to_mpq() * b.to_mpq());
+  }
+  friend Small_rational operator/(const Small_rational& a, const Small_rational& b) {
+    if (b.sign() == 0) throw std::domain_error("Small_rational: division by zero");
+    if (a.den_ != 0 && b.den_ != 0) {
+      Small_rational r;
+      if (a.num_ == 0) return r;
+      // a / b = (a.num / a.den) * (b.den / b.num), the sign moved to the numerator.
+      const std::uint64_t bn = magnitude64(b.num_);
+      const std::uint64_t g1 = small_rational_detail::gcd64(magnitude64(a.num_), bn);
+      const std::uint64_t g2 = small_rational_detail::gcd64(std::uint64_t(b.den_), std::uint64_t(a.den_));
+      I128 n = I128(a.num_ / std::int64_t(g1)) * I128(b.den_ / std::int64_t(g2));
+      const I128 d = I128(a.den_ / std::int64_t(g2)) * I128(bn / g1);
+      if (b.num_ < 0) n = -n;
+      r.set_canonical(n, d);
+      return r;
+    }
+    return from_mpq(a.to_mpq() / b.to_mpq());
+  }
+  friend Small_rational operator-(const Small_rational& a) {
+    if (a.den_ != 0) {
+      Small_rational r;
+      r.num_ = -a.num_, r.den_ = a.den_;
+      return r;
+    }
+    return from_mpq(Rational(-a.big()));
+  }
+  friend Small_rational operator+(const Small_rational& a) { return a; }
+  Small_rational& operator+=(const Small_rational& b) { return *this = *this + b; }
+  Small_rational& operator-=(const Small_rational& b) { return *this = *this - b; }
+  Small_rational& operator*=(const Small_rational& b) { return *this = *this * b; }
+  Small_rational& operator/=(const Small_rational& b) { return *this = *this / b; }
+
+  /// -1, 0, +1: the sign of a - b, exact.
+  friend int compare(const Small_rational& a, const Small_rational& b) {
+    if (a.den_ != 0 && b.den_ != 0) {
+      if (a.den_ == b.den_) return (a.num_ > b.num_) - (a.num_ < b.num_);
+      const I128 l = I128(a.num_) * b.den_, r = I128(b.num_) * a.den_;  // below 2^126: no overflow
+      return (l > r) - (l < r);
+    }
+    const int c = a.den_ == 0 && b.den_ == 0 ? mpq_cmp(a.big_->get_mpq_t(), b.big_->get_mpq_t())
+                                             : mpq_cmp(a.to_mpq().get_mpq_t(), b.to_mpq().get_mpq_t());
+    return (c > 0) - (c < 0);
+  }
+  friend bool operator==(const Small_rational& a, const Small_rational& b) {
+    if (a.den_ != 0 || b.den_ != 0) return a.den_ == b.den_ && a.num_ == b.num_;  // canonical: small != big
+    return mpq_equal(a.big_->get_mpq_t(), b.big_->get_mpq_t()) != 0;
+  }
+  friend bool operator!=(const Small_rational& a, const Small_rational& b) { return !(a == b); }
+  friend bool operator<(const Small_rational& a, const Small_rational& b) { return compare(a, b) < 0; }
+  friend bool operator>(const Small_rational& a, const Small_rational& b) { return compare(a, b) > 0; }
+  friend bool operator<=(const Small_rational& a, const Small_rational& b) { return compare(a, b) <= 0; }
+  friend bool operator>=(const Small_rational& a, const Small_rational& b) { return compare(a, b) >= 0; }
+
+  /// As GMP prints: "p/q", or "p" for an integer.
+  friend std::ostream& operator<<(std::ostream& os, const Small_rational& r) {
+    if (r.den_ == 0) return os << *r.big_;
+    os << r.num_;
+    if (r.den_ != 1) os << '/' << r.den_;
+    return os;
+  }
+
+ private:
+  static std::uint64_t magnitude64(std::int64_t v) { return v < 0 ? std::uint64_t(0) - std::uint64_t(v) : std::uint64_t(v); }
+  static bool fits(I128 v) { return v <= small_rational_detail::limit && v >= -small_rational_detail::limit; }
+
+  static Small_rational add(const Small_rational& a, const Small_rational& b, bool subtract) {
+    if (a.den_ != 0 && b.den_ != 0) {
+      Small_rational r;
+      const I128 bn = subtract ? -I128(b.num_) : I128(b.num_);
+      if (a.den_ == b.den_) {
+        const I128 n = I128(a.num_) + bn;
+        if (a.den_ == 1) {
+          r.set_canonical(n, 1);
+          return r;
+        }
+        const std::uint64_t g = std::uint64_t(small_rational_detail::gcd128(small_rational_detail::magnitude(n), std::uint64_t(a.den_)));
+        r.set_canonical(n / I128(g), I128(a.den_) / I128(g));
+        return r;
+      }
+      // Knuth 4.5.1: g = gcd(a.den, b.den); t = a.num (b.den/g) + b.num (a.den/g);
+      // the result is (t/g2) / ((a.den/g) (b.den/g2)) with g2 = gcd(t, g).
+      const std::uint64_t g = small_rational_detail::gcd64(std::uint64_t(a.den_), std::uint64_t(b.den_));
+      const std::int64_t ad = a.den_ / std::int64_t(g), bd = b.den_ / std::int64_t(g);
+      const I128 t = I128(a.num_) * bd + bn * ad;  // each product below 2^126
+      std::uint64_t g2 = 1;
+      if (g != 1) g2 = std::uint64_t(small_rational_detail::gcd128(small_rational_detail::magnitude(t) % g, g));
+      r.set_canonical(t / I128(g2), I128(ad) * I128(b.den_ / std::int64_t(g2)));
+      return r;
+    }
+    return from_mpq(subtract ? Rational(a.to_mpq() - b.to_mpq()) : Rational(a.to_mpq() + b.to_mpq()));
+  }
+
+  /// n / d with d > 0 and gcd(|n|, d) = 1.
+  void set_canonical(I128 n, I128 d) {
+    if (n == 0) d = 1;
+    if (fits(n) && d <= small_rational_detail::limit) {
+      num_ = std::int64_t(n), den_ = std::int64_t(d);
+      return;
+    }
+    Rational q;
+    small_rational_detail::set_mpz(mpq_numref(q.get_mpq_t()), n);
+    small_rational_detail::set_mpz(mpq_denref(q.get_mpq_t()), d);
+    big_ = new Rational(std::move(q));
+    den_ = 0;
+  }
+  /// n / d, any d != 0, canonicalised.
+  void init_from_int128(I128 n, I128 d) {
+    if (d < 0) n = -n, d = -d;
+    const small_rational_detail::U128 g = small_rational_detail::gcd128(small_rational_detail::magnitude(n), small_rational_detail::U128(d));
+    if (g > 1) n /= I128(g), d /= I128(g);
+    if (n == 0) d = 1;
+    set_canonical(n, d);
+  }
+  void init_from_mpq(mpq_srcptr q) {
+    if (mpz_fits_slong_p(mpq_numref(q)) && mpz_fits_slong_p(mpq_denref(q))) {
+      const long n = mpz_get_si(mpq_numref(q));
+      if (n != std::numeric_limits<long>::min()) {
+        num_ = n, den_ = mpz_get_si(mpq_denref(q));
+        return;
+      }
+    }
+    big_ = new Rational();
+    mpq_set(big_->get_mpq_t(), q);
+    den_ = 0;
+  }
+  static Small_rational from_mpq(const Rational& q) {
+    Small_rational r;
+    r.init_from_mpq(q.get_mpq_t());
+    return r;
+  }
+  Small_rational& assign_mpq(const Rational& q) {
+    release();
+    init_from_mpq(q.get_mpq_t());
+    return *this;
+  }
+  /// A big value that now fits becomes small (keeps the representation canonical).
+  void demote() {
+    const mpq_srcptr q = big_->get_mpq_t();
+    if (!mpz_fits_slong_p(mpq_numref(q)) || !mpz_fits_slong_p(mpq_denref(q))) return;
+    const long n = mpz_get_si(mpq_numref(q));
+    if (n == std::numeric_limits<long>::min()) return;
+    const long d = mpz_get_si(mpq_denref(q));
+    delete big_;
+    num_ = n, den_ = d;
+  }
+  void release() {
+    if (den_ == 0) delete big_, den_ = 1, num_ = 0;
+  }
+
+  union {
+    std::int64_t num_;
+    Rational* big_;
+  };
+  std::int64_t den_;  ///< 0: the value is *big_
+};
+
+inline int sign(const Small_rational& r) { return r.sign(); }
+
+/// Exact conversions to and from GMP.
+inline Rational to_rational(const Small_rational& r) { return r.to_mpq(); }
+
+inline std::string to_string(const Small_rational& r) {
+  std::ostringstream os;
+  os << r;
+  return os.str();
+}
+
+}  // namespace internal
+}  // namespace nonobtuse
+
+#endif

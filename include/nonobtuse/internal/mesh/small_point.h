@@ -1,0 +1,100 @@
+// A point of Small_rational coordinates (the leaf cases' point type, see
+// cases/case_number.h) and the exact predicates the case checks use on it:
+// the same functions as for Rational_point (exact_triangle.h), with the
+// same 128-bit fast path, read straight from the small numerators and
+// denominators instead of from GMP limbs.
+#ifndef NONOBTUSE_INTERNAL_MESH_SMALL_POINT_H
+#define NONOBTUSE_INTERNAL_MESH_SMALL_POINT_H
+
+#include <nonobtuse/internal/input/rational.h>
+#include <nonobtuse/internal/input/small_rational.h>
+#include <nonobtuse/internal/mesh/integer_triangle.h>
+
+#include <array>
+#include <cstdint>
+#include <numeric>
+#include <string>
+
+namespace nonobtuse {
+namespace internal {
+
+struct Small_point {
+  Small_rational x, y;
+  Small_point() = default;
+  Small_point(Small_rational px, Small_rational py) : x(std::move(px)), y(std::move(py)) {}
+  Small_point(const Rational_point& p) : x(p.x), y(p.y) {}  // NOLINT: implicit, exact
+  friend bool operator==(const Small_point& a, const Small_point& b) { return a.x == b.x && a.y == b.y; }
+  friend bool operator!=(const Small_point& a, const Small_point& b) { return !(a == b); }
+};
+
+inline Rational_point to_rational_point(const Small_point& p) { return {p.x.to_mpq(), p.y.to_mpq()}; }
+inline const Rational_point& to_rational_point(const Rational_point& p) { return p; }
+
+inline std::string to_string(const Small_point& p) { return "(" + to_string(p.x) + ", " + to_string(p.y) + ")"; }
+
+inline Small_rational cross(const Small_point& o, const Small_point& a, const Small_point& b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+inline Small_rational dot(const Small_point& o, const Small_point& a, const Small_point& b) {
+  return (a.x - o.x) * (b.x - o.x) + (a.y - o.y) * (b.y - o.y);
+}
+
+/// The six coordinates as integers over their least common denominator, as
+/// to_integer_triangle does for Rational_point (integer_triangle.h); false
+/// when one is big or the common scale does not fit 61 bits.
+inline bool to_integer_triangle(const Small_point& a, const Small_point& b, const Small_point& c,
+                                Integer_triangle& out) {
+  const std::array<const Small_rational*, 6> r{{&a.x, &a.y, &b.x, &b.y, &c.x, &c.y}};
+  std::uint64_t lcm = 1;
+  for (const Small_rational* v : r) {
+    if (!v->is_small()) return false;
+    const std::uint64_t d = std::uint64_t(v->small_den());
+    if (d != 1 && lcm % d != 0) {
+      const unsigned __int128 l = (unsigned __int128)(lcm / std::gcd(lcm, d)) * d;
+      if (l >= (unsigned __int128)integer_triangle_bound) return false;
+      lcm = std::uint64_t(l);
+    }
+  }
+  for (std::size_t i = 0; i < 6; ++i) {
+    const Int128 v = Int128(r[i]->small_num()) * Int128(lcm / std::uint64_t(r[i]->small_den()));
+    if (v >= integer_triangle_bound || v <= -integer_triangle_bound) return false;
+    out[i] = std::int64_t(v);
+  }
+  return true;
+}
+
+/// Orientation of (a, b, c): +1 counter-clockwise; exact.
+inline int orientation(const Small_point& a, const Small_point& b, const Small_point& c) {
+  Integer_triangle t;
+  if (to_integer_triangle(a, b, c, t)) return classes_of(t).orientation;
+  return cross(a, b, c).sign();
+}
+
+/// Angle at o of triangle (o, a, b): -1 acute, 0 right, +1 obtuse; exact.
+inline int angle_kind(const Small_point& o, const Small_point& a, const Small_point& b) {
+  Integer_triangle t;
+  if (to_integer_triangle(o, a, b, t)) return classes_of(t).angle[0];
+  return -dot(o, a, b).sign();
+}
+
+/// Hash for check_tiling's point table (found by argument-dependent lookup):
+/// the representation is canonical, so equal values hash alike.
+inline std::uint64_t tiling_hash(const Small_rational& r, std::uint64_t h, int) {
+  if (!r.is_small()) {
+    const mpq_srcptr q = r.big().get_mpq_t();
+    for (const mpz_srcptr z : {mpq_numref(q), mpq_denref(q)}) {
+      h = (h ^ std::uint64_t(std::int64_t(z->_mp_size))) * 0x100000001B3ULL;
+      for (int i = 0, n = z->_mp_size < 0 ? -z->_mp_size : z->_mp_size; i < n; ++i)
+        h = (h ^ std::uint64_t(z->_mp_d[i])) * 0x9E3779B97F4A7C15ULL;
+    }
+    return h;
+  }
+  h = (h ^ std::uint64_t(r.small_num())) * 0x9E3779B97F4A7C15ULL;
+  return (h ^ std::uint64_t(r.small_den())) * 0x9E3779B97F4A7C15ULL;
+}
+
+}  // namespace internal
+}  // namespace nonobtuse
+
+#endif
