@@ -25,16 +25,18 @@ namespace internal {
 namespace cases {
 
 #ifdef NONOBTUSE_CASES_USE_MPQ
+using Rational = nonobtuse::Rational;
 using Point = Rational_point;
+using nonobtuse::ratio;
 #else
 using Rational = Small_rational;
 using Point = Small_point;
-using Exact_triangle = Basic_exact_triangle<Point>;
-using Boundary_segment = Basic_boundary_segment<Point>;
 
 /// n / d, canonicalised (nonobtuse::ratio in the cases' number type).
 inline Rational ratio(long n, long d) { return Small_rational::fraction(n, d); }
 #endif
+using Exact_triangle = Basic_exact_triangle<Point>;
+using Boundary_segment = Basic_boundary_segment<Point>;
 
 }  // namespace cases
 }  // namespace internal
