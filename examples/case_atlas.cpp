@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
   for (const auto& m : atlas_examples_interior()) {
     const Case_result r = triangulate_interior(m);
     std::vector<Point> dots;
-    std::vector<Boundary_segment> b;
+    std::vector<internal::cases::Boundary_segment> b;
     for (int i = 0; i < 4; ++i)
       if (m[std::size_t(i)]) dots.push_back(midpoint(i));
     border_stretch(c1(), c1(), dots, b);

@@ -18,6 +18,14 @@ using namespace nonobtuse;
 using namespace nonobtuse::internal;
 using namespace nonobtuse::internal::cases;
 
+// The cases compute in their own exact number type (internal/cases/case_number.h):
+// the tests use it too, inside this namespace, where these names hide GMP's.
+namespace case_tests {
+using nonobtuse::internal::cases::Boundary_segment;
+using nonobtuse::internal::cases::Exact_triangle;
+using nonobtuse::internal::cases::Rational;
+using nonobtuse::internal::cases::ratio;
+
 namespace {
 
 One_edge_leaf big_leaf(const Rational& xb, const Rational& yl, int mask) {
@@ -478,3 +486,5 @@ TEST_CASE("BL: BL-2.3d* holds on the whole obtuse region (1/1024 grid)", "[cases
   }
   REQUIRE(n > 170000);
 }
+
+}  // namespace case_tests

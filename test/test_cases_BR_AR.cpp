@@ -22,6 +22,14 @@ using namespace nonobtuse;
 using namespace nonobtuse::internal;
 using namespace nonobtuse::internal::cases;
 
+// The cases compute in their own exact number type (internal/cases/case_number.h):
+// the tests use it too, inside this namespace, where these names hide GMP's.
+namespace case_tests {
+using nonobtuse::internal::cases::Boundary_segment;
+using nonobtuse::internal::cases::Exact_triangle;
+using nonobtuse::internal::cases::Rational;
+using nonobtuse::internal::cases::ratio;
+
 namespace {
 
 Rational Q(long n, long d = 1) { return ratio(n, d); }
@@ -755,3 +763,5 @@ TEST_CASE("AR-0, AR-1.1 and AR'-1.1: the acute-position claims on the closed par
       if (y > 1) CHECK(angle_kind(m1(), e2, e1) > 0);
     }
 }
+
+}  // namespace case_tests

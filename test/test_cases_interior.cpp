@@ -11,6 +11,14 @@
 using namespace nonobtuse;
 using namespace nonobtuse::internal::cases;
 
+// The cases compute in their own exact number type (internal/cases/case_number.h):
+// the tests use it too, inside this namespace, where these names hide GMP's.
+namespace case_tests {
+using nonobtuse::internal::cases::Boundary_segment;
+using nonobtuse::internal::cases::Exact_triangle;
+using nonobtuse::internal::cases::Rational;
+using nonobtuse::internal::cases::ratio;
+
 namespace {
 nonobtuse::Tiling_result check_interior(const std::array<bool, 4>& m, const Case_result& r) {
   std::vector<Boundary_segment> b;
@@ -87,3 +95,5 @@ TEST_CASE("square symmetries: the eight maps are exact, invertible, and keep tri
   CHECK(Square_symmetry::diagonal_reflection().reverses_orientation());
   CHECK_FALSE(Square_symmetry::rotation(3).reverses_orientation());
 }
+
+}  // namespace case_tests

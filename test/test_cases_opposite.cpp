@@ -21,6 +21,14 @@ using namespace nonobtuse;
 using namespace nonobtuse::internal;
 using namespace nonobtuse::internal::cases;
 
+// The cases compute in their own exact number type (internal/cases/case_number.h):
+// the tests use it too, inside this namespace, where these names hide GMP's.
+namespace case_tests {
+using nonobtuse::internal::cases::Boundary_segment;
+using nonobtuse::internal::cases::Exact_triangle;
+using nonobtuse::internal::cases::Rational;
+using nonobtuse::internal::cases::ratio;
+
 namespace {
 
 Rational q(long n, long d) { return ratio(n, d); }
@@ -471,3 +479,5 @@ TEST_CASE("opposite: contract violations throw", "[cases][opposite]") {
   CHECK_THROWS_AS(triangulate_opposite(One_edge_leaf{L(q(-1, 2)), R(1), {}}), std::invalid_argument);
   CHECK_NOTHROW(triangulate_opposite(One_edge_leaf{c1(), c3(), {}}));
 }
+
+}  // namespace case_tests

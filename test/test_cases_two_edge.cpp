@@ -21,6 +21,14 @@ using namespace nonobtuse;
 using namespace nonobtuse::internal;
 using namespace nonobtuse::internal::cases;
 
+// The cases compute in their own exact number type (internal/cases/case_number.h):
+// the tests use it too, inside this namespace, where these names hide GMP's.
+namespace case_tests {
+using nonobtuse::internal::cases::Boundary_segment;
+using nonobtuse::internal::cases::Exact_triangle;
+using nonobtuse::internal::cases::Rational;
+using nonobtuse::internal::cases::ratio;
+
 namespace {
 
 using Rs = std::vector<Rational>;
@@ -84,13 +92,13 @@ struct Harness {
 
 /// Exact floor/ceil-free helpers: smallest k with k/S > lo and largest with k/S < hi.
 long k_above(const Rational& lo, const Rational& S) {
-  long k = long(std::floor(CGAL::to_double(lo * S)));
+  long k = long(std::floor(to_double(lo * S)));
   while (Rational(k) / S <= lo) ++k;
   while (Rational(k - 1) / S > lo) --k;
   return k;
 }
 long k_below(const Rational& hi, const Rational& S) {
-  long k = long(std::ceil(CGAL::to_double(hi * S)));
+  long k = long(std::ceil(to_double(hi * S)));
   while (Rational(k) / S >= hi) --k;
   while (Rational(k + 1) / S < hi) ++k;
   return k;
@@ -671,3 +679,5 @@ TEST_CASE("two-edge: every case name is hit by the harness", "[cases][two-edge]"
   for (const auto& [n, c] : global_hits()) summary += n + ": " + std::to_string(c) + "  ";
   WARN("two-edge case hits: " << summary);
 }
+
+}  // namespace case_tests

@@ -14,6 +14,14 @@
 using namespace nonobtuse;
 using namespace nonobtuse::internal::cases;
 
+// The cases compute in their own exact number type (internal/cases/case_number.h):
+// the tests use it too, inside this namespace, where these names hide GMP's.
+namespace case_tests {
+using nonobtuse::internal::cases::Boundary_segment;
+using nonobtuse::internal::cases::Exact_triangle;
+using nonobtuse::internal::cases::Rational;
+using nonobtuse::internal::cases::ratio;
+
 namespace {
 
 /// Border point at counter-clockwise parameter t in [0, 8).
@@ -116,3 +124,5 @@ TEST_CASE("dispatch: two-edge wedges at every corner, with many side points", "[
   }
   CHECK(checked > 500);
 }
+
+}  // namespace case_tests

@@ -14,11 +14,11 @@ namespace nonobtuse {
 
 /// `edges`: input-edge pieces to draw in red; `dots`: required border points.
 inline void write_svg_case(std::ostream& os, const internal::cases::Case_result& r,
-                           const std::vector<std::pair<Rational_point, Rational_point>>& edges,
-                           const std::vector<Rational_point>& dots, const std::string& caption) {
+                           const std::vector<std::pair<internal::cases::Point, internal::cases::Point>>& edges,
+                           const std::vector<internal::cases::Point>& dots, const std::string& caption) {
   const double S = 150, M = 20;  // pixels per frame unit, margin
-  auto X = [&](const Rational& x) { return M + CGAL::to_double(x) * S; };
-  auto Y = [&](const Rational& y) { return M + (2 - CGAL::to_double(y)) * S; };
+  auto X = [&](const internal::cases::Rational& x) { return M + internal::cases::to_double(x) * S; };
+  auto Y = [&](const internal::cases::Rational& y) { return M + (2 - internal::cases::to_double(y)) * S; };
   os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << 2 * S + 2 * M << "\" height=\"" << 2 * S + 2 * M + 52
      << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   os << "<rect x=\"" << M << "\" y=\"" << M << "\" width=\"" << 2 * S << "\" height=\"" << 2 * S

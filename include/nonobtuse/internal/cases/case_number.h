@@ -38,6 +38,15 @@ inline Rational ratio(long n, long d) { return Small_rational::fraction(n, d); }
 using Exact_triangle = Basic_exact_triangle<Point>;
 using Boundary_segment = Basic_boundary_segment<Point>;
 
+/// The nearest double, for pictures only (never for a decision).
+inline double to_double(const Rational& r) {
+#ifdef NONOBTUSE_CASES_USE_MPQ
+  return CGAL::to_double(r);
+#else
+  return CGAL::to_double(r.to_mpq());
+#endif
+}
+
 }  // namespace cases
 }  // namespace internal
 }  // namespace nonobtuse

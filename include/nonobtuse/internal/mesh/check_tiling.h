@@ -42,7 +42,8 @@ struct Tiling_result {
 namespace internal {
 
 struct Point_less {
-  bool operator()(const Rational_point& p, const Rational_point& q) const {
+  template <class Point>
+  bool operator()(const Point& p, const Point& q) const {
     if (p.x != q.x) return p.x < q.x;
     return p.y < q.y;
   }
