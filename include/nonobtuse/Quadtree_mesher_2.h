@@ -255,9 +255,9 @@ class Quadtree_mesher_2 {
           }
           continue;
         }
-        const internal::cases::Leaf_triangulation lt = internal::cases::triangulate_leaf(*qt_, n, opt_.verify);
+        const auto lt = internal::cases::triangulate_leaf_in_case_numbers(*qt_, n, opt_.verify);
         const std::uint16_t ci = out.case_of_leaf(lt.case_name);
-        for (const Exact_triangle& t : lt.triangles) {
+        for (const auto& t : lt.triangles) {
           std::array<std::uint32_t, 3> f{};
           for (std::size_t i = 0; i < 3; ++i) f[i] = out.vertex(t.v[i], origin_in_leaf(q, t.v[i]), ci);
           out.triangle(f, ci, q.cell.level);

@@ -38,6 +38,13 @@ inline Rational ratio(long n, long d) { return Small_rational::fraction(n, d); }
 using Exact_triangle = Basic_exact_triangle<Point>;
 using Boundary_segment = Basic_boundary_segment<Point>;
 
+/// A Small_rational as the cases' number type (exact).
+#ifdef NONOBTUSE_CASES_USE_MPQ
+inline Rational from_small(const Small_rational& v) { return v.to_mpq(); }
+#else
+inline Rational from_small(Small_rational v) { return v; }
+#endif
+
 /// The nearest double, for pictures only (never for a decision).
 inline double to_double(const Rational& r) {
 #ifdef NONOBTUSE_CASES_USE_MPQ

@@ -243,10 +243,13 @@ inline const Interior_pattern& triangulate_interior_leaf_on_grid(const Quadtree_
 /// name(s). With `verify`, every piece is checked exactly in its frame
 /// (non-obtuse, counter-clockwise, exact tiling of the leaf's region); a
 /// failure throws naming the leaf and its case.
-struct Leaf_triangulation {
+template <class P>
+struct Basic_leaf_triangulation {
   std::string case_name;
-  std::vector<nonobtuse::Exact_triangle> triangles;  ///< grid units, GMP rationals
+  std::vector<Basic_exact_triangle<P>> triangles;  ///< grid units
 };
+/// With GMP rationals, as the mesh stores them.
+using Leaf_triangulation = Basic_leaf_triangulation<Rational_point>;
 
 /// Grid units <-> the leaf's 2x2 frame. Half the side is a power of two,
 /// 2^k, so the maps are a subtraction and a shift (Small_rational shifts
@@ -263,9 +266,42 @@ class Leaf_mapper {
     // Grid differences inside the cell are below 2^62: exact in int64.
     return {down(Rational(static_cast<long>(g.x - ix0_))), down(Rational(static_cast<long>(g.y - iy0_)))};
   }
-  Rational_point to_grid(const Point& f) const {
-    return to_rational_point(Point{Rational(up(f.x) + x0_), Rational(up(f.y) + y0_)});
+  /// Where the input edge p -> q enters and leaves the cell, in the frame:
+  /// the points of Quadtree_2::clipped_edges() mapped by to_frame(), from
+  /// the grid integers without GMP. Liang-Barsky parameters t = a / b with
+  /// |a|, b <= 2^62; compared by products below 2^124. A frame coordinate is
+  /// ((p - corner) b + a d) / (b 2^k): numerator below 2^125, denominator
+  /// below 2^123, both exact in __int128, then canonicalised. The edge must
+  /// meet the closed cell (a proper edge of the leaf does).
+  std::pair<Point, Point> chord(Grid_point p, Grid_point q) const {
+    using I128 = __int128;
+    struct T {
+      I128 a, b;  // a / b, b > 0
+    };
+    auto less = [](const T& u, const T& v) { return u.a * v.b < v.a * u.b; };
+    T t0{0, 1}, t1{1, 1};
+    const std::int64_t d[2] = {q.x - p.x, q.y - p.y};
+    const std::int64_t s[2] = {p.x, p.y};
+    const std::int64_t lo[2] = {ix0_, iy0_};
+    const std::int64_t size = std::int64_t(2) << k_;
+    for (int a = 0; a < 2; ++a) {
+      if (d[a] == 0) continue;
+      const I128 sg = d[a] < 0 ? -1 : 1;
+      T ta{sg * (lo[a] - s[a]), sg * d[a]}, tb{sg * (lo[a] + size - s[a]), sg * d[a]};
+      if (less(tb, ta)) std::swap(ta, tb);
+      if (less(t0, ta)) t0 = ta;
+      if (less(tb, t1)) t1 = tb;
+    }
+    if (less(t1, t0)) throw Error("internal: an input edge of a leaf misses its cell");
+    auto at = [&](const T& t) {
+      const I128 den = t.b * (I128(1) << k_);
+      return Point{from_small(Small_rational::fraction128(I128(p.x - ix0_) * t.b + t.a * d[0], den)),
+                   from_small(Small_rational::fraction128(I128(p.y - iy0_) * t.b + t.a * d[1], den))};
+    };
+    return {at(t0), at(t1)};
   }
+  /// In the cases' number type: grid points stay small integers.
+  Point to_grid(const Point& f) const { return Point{Rational(up(f.x) + x0_), Rational(up(f.y) + y0_)}; }
 
  private:
   static void shift_down(Small_rational& v, unsigned k) { v.div_2exp(k); }
@@ -285,7 +321,28 @@ class Leaf_mapper {
   unsigned k_;
 };
 
-inline Leaf_triangulation triangulate_leaf(const Quadtree_2& qt, std::int32_t n, bool verify) {
+/// An input edge through a leaf, in its frame: Quadtree_2::clipped_edges()
+/// mapped by Leaf_mapper (the same exact points).
+struct Frame_chord {
+  std::int32_t edge = -1;
+  Point entry, exit;
+};
+
+inline std::vector<Frame_chord> frame_chords(const Quadtree_2& qt, std::int32_t n, const Leaf_mapper& map) {
+  std::vector<Frame_chord> out;
+  const Quad_node& q = qt.node(n);
+  for (std::int32_t k = 0; k < q.proper_edges; ++k) {
+    const Grid_edge& g = qt.domain().edges[std::size_t(q.edges[std::size_t(k)])];
+    auto [entry, exit] = map.chord(g.source, g.target);
+    out.push_back({q.edges[std::size_t(k)], std::move(entry), std::move(exit)});
+  }
+  return out;
+}
+
+/// The triangulation of leaf n in grid units in the cases' number type (no
+/// GMP where the values fit): what the mesher's leaf loop reads.
+inline Basic_leaf_triangulation<Point> triangulate_leaf_in_case_numbers(const Quadtree_2& qt, std::int32_t n,
+                                                                        bool verify) {
   const Quad_node& q = qt.node(n);
   const Leaf_mapper map(q.cell);
   std::vector<Point> border;  // side points in the frame
@@ -315,19 +372,19 @@ inline Leaf_triangulation triangulate_leaf(const Quadtree_2& qt, std::int32_t n,
       if (!why.empty()) fail(pieces[0].name, why);
     }
   } else if (q.kind == Boundary_kind::two_edge_case) {
-    const auto chords = qt.clipped_edges(n);
+    const auto chords = frame_chords(qt, n, map);
     // The shared corner: the incoming edge ends there, the outgoing one starts there.
     const Shared_vertex sv = shared_vertex(qt.domain(), std::size_t(chords[0].edge), std::size_t(chords[1].edge));
-    const Clipped_edge& in = chords[0].edge == std::int32_t(sv.in) ? chords[0] : chords[1];
-    const Clipped_edge& out = chords[0].edge == std::int32_t(sv.in) ? chords[1] : chords[0];
+    const Frame_chord& in = chords[0].edge == std::int32_t(sv.in) ? chords[0] : chords[1];
+    const Frame_chord& out = chords[0].edge == std::int32_t(sv.in) ? chords[1] : chords[0];
     const Point v = map.to_frame(sv.v);
-    pieces.push_back(triangulate_two_edge_frame(v, map.to_frame(out.exit), map.to_frame(in.entry), border));
+    pieces.push_back(triangulate_two_edge_frame(v, out.exit, in.entry, border));
     if (verify) {
       // The wedge in the leaf's own frame: edges free, border stretch fixed.
       std::vector<Boundary_segment> b;
-      b.push_back({v, map.to_frame(out.exit), true});
-      border_stretch(map.to_frame(out.exit), map.to_frame(in.entry), border, b);
-      b.push_back({map.to_frame(in.entry), v, true});
+      b.push_back({v, out.exit, true});
+      border_stretch(out.exit, in.entry, border, b);
+      b.push_back({in.entry, v, true});
       for (const auto& t : pieces[0].triangles)
         if (check_triangle(t) != Triangle_verdict::ok) fail(pieces[0].name, "obtuse or clockwise triangle " + to_string(t.v[0]) + " " + to_string(t.v[1]) + " " + to_string(t.v[2]));
       const Tiling_result tr = check_tiling(pieces[0].triangles, b);
@@ -337,10 +394,10 @@ inline Leaf_triangulation triangulate_leaf(const Quadtree_2& qt, std::int32_t n,
     // One edge (case 1) or two edges with separate domain sides (case 2a,
     // section 5.4): each chord's side is triangulated on its own.
     const std::array<bool, 4> mids = midpoint_flags();
-    for (const Clipped_edge& c : qt.clipped_edges(n)) {
+    for (const Frame_chord& c : frame_chords(qt, n, map)) {
       One_edge_leaf leaf;
-      leaf.e1 = map.to_frame(c.entry);
-      leaf.e2 = map.to_frame(c.exit);
+      leaf.e1 = c.entry;
+      leaf.e2 = c.exit;
       leaf.midpoint = mids;
       restrict_midpoints(leaf);
       pieces.push_back(triangulate_one_edge(leaf));
@@ -350,18 +407,31 @@ inline Leaf_triangulation triangulate_leaf(const Quadtree_2& qt, std::int32_t n,
       }
     }
   }
-  Leaf_triangulation out;
+  Basic_leaf_triangulation<Point> out;
   std::size_t count = 0;
   for (const auto& p : pieces) count += p.triangles.size();
   out.triangles.reserve(count);
   for (auto& p : pieces) {
     out.case_name += (out.case_name.empty() ? "" : "+") + p.name;
-    for (const auto& t : p.triangles) {
-      nonobtuse::Exact_triangle g;
-      for (std::size_t i = 0; i < 3; ++i) g.v[i] = map.to_grid(t.v[i]);
-      g.right_by_construction = t.right_by_construction;
-      out.triangles.push_back(std::move(g));
+    for (auto& t : p.triangles) {  // the pieces are not needed afterwards: map in place
+      for (auto& v : t.v) v = map.to_grid(v);
+      out.triangles.push_back(std::move(t));
     }
+  }
+  return out;
+}
+
+/// The same with GMP rationals (Exact_triangle), as the mesh stores them.
+inline Leaf_triangulation triangulate_leaf(const Quadtree_2& qt, std::int32_t n, bool verify) {
+  Basic_leaf_triangulation<Point> in = triangulate_leaf_in_case_numbers(qt, n, verify);
+  Leaf_triangulation out;
+  out.case_name = std::move(in.case_name);
+  out.triangles.reserve(in.triangles.size());
+  for (const auto& t : in.triangles) {
+    nonobtuse::Exact_triangle g;
+    for (std::size_t i = 0; i < 3; ++i) g.v[i] = to_rational_point(t.v[i]);
+    g.right_by_construction = t.right_by_construction;
+    out.triangles.push_back(std::move(g));
   }
   return out;
 }

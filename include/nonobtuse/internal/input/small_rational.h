@@ -150,6 +150,14 @@ class Small_rational {
     return r;
   }
 
+  /// n / d for 128-bit n and d != 0, canonicalised (small when it fits).
+  static Small_rational fraction128(__int128 n, __int128 d) {
+    if (d == 0) throw std::domain_error("Small_rational: zero denominator");
+    Small_rational r;
+    r.init_from_int128(n, d);
+    return r;
+  }
+
   bool is_small() const { return den_ != 0; }
   /// The numerator and denominator of a small value.
   std::int64_t small_num() const { return num_; }

@@ -18,6 +18,7 @@
 #include <nonobtuse/internal/input/grid_frame.h>
 #include <nonobtuse/internal/mesh/check_tiling.h>
 #include <nonobtuse/internal/mesh/grid_point_index.h>
+#include <nonobtuse/internal/mesh/small_point.h>
 
 #include <gmpxx.h>
 
@@ -93,6 +94,12 @@ class Leaf_chunk_builder {
     if (fresh) add(g, Leaf_chunk::grid_key, world_(g), kind, ci);
     else refine(v, kind);
     return v;
+  }
+  /// A point in the leaf cases' number type: grid points without GMP.
+  std::uint32_t vertex(const Small_point& g, Vertex_origin::Kind kind, std::uint16_t ci) {
+    if (g.x.is_small() && g.y.is_small() && g.x.small_den() == 1 && g.y.small_den() == 1)
+      return vertex(Grid_point{g.x.small_num(), g.y.small_num()}, kind, ci);
+    return vertex(to_rational_point(g), kind, ci);
   }
   std::uint32_t vertex(const Rational_point& g, Vertex_origin::Kind kind, std::uint16_t ci) {
     if (g.x.get_den() == 1 && g.y.get_den() == 1)  // grid points fit in int64 (62-bit grid)

@@ -9,6 +9,7 @@
 
 #include <nonobtuse/Exact_mesh_2.h>
 #include <nonobtuse/Quadtree_2.h>
+#include <nonobtuse/internal/mesh/small_point.h>
 
 #include <unordered_set>
 
@@ -46,6 +47,14 @@ inline Vertex_origin::Kind origin_in_leaf(const Quadtree_2& qt, const Grid_point
     if (cr == 0) return Vertex_origin::edge_crossing;
   }
   return Vertex_origin::side_point;
+}
+
+/// A point in the leaf cases' number type: grid points without GMP.
+inline Vertex_origin::Kind origin_in_leaf(const Quadtree_2& qt, const Grid_point_set& input_vertices,
+                                          const Quad_node& q, const Small_point& g) {
+  if (g.x.is_small() && g.y.is_small() && g.x.small_den() == 1 && g.y.small_den() == 1)
+    return origin_in_leaf(qt, input_vertices, q, Grid_point{g.x.small_num(), g.y.small_num()});
+  return origin_in_leaf(qt, input_vertices, q, to_rational_point(g));
 }
 
 }  // namespace internal
