@@ -125,4 +125,40 @@ TEST_CASE("dispatch: two-edge wedges at every corner, with many side points", "[
   CHECK(checked > 500);
 }
 
+TEST_CASE("Leaf_mapper::chord: Quadtree_2's clipped edge mapped into the frame, the same exact points",
+          "[cases][dispatch]") {
+  // The chord is computed from the grid integers in 128 bits; the reference
+  // is the GMP route (clip_parameters, point_at, to_frame). Cells at every
+  // level up to the deepest, edges from inside the cell (corners and sides
+  // included) to anywhere on the 62-bit grid, axis-parallel ones included.
+  using nonobtuse::grid_bits;
+  std::mt19937_64 g(91);
+  const std::int64_t top = std::int64_t(1) << grid_bits;
+  int tested = 0;
+  for (int i = 0; i < 20000; ++i) {
+    Cell c;
+    c.level = int(g() % std::uint64_t(grid_bits));
+    const std::uint64_t cells = std::uint64_t(1) << c.level;
+    c.ix = std::int64_t(g() % cells);
+    c.iy = std::int64_t(g() % cells);
+    const std::uint64_t span = std::uint64_t(c.size()) + 1;
+    Grid_point p{c.xmin() + std::int64_t(g() % span), c.ymin() + std::int64_t(g() % span)};
+    if (i % 7 == 0) p = c.corner(i % 4);
+    Grid_point q{std::int64_t(g() % std::uint64_t(top + 1)), std::int64_t(g() % std::uint64_t(top + 1))};
+    if (i % 13 == 0) q = {p.x + (c.xmax() - p.x) / 3, p.y + (c.ymax() - p.y) / 5};  // short, inside
+    if (i % 5 == 0) q.x = p.x;
+    if (i % 11 == 0) q.y = p.y;
+    if (p == q) continue;
+    if (g() & 1) std::swap(p, q);
+    nonobtuse::Rational t0, t1;
+    REQUIRE(nonobtuse::internal::clip_parameters(c, p, q, t0, t1));
+    const Leaf_mapper map(c);
+    const auto chord = map.chord(p, q);
+    REQUIRE(chord.first == map.to_frame(nonobtuse::internal::point_at(p, q, t0)));
+    REQUIRE(chord.second == map.to_frame(nonobtuse::internal::point_at(p, q, t1)));
+    ++tested;
+  }
+  CHECK(tested > 19000);
+}
+
 }  // namespace case_tests
