@@ -172,8 +172,10 @@ Tiling_result check_tiling(const std::vector<Basic_exact_triangle<Point>>& trian
         const Point& w = pts[wi];
         // w must lie on the segment, strictly beyond `at` towards b.
         if (orientation(s.a, s.b, w) != 0) continue;
-        if (wi != end && dot(pts[at], w, s.b) <= 0) continue;
-        if (dot(w, pts[at], s.b) > 0) continue;  // beyond b
+        // (Angle classes rather than dot products: the sign of the same dot
+        // product, with the 128-bit fast path where the coordinates allow.)
+        if (wi != end && angle_kind(pts[at], w, s.b) >= 0) continue;  // not towards b
+        if (angle_kind(w, pts[at], s.b) < 0) continue;                // beyond b
         found = j;
         break;
       }
