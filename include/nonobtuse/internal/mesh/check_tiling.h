@@ -76,8 +76,8 @@ std::uint64_t tiling_hash(const R&, std::uint64_t h, long) {
 
 /// The distinct points of a few triangles, each with a small index, found by
 /// a hash of the exact values and confirmed by exact equality. (A number
-/// type of its own brings tiling_hash(r, h), found by argument-dependent
-/// lookup: cases/case_number.h.)
+/// type of its own brings tiling_hash(r, h, 0), found by argument-dependent
+/// lookup: Small_rational's is in mesh/small_point.h.)
 template <class Point>
 class Point_table {
  public:
