@@ -29,6 +29,13 @@ using namespace nonobtuse::internal::cases;
 
 namespace {
 
+// The case code's own number and point types (internal/cases/case_number.h),
+// declared here so that they hide GMP's Rational of `using namespace nonobtuse`.
+using nonobtuse::internal::cases::Boundary_segment;
+using nonobtuse::internal::cases::Exact_triangle;
+using nonobtuse::internal::cases::Rational;
+using nonobtuse::internal::cases::ratio;
+
 std::string file_name(const std::string& name) {
   std::string f;
   for (char c : name) f += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.') ? c : (c == '\'' ? 'p' : '_');
@@ -263,7 +270,7 @@ int main(int argc, char** argv) {
   for (const auto& m : atlas_examples_interior()) {
     const Case_result r = triangulate_interior(m);
     std::vector<Point> dots;
-    std::vector<Boundary_segment> b;
+    std::vector<internal::cases::Boundary_segment> b;
     for (int i = 0; i < 4; ++i)
       if (m[std::size_t(i)]) dots.push_back(midpoint(i));
     border_stretch(c1(), c1(), dots, b);

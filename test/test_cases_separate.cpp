@@ -19,6 +19,13 @@
 using namespace nonobtuse;
 using namespace nonobtuse::internal::cases;
 
+// The cases' own number type (internal/cases/case_number.h), hiding GMP's.
+namespace case_tests {
+using nonobtuse::internal::cases::Boundary_segment;
+using nonobtuse::internal::cases::Exact_triangle;
+using nonobtuse::internal::cases::Rational;
+using nonobtuse::internal::cases::ratio;
+
 namespace {
 
 Point border_point_at(const Rational& t) {
@@ -127,3 +134,5 @@ TEST_CASE("5.4 two edges with separate domain sides: exhaustive over half-unit c
   WARN(pairs << " separate chord pairs, " << leaves << " leaves, " << names.size() << " case pairs, "
              << midpoints_checked << " required midpoints on the domain's border checked");
 }
+
+}  // namespace case_tests

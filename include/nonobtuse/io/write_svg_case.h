@@ -22,8 +22,8 @@ inline std::string svg_text(const std::string& s) {
 
 /// `edges`: input-edge pieces to draw in red; `dots`: required border points.
 inline void write_svg_case(std::ostream& os, const internal::cases::Case_result& r,
-                           const std::vector<std::pair<Rational_point, Rational_point>>& edges,
-                           const std::vector<Rational_point>& dots, const std::string& caption) {
+                           const std::vector<std::pair<internal::cases::Point, internal::cases::Point>>& edges,
+                           const std::vector<internal::cases::Point>& dots, const std::string& caption) {
   const double S = 150, M = 20;  // pixels per frame unit, margin
   // Caption: one line per "   "-separated part, long parts wrapped at a space.
   std::vector<std::string> lines;
@@ -41,8 +41,8 @@ inline void write_svg_case(std::ostream& os, const internal::cases::Case_result&
     from = to + 3;
   }
   const double caption_height = 52 + 14.0 * double(lines.size() > 3 ? lines.size() - 3 : 0);
-  auto X = [&](const Rational& x) { return M + CGAL::to_double(x) * S; };
-  auto Y = [&](const Rational& y) { return M + (2 - CGAL::to_double(y)) * S; };
+  auto X = [&](const internal::cases::Rational& x) { return M + internal::cases::to_double(x) * S; };
+  auto Y = [&](const internal::cases::Rational& y) { return M + (2 - internal::cases::to_double(y)) * S; };
   os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << 2 * S + 2 * M << "\" height=\"" << 2 * S + 2 * M + caption_height
      << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   os << "<rect x=\"" << M << "\" y=\"" << M << "\" width=\"" << 2 * S << "\" height=\"" << 2 * S
@@ -50,7 +50,7 @@ inline void write_svg_case(std::ostream& os, const internal::cases::Case_result&
   // A triangle that fails the exact check (the failure atlas draws the text's
   // constructions on their counterexamples) is drawn red; an obtuse one gets a
   // ring at its obtuse vertex, a flat or clockwise one a dashed outline.
-  std::vector<Rational_point> obtuse_vertices;
+  std::vector<internal::cases::Point> obtuse_vertices;
   for (const auto& t : r.triangles) {
     int rights = 0;
     const internal::Triangle_verdict v = internal::check_triangle(t, &rights);
@@ -62,7 +62,7 @@ inline void write_svg_case(std::ostream& os, const internal::cases::Case_result&
        << (v == internal::Triangle_verdict::not_ccw ? " stroke-dasharray=\"4 2\"" : "") << "/>\n";
     if (v == internal::Triangle_verdict::obtuse)
       for (int i = 0; i < 3; ++i) {
-        const Rational_point &a = t.v[i], &b = t.v[(i + 1) % 3], &c = t.v[(i + 2) % 3];
+        const internal::cases::Point &a = t.v[i], &b = t.v[(i + 1) % 3], &c = t.v[(i + 2) % 3];
         if ((b.x - a.x) * (c.x - a.x) + (b.y - a.y) * (c.y - a.y) < 0) obtuse_vertices.push_back(a);
       }
   }
