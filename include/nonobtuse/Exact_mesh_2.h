@@ -1,11 +1,14 @@
 // Exact_mesh_2: the output of the mesher as a plain indexed triangle set with
-// exact rational vertices in world coordinates, and what each triangle came
-// from (its leaf's case and quadtree level). Exporters (io/) and the CGAL
-// triangulation builder read this.
+// exact vertices in world coordinates, and what each triangle came from (its
+// leaf's case and quadtree level). Exporters (io/) and the CGAL
+// triangulation builder read this. The vertices are a Mesh_vertices
+// (internal/mesh/mesh_vertices.h): grid points as two integers, the rest as
+// rationals; `vertices[i]` is the exact Rational_point, by value.
 #ifndef NONOBTUSE_EXACT_MESH_2_H
 #define NONOBTUSE_EXACT_MESH_2_H
 
 #include <nonobtuse/internal/input/rational.h>
+#include <nonobtuse/internal/mesh/mesh_vertices.h>
 
 #include <array>
 #include <cstdint>
@@ -40,7 +43,7 @@ inline const char* to_string(Vertex_origin::Kind k) {
 }
 
 struct Exact_mesh_2 {
-  std::vector<Rational_point> vertices;                  ///< exact world coordinates, pairwise distinct
+  Mesh_vertices vertices;                                ///< exact world coordinates, pairwise distinct
   std::vector<std::array<std::uint32_t, 3>> triangles;   ///< counter-clockwise
   std::vector<std::uint16_t> triangle_case;              ///< index into case_names
   std::vector<std::uint8_t> triangle_level;              ///< quadtree level of the leaf

@@ -152,6 +152,8 @@ class Quadtree_mesher_2 {
   /// (the one a sequential loop meets first) is deepened by run().
   void triangulate() {
     mesh_ = Exact_mesh_2();
+    // The grid frame: vertices on the 62-bit grid are stored as grid points.
+    mesh_.vertices = Mesh_vertices(frame_.x0(), frame_.y0(), frame_.side_exponent() - grid_bits);
     stats_.cases.clear();
     if (input_vertices_.empty())
       for (const Grid_ring& r : qt_->domain().rings) input_vertices_.insert(r.points.begin(), r.points.end());
@@ -168,9 +170,7 @@ class Quadtree_mesher_2 {
     std::unique_ptr<std::atomic<bool>[]> ready(new std::atomic<bool>[chunks]);
     for (std::size_t i = 0; i < chunks; ++i) ready[i].store(false);
     auto merger = std::make_unique<internal::Chunk_merger>(mesh_, stats_.cases, leaves);
-    // mpq_class's move constructor is not noexcept, so a growing
-    // vector<Rational_point> deep-copies every vertex when it reallocates:
-    // reserve about what the shared domains need (1.3-1.4 vertices a leaf).
+    // About what the shared domains need (1.3-1.4 vertices a leaf).
     mesh_.vertices.reserve(leaves + leaves / 2);
     mesh_.vertex_origin.reserve(leaves + leaves / 2);
     std::size_t merged = 0;
@@ -214,9 +214,9 @@ class Quadtree_mesher_2 {
     merger.reset();
     std::vector<internal::Leaf_chunk>().swap(out);
     internal::release_free_memory();
-    // Exact capacities for the mesh's lifetime. The vertices only when the
-    // reserve was far off: shrinking them copies every rational (see above).
-    if (mesh_.vertices.capacity() > mesh_.vertices.size() + mesh_.vertices.size() / 4) mesh_.vertices.shrink_to_fit();
+    // Exact capacities for the mesh's lifetime (the grid vertices are 16
+    // bytes each, the rationals in a deque: shrinking copies no rational).
+    mesh_.vertices.shrink_to_fit();
     mesh_.vertex_origin.shrink_to_fit();
     mesh_.triangles.shrink_to_fit();
     mesh_.triangle_case.shrink_to_fit();

@@ -49,14 +49,15 @@ namespace check_mesh_detail {
 /// they tie and one of the two vertices is not exactly its doubles.
 class Vertex_order {
  public:
-  Vertex_order(const std::vector<Rational_point>& v, const Vertex_doubles& d) : v_(v), d_(d) {}
+  Vertex_order(const Mesh_vertices& v, const Vertex_doubles& d) : v_(v), d_(d) {}
   int compare(std::uint32_t a, std::uint32_t b) const {
     const bool exact = d_.exact[a] && d_.exact[b];
     for (std::size_t k = 0; k < 2; ++k) {
       const double da = d_.xy[a][k], db = d_.xy[b][k];
       if (da != db) return da < db ? -1 : 1;
       if (!exact) {
-        const int c = cmp(k == 0 ? v_[a].x : v_[a].y, k == 0 ? v_[b].x : v_[b].y);
+        const Rational_point pa = v_[a], pb = v_[b];
+        const int c = cmp(k == 0 ? pa.x : pa.y, k == 0 ? pb.x : pb.y);
         if (c != 0) return c < 0 ? -1 : 1;
       }
     }
@@ -65,7 +66,7 @@ class Vertex_order {
   bool operator()(std::uint32_t a, std::uint32_t b) const { return compare(a, b) < 0; }
 
  private:
-  const std::vector<Rational_point>& v_;
+  const Mesh_vertices& v_;
   const Vertex_doubles& d_;
 };
 
@@ -89,7 +90,7 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
     r.why = std::move(why);
     return r;
   };
-  const std::vector<Rational_point>& V = mesh.vertices;
+  const Mesh_vertices& V = mesh.vertices;
   const std::size_t nv = V.size();
   if (nv >= std::numeric_limits<std::uint32_t>::max())
     return fail(std::to_string(nv) + " vertices: more than 32-bit vertex indices can name");
@@ -162,7 +163,7 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
         for (auto it = lo; it != rest.end() && from(*it) == at; ++it) {
           const std::size_t j = std::size_t(it - rest.begin());
           if (used[j]) continue;
-          const Rational_point& w = V[to(*it)];
+          const Rational_point w = V[to(*it)];
           // w must lie on the segment, strictly beyond `at` towards b, not beyond b.
           if (internal::orientation(a, b, w) != 0) continue;
           if (internal::dot(V[at], w, b) <= 0 && w != b) continue;

@@ -11,6 +11,7 @@
 #include <nonobtuse/internal/mesh/double_conversion.h>
 #include <nonobtuse/internal/mesh/exact_triangle.h>
 #include <nonobtuse/internal/mesh/integer_triangle.h>
+#include <nonobtuse/internal/mesh/mesh_vertices.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -36,17 +37,46 @@ struct Triangle_classes {
   }
 };
 
-inline Triangle_classes classify_mesh_triangle(const std::vector<Rational_point>& v, const Vertex_doubles& d,
-                                               const std::array<std::uint32_t, 3>& f) {
+/// Three grid vertices of a Mesh_vertices, as grid coordinates relative to
+/// the first: world = origin + g * 2^e is a translation and a positive
+/// scaling, which change neither the orientation nor an angle class. False
+/// when a vertex is not a grid point or a difference reaches 2^61.
+inline bool grid_integer_triangle(const Mesh_vertices& v, const std::array<std::uint32_t, 3>& f, Integer_triangle& t) {
+  if (!v.is_grid(f[0]) || !v.is_grid(f[1]) || !v.is_grid(f[2])) return false;
+  const Grid_point o = v.grid_point(f[0]);
+  t[0] = t[1] = 0;
+  for (std::size_t k = 1; k < 3; ++k) {
+    const Grid_point g = v.grid_point(f[k]);
+    const Int128 dx = Int128(g.x) - o.x, dy = Int128(g.y) - o.y;
+    if (dx >= integer_triangle_bound || -dx >= integer_triangle_bound || dy >= integer_triangle_bound ||
+        -dy >= integer_triangle_bound)
+      return false;
+    t[2 * k] = std::int64_t(dx), t[2 * k + 1] = std::int64_t(dy);
+  }
+  return true;
+}
+/// Plain vectors of rationals have no grid points.
+inline bool grid_integer_triangle(const std::vector<Rational_point>&, const std::array<std::uint32_t, 3>&,
+                                  Integer_triangle&) {
+  return false;
+}
+
+/// `Vertices`: std::vector<Rational_point> or Mesh_vertices (operator[]
+/// gives the exact point).
+template <class Vertices>
+Triangle_classes classify_mesh_triangle(const Vertices& v, const Vertex_doubles& d,
+                                        const std::array<std::uint32_t, 3>& f) {
   Triangle_classes c;
   // First in 128-bit integers (integer_triangle.h): exact, and it decides the
   // right angles that make Epick's filter fail and fall back to rationals.
+  // Grid vertices need no conversion at all.
   Integer_triangle it;
   const bool doubles = d.exact[f[0]] && d.exact[f[1]] && d.exact[f[2]];
-  if (doubles ? to_integer_triangle({d.xy[f[0]][0], d.xy[f[0]][1], d.xy[f[1]][0], d.xy[f[1]][1], d.xy[f[2]][0],
-                                     d.xy[f[2]][1]},
-                                    it)
-              : to_integer_triangle(v[f[0]], v[f[1]], v[f[2]], it)) {
+  if (grid_integer_triangle(v, f, it) ||
+      (doubles ? to_integer_triangle({d.xy[f[0]][0], d.xy[f[0]][1], d.xy[f[1]][0], d.xy[f[1]][1], d.xy[f[2]][0],
+                                      d.xy[f[2]][1]},
+                                     it)
+               : to_integer_triangle(v[f[0]], v[f[1]], v[f[2]], it))) {
     const Integer_triangle_classes k = classes_of(it);
     c.orientation = k.orientation;
     c.angle = k.angle;
@@ -61,7 +91,7 @@ inline Triangle_classes classify_mesh_triangle(const std::vector<Rational_point>
     for (std::size_t i = 0; i < 3; ++i) c.angle[i] = -int(CGAL::angle(p[(i + 1) % 3], p[i], p[(i + 2) % 3]));
     return c;
   }
-  const Rational_point &a = v[f[0]], &b = v[f[1]], &e = v[f[2]];
+  const Rational_point a = v[f[0]], b = v[f[1]], e = v[f[2]];
   c.orientation = orientation(a, b, e);
   c.angle = {angle_kind(a, b, e), angle_kind(b, e, a), angle_kind(e, a, b)};
   return c;

@@ -76,13 +76,16 @@ struct Vertex_doubles {
   std::vector<std::uint8_t> exact;
 };
 
-inline Vertex_doubles vertex_doubles(const std::vector<Rational_point>& vertices) {
+/// `Vertices`: std::vector<Rational_point> or Mesh_vertices.
+template <class Vertices>
+Vertex_doubles vertex_doubles(const Vertices& vertices) {
   Vertex_doubles d;
   d.xy.resize(vertices.size());
   d.exact.resize(vertices.size());
   Double_converter conv;
   for (std::size_t i = 0; i < vertices.size(); ++i) {
-    const Double_coordinate cx = conv(vertices[i].x), cy = conv(vertices[i].y);
+    const Rational_point p = vertices[i];
+    const Double_coordinate cx = conv(p.x), cy = conv(p.y);
     d.xy[i] = {cx.nearest, cy.nearest};
     d.exact[i] = cx.exact && cy.exact;
   }

@@ -4,8 +4,10 @@
 // A chunk is a run of consecutive leaves (depth-first order). Its triangles
 // name chunk-local vertices, numbered in order of first use; each local
 // vertex keeps its key (a grid point, or for the few genuinely rational
-// points the exact rational in grid units), its exact world coordinates
-// (computed in the chunk, so on all threads) and its origin. Merging the
+// points the exact rational in grid units) and its origin; only the
+// rational ones also carry their exact world coordinates (computed in the
+// chunk, so on all threads). Grid vertices go into the mesh as grid points
+// (Mesh_vertices): their world coordinates are never built here. Merging the
 // chunks in order and numbering a vertex when it is first met reproduces
 // exactly the numbering of one sequential loop over the leaves: a vertex new
 // to the mesh is met first in the lowest chunk using it, and within a chunk
@@ -23,6 +25,7 @@
 
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <map>
 #include <string>
@@ -61,8 +64,9 @@ struct Leaf_chunk {
     Vertex_origin origin;              ///< case_index is chunk-local
   };
   std::vector<Vertex> vertices;
-  std::vector<Rational_point> world;          ///< exact world coordinates, one per local vertex
-  std::vector<Rational_point> rational_keys;  ///< grid units, not integral
+  /// Exact world coordinates of the rational vertices (index Vertex::rational).
+  /// A deque: growing it copies no rational (mpq_class's move is not noexcept).
+  std::deque<Rational_point> rational_world;
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::vector<std::uint16_t> triangle_case;   ///< chunk-local case index
   std::vector<std::uint8_t> triangle_level;
@@ -82,15 +86,12 @@ class Leaf_chunk_builder {
  public:
   Leaf_chunk_builder(Leaf_chunk& out, const World_coordinates& world, std::size_t expected_vertices)
       : c_(out), world_(world), grid_(expected_vertices) {
-    // Reserved: a vector of rationals copies them all when it grows (mpq_class
-    // has no noexcept move).
     c_.vertices.reserve(expected_vertices);
-    c_.world.reserve(expected_vertices);
   }
 
   std::uint32_t vertex(Grid_point g, Vertex_origin::Kind kind, std::uint16_t ci) {
     const auto [v, fresh] = grid_.insert(g, std::uint32_t(c_.vertices.size()));
-    if (fresh) add(g, Leaf_chunk::grid_key, world_(g), kind, ci);
+    if (fresh) c_.vertices.push_back({g, Leaf_chunk::grid_key, {kind, ci}});
     else refine(v, kind);
     return v;
   }
@@ -99,8 +100,8 @@ class Leaf_chunk_builder {
       return vertex(Grid_point{g.x.get_num().get_si(), g.y.get_num().get_si()}, kind, ci);
     const auto [it, fresh] = rational_.try_emplace(g, std::uint32_t(c_.vertices.size()));
     if (fresh) {
-      add({}, std::uint32_t(c_.rational_keys.size()), world_(g), kind, ci);
-      c_.rational_keys.push_back(g);
+      c_.vertices.push_back({{}, std::uint32_t(c_.rational_world.size()), {kind, ci}});
+      c_.rational_world.push_back(world_(g));
     } else {
       refine(it->second, kind);
     }
@@ -123,10 +124,6 @@ class Leaf_chunk_builder {
   }
 
  private:
-  void add(Grid_point g, std::uint32_t rational, Rational_point w, Vertex_origin::Kind kind, std::uint16_t ci) {
-    c_.vertices.push_back({g, rational, {kind, ci}});
-    c_.world.push_back(std::move(w));
-  }
   void refine(std::uint32_t v, Vertex_origin::Kind kind) {
     Vertex_origin& o = c_.vertices[v].origin;
     if (kind < o.kind) o.kind = kind;  // the most specific origin wins
@@ -158,14 +155,19 @@ class Chunk_merger {
       const Leaf_chunk::Vertex& v = c.vertices[i];
       const std::uint32_t next = std::uint32_t(mesh_.vertices.size());
       std::pair<std::uint32_t, bool> r;
+      const Rational_point* world = nullptr;
       if (v.rational == Leaf_chunk::grid_key) {
         r = grid_.insert(v.g, next);
       } else {
-        auto [it, fresh] = rational_.try_emplace(std::move(c.rational_keys[v.rational]), next);
+        // Keyed by world coordinates: the same identity as grid units (the
+        // frame's map is a bijection), and the mesh needs them anyway.
+        auto [it, fresh] = rational_.try_emplace(std::move(c.rational_world[v.rational]), next);
         r = {it->second, fresh};
+        world = &it->first;
       }
       if (r.second) {
-        mesh_.vertices.push_back(std::move(c.world[i]));
+        if (world) mesh_.vertices.push_back(*world);  // not a grid point: stored as a rational
+        else mesh_.vertices.push_grid(v.g);
         mesh_.vertex_origin.push_back({v.origin.kind, case_map[v.origin.case_index]});
       } else if (v.origin.kind < mesh_.vertex_origin[r.first].kind) {
         mesh_.vertex_origin[r.first].kind = v.origin.kind;

@@ -144,7 +144,8 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   {
     Double_converter conv;  // (one MPFR variable reused for every coordinate)
     for (std::size_t i = 0; i < nv; ++i) {
-      const Double_coordinate cx = conv(m.vertices[i].x), cy = conv(m.vertices[i].y);
+      const Rational_point p = m.vertices[i];
+      const Double_coordinate cx = conv(p.x), cy = conv(p.y);
       out.xy[i] = {cx.nearest, cy.nearest};
       free_mask[i] = std::uint8_t((cx.exact ? 0 : 1) | (cy.exact ? 0 : 2));
       out.non_double_vertices += free_mask[i] != 0;
@@ -208,7 +209,7 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
       std::size_t best_score = score(v, best, std::numeric_limits<std::size_t>::max());
       if (best_score > 0) {
         // Every candidate, by exact distance to the vertex.
-        const Rational_point& w = m.vertices[v];
+        const Rational_point w = m.vertices[v];
         const Double_coordinate kx = conv(w.x), ky = conv(w.y);
         if (free_mask[v] & 1) coordinate_candidates(w.x, kx, width, cx, dx2);
         else cx.assign(1, kx.nearest), dx2.assign(1, Rational(0));

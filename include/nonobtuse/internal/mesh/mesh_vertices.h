@@ -1,0 +1,224 @@
+// Mesh_vertices: the exact vertices of an Exact_mesh_2 in a compact layout.
+//
+// Most vertices of a quadtree mesh are points of the 62-bit dyadic grid
+// (quad corners, midpoints, centres, most constructed points), and the frame
+// maps a grid point g to world coordinates exactly: origin + g * 2^e. So a
+// grid vertex is stored as its two int64 grid coordinates (16 bytes) and
+// only the others (edge crossings, Steiner points) as exact rationals in
+// world coordinates. Two GMP rationals with their limbs take about 190 bytes
+// in glibc's malloc; a mesh of 0.56 vertices a triangle saves about 90 bytes
+// a triangle this way.
+//
+// Nothing is rounded: operator[] rebuilds the exact Rational_point (by
+// value; `const Rational_point& p = v[i]` extends the temporary's life), and
+// push_back stores a world point as a grid point only when it is one
+// exactly. Readers that can work in integers ask is_grid / grid_point; the
+// frame is the same for every grid vertex, so orientation and angle classes
+// of three grid vertices are those of their grid coordinates (the map is a
+// translation and a scaling by a power of two).
+#ifndef NONOBTUSE_INTERNAL_MESH_MESH_VERTICES_H
+#define NONOBTUSE_INTERNAL_MESH_MESH_VERTICES_H
+
+#include <nonobtuse/internal/input/grid.h>
+#include <nonobtuse/internal/input/rational.h>
+
+#include <gmpxx.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <initializer_list>
+#include <iterator>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+namespace nonobtuse {
+
+class Mesh_vertices {
+ public:
+  /// Grid unit 1 at the world origin: integer points are grid points.
+  Mesh_vertices() = default;
+  /// world = (x0, y0) + g * 2^unit_exponent for a grid point g.
+  Mesh_vertices(Rational x0, Rational y0, long unit_exponent)
+      : x0_(std::move(x0)), y0_(std::move(y0)), e_(unit_exponent) {}
+  Mesh_vertices(std::initializer_list<Rational_point> points) { assign(points.begin(), points.end()); }
+  Mesh_vertices(const std::vector<Rational_point>& points) { assign(points.begin(), points.end()); }
+
+  /// An empty store with the same frame.
+  Mesh_vertices empty_copy() const { return Mesh_vertices(x0_, y0_, e_); }
+
+  std::size_t size() const { return grid_.size(); }
+  bool empty() const { return grid_.empty(); }
+  void reserve(std::size_t n) { grid_.reserve(n); }
+  std::size_t capacity() const { return grid_.capacity(); }
+  /// The grid array only: the deque of rationals wastes at most one block,
+  /// and shrinking it would rebuild every rational.
+  void shrink_to_fit() { grid_.shrink_to_fit(); }
+  void clear() {
+    grid_.clear();
+    rational_.clear();
+  }
+  /// New vertices are the grid point (0, 0) (for filling in afterwards).
+  void resize(std::size_t n) {
+    while (size() > n) pop_back();
+    grid_.resize(n, Grid_point{0, 0});
+  }
+
+  /// The exact world coordinates of vertex i.
+  Rational_point operator[](std::size_t i) const {
+    const Grid_point g = grid_[i];
+    if (g.x == rational_tag) return rational_[std::size_t(g.y)];
+    return {world(g.x, x0_), world(g.y, y0_)};
+  }
+  Rational_point at(std::size_t i) const {
+    if (i >= size()) throw std::out_of_range("Mesh_vertices::at");
+    return (*this)[i];
+  }
+  Rational_point front() const { return (*this)[0]; }
+  Rational_point back() const { return (*this)[size() - 1]; }
+
+  /// Whether vertex i is a grid point of the frame (then grid_point(i) names it).
+  bool is_grid(std::size_t i) const { return grid_[i].x != rational_tag; }
+  Grid_point grid_point(std::size_t i) const { return grid_[i]; }
+  /// Precondition !is_grid(i): the stored world coordinates.
+  const Rational_point& rational_point(std::size_t i) const { return rational_[std::size_t(grid_[i].y)]; }
+  std::size_t number_of_rational_points() const { return rational_.size(); }
+
+  void push_grid(Grid_point g) {
+    if (g.x == rational_tag) push_rational((*this).world_of(g));  // outside the tagless range: keep it exact
+    else grid_.push_back(g);
+  }
+  /// Any world point; stored as a grid point when it is one exactly.
+  void push_back(const Rational_point& w) {
+    Grid_point g;
+    if (grid_of(w, g)) grid_.push_back(g);
+    else push_rational(w);
+  }
+  /// Replaces vertex i (a rational slot left by a grid point stays unused).
+  void set(std::size_t i, const Rational_point& w) {
+    Grid_point g;
+    if (grid_of(w, g)) {
+      grid_[i] = g;
+    } else if (!is_grid(i)) {
+      rational_[std::size_t(grid_[i].y)] = w;
+    } else {
+      grid_[i] = {rational_tag, std::int64_t(rational_.size())};
+      rational_.push_back(w);
+    }
+  }
+  void pop_back() {
+    if (!is_grid(size() - 1) && std::size_t(grid_.back().y) + 1 == rational_.size()) rational_.pop_back();
+    grid_.pop_back();
+  }
+
+  const Rational& origin_x() const { return x0_; }
+  const Rational& origin_y() const { return y0_; }
+  long unit_exponent() const { return e_; }
+
+  /// The same exact points in the same order (the frames may differ).
+  friend bool operator==(const Mesh_vertices& a, const Mesh_vertices& b) {
+    if (a.size() != b.size()) return false;
+    const bool same_frame = a.e_ == b.e_ && a.x0_ == b.x0_ && a.y0_ == b.y0_;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (same_frame && a.is_grid(i) && b.is_grid(i)) {
+        if (a.grid_[i] != b.grid_[i]) return false;
+      } else if (a[i] != b[i]) {
+        return false;
+      }
+    }
+    return true;
+  }
+  friend bool operator!=(const Mesh_vertices& a, const Mesh_vertices& b) { return !(a == b); }
+
+  /// Read-only iteration; dereferencing yields the exact point by value.
+  class const_iterator {
+   public:
+    using iterator_category = std::random_access_iterator_tag;
+    using value_type = Rational_point;
+    using difference_type = std::ptrdiff_t;
+    using reference = Rational_point;
+    using pointer = void;
+    const_iterator() = default;
+    const_iterator(const Mesh_vertices* v, std::size_t i) : v_(v), i_(i) {}
+    Rational_point operator*() const { return (*v_)[i_]; }
+    Rational_point operator[](difference_type k) const { return (*v_)[std::size_t(difference_type(i_) + k)]; }
+    const_iterator& operator++() { return ++i_, *this; }
+    const_iterator operator++(int) { const_iterator t = *this; ++i_; return t; }
+    const_iterator& operator--() { return --i_, *this; }
+    const_iterator operator--(int) { const_iterator t = *this; --i_; return t; }
+    const_iterator& operator+=(difference_type k) { i_ = std::size_t(difference_type(i_) + k); return *this; }
+    const_iterator& operator-=(difference_type k) { return *this += -k; }
+    friend const_iterator operator+(const_iterator a, difference_type k) { return a += k; }
+    friend const_iterator operator+(difference_type k, const_iterator a) { return a += k; }
+    friend const_iterator operator-(const_iterator a, difference_type k) { return a -= k; }
+    friend difference_type operator-(const_iterator a, const_iterator b) { return difference_type(a.i_) - difference_type(b.i_); }
+    friend bool operator==(const_iterator a, const_iterator b) { return a.i_ == b.i_; }
+    friend bool operator!=(const_iterator a, const_iterator b) { return a.i_ != b.i_; }
+    friend bool operator<(const_iterator a, const_iterator b) { return a.i_ < b.i_; }
+    friend bool operator>(const_iterator a, const_iterator b) { return a.i_ > b.i_; }
+    friend bool operator<=(const_iterator a, const_iterator b) { return a.i_ <= b.i_; }
+    friend bool operator>=(const_iterator a, const_iterator b) { return a.i_ >= b.i_; }
+
+   private:
+    const Mesh_vertices* v_ = nullptr;
+    std::size_t i_ = 0;
+  };
+  using iterator = const_iterator;
+  using value_type = Rational_point;
+  using size_type = std::size_t;
+  const_iterator begin() const { return {this, 0}; }
+  const_iterator end() const { return {this, size()}; }
+
+  /// All points as plain rationals (for code that wants a vector).
+  std::vector<Rational_point> to_vector() const { return std::vector<Rational_point>(begin(), end()); }
+
+  /// The world point of grid point g in this frame.
+  Rational_point world_of(Grid_point g) const { return {world(g.x, x0_), world(g.y, y0_)}; }
+
+ private:
+  /// Marks a vertex kept as a rational; y is then its index in rational_.
+  /// Grid coordinates of the mesher lie in [0, 2^62], so it never collides.
+  static constexpr std::int64_t rational_tag = std::numeric_limits<std::int64_t>::min();
+
+  template <class It>
+  void assign(It b, It e) {
+    clear();
+    for (; b != e; ++b) push_back(*b);
+  }
+  void push_rational(const Rational_point& w) {
+    grid_.push_back({rational_tag, std::int64_t(rational_.size())});
+    rational_.push_back(w);
+  }
+
+  /// origin + g * 2^e, exactly (a power-of-two shift keeps the rational canonical).
+  Rational world(std::int64_t g, const Rational& origin) const {
+    Rational v(static_cast<long>(g));
+    if (e_ >= 0) mpq_mul_2exp(v.get_mpq_t(), v.get_mpq_t(), mp_bitcnt_t(e_));
+    else mpq_div_2exp(v.get_mpq_t(), v.get_mpq_t(), mp_bitcnt_t(-e_));
+    v += origin;
+    return v;
+  }
+  /// (w - origin) / 2^e when that is an integer in int64 other than the tag.
+  bool grid_coordinate(const Rational& w, const Rational& origin, std::int64_t& g) const {
+    Rational v = w - origin;
+    if (e_ >= 0) mpq_div_2exp(v.get_mpq_t(), v.get_mpq_t(), mp_bitcnt_t(e_));
+    else mpq_mul_2exp(v.get_mpq_t(), v.get_mpq_t(), mp_bitcnt_t(-e_));
+    if (mpz_cmp_ui(mpq_denref(v.get_mpq_t()), 1) != 0 || !mpz_fits_slong_p(mpq_numref(v.get_mpq_t()))) return false;
+    g = std::int64_t(mpz_get_si(mpq_numref(v.get_mpq_t())));
+    return g != rational_tag;
+  }
+  bool grid_of(const Rational_point& w, Grid_point& g) const {
+    return grid_coordinate(w.x, x0_, g.x) && grid_coordinate(w.y, y0_, g.y);
+  }
+
+  std::vector<Grid_point> grid_;
+  // A deque: growing it never copies a rational (mpq_class's move is not noexcept).
+  std::deque<Rational_point> rational_;
+  Rational x0_ = 0, y0_ = 0;
+  long e_ = 0;
+};
+
+}  // namespace nonobtuse
+
+#endif
