@@ -173,10 +173,11 @@ struct Mesh_measure {
   }
 };
 
-/// Measures an indexed mesh: `exact` the vertices, `shown` the doubles its
+/// Measures an indexed mesh: `exact` the vertices (a vector of rationals or
+/// Mesh_vertices), `shown` the doubles its
 /// files hold (for a mesh of doubles, the vertices themselves).
-template <class Index>
-Mesh_measure measure_mesh(const std::vector<Rational_point>& exact, const std::vector<std::array<double, 2>>& shown,
+template <class Vertices, class Index>
+Mesh_measure measure_mesh(const Vertices& exact, const std::vector<std::array<double, 2>>& shown,
                           const std::vector<std::array<Index, 3>>& triangles) {
   using namespace nonobtuse::internal;
   using P = CGAL::Epick::Point_2;

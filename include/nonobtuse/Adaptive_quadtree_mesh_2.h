@@ -194,12 +194,14 @@ class Adaptive_quadtree_mesh_2 {
   Exact_mesh_2 exact_mesh(std::vector<std::uint32_t>* triangle_ids = nullptr,
                           std::vector<std::uint32_t>* vertex_ids = nullptr) const {
     Exact_mesh_2 m;
+    m.vertices = Mesh_vertices(frame_.x0(), frame_.y0(), frame_.side_exponent() - grid_bits);  // grid vertices as integers
     m.case_names = case_names_;
     std::vector<std::uint32_t> compact(store_.vertex_slots(), no_id);
     for (std::uint32_t v = 0; v < store_.vertex_slots(); ++v) {
       if (!store_.is_vertex(v)) continue;
       compact[v] = std::uint32_t(m.vertices.size());
-      m.vertices.push_back(point(v));
+      if (store_.vertex_is_rational(v)) m.vertices.push_back(point(v));
+      else m.vertices.push_grid(store_.vertex_grid(v));
       m.vertex_origin.push_back(store_.vertex_origin(v));
       if (vertex_ids) vertex_ids->push_back(v);
     }

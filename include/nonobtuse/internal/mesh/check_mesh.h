@@ -123,22 +123,43 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
   }
   r.triangles = mesh.triangles.size();
 
-  // 3. Tiling. Directed edges, sorted; a repeated one is an overlap.
+  // 3. Tiling. Directed edges, sorted; a repeated one is an overlap. An
+  // edge and its reverse have the same smaller end, so the edges are
+  // handled in a few passes, each over the edges whose smaller end lies in a
+  // range of vertices: the passes hold an eighth of the 3 x 8 bytes a
+  // triangle that all edges at once would (this is the peak of a run),
+  // for a few more reads of the triangle array.
   const std::string not_tiled = "the triangles do not tile the domain: ";
-  std::vector<std::uint64_t> edges;
-  edges.reserve(3 * mesh.triangles.size());
-  for (const auto& f : mesh.triangles)
-    for (std::size_t i = 0; i < 3; ++i) edges.push_back(key(f[i], f[(i + 1) % 3]));
-  std::sort(edges.begin(), edges.end());
-  for (std::size_t i = 1; i < edges.size(); ++i)
-    if (edges[i] == edges[i - 1])
-      return fail(not_tiled + "edge " + internal::show(V[from(edges[i])]) + " -> " + internal::show(V[to(edges[i])]) +
-                  " is used twice in the same direction (overlapping triangles)");
-  // The triangles' boundary: edges whose reverse is absent (sorted by start vertex).
-  std::vector<std::uint64_t> rest;
-  for (std::uint64_t e : edges)
-    if (!std::binary_search(edges.begin(), edges.end(), key(to(e), from(e)))) rest.push_back(e);
-  std::vector<std::uint64_t>().swap(edges);
+  std::vector<std::uint64_t> rest;  // the triangles' boundary: edges whose reverse is absent
+  {
+    auto low = [](std::uint32_t a, std::uint32_t b) { return a < b ? a : b; };
+    std::vector<std::uint32_t> start(nv + 1, 0);  // edges per smaller end, then the pass boundaries
+    for (const auto& f : mesh.triangles)
+      for (std::size_t i = 0; i < 3; ++i) ++start[low(f[i], f[(i + 1) % 3]) + 1];
+    const std::size_t per_pass = std::max<std::size_t>(std::size_t(1) << 16, 3 * mesh.triangles.size() / 8 + 1);
+    std::vector<std::uint64_t> edges;
+    for (std::size_t lo = 0; lo < nv;) {
+      // [lo, hi): as many smaller ends as fit per_pass edges (at least one).
+      std::size_t hi = lo, count = 0;
+      while (hi < nv && (hi == lo || count + start[hi + 1] <= per_pass)) count += start[++hi];
+      edges.clear();
+      edges.reserve(count);
+      for (const auto& f : mesh.triangles)
+        for (std::size_t i = 0; i < 3; ++i) {
+          const std::uint32_t u = f[i], v = f[(i + 1) % 3], m = low(u, v);
+          if (m >= lo && m < hi) edges.push_back(key(u, v));
+        }
+      std::sort(edges.begin(), edges.end());
+      for (std::size_t i = 1; i < edges.size(); ++i)
+        if (edges[i] == edges[i - 1])
+          return fail(not_tiled + "edge " + internal::show(V[from(edges[i])]) + " -> " +
+                      internal::show(V[to(edges[i])]) + " is used twice in the same direction (overlapping triangles)");
+      for (std::uint64_t e : edges)
+        if (!std::binary_search(edges.begin(), edges.end(), key(to(e), from(e)))) rest.push_back(e);
+      lo = hi;
+    }
+  }
+  std::sort(rest.begin(), rest.end());  // by start vertex
   std::vector<std::uint8_t> used(rest.size(), 0);
 
   // A ring point's vertex index, or nv if no vertex is there.

@@ -160,20 +160,23 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
     return good(point(f[0]), point(f[1]), point(f[2]));
   };
 
-  // Vertex -> triangles, flat (CSR).
+  // Vertex -> triangles, flat (CSR), for the non-double vertices only: only
+  // they are ever moved, so only their triangles are rescored (a mesh of
+  // mostly grid vertices needs a small part of 3 entries a triangle).
   // 32-bit offsets (3 per triangle): half the memory of size_t; a mesh too
   // big for them (over 1.4 billion triangles) is refused rather than wrapped.
   if (3 * std::uint64_t(nt) >= std::uint64_t(std::numeric_limits<std::uint32_t>::max()))
     throw std::length_error("round_to_doubles: too many triangles for 32-bit offsets");
   std::vector<std::uint32_t> first(nv + 1, 0);
   for (const auto& f : m.triangles)
-    for (std::uint32_t v : f) ++first[v + 1];
+    for (std::uint32_t v : f) first[v + 1] += free_mask[v] != 0;
   for (std::size_t i = 0; i < nv; ++i) first[i + 1] += first[i];
   std::vector<std::uint32_t> incident(first[nv]);
   {
     std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
     for (std::size_t t = 0; t < nt; ++t)
-      for (std::uint32_t v : m.triangles[t]) incident[fill[v]++] = std::uint32_t(t);
+      for (std::uint32_t v : m.triangles[t])
+        if (free_mask[v]) incident[fill[v]++] = std::uint32_t(t);
   }
 
   std::vector<std::uint8_t> queued(nv, 0);
