@@ -577,7 +577,7 @@ TEST_CASE("CGAL output: the builder refuses a mesh that is not the domain, or no
   kite.vertices = {{Rational(0), Rational(0)}, {Rational(2), Rational(-1)}, {Rational(4), Rational(0)},
                    {Rational(2), Rational(1)}};
   kite.triangles = {{0, 1, 2}, {0, 2, 3}};
-  const Rings rings = {kite.vertices};
+  const Rings rings = {kite.vertices.to_vector()};
   Ct_plain ct;
   internal::fill_triangulation(kite, rings, ct);
   CHECK(ct.is_valid());
@@ -725,7 +725,7 @@ TEST_CASE("CGAL output: a hand-built mesh without origins leaves the info defaul
   kite.vertices = {{Rational(0), Rational(0)}, {Rational(2), Rational(-1)}, {Rational(4), Rational(0)},
                    {Rational(2), Rational(1)}};
   kite.triangles = {{0, 1, 3}, {1, 2, 3}};
-  const Rings rings = {kite.vertices};
+  const Rings rings = {kite.vertices.to_vector()};
   Cdt_origin cdt;
   internal::fill_triangulation(kite, rings, cdt);
   REQUIRE(cdt.is_valid());

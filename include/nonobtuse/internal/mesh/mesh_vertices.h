@@ -3,19 +3,23 @@
 // Most vertices of a quadtree mesh are points of the 62-bit dyadic grid
 // (quad corners, midpoints, centres, most constructed points), and the frame
 // maps a grid point g to world coordinates exactly: origin + g * 2^e. So a
-// grid vertex is stored as its two int64 grid coordinates (16 bytes) and
-// only the others (edge crossings, Steiner points) as exact rationals in
-// world coordinates. Two GMP rationals with their limbs take about 190 bytes
-// in glibc's malloc; a mesh of 0.56 vertices a triangle saves about 90 bytes
-// a triangle this way.
+// grid vertex is stored as its two int64 grid coordinates (16 bytes). The
+// others (edge crossings, Steiner points) are rationals in grid units; those
+// whose numerators fit 126 bits and denominators 64 bits (on the shared
+// domains, all of them: crossings of an input edge with a grid line have
+// the edge's small grid direction as denominator) are stored in 48 bytes
+// without a heap block, the rest as GMP rationals in world coordinates. Two
+// GMP rationals with their four limb blocks take about 190 bytes in glibc's
+// malloc, and they scatter small blocks over the heap.
 //
 // Nothing is rounded: operator[] rebuilds the exact Rational_point (by
 // value; `const Rational_point& p = v[i]` extends the temporary's life), and
 // push_back stores a world point as a grid point only when it is one
-// exactly. Readers that can work in integers ask is_grid / grid_point; the
-// frame is the same for every grid vertex, so orientation and angle classes
-// of three grid vertices are those of their grid coordinates (the map is a
-// translation and a scaling by a power of two).
+// exactly, and in the fixed-width form only when it fits. Readers that can
+// work in integers ask is_grid / grid_point; the frame is the same for every
+// grid vertex, so orientation and angle classes of three grid vertices are
+// those of their grid coordinates (the map is a translation and a scaling by
+// a power of two).
 #ifndef NONOBTUSE_INTERNAL_MESH_MESH_VERTICES_H
 #define NONOBTUSE_INTERNAL_MESH_MESH_VERTICES_H
 
@@ -52,11 +56,15 @@ class Mesh_vertices {
   bool empty() const { return grid_.empty(); }
   void reserve(std::size_t n) { grid_.reserve(n); }
   std::size_t capacity() const { return grid_.capacity(); }
-  /// The grid array only: the deque of rationals wastes at most one block,
-  /// and shrinking it would rebuild every rational.
-  void shrink_to_fit() { grid_.shrink_to_fit(); }
+  /// Not the deque of GMP rationals: it wastes at most one block, and
+  /// shrinking it would rebuild every rational.
+  void shrink_to_fit() {
+    grid_.shrink_to_fit();
+    compact_.shrink_to_fit();
+  }
   void clear() {
     grid_.clear();
+    compact_.clear();
     rational_.clear();
   }
   /// New vertices are the grid point (0, 0) (for filling in afterwards).
@@ -68,8 +76,10 @@ class Mesh_vertices {
   /// The exact world coordinates of vertex i.
   Rational_point operator[](std::size_t i) const {
     const Grid_point g = grid_[i];
-    if (g.x == rational_tag) return rational_[std::size_t(g.y)];
-    return {world(g.x, x0_), world(g.y, y0_)};
+    if (g.x != rational_tag) return {world(g.x, x0_), world(g.y, y0_)};
+    if (g.y < 0) return rational_[std::size_t(-1 - g.y)];
+    const Compact& c = compact_[std::size_t(g.y)];
+    return {world(c.nx, c.dx, x0_), world(c.ny, c.dy, y0_)};
   }
   Rational_point at(std::size_t i) const {
     if (i >= size()) throw std::out_of_range("Mesh_vertices::at");
@@ -81,34 +91,22 @@ class Mesh_vertices {
   /// Whether vertex i is a grid point of the frame (then grid_point(i) names it).
   bool is_grid(std::size_t i) const { return grid_[i].x != rational_tag; }
   Grid_point grid_point(std::size_t i) const { return grid_[i]; }
-  /// Precondition !is_grid(i): the stored world coordinates.
-  const Rational_point& rational_point(std::size_t i) const { return rational_[std::size_t(grid_[i].y)]; }
-  std::size_t number_of_rational_points() const { return rational_.size(); }
+  /// Vertices that are not grid points: in the fixed-width form, as GMP rationals.
+  std::size_t number_of_compact_points() const { return compact_.size(); }
+  std::size_t number_of_gmp_points() const { return rational_.size(); }
 
   void push_grid(Grid_point g) {
-    if (g.x == rational_tag) push_rational((*this).world_of(g));  // outside the tagless range: keep it exact
+    if (g.x == rational_tag) push_rational(world_of(g));  // the tag's value: kept exact as a rational
     else grid_.push_back(g);
   }
   /// Any world point; stored as a grid point when it is one exactly.
-  void push_back(const Rational_point& w) {
-    Grid_point g;
-    if (grid_of(w, g)) grid_.push_back(g);
-    else push_rational(w);
-  }
-  /// Replaces vertex i (a rational slot left by a grid point stays unused).
-  void set(std::size_t i, const Rational_point& w) {
-    Grid_point g;
-    if (grid_of(w, g)) {
-      grid_[i] = g;
-    } else if (!is_grid(i)) {
-      rational_[std::size_t(grid_[i].y)] = w;
-    } else {
-      grid_[i] = {rational_tag, std::int64_t(rational_.size())};
-      rational_.push_back(w);
-    }
-  }
+  void push_back(const Rational_point& w) { grid_.push_back(slot_of(w)); }
+  /// Replaces vertex i (the slot of a replaced non-grid point stays unused).
+  void set(std::size_t i, const Rational_point& w) { grid_[i] = slot_of(w); }
   void pop_back() {
-    if (!is_grid(size() - 1) && std::size_t(grid_.back().y) + 1 == rational_.size()) rational_.pop_back();
+    const Grid_point g = grid_.back();
+    if (g.x == rational_tag && g.y >= 0 && std::size_t(g.y) + 1 == compact_.size()) compact_.pop_back();
+    if (g.x == rational_tag && g.y < 0 && std::size_t(-1 - g.y) + 1 == rational_.size()) rational_.pop_back();
     grid_.pop_back();
   }
 
@@ -177,9 +175,16 @@ class Mesh_vertices {
   Rational_point world_of(Grid_point g) const { return {world(g.x, x0_), world(g.y, y0_)}; }
 
  private:
-  /// Marks a vertex kept as a rational; y is then its index in rational_.
-  /// Grid coordinates of the mesher lie in [0, 2^62], so it never collides.
+  /// Marks a vertex that is not a grid point; y is then its index in
+  /// compact_ (y >= 0) or -1 - its index in rational_. Grid coordinates of
+  /// the mesher lie in [0, 2^62], so the tag never collides.
   static constexpr std::int64_t rational_tag = std::numeric_limits<std::int64_t>::min();
+
+  /// A point in grid units, each coordinate n / d in lowest terms, |n| < 2^126, 0 < d < 2^64.
+  struct Compact {
+    Int128 nx, ny;
+    std::uint64_t dx, dy;
+  };
 
   template <class It>
   void assign(It b, It e) {
@@ -187,32 +192,76 @@ class Mesh_vertices {
     for (; b != e; ++b) push_back(*b);
   }
   void push_rational(const Rational_point& w) {
-    grid_.push_back({rational_tag, std::int64_t(rational_.size())});
+    grid_.push_back({rational_tag, -1 - std::int64_t(rational_.size())});
     rational_.push_back(w);
+  }
+
+  /// The slot for world point w: a grid point, else a new compact or GMP entry.
+  Grid_point slot_of(const Rational_point& w) {
+    Rational gx = grid_units(w.x, x0_), gy = grid_units(w.y, y0_);
+    Grid_point g;
+    if (integer_of(gx, g.x) && integer_of(gy, g.y)) return g;
+    Compact c;
+    if (fixed_width(gx, c.nx, c.dx) && fixed_width(gy, c.ny, c.dy)) {
+      compact_.push_back(c);
+      return {rational_tag, std::int64_t(compact_.size() - 1)};
+    }
+    rational_.push_back(w);
+    return {rational_tag, -std::int64_t(rational_.size())};
   }
 
   /// origin + g * 2^e, exactly (a power-of-two shift keeps the rational canonical).
   Rational world(std::int64_t g, const Rational& origin) const {
     Rational v(static_cast<long>(g));
+    to_world(v, origin);
+    return v;
+  }
+  /// origin + (n / d) * 2^e; n / d is in lowest terms, so no canonicalize is needed.
+  Rational world(Int128 n, std::uint64_t d, const Rational& origin) const {
+    Rational v;
+    const bool negative = n < 0;
+    const unsigned __int128 m = negative ? -static_cast<unsigned __int128>(n) : static_cast<unsigned __int128>(n);
+    const std::uint64_t words[2] = {std::uint64_t(m), std::uint64_t(m >> 64)};
+    mpz_import(mpq_numref(v.get_mpq_t()), 2, -1, sizeof(std::uint64_t), 0, 0, words);
+    if (negative) mpz_neg(mpq_numref(v.get_mpq_t()), mpq_numref(v.get_mpq_t()));
+    mpz_import(mpq_denref(v.get_mpq_t()), 1, -1, sizeof(std::uint64_t), 0, 0, &d);
+    to_world(v, origin);
+    return v;
+  }
+  void to_world(Rational& v, const Rational& origin) const {
     if (e_ >= 0) mpq_mul_2exp(v.get_mpq_t(), v.get_mpq_t(), mp_bitcnt_t(e_));
     else mpq_div_2exp(v.get_mpq_t(), v.get_mpq_t(), mp_bitcnt_t(-e_));
     v += origin;
-    return v;
   }
-  /// (w - origin) / 2^e when that is an integer in int64 other than the tag.
-  bool grid_coordinate(const Rational& w, const Rational& origin, std::int64_t& g) const {
+  /// (w - origin) / 2^e, exactly.
+  Rational grid_units(const Rational& w, const Rational& origin) const {
     Rational v = w - origin;
     if (e_ >= 0) mpq_div_2exp(v.get_mpq_t(), v.get_mpq_t(), mp_bitcnt_t(e_));
     else mpq_mul_2exp(v.get_mpq_t(), v.get_mpq_t(), mp_bitcnt_t(-e_));
+    return v;
+  }
+  /// v as an int64 other than the tag, if it is one.
+  static bool integer_of(const Rational& v, std::int64_t& g) {
     if (mpz_cmp_ui(mpq_denref(v.get_mpq_t()), 1) != 0 || !mpz_fits_slong_p(mpq_numref(v.get_mpq_t()))) return false;
     g = std::int64_t(mpz_get_si(mpq_numref(v.get_mpq_t())));
     return g != rational_tag;
   }
-  bool grid_of(const Rational_point& w, Grid_point& g) const {
-    return grid_coordinate(w.x, x0_, g.x) && grid_coordinate(w.y, y0_, g.y);
+  /// v (canonical) as n / d with |n| < 2^126 and d < 2^64, if it fits.
+  static bool fixed_width(const Rational& v, Int128& n, std::uint64_t& d) {
+    const mpz_srcptr num = mpq_numref(v.get_mpq_t()), den = mpq_denref(v.get_mpq_t());
+    if (mpz_sizeinbase(num, 2) > 126 || mpz_sizeinbase(den, 2) > 64) return false;
+    std::uint64_t words[2] = {0, 0};
+    std::size_t count = 0;
+    mpz_export(words, &count, -1, sizeof(std::uint64_t), 0, 0, num);
+    n = Int128((static_cast<unsigned __int128>(words[1]) << 64) | words[0]);
+    if (mpz_sgn(num) < 0) n = -n;
+    d = 0;
+    mpz_export(&d, &count, -1, sizeof(std::uint64_t), 0, 0, den);
+    return true;
   }
 
   std::vector<Grid_point> grid_;
+  std::vector<Compact> compact_;
   // A deque: growing it never copies a rational (mpq_class's move is not noexcept).
   std::deque<Rational_point> rational_;
   Rational x0_ = 0, y0_ = 0;
