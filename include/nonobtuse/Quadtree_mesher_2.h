@@ -129,8 +129,10 @@ class Quadtree_mesher_2 {
     if (opt_.verify) {
       visitor_->stage_begin(Mesher_stage::verify);
       const auto t = std::chrono::steady_clock::now();
-      const Mesh_check_result r = check_mesh(mesh_, rings_, nearest_);
+      // Without the doubles (freed first): the check's peak is then a few
+      // bytes a triangle above the mesh (check_mesh.h).
       nearest_ = internal::Vertex_doubles();
+      const Mesh_check_result r = check_mesh(mesh_, rings_);
       stats_.verify_ms += ms_since(t);
       visitor_->stage_end(Mesher_stage::verify, stats_.verify_ms, "mesh checked exactly");
       if (!r.ok) throw Error("mesh check failed: " + r.why);
@@ -160,7 +162,6 @@ class Quadtree_mesher_2 {
     const std::vector<std::int32_t> leaf_list = qt_->leaves();
     const std::size_t leaves = leaf_list.size(), chunks = (leaves + chunk_leaves - 1) / chunk_leaves;
     std::vector<internal::Leaf_chunk> out(chunks);
-    const internal::World_coordinates world(frame_);
     const unsigned threads = internal::resolve_threads(opt_.threads);
     stats_.threads = threads;
 
@@ -170,9 +171,17 @@ class Quadtree_mesher_2 {
     std::unique_ptr<std::atomic<bool>[]> ready(new std::atomic<bool>[chunks]);
     for (std::size_t i = 0; i < chunks; ++i) ready[i].store(false);
     auto merger = std::make_unique<internal::Chunk_merger>(mesh_, stats_.cases, leaves);
-    // About what the shared domains need (1.3-1.4 vertices a leaf).
+    // Room for more than the shared domains need (1.3-1.4 vertices, 2.4
+    // triangles a leaf): a vector that outgrows its capacity holds the old
+    // and the new array at once, and one shrunk at the end is copied, while
+    // capacity never written to is never resident (a large block is fresh
+    // mapped memory). So reserve generously and keep what was not used.
+    internal::release_free_memory();
     mesh_.vertices.reserve(leaves + leaves / 2);
     mesh_.vertex_origin.reserve(leaves + leaves / 2);
+    mesh_.triangles.reserve(3 * leaves);
+    mesh_.triangle_case.reserve(3 * leaves);
+    mesh_.triangle_level.reserve(3 * leaves);
     std::size_t merged = 0;
     double merge_ms = 0;
     auto merge_ready = [&](bool all) {
@@ -188,7 +197,7 @@ class Quadtree_mesher_2 {
         chunks, threads,
         [&](std::size_t i) {
           const std::size_t b = i * chunk_leaves, e = std::min(leaves, b + chunk_leaves);
-          const bool ok = fill_chunk(out[i], leaf_list, b, e, world);
+          const bool ok = fill_chunk(out[i], leaf_list, b, e);
           ready[i].store(true, std::memory_order_release);
           return ok;
         },
@@ -214,22 +223,26 @@ class Quadtree_mesher_2 {
     merger.reset();
     std::vector<internal::Leaf_chunk>().swap(out);
     internal::release_free_memory();
-    // Exact capacities for the mesh's lifetime (the grid vertices are 16
-    // bytes each, the rationals in a deque: shrinking copies no rational).
-    mesh_.vertices.shrink_to_fit();
-    mesh_.vertex_origin.shrink_to_fit();
-    mesh_.triangles.shrink_to_fit();
-    mesh_.triangle_case.shrink_to_fit();
-    mesh_.triangle_level.shrink_to_fit();
+    // Unused capacity is not resident (see the reserve above): shrink only
+    // what outgrew the reserve and doubled, where half may be unused and
+    // the copy is the smaller cost.
+    auto shrink = [](auto& v) {
+      if (v.capacity() > v.size() + v.size() / 2) v.shrink_to_fit();
+    };
+    shrink(mesh_.vertices);
+    shrink(mesh_.vertex_origin);
+    shrink(mesh_.triangles);
+    shrink(mesh_.triangle_case);
+    shrink(mesh_.triangle_level);
     stats_.assemble_ms = merge_ms + ms_since(t1);
     visitor_->stage_end(Mesher_stage::assemble, stats_.assemble_ms,
                         std::to_string(mesh_.triangles.size()) + " triangles");
   }
 
   /// Leaves [b, e) of the leaf list into chunk c; false if a leaf failed.
-  bool fill_chunk(internal::Leaf_chunk& c, const std::vector<std::int32_t>& leaf_list, std::size_t b, std::size_t e,
-                  const internal::World_coordinates& world) const {
-    internal::Leaf_chunk_builder out(c, world, 2 * (e - b));
+  bool fill_chunk(internal::Leaf_chunk& c, const std::vector<std::int32_t>& leaf_list, std::size_t b,
+                  std::size_t e) const {
+    internal::Leaf_chunk_builder out(c, 2 * (e - b));
     // Interior leaves: the case index of each of the 16 patterns, looked up once.
     std::array<std::uint16_t, 16> pattern_case{};
     std::array<bool, 16> pattern_seen{};

@@ -46,11 +46,16 @@ namespace check_mesh_detail {
 
 /// Lexicographic (x, then y) order of vertices: the nearest doubles decide
 /// when they differ (rounding to nearest is monotone), the rationals when
-/// they tie and one of the two vertices is not exactly its doubles.
+/// they tie and one of the two vertices is not exactly its doubles. Without
+/// doubles, Mesh_vertices' exact integer comparison of the stored forms.
 class Vertex_order {
  public:
   Vertex_order(const Mesh_vertices& v, const Vertex_doubles& d) : v_(v), d_(d) {}
   int compare(std::uint32_t a, std::uint32_t b) const {
+    if (d_.xy.empty()) {
+      const int c = v_.compare_coordinate(a, b, 0);
+      return c != 0 ? c : v_.compare_coordinate(a, b, 1);
+    }
     const bool exact = d_.exact[a] && d_.exact[b];
     for (std::size_t k = 0; k < 2; ++k) {
       const double da = d_.xy[a][k], db = d_.xy[b][k];
@@ -79,8 +84,9 @@ inline std::uint32_t to(std::uint64_t k) { return std::uint32_t(k & 0xffffffffu)
 
 /// `rings`: the domain's rings in exact world coordinates, oriented (outer CCW, holes CW).
 /// `d`: the nearest doubles of mesh.vertices and their exactness
-/// (internal::vertex_doubles(mesh.vertices); a caller that has them already,
-/// like Quadtree_mesher_2 after round_to_doubles, passes them).
+/// (internal::vertex_doubles(mesh.vertices)), or empty: then the vertices'
+/// exact integer forms decide the order and grid triangles (Mesh_vertices),
+/// rationals the rest, and the check holds no per-vertex doubles.
 inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<std::vector<Rational_point>>& rings,
                                     const internal::Vertex_doubles& d) {
   using namespace internal::check_mesh_detail;
@@ -94,7 +100,8 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
   const std::size_t nv = V.size();
   if (nv >= std::numeric_limits<std::uint32_t>::max())
     return fail(std::to_string(nv) + " vertices: more than 32-bit vertex indices can name");
-  if (d.xy.size() != nv || d.exact.size() != nv) return fail("internal: vertex doubles of another mesh");
+  if (!(d.xy.empty() && d.exact.empty()) && (d.xy.size() != nv || d.exact.size() != nv))
+    return fail("internal: vertex doubles of another mesh");
 
   // 1. Pairwise distinct vertices.
   const Vertex_order order_of(V, d);
@@ -213,7 +220,12 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
     r.why = std::to_string(mesh.vertices.size()) + " vertices: more than 32-bit vertex indices can name";
     return r;
   }
-  return check_mesh(mesh, rings, internal::vertex_doubles(mesh.vertices));
+  // Doubles pay off only for a mesh of mostly non-grid vertices (one read
+  // from a file under the default frame); a mesher's mesh is mostly grid
+  // points, decided in integers without them.
+  const std::size_t non_grid = mesh.vertices.number_of_compact_points() + mesh.vertices.number_of_gmp_points();
+  if (2 * non_grid > mesh.vertices.size()) return check_mesh(mesh, rings, internal::vertex_doubles(mesh.vertices));
+  return check_mesh(mesh, rings, internal::Vertex_doubles());
 }
 
 }  // namespace nonobtuse

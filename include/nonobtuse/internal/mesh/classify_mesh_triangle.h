@@ -4,7 +4,8 @@
 // orientation_2 and angle_2 decide them: on double input these predicates
 // are exact (interval filter, exact fallback). Otherwise the rational dot and
 // cross products decide. Either way no tolerance exists; the double path is
-// only faster (most vertices of a dyadic mesh are doubles).
+// only faster (most vertices of a dyadic mesh are doubles). Empty
+// Vertex_doubles: no double path (grid vertices need none).
 #ifndef NONOBTUSE_INTERNAL_MESH_CLASSIFY_MESH_TRIANGLE_H
 #define NONOBTUSE_INTERNAL_MESH_CLASSIFY_MESH_TRIANGLE_H
 
@@ -71,7 +72,7 @@ Triangle_classes classify_mesh_triangle(const Vertices& v, const Vertex_doubles&
   // right angles that make Epick's filter fail and fall back to rationals.
   // Grid vertices need no conversion at all.
   Integer_triangle it;
-  const bool doubles = d.exact[f[0]] && d.exact[f[1]] && d.exact[f[2]];
+  const bool doubles = !d.exact.empty() && d.exact[f[0]] && d.exact[f[1]] && d.exact[f[2]];
   if (grid_integer_triangle(v, f, it) ||
       (doubles ? to_integer_triangle({d.xy[f[0]][0], d.xy[f[0]][1], d.xy[f[1]][0], d.xy[f[1]][1], d.xy[f[2]][0],
                                       d.xy[f[2]][1]},

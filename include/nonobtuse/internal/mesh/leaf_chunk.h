@@ -4,10 +4,9 @@
 // A chunk is a run of consecutive leaves (depth-first order). Its triangles
 // name chunk-local vertices, numbered in order of first use; each local
 // vertex keeps its key (a grid point, or for the few genuinely rational
-// points the exact rational in grid units) and its origin; only the
-// rational ones also carry their exact world coordinates (computed in the
-// chunk, so on all threads). Grid vertices go into the mesh as grid points
-// (Mesh_vertices): their world coordinates are never built here. Merging the
+// points the exact rational in grid units) and its origin. The mesh keeps
+// them in the same grid units (Mesh_vertices): no world coordinate is built
+// here. Merging the
 // chunks in order and numbering a vertex when it is first met reproduces
 // exactly the numbering of one sequential loop over the leaves: a vertex new
 // to the mesh is met first in the lowest chunk using it, and within a chunk
@@ -35,26 +34,6 @@
 namespace nonobtuse {
 namespace internal {
 
-/// Exact world coordinates of grid values: x0 + g * 2^(side_exponent - grid_bits),
-/// by a power-of-two shift of the rational (mpq_mul_2exp / mpq_div_2exp keep
-/// it canonical) instead of a multiplication by a freshly built 2^k.
-class World_coordinates {
- public:
-  explicit World_coordinates(const Grid_frame& f) : x0_(f.x0()), y0_(f.y0()), shift_(f.side_exponent() - grid_bits) {}
-  Rational_point operator()(Grid_point g) const { return {convert(Rational(g.x), x0_), convert(Rational(g.y), y0_)}; }
-  Rational_point operator()(const Rational_point& g) const { return {convert(g.x, x0_), convert(g.y, y0_)}; }
-
- private:
-  Rational convert(Rational v, const Rational& origin) const {
-    if (shift_ >= 0) mpq_mul_2exp(v.get_mpq_t(), v.get_mpq_t(), mp_bitcnt_t(shift_));
-    else mpq_div_2exp(v.get_mpq_t(), v.get_mpq_t(), mp_bitcnt_t(-shift_));
-    v += origin;
-    return v;
-  }
-  Rational x0_, y0_;
-  long shift_;
-};
-
 /// What one chunk of leaves produced (see the top of this file).
 struct Leaf_chunk {
   static constexpr std::uint32_t grid_key = std::numeric_limits<std::uint32_t>::max();
@@ -64,9 +43,9 @@ struct Leaf_chunk {
     Vertex_origin origin;              ///< case_index is chunk-local
   };
   std::vector<Vertex> vertices;
-  /// Exact world coordinates of the rational vertices (index Vertex::rational).
+  /// The rational vertices in grid units, not integral (index Vertex::rational).
   /// A deque: growing it copies no rational (mpq_class's move is not noexcept).
-  std::deque<Rational_point> rational_world;
+  std::deque<Rational_point> rational_keys;
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::vector<std::uint16_t> triangle_case;   ///< chunk-local case index
   std::vector<std::uint8_t> triangle_level;
@@ -84,8 +63,7 @@ struct Leaf_chunk {
 /// an ordered map of rationals.
 class Leaf_chunk_builder {
  public:
-  Leaf_chunk_builder(Leaf_chunk& out, const World_coordinates& world, std::size_t expected_vertices)
-      : c_(out), world_(world), grid_(expected_vertices) {
+  Leaf_chunk_builder(Leaf_chunk& out, std::size_t expected_vertices) : c_(out), grid_(expected_vertices) {
     c_.vertices.reserve(expected_vertices);
   }
 
@@ -100,8 +78,8 @@ class Leaf_chunk_builder {
       return vertex(Grid_point{g.x.get_num().get_si(), g.y.get_num().get_si()}, kind, ci);
     const auto [it, fresh] = rational_.try_emplace(g, std::uint32_t(c_.vertices.size()));
     if (fresh) {
-      c_.vertices.push_back({{}, std::uint32_t(c_.rational_world.size()), {kind, ci}});
-      c_.rational_world.push_back(world_(g));
+      c_.vertices.push_back({{}, std::uint32_t(c_.rational_keys.size()), {kind, ci}});
+      c_.rational_keys.push_back(g);
     } else {
       refine(it->second, kind);
     }
@@ -129,17 +107,61 @@ class Leaf_chunk_builder {
     if (kind < o.kind) o.kind = kind;  // the most specific origin wins
   }
   Leaf_chunk& c_;
-  const World_coordinates& world_;
   Grid_point_index grid_;
   std::map<Rational_point, std::uint32_t, Point_less> rational_;
   std::map<std::string, std::uint16_t> case_index_;
+};
+
+/// The mesh's vertices, hashed by their stored form (Mesh_vertices::
+/// same_point): open addressing with linear probing over 4-byte vertex ids,
+/// at most three quarters full. The keys are the mesh's own vertices, so the
+/// index holds no copy of a point: 5-11 bytes a vertex, where a table of grid
+/// keys and a map of rationals took 32 and 110.
+class Mesh_vertex_index {
+ public:
+  Mesh_vertex_index(const Mesh_vertices& v, std::size_t expected) : v_(v) {
+    std::size_t c = 64;
+    while (3 * c < 4 * expected) c *= 2;
+    slots_.assign(c, none);
+  }
+  /// The vertex equal to vertex `id` (the last one pushed), or `id` itself
+  /// when it is new (then it is added). Returns it and whether it was new.
+  std::pair<std::uint32_t, bool> insert(std::uint32_t id) {
+    if (4 * (size_ + 1) > 3 * slots_.size()) grow();
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t i = std::size_t(v_.stored_hash(id)) & mask;; i = (i + 1) & mask) {
+      if (slots_[i] == none) {
+        slots_[i] = id;
+        ++size_;
+        return {id, true};
+      }
+      if (v_.same_point(slots_[i], id)) return {slots_[i], false};
+    }
+  }
+
+ private:
+  static constexpr std::uint32_t none = 0xffffffffu;
+  void grow() {
+    std::vector<std::uint32_t> old(2 * slots_.size(), none);
+    old.swap(slots_);
+    const std::size_t mask = slots_.size() - 1;
+    for (std::uint32_t id : old) {
+      if (id == none) continue;
+      std::size_t i = std::size_t(v_.stored_hash(id)) & mask;
+      while (slots_[i] != none) i = (i + 1) & mask;
+      slots_[i] = id;
+    }
+  }
+  const Mesh_vertices& v_;
+  std::vector<std::uint32_t> slots_;
+  std::size_t size_ = 0;
 };
 
 /// Merges chunks, in order, into one mesh (see the top of this file).
 class Chunk_merger {
  public:
   Chunk_merger(Exact_mesh_2& mesh, std::map<std::string, std::size_t>& case_leaves, std::size_t expected_vertices)
-      : mesh_(mesh), cases_(case_leaves), grid_(expected_vertices) {}
+      : mesh_(mesh), cases_(case_leaves), index_(mesh.vertices, expected_vertices) {}
 
   /// Consumes c (its buffers are released).
   void merge(Leaf_chunk& c) {
@@ -154,23 +176,16 @@ class Chunk_merger {
     for (std::size_t i = 0; i < c.vertices.size(); ++i) {
       const Leaf_chunk::Vertex& v = c.vertices[i];
       const std::uint32_t next = std::uint32_t(mesh_.vertices.size());
-      std::pair<std::uint32_t, bool> r;
-      const Rational_point* world = nullptr;
-      if (v.rational == Leaf_chunk::grid_key) {
-        r = grid_.insert(v.g, next);
-      } else {
-        // Keyed by world coordinates: the same identity as grid units (the
-        // frame's map is a bijection), and the mesh needs them anyway.
-        auto [it, fresh] = rational_.try_emplace(std::move(c.rational_world[v.rational]), next);
-        r = {it->second, fresh};
-        world = &it->first;
-      }
+      // Pushed first, then looked up: the index compares stored forms, and a
+      // vertex already in the mesh is popped again.
+      if (v.rational == Leaf_chunk::grid_key) mesh_.vertices.push_grid(v.g);
+      else mesh_.vertices.push_grid_units(c.rational_keys[v.rational]);
+      const std::pair<std::uint32_t, bool> r = index_.insert(next);
       if (r.second) {
-        if (world) mesh_.vertices.push_back(*world);  // not a grid point: stored as a rational
-        else mesh_.vertices.push_grid(v.g);
         mesh_.vertex_origin.push_back({v.origin.kind, case_map[v.origin.case_index]});
-      } else if (v.origin.kind < mesh_.vertex_origin[r.first].kind) {
-        mesh_.vertex_origin[r.first].kind = v.origin.kind;
+      } else {
+        mesh_.vertices.pop_back();
+        if (v.origin.kind < mesh_.vertex_origin[r.first].kind) mesh_.vertex_origin[r.first].kind = v.origin.kind;
       }
       to_mesh[i] = r.first;
     }
@@ -186,8 +201,7 @@ class Chunk_merger {
  private:
   Exact_mesh_2& mesh_;
   std::map<std::string, std::size_t>& cases_;
-  Grid_point_index grid_;
-  std::map<Rational_point, std::uint32_t, Point_less> rational_;
+  Mesh_vertex_index index_;
   std::map<std::string, std::uint16_t> case_index_;
 };
 

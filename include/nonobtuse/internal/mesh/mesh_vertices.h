@@ -25,6 +25,7 @@
 
 #include <nonobtuse/internal/input/grid.h>
 #include <nonobtuse/internal/input/rational.h>
+#include <nonobtuse/internal/quadtree/wide_product.h>
 
 #include <gmpxx.h>
 
@@ -56,12 +57,8 @@ class Mesh_vertices {
   bool empty() const { return grid_.empty(); }
   void reserve(std::size_t n) { grid_.reserve(n); }
   std::size_t capacity() const { return grid_.capacity(); }
-  /// Not the deque of GMP rationals: it wastes at most one block, and
-  /// shrinking it would rebuild every rational.
-  void shrink_to_fit() {
-    grid_.shrink_to_fit();
-    compact_.shrink_to_fit();
-  }
+  /// The grid array only: the deques waste at most a block each.
+  void shrink_to_fit() { grid_.shrink_to_fit(); }
   void clear() {
     grid_.clear();
     compact_.clear();
@@ -96,13 +93,55 @@ class Mesh_vertices {
   std::size_t number_of_gmp_points() const { return rational_.size(); }
 
   void push_grid(Grid_point g) {
-    if (g.x == rational_tag) push_rational(world_of(g));  // the tag's value: kept exact as a rational
+    if (g.x == rational_tag) push_back(world_of(g));  // the tag's value: the form push_back gives it
     else grid_.push_back(g);
   }
   /// Any world point; stored as a grid point when it is one exactly.
-  void push_back(const Rational_point& w) { grid_.push_back(slot_of(w)); }
+  void push_back(const Rational_point& w) { grid_.push_back(slot_of(grid_units(w.x, x0_), grid_units(w.y, y0_), &w)); }
+  /// A point given in grid units (the frame's integer coordinates, here any rationals).
+  void push_grid_units(const Rational_point& q) { grid_.push_back(slot_of(q.x, q.y, nullptr)); }
   /// Replaces vertex i (the slot of a replaced non-grid point stays unused).
-  void set(std::size_t i, const Rational_point& w) { grid_[i] = slot_of(w); }
+  void set(std::size_t i, const Rational_point& w) { grid_[i] = slot_of(grid_units(w.x, x0_), grid_units(w.y, y0_), &w); }
+
+  /// Exact order of coordinate k (0: x, 1: y) of vertices i and j: -1, 0
+  /// or +1. In grid units (the frame's map keeps the order): grid and
+  /// fixed-width points by 256-bit cross products, no GMP; a GMP point by
+  /// its rationals.
+  int compare_coordinate(std::size_t i, std::size_t j, int k) const {
+    Int128 ni, nj;
+    std::uint64_t di, dj;
+    if (fixed_coordinate(i, k, ni, di) && fixed_coordinate(j, k, nj, dj))
+      return internal::sign_of_product_difference(ni, Int128(dj), nj, Int128(di));
+    const Rational_point a = (*this)[i], b = (*this)[j];
+    const int c = cmp(k == 0 ? a.x : a.y, k == 0 ? b.x : b.y);
+    return (c > 0) - (c < 0);
+  }
+
+  /// Every point has one stored form (a grid point when it is one, else
+  /// the fixed-width form when it fits, else GMP; all in lowest terms), so
+  /// two vertices are the same point exactly when their forms are equal:
+  /// vertex sharing can hash and compare the forms.
+  bool same_point(std::size_t i, std::size_t j) const {
+    const Grid_point a = grid_[i], b = grid_[j];
+    if (a.x != rational_tag || b.x != rational_tag) return a == b;
+    if ((a.y < 0) != (b.y < 0)) return false;
+    if (a.y < 0) return rational_[std::size_t(-1 - a.y)] == rational_[std::size_t(-1 - b.y)];
+    const Compact &p = compact_[std::size_t(a.y)], &q = compact_[std::size_t(b.y)];
+    return p.nx == q.nx && p.ny == q.ny && p.dx == q.dx && p.dy == q.dy;
+  }
+  std::uint64_t stored_hash(std::size_t i) const {
+    const Grid_point g = grid_[i];
+    if (g.x != rational_tag) return mix(mix(std::uint64_t(g.x)) ^ std::uint64_t(g.y));
+    if (g.y < 0) {
+      const Rational_point& r = rational_[std::size_t(-1 - g.y)];
+      return mix(mpz_get_ui(mpq_numref(r.x.get_mpq_t())) ^ mix(mpz_get_ui(mpq_denref(r.x.get_mpq_t())) ^
+                 mix(mpz_get_ui(mpq_numref(r.y.get_mpq_t())) ^ mix(mpz_get_ui(mpq_denref(r.y.get_mpq_t()))))));
+    }
+    const Compact& c = compact_[std::size_t(g.y)];
+    const auto ux = static_cast<unsigned __int128>(c.nx), uy = static_cast<unsigned __int128>(c.ny);
+    return mix(std::uint64_t(ux) ^ mix(std::uint64_t(ux >> 64) ^ mix(std::uint64_t(uy) ^
+               mix(std::uint64_t(uy >> 64) ^ mix(c.dx ^ mix(c.dy))))));
+  }
   void pop_back() {
     const Grid_point g = grid_.back();
     if (g.x == rational_tag && g.y >= 0 && std::size_t(g.y) + 1 == compact_.size()) compact_.pop_back();
@@ -186,19 +225,28 @@ class Mesh_vertices {
     std::uint64_t dx, dy;
   };
 
+  /// Coordinate k of vertex i in grid units as n / d, unless it is a GMP point.
+  bool fixed_coordinate(std::size_t i, int k, Int128& n, std::uint64_t& d) const {
+    const Grid_point g = grid_[i];
+    if (g.x != rational_tag) {
+      n = k == 0 ? g.x : g.y, d = 1;
+      return true;
+    }
+    if (g.y < 0) return false;
+    const Compact& c = compact_[std::size_t(g.y)];
+    n = k == 0 ? c.nx : c.ny, d = k == 0 ? c.dx : c.dy;
+    return true;
+  }
+
   template <class It>
   void assign(It b, It e) {
     clear();
     for (; b != e; ++b) push_back(*b);
   }
-  void push_rational(const Rational_point& w) {
-    grid_.push_back({rational_tag, -1 - std::int64_t(rational_.size())});
-    rational_.push_back(w);
-  }
 
-  /// The slot for world point w: a grid point, else a new compact or GMP entry.
-  Grid_point slot_of(const Rational_point& w) {
-    Rational gx = grid_units(w.x, x0_), gy = grid_units(w.y, y0_);
+  /// The slot for the point (gx, gy) in grid units (world point *w if the
+  /// caller has it): a grid point, else a new compact or GMP entry.
+  Grid_point slot_of(const Rational& gx, const Rational& gy, const Rational_point* w) {
     Grid_point g;
     if (integer_of(gx, g.x) && integer_of(gy, g.y)) return g;
     Compact c;
@@ -206,8 +254,22 @@ class Mesh_vertices {
       compact_.push_back(c);
       return {rational_tag, std::int64_t(compact_.size() - 1)};
     }
-    rational_.push_back(w);
+    if (w) {
+      rational_.push_back(*w);
+    } else {
+      Rational x = gx, y = gy;
+      to_world(x, x0_);
+      to_world(y, y0_);
+      rational_.push_back({std::move(x), std::move(y)});
+    }
     return {rational_tag, -std::int64_t(rational_.size())};
+  }
+  static std::uint64_t mix(std::uint64_t h) {  // splitmix64's finaliser
+    h ^= h >> 30;
+    h *= 0xbf58476d1ce4e5b9ULL;
+    h ^= h >> 27;
+    h *= 0x94d049bb133111ebULL;
+    return h ^ (h >> 31);
   }
 
   /// origin + g * 2^e, exactly (a power-of-two shift keeps the rational canonical).
@@ -261,8 +323,9 @@ class Mesh_vertices {
   }
 
   std::vector<Grid_point> grid_;
-  std::vector<Compact> compact_;
-  // A deque: growing it never copies a rational (mpq_class's move is not noexcept).
+  // Deques: growing them never copies what is stored (for the fixed-width
+  // form, no transient second copy; mpq_class's move is not noexcept).
+  std::deque<Compact> compact_;
   std::deque<Rational_point> rational_;
   Rational x0_ = 0, y0_ = 0;
   long e_ = 0;

@@ -1,0 +1,98 @@
+// Mesh_vertices (internal/mesh/mesh_vertices.h), the compact exact vertex
+// layout of Exact_mesh_2: grid points as two int64, other points in a
+// fixed-width rational form or as GMP rationals. Every point read back is
+// the exact value stored, whichever form holds it.
+#include "support/random_domains.h"
+
+#include <nonobtuse/Quadtree_mesher_2.h>
+#include <nonobtuse/internal/mesh/mesh_vertices.h>
+
+#include <catch2/catch.hpp>
+
+#include <vector>
+
+using namespace nonobtuse;
+
+namespace {
+// A frame as the mesher builds one: root corner (-256, 5/8), side 2^9, so a
+// grid unit is 2^(9 - 62).
+const Rational x0(-256), y0(Rational(5) / 8);
+constexpr long unit = 9 - grid_bits;
+
+/// origin + g * 2^unit, by plain rational arithmetic (the reference).
+Rational world(const Rational& g, const Rational& origin) { return origin + g * internal::power_of_two(unit); }
+Rational_point world(const Rational& gx, const Rational& gy) { return {world(gx, x0), world(gy, y0)}; }
+Rational big(long shift) { return internal::power_of_two(shift); }
+}  // namespace
+
+TEST_CASE("Mesh_vertices: grid points, fixed-width and GMP rationals read back exactly", "[mesh][vertices]") {
+  Mesh_vertices v(x0, y0, unit);
+  std::vector<Rational_point> expected;
+  auto add = [&](const Rational_point& w) {
+    v.push_back(w);
+    expected.push_back(w);
+  };
+  // Grid points, including both ends of the 62-bit grid, pushed as grid points and as world points.
+  const std::int64_t top = std::int64_t(1) << grid_bits;
+  for (Grid_point g : {Grid_point{0, 0}, Grid_point{top, top}, Grid_point{12345, top - 7}, Grid_point{top / 3, 1}}) {
+    v.push_grid(g);
+    expected.push_back(world(Rational(g.x), Rational(g.y)));
+    add(world(Rational(g.x), Rational(g.y)));
+  }
+  // Not grid points, fitting the fixed-width form: a third, a negative
+  // numerator (left of the root corner), a 125-bit numerator, the largest
+  // 64-bit denominator, one coordinate on the grid and the other not.
+  const Rational third = Rational(1) / 3;
+  add(world(third, Rational(7)));
+  add(world(Rational(-5) / 7, Rational(top) + Rational(1) / 2));
+  add(world((big(125) - 1) / 3, -(big(124) + 1) / 5));
+  add(world(Rational(1) / (big(64) - 1), Rational(3)));
+  add(world(big(70), Rational(1)));  // an integer beyond int64: not a grid point
+  // Too large for it: GMP rationals.
+  add(world(Rational(1) / (big(64) + 1), Rational(0)));
+  add(world((big(130) + 1) / 3, Rational(1) / 2));
+
+  REQUIRE(v.size() == expected.size());
+  CHECK(v.number_of_compact_points() == 5);
+  CHECK(v.number_of_gmp_points() == 2);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    CHECK(v[i] == expected[i]);
+    CHECK(v.is_grid(i) == (i < 8));
+  }
+  CHECK(v.grid_point(3) == Grid_point{top, top});
+  CHECK(v.grid_point(7) == Grid_point{top / 3, 1});  // the world point was recognised as a grid point
+  CHECK(v.to_vector() == expected);
+  CHECK(std::vector<Rational_point>(v.begin(), v.end()) == expected);
+
+  // The same points under the default frame (unit 1 at the origin) compare equal.
+  const Mesh_vertices plain(expected);
+  CHECK(plain == v);
+  Mesh_vertices changed = v;
+  changed.set(9, expected[0]);
+  CHECK(changed != v);
+  CHECK(changed[9] == expected[0]);
+  CHECK(changed.is_grid(9));
+  changed.resize(3);
+  CHECK(changed.to_vector() == std::vector<Rational_point>(expected.begin(), expected.begin() + 3));
+}
+
+TEST_CASE("Mesh_vertices: a mesher's vertices are mostly grid points and equal their rationals", "[mesh][vertices]") {
+  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+    const Polygonal_domain_2<> domain(test::random_domain(seed));
+    const Quadtree_mesher_2 mesher(domain);
+    const Mesh_vertices& v = mesher.mesh().vertices;
+    std::size_t grid = 0;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (!v.is_grid(i)) continue;
+      ++grid;
+      REQUIRE(v[i] == domain.frame().world(v.grid_point(i)));
+    }
+    CHECK(grid + v.number_of_compact_points() + v.number_of_gmp_points() == v.size());
+    CHECK(2 * grid > v.size());
+    // Rebuilt from plain rationals under the mesher's frame: the same layout decisions.
+    Mesh_vertices again = v.empty_copy();
+    for (const Rational_point& p : v) again.push_back(p);
+    REQUIRE(again == v);
+    CHECK(again.number_of_compact_points() == v.number_of_compact_points());
+  }
+}
