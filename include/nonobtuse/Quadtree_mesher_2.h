@@ -125,14 +125,12 @@ class Quadtree_mesher_2 {
       stats_.statistics_ms = ms_since(t);
       visitor_->stage_end(Mesher_stage::statistics, stats_.statistics_ms, "statistics and doubles for the writers");
     }
-    if (!opt_.verify) nearest_ = internal::Vertex_doubles();
     if (opt_.verify) {
       visitor_->stage_begin(Mesher_stage::verify);
       const auto t = std::chrono::steady_clock::now();
-      // Without the doubles (freed first): the check's peak is then a few
-      // bytes a triangle above the mesh (check_mesh.h).
-      nearest_ = internal::Vertex_doubles();
-      const Mesh_check_result r = check_mesh(mesh_, rings_);
+      // Without per-vertex doubles: grid triangles are decided in integers,
+      // and the check's peak is a few bytes a triangle above the mesh.
+      const Mesh_check_result r = check_mesh(mesh_, rings_, internal::Vertex_doubles());
       stats_.verify_ms += ms_since(t);
       visitor_->stage_end(Mesher_stage::verify, stats_.verify_ms, "mesh checked exactly");
       if (!r.ok) throw Error("mesh check failed: " + r.why);
@@ -294,25 +292,35 @@ class Quadtree_mesher_2 {
     s.min_angle = 180;
     s.max_angle = 0;
     // The doubles every floating-point writer outputs, chosen once (round_to_doubles.h).
-    internal::Double_rounding dr = internal::round_to_doubles(mesh_);
+    // No array of nearest pairs: they are the writers' doubles except at the
+    // few vertices the rounding moved (16 bytes a vertex less at this stage).
+    internal::Rounding_options ro;
+    ro.keep_nearest = false;
+    internal::Double_rounding dr = internal::round_to_doubles(mesh_, ro);
     s.non_double_vertices = dr.non_double_vertices;
     s.obtuse_after_rounding = dr.bad;
     s.obtuse_after_nearest_rounding = dr.bad_nearest;
     mesh_.rounded_vertices = std::move(dr.xy);
-    // Angle classes exactly (classify_mesh_triangle.h: double predicates when
-    // the vertices are doubles, rationals otherwise); angle values from the
-    // nearest doubles, for reporting only.
-    nearest_ = std::move(dr.nearest);  // check_mesh needs them too: one conversion pass for both
-    const internal::Vertex_doubles& d = nearest_;
+    const auto& moved = dr.moved_nearest;
+    auto nearest = [&](std::uint32_t v) -> const std::array<double, 2>& {
+      const auto it = std::lower_bound(moved.begin(), moved.end(), v,
+                                       [](const auto& m, std::uint32_t u) { return m.first < u; });
+      return it != moved.end() && it->first == v ? it->second : mesh_.rounded_vertices[v];
+    };
+    // Angle classes exactly (classify_mesh_triangle.h: integers for grid
+    // triangles, rationals otherwise; the non-grid vertices are as good as
+    // never exactly doubles); angle values from the nearest doubles, for
+    // reporting only.
+    const internal::Vertex_doubles no_doubles;
     for (const auto& f : mesh_.triangles) {
-      const internal::Triangle_classes c = internal::classify_mesh_triangle(mesh_.vertices, d, f);
+      const internal::Triangle_classes c = internal::classify_mesh_triangle(mesh_.vertices, no_doubles, f);
       int rights = 0;
       c.verdict(&rights);
       s.right_triangles += rights > 0;
       for (std::size_t i = 0; i < 3; ++i) {
-        const auto& o = d.xy[f[i]];
-        const auto& a = d.xy[f[(i + 1) % 3]];
-        const auto& b = d.xy[f[(i + 2) % 3]];
+        const auto& o = nearest(f[i]);
+        const auto& a = nearest(f[(i + 1) % 3]);
+        const auto& b = nearest(f[(i + 2) % 3]);
         double ux = a[0] - o[0], uy = a[1] - o[1], vx = b[0] - o[0], vy = b[1] - o[1];
         // Scaled by a power of two to unit size: coordinates of 1e300 or
         // 1e-300 would overflow or underflow the products below.
@@ -361,7 +369,6 @@ class Quadtree_mesher_2 {
   Mesher_visitor* visitor_ = &silent_;
   std::unique_ptr<Quadtree_2> qt_;
   Exact_mesh_2 mesh_;
-  internal::Vertex_doubles nearest_;  ///< between the statistics and the check only
   Mesh_statistics stats_;
   Quadtree_size_estimate estimate_;
 };

@@ -130,25 +130,48 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
   }
   r.triangles = mesh.triangles.size();
 
+  // A ring point's vertex index, or nv if no vertex is there.
+  auto vertex_at = [&](const Rational_point& p) -> std::size_t {
+    internal::Point_less less;
+    auto it = std::lower_bound(order.begin(), order.end(), p,
+                               [&](std::uint32_t a, const Rational_point& q) { return less(V[a], q); });
+    return it != order.end() && V[*it] == p ? *it : nv;
+  };
+  // Looked up now, so that `order` is freed before the edges are built.
+  std::vector<std::vector<std::size_t>> ring_vertex(rings.size());
+  for (std::size_t k = 0; k < rings.size(); ++k)
+    for (const Rational_point& p : rings[k]) ring_vertex[k].push_back(vertex_at(p));
+  std::vector<std::uint32_t>().swap(order);
+
   // 3. Tiling. Directed edges, sorted; a repeated one is an overlap. An
   // edge and its reverse have the same smaller end, so the edges are
   // handled in a few passes, each over the edges whose smaller end lies in a
   // range of vertices: the passes hold an eighth of the 3 x 8 bytes a
-  // triangle that all edges at once would (this is the peak of a run),
+  // triangle that all edges at once would (they were the peak of a run),
   // for a few more reads of the triangle array.
   const std::string not_tiled = "the triangles do not tile the domain: ";
   std::vector<std::uint64_t> rest;  // the triangles' boundary: edges whose reverse is absent
   {
     auto low = [](std::uint32_t a, std::uint32_t b) { return a < b ? a : b; };
-    std::vector<std::uint32_t> start(nv + 1, 0);  // edges per smaller end, then the pass boundaries
-    for (const auto& f : mesh.triangles)
-      for (std::size_t i = 0; i < 3; ++i) ++start[low(f[i], f[(i + 1) % 3]) + 1];
+    // The passes: ranges [lo, hi) of smaller ends, each with at most
+    // per_pass edges (or a single vertex), and their edge counts.
     const std::size_t per_pass = std::max<std::size_t>(std::size_t(1) << 16, 3 * mesh.triangles.size() / 8 + 1);
+    std::vector<std::size_t> bounds{0}, counts;
+    {
+      std::vector<std::uint32_t> start(nv + 1, 0);  // edges per smaller end
+      for (const auto& f : mesh.triangles)
+        for (std::size_t i = 0; i < 3; ++i) ++start[low(f[i], f[(i + 1) % 3]) + 1];
+      for (std::size_t lo = 0; lo < nv;) {
+        std::size_t hi = lo, count = 0;
+        while (hi < nv && (hi == lo || count + start[hi + 1] <= per_pass)) count += start[++hi];
+        bounds.push_back(hi);
+        counts.push_back(count);
+        lo = hi;
+      }
+    }
     std::vector<std::uint64_t> edges;
-    for (std::size_t lo = 0; lo < nv;) {
-      // [lo, hi): as many smaller ends as fit per_pass edges (at least one).
-      std::size_t hi = lo, count = 0;
-      while (hi < nv && (hi == lo || count + start[hi + 1] <= per_pass)) count += start[++hi];
+    for (std::size_t pass = 0; pass < counts.size(); ++pass) {
+      const std::size_t lo = bounds[pass], hi = bounds[pass + 1], count = counts[pass];
       edges.clear();
       edges.reserve(count);
       for (const auto& f : mesh.triangles)
@@ -163,25 +186,18 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
                       internal::show(V[to(edges[i])]) + " is used twice in the same direction (overlapping triangles)");
       for (std::uint64_t e : edges)
         if (!std::binary_search(edges.begin(), edges.end(), key(to(e), from(e)))) rest.push_back(e);
-      lo = hi;
     }
   }
   std::sort(rest.begin(), rest.end());  // by start vertex
   std::vector<std::uint8_t> used(rest.size(), 0);
 
-  // A ring point's vertex index, or nv if no vertex is there.
-  auto vertex_at = [&](const Rational_point& p) -> std::size_t {
-    internal::Point_less less;
-    auto it = std::lower_bound(order.begin(), order.end(), p,
-                               [&](std::uint32_t a, const Rational_point& q) { return less(V[a], q); });
-    return it != order.end() && V[*it] == p ? *it : nv;
-  };
-  for (const auto& ring : rings)
-    for (std::size_t i = 0; i < ring.size(); ++i) {
+  for (std::size_t k = 0; k < rings.size(); ++k)
+    for (std::size_t i = 0; i < rings[k].size(); ++i) {
+      const auto& ring = rings[k];
       const Rational_point& a = ring[i];
       const Rational_point& b = ring[(i + 1) % ring.size()];
-      const std::size_t end = vertex_at(b);
-      std::size_t at = vertex_at(a);
+      const std::size_t end = ring_vertex[k][(i + 1) % ring.size()];
+      std::size_t at = ring_vertex[k][i];
       if (at == nv)
         return fail(not_tiled + "boundary segment " + internal::show(a) + " -> " + internal::show(b) +
                     " is not covered from " + internal::show(a) + ": no mesh vertex there");

@@ -70,6 +70,9 @@ namespace internal {
 struct Rounding_options {
   int width = 1;        ///< candidates per non-double coordinate: `width` doubles on each side of it
   int max_sweeps = 64;  ///< bound on the sweeps (the greedy stops by itself; see above)
+  /// Fill Double_rounding::nearest (16 bytes a vertex more). Without it the
+  /// nearest pairs are xy except at the vertices in moved_nearest.
+  bool keep_nearest = true;
 };
 
 struct Double_rounding {
@@ -78,7 +81,9 @@ struct Double_rounding {
   std::size_t bad_nearest = 0;  ///< triangles not CCW, flat or obtuse with every coordinate rounded to nearest
   std::size_t bad = 0;          ///< the same with xy (never more than bad_nearest)
   std::size_t moved = 0;        ///< vertices whose xy is not the nearest pair
-  Vertex_doubles nearest;       ///< the nearest doubles of every vertex, and which vertices are exactly doubles
+  Vertex_doubles nearest;       ///< the nearest doubles of every vertex, and which vertices are exactly doubles (keep_nearest)
+  /// The vertices whose xy is not the nearest pair, ascending, with their nearest pairs.
+  std::vector<std::pair<std::uint32_t, std::array<double, 2>>> moved_nearest;
   int sweeps = 0;               ///< sweeps the greedy ran
 };
 
@@ -138,8 +143,7 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   const int width = std::max(1, opt.width);
   Double_rounding out;
   out.xy.resize(nv);
-  out.nearest.xy.resize(nv);
-  out.nearest.exact.resize(nv);
+  if (opt.keep_nearest) out.nearest.exact.resize(nv);
   std::vector<std::uint8_t> free_mask(nv, 0);  // bit k: coordinate k is not a double
   {
     Double_converter conv;  // (one MPFR variable reused for every coordinate)
@@ -149,11 +153,12 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
       out.xy[i] = {cx.nearest, cy.nearest};
       free_mask[i] = std::uint8_t((cx.exact ? 0 : 1) | (cy.exact ? 0 : 2));
       out.non_double_vertices += free_mask[i] != 0;
-      out.nearest.exact[i] = free_mask[i] == 0;
+      if (opt.keep_nearest) out.nearest.exact[i] = free_mask[i] == 0;
     }
   }
-  out.nearest.xy = out.xy;
-  const std::vector<std::array<double, 2>>& nearest = out.nearest.xy;
+  // out.xy starts as the nearest pairs; the nearest pairs themselves are
+  // copied out only at the end (a second array of 16 bytes a vertex during
+  // the sweeps otherwise), from out.xy and the vertices that moved.
   auto point = [&](std::uint32_t v) { return Point(out.xy[v][0], out.xy[v][1]); };
   auto triangle_good = [&](std::size_t t) {
     const auto& f = m.triangles[t];
@@ -167,20 +172,22 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   // big for them (over 1.4 billion triangles) is refused rather than wrapped.
   if (3 * std::uint64_t(nt) >= std::uint64_t(std::numeric_limits<std::uint32_t>::max()))
     throw std::length_error("round_to_doubles: too many triangles for 32-bit offsets");
+  // Filled backwards from each vertex's end, so `first` ends up at the
+  // starts without a second offset array.
   std::vector<std::uint32_t> first(nv + 1, 0);
   for (const auto& f : m.triangles)
     for (std::uint32_t v : f) first[v + 1] += free_mask[v] != 0;
   for (std::size_t i = 0; i < nv; ++i) first[i + 1] += first[i];
   std::vector<std::uint32_t> incident(first[nv]);
-  {
-    std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
-    for (std::size_t t = 0; t < nt; ++t)
-      for (std::uint32_t v : m.triangles[t])
-        if (free_mask[v]) incident[fill[v]++] = std::uint32_t(t);
-  }
+  for (std::size_t t = nt; t-- > 0;)
+    for (std::uint32_t v : m.triangles[t])
+      if (free_mask[v]) incident[--first[v + 1]] = std::uint32_t(t);
+  // first[v + 1] now holds v's start: shift them down by one.
+  for (std::size_t i = 0; i < nv; ++i) first[i] = first[i + 1];
+  first[nv] = std::uint32_t(incident.size());
 
-  std::vector<std::uint8_t> queued(nv, 0);
-  std::vector<std::uint32_t> queue, next;
+  std::vector<std::uint8_t> queued(nv, 0);  // bit 0: queued; bit 1: moved at some time (in `touched`)
+  std::vector<std::uint32_t> queue, next, touched;
   for (std::size_t t = 0; t < nt; ++t) {
     if (triangle_good(t)) continue;
     ++out.bad_nearest;
@@ -206,14 +213,14 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
     ++out.sweeps;
     std::sort(queue.begin(), queue.end());
     next.clear();
-    for (std::uint32_t v : queue) queued[v] = 0;
+    for (std::uint32_t v : queue) queued[v] &= 2;
     for (std::uint32_t v : queue) {
-      std::array<double, 2> best = nearest[v];
+      const Rational_point w = m.vertices[v];
+      const Double_coordinate kx = conv(w.x), ky = conv(w.y);
+      std::array<double, 2> best = {kx.nearest, ky.nearest};
       std::size_t best_score = score(v, best, std::numeric_limits<std::size_t>::max());
       if (best_score > 0) {
         // Every candidate, by exact distance to the vertex.
-        const Rational_point w = m.vertices[v];
-        const Double_coordinate kx = conv(w.x), ky = conv(w.y);
         if (free_mask[v] & 1) coordinate_candidates(w.x, kx, width, cx, dx2);
         else cx.assign(1, kx.nearest), dx2.assign(1, Rational(0));
         if (free_mask[v] & 2) coordinate_candidates(w.y, ky, width, cy, dy2);
@@ -228,16 +235,29 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
         }
       }
       if (best == out.xy[v]) continue;
+      if (!(queued[v] & 2)) queued[v] |= 2, touched.push_back(v);
       out.xy[v] = best;
       for (std::size_t k = first[v]; k < first[v + 1]; ++k)
         for (std::uint32_t u : m.triangles[incident[k]])
-          if (free_mask[u] && !queued[u]) queued[u] = 1, next.push_back(u);
+          if (free_mask[u] && !(queued[u] & 1)) queued[u] |= 1, next.push_back(u);
     }
     queue.swap(next);
   }
 
   for (std::size_t t = 0; t < nt; ++t) out.bad += !triangle_good(t);
-  for (std::size_t i = 0; i < nv; ++i) out.moved += out.xy[i] != nearest[i];
+  std::vector<std::uint32_t>().swap(incident);
+  std::vector<std::uint32_t>().swap(first);
+  std::sort(touched.begin(), touched.end());
+  for (std::uint32_t v : touched) {
+    const Rational_point w = m.vertices[v];
+    const std::array<double, 2> p = {conv(w.x).nearest, conv(w.y).nearest};
+    if (out.xy[v] != p) out.moved_nearest.emplace_back(v, p);
+  }
+  out.moved = out.moved_nearest.size();
+  if (opt.keep_nearest) {
+    out.nearest.xy = out.xy;
+    for (const auto& [v, p] : out.moved_nearest) out.nearest.xy[v] = p;
+  }
   return out;
 }
 
