@@ -454,8 +454,8 @@ struct Angles {
 };
 
 /// Angle classes exact (classify_mesh_triangle); degrees from doubles, for the bins.
-template <class Index>
-Angles measure_angles(const std::vector<Rational_point>& exact, const std::vector<std::array<Index, 3>>& triangles,
+template <class Vertices, class Index>
+Angles measure_angles(const Vertices& exact, const std::vector<std::array<Index, 3>>& triangles,
                       const nonobtuse::Exact_mesh_2* ours = nullptr) {
   using namespace nonobtuse::internal;
   const Vertex_doubles d = vertex_doubles(exact);
