@@ -16,17 +16,21 @@ using namespace nonobtuse;
 namespace {
 // A frame as the mesher builds one: root corner (-256, 5/8), side 2^9, so a
 // grid unit is 2^(9 - 62).
-const Rational x0(-256), y0(Rational(5) / 8);
+const Rational origin_x(-256), origin_y(Rational(5) / 8);
 constexpr long unit = 9 - grid_bits;
 
 /// origin + g * 2^unit, by plain rational arithmetic (the reference).
-Rational world(const Rational& g, const Rational& origin) { return origin + g * internal::power_of_two(unit); }
-Rational_point world(const Rational& gx, const Rational& gy) { return {world(gx, x0), world(gy, y0)}; }
+Rational world_coordinate(const Rational& g, const Rational& origin) {
+  return origin + g * internal::power_of_two(unit);
+}
+Rational_point world(const Rational& gx, const Rational& gy) {
+  return {world_coordinate(gx, origin_x), world_coordinate(gy, origin_y)};
+}
 Rational big(long shift) { return internal::power_of_two(shift); }
 }  // namespace
 
 TEST_CASE("Mesh_vertices: grid points, fixed-width and GMP rationals read back exactly", "[mesh][vertices]") {
-  Mesh_vertices v(x0, y0, unit);
+  Mesh_vertices v(origin_x, origin_y, unit);
   std::vector<Rational_point> expected;
   auto add = [&](const Rational_point& w) {
     v.push_back(w);
