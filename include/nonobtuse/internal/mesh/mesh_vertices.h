@@ -103,11 +103,29 @@ class Mesh_vertices {
   /// Replaces vertex i (the slot of a replaced non-grid point stays unused).
   void set(std::size_t i, const Rational_point& w) { grid_[i] = slot_of(grid_units(w.x, x0_), grid_units(w.y, y0_), &w); }
 
+  /// Vertex i in grid units (world = origin + point * 2^e): the same
+  /// orientation and angle classes as the world point, cheaper to build.
+  Rational_point grid_units_point(std::size_t i) const {
+    const Grid_point g = grid_[i];
+    if (g.x != rational_tag) return {Rational(static_cast<long>(g.x)), Rational(static_cast<long>(g.y))};
+    if (g.y < 0) {
+      const Rational_point& w = rational_[std::size_t(-1 - g.y)];
+      return {grid_units(w.x, x0_), grid_units(w.y, y0_)};
+    }
+    const Compact& c = compact_[std::size_t(g.y)];
+    return {fraction(c.nx, c.dx), fraction(c.ny, c.dy)};
+  }
+
   /// Exact order of coordinate k (0: x, 1: y) of vertices i and j: -1, 0
   /// or +1. In grid units (the frame's map keeps the order): grid and
   /// fixed-width points by 256-bit cross products, no GMP; a GMP point by
   /// its rationals.
   int compare_coordinate(std::size_t i, std::size_t j, int k) const {
+    const Grid_point gi = grid_[i], gj = grid_[j];
+    if (gi.x != rational_tag && gj.x != rational_tag) {  // two grid points: int64
+      const std::int64_t u = k == 0 ? gi.x : gi.y, w = k == 0 ? gj.x : gj.y;
+      return (u > w) - (u < w);
+    }
     Int128 ni, nj;
     std::uint64_t di, dj;
     if (fixed_coordinate(i, k, ni, di) && fixed_coordinate(j, k, nj, dj))
@@ -278,8 +296,8 @@ class Mesh_vertices {
     to_world(v, origin);
     return v;
   }
-  /// origin + (n / d) * 2^e; n / d is in lowest terms, so no canonicalize is needed.
-  Rational world(Int128 n, std::uint64_t d, const Rational& origin) const {
+  /// n / d, in lowest terms already (so no canonicalize is needed).
+  static Rational fraction(Int128 n, std::uint64_t d) {
     Rational v;
     const bool negative = n < 0;
     const unsigned __int128 m = negative ? -static_cast<unsigned __int128>(n) : static_cast<unsigned __int128>(n);
@@ -287,6 +305,11 @@ class Mesh_vertices {
     mpz_import(mpq_numref(v.get_mpq_t()), 2, -1, sizeof(std::uint64_t), 0, 0, words);
     if (negative) mpz_neg(mpq_numref(v.get_mpq_t()), mpq_numref(v.get_mpq_t()));
     mpz_import(mpq_denref(v.get_mpq_t()), 1, -1, sizeof(std::uint64_t), 0, 0, &d);
+    return v;
+  }
+  /// origin + (n / d) * 2^e.
+  Rational world(Int128 n, std::uint64_t d, const Rational& origin) const {
+    Rational v = fraction(n, d);
     to_world(v, origin);
     return v;
   }
