@@ -62,12 +62,6 @@ inline bool grid_integer_triangle(const std::vector<Rational_point>&, const std:
   return false;
 }
 
-/// The point the rational predicates use: the vertex itself, or for
-/// Mesh_vertices the vertex in grid units (all three in the same frame, so
-/// the classes are those of the world points; no world rational is built).
-inline Rational_point predicate_point(const Mesh_vertices& v, std::uint32_t i) { return v.grid_units_point(i); }
-inline const Rational_point& predicate_point(const std::vector<Rational_point>& v, std::uint32_t i) { return v[i]; }
-
 /// `Vertices`: std::vector<Rational_point> or Mesh_vertices (operator[]
 /// gives the exact point).
 template <class Vertices>
@@ -78,18 +72,18 @@ Triangle_classes classify_mesh_triangle(const Vertices& v, const Vertex_doubles&
   // right angles that make Epick's filter fail and fall back to rationals.
   // Grid vertices need no conversion at all.
   Integer_triangle it;
-  auto integer_classes = [&] {
+  const bool doubles = !d.exact.empty() && d.exact[f[0]] && d.exact[f[1]] && d.exact[f[2]];
+  if (grid_integer_triangle(v, f, it) ||
+      (doubles ? to_integer_triangle({d.xy[f[0]][0], d.xy[f[0]][1], d.xy[f[1]][0], d.xy[f[1]][1], d.xy[f[2]][0],
+                                      d.xy[f[2]][1]},
+                                     it)
+               : to_integer_triangle(v[f[0]], v[f[1]], v[f[2]], it))) {
     const Integer_triangle_classes k = classes_of(it);
     c.orientation = k.orientation;
     c.angle = k.angle;
     return c;
-  };
-  if (grid_integer_triangle(v, f, it)) return integer_classes();
-  const bool doubles = !d.exact.empty() && d.exact[f[0]] && d.exact[f[1]] && d.exact[f[2]];
+  }
   if (doubles) {
-    if (to_integer_triangle({d.xy[f[0]][0], d.xy[f[0]][1], d.xy[f[1]][0], d.xy[f[1]][1], d.xy[f[2]][0], d.xy[f[2]][1]},
-                            it))
-      return integer_classes();
     using P = CGAL::Epick::Point_2;
     const std::array<P, 3> p{P(d.xy[f[0]][0], d.xy[f[0]][1]), P(d.xy[f[1]][0], d.xy[f[1]][1]),
                              P(d.xy[f[2]][0], d.xy[f[2]][1])};
@@ -98,11 +92,7 @@ Triangle_classes classify_mesh_triangle(const Vertices& v, const Vertex_doubles&
     for (std::size_t i = 0; i < 3; ++i) c.angle[i] = -int(CGAL::angle(p[(i + 1) % 3], p[i], p[(i + 2) % 3]));
     return c;
   }
-  // References for a vector, temporaries (kept alive) for Mesh_vertices.
-  const auto& a = predicate_point(v, f[0]);
-  const auto& b = predicate_point(v, f[1]);
-  const auto& e = predicate_point(v, f[2]);
-  if (to_integer_triangle(a, b, e, it)) return integer_classes();
+  const Rational_point a = v[f[0]], b = v[f[1]], e = v[f[2]];
   c.orientation = orientation(a, b, e);
   c.angle = {angle_kind(a, b, e), angle_kind(b, e, a), angle_kind(e, a, b)};
   return c;

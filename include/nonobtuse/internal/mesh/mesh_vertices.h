@@ -103,19 +103,6 @@ class Mesh_vertices {
   /// Replaces vertex i (the slot of a replaced non-grid point stays unused).
   void set(std::size_t i, const Rational_point& w) { grid_[i] = slot_of(grid_units(w.x, x0_), grid_units(w.y, y0_), &w); }
 
-  /// Vertex i in grid units (world = origin + point * 2^e): the same
-  /// orientation and angle classes as the world point, cheaper to build.
-  Rational_point grid_units_point(std::size_t i) const {
-    const Grid_point g = grid_[i];
-    if (g.x != rational_tag) return {Rational(static_cast<long>(g.x)), Rational(static_cast<long>(g.y))};
-    if (g.y < 0) {
-      const Rational_point& w = rational_[std::size_t(-1 - g.y)];
-      return {grid_units(w.x, x0_), grid_units(w.y, y0_)};
-    }
-    const Compact& c = compact_[std::size_t(g.y)];
-    return {fraction(c.nx, c.dx), fraction(c.ny, c.dy)};
-  }
-
   /// Exact order of coordinate k (0: x, 1: y) of vertices i and j: -1, 0
   /// or +1. In grid units (the frame's map keeps the order): grid and
   /// fixed-width points by 256-bit cross products, no GMP; a GMP point by
