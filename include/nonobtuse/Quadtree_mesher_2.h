@@ -125,12 +125,12 @@ class Quadtree_mesher_2 {
       stats_.statistics_ms = ms_since(t);
       visitor_->stage_end(Mesher_stage::statistics, stats_.statistics_ms, "statistics and doubles for the writers");
     }
-    if (!opt_.verify) nearest_ = internal::Vertex_doubles();
     if (opt_.verify) {
       visitor_->stage_begin(Mesher_stage::verify);
       const auto t = std::chrono::steady_clock::now();
-      const Mesh_check_result r = check_mesh(mesh_, rings_, nearest_);
-      nearest_ = internal::Vertex_doubles();
+      // Without per-vertex doubles: grid triangles are decided in integers,
+      // and the check's peak is a few bytes a triangle above the mesh.
+      const Mesh_check_result r = check_mesh(mesh_, rings_, internal::Vertex_doubles());
       stats_.verify_ms += ms_since(t);
       visitor_->stage_end(Mesher_stage::verify, stats_.verify_ms, "mesh checked exactly");
       if (!r.ok) throw Error("mesh check failed: " + r.why);
@@ -152,13 +152,14 @@ class Quadtree_mesher_2 {
   /// (the one a sequential loop meets first) is deepened by run().
   void triangulate() {
     mesh_ = Exact_mesh_2();
+    // The grid frame: vertices on the 62-bit grid are stored as grid points.
+    mesh_.vertices = Mesh_vertices(frame_.x0(), frame_.y0(), frame_.side_exponent() - grid_bits);
     stats_.cases.clear();
     if (input_vertices_.empty())
       for (const Grid_ring& r : qt_->domain().rings) input_vertices_.insert(r.points.begin(), r.points.end());
     const std::vector<std::int32_t> leaf_list = qt_->leaves();
     const std::size_t leaves = leaf_list.size(), chunks = (leaves + chunk_leaves - 1) / chunk_leaves;
     std::vector<internal::Leaf_chunk> out(chunks);
-    const internal::World_coordinates world(frame_);
     const unsigned threads = internal::resolve_threads(opt_.threads);
     stats_.threads = threads;
 
@@ -168,11 +169,17 @@ class Quadtree_mesher_2 {
     std::unique_ptr<std::atomic<bool>[]> ready(new std::atomic<bool>[chunks]);
     for (std::size_t i = 0; i < chunks; ++i) ready[i].store(false);
     auto merger = std::make_unique<internal::Chunk_merger>(mesh_, stats_.cases, leaves);
-    // mpq_class's move constructor is not noexcept, so a growing
-    // vector<Rational_point> deep-copies every vertex when it reallocates:
-    // reserve about what the shared domains need (1.3-1.4 vertices a leaf).
+    // Room for more than the shared domains need (1.3-1.4 vertices, 2.4
+    // triangles a leaf): a vector that outgrows its capacity holds the old
+    // and the new array at once, and one shrunk at the end is copied, while
+    // capacity never written to is never resident (a large block is fresh
+    // mapped memory). So reserve generously and keep what was not used.
+    internal::release_free_memory();
     mesh_.vertices.reserve(leaves + leaves / 2);
     mesh_.vertex_origin.reserve(leaves + leaves / 2);
+    mesh_.triangles.reserve(3 * leaves);
+    mesh_.triangle_case.reserve(3 * leaves);
+    mesh_.triangle_level.reserve(3 * leaves);
     std::size_t merged = 0;
     double merge_ms = 0;
     auto merge_ready = [&](bool all) {
@@ -188,7 +195,7 @@ class Quadtree_mesher_2 {
         chunks, threads,
         [&](std::size_t i) {
           const std::size_t b = i * chunk_leaves, e = std::min(leaves, b + chunk_leaves);
-          const bool ok = fill_chunk(out[i], leaf_list, b, e, world);
+          const bool ok = fill_chunk(out[i], leaf_list, b, e);
           ready[i].store(true, std::memory_order_release);
           return ok;
         },
@@ -214,22 +221,26 @@ class Quadtree_mesher_2 {
     merger.reset();
     std::vector<internal::Leaf_chunk>().swap(out);
     internal::release_free_memory();
-    // Exact capacities for the mesh's lifetime. The vertices only when the
-    // reserve was far off: shrinking them copies every rational (see above).
-    if (mesh_.vertices.capacity() > mesh_.vertices.size() + mesh_.vertices.size() / 4) mesh_.vertices.shrink_to_fit();
-    mesh_.vertex_origin.shrink_to_fit();
-    mesh_.triangles.shrink_to_fit();
-    mesh_.triangle_case.shrink_to_fit();
-    mesh_.triangle_level.shrink_to_fit();
+    // Unused capacity is not resident (see the reserve above): shrink only
+    // what outgrew the reserve and doubled, where half may be unused and
+    // the copy is the smaller cost.
+    auto shrink = [](auto& v) {
+      if (v.capacity() > v.size() + v.size() / 2) v.shrink_to_fit();
+    };
+    shrink(mesh_.vertices);
+    shrink(mesh_.vertex_origin);
+    shrink(mesh_.triangles);
+    shrink(mesh_.triangle_case);
+    shrink(mesh_.triangle_level);
     stats_.assemble_ms = merge_ms + ms_since(t1);
     visitor_->stage_end(Mesher_stage::assemble, stats_.assemble_ms,
                         std::to_string(mesh_.triangles.size()) + " triangles");
   }
 
   /// Leaves [b, e) of the leaf list into chunk c; false if a leaf failed.
-  bool fill_chunk(internal::Leaf_chunk& c, const std::vector<std::int32_t>& leaf_list, std::size_t b, std::size_t e,
-                  const internal::World_coordinates& world) const {
-    internal::Leaf_chunk_builder out(c, world, 2 * (e - b));
+  bool fill_chunk(internal::Leaf_chunk& c, const std::vector<std::int32_t>& leaf_list, std::size_t b,
+                  std::size_t e) const {
+    internal::Leaf_chunk_builder out(c, 2 * (e - b));
     // Interior leaves: the case index of each of the 16 patterns, looked up once.
     std::array<std::uint16_t, 16> pattern_case{};
     std::array<bool, 16> pattern_seen{};
@@ -281,25 +292,35 @@ class Quadtree_mesher_2 {
     s.min_angle = 180;
     s.max_angle = 0;
     // The doubles every floating-point writer outputs, chosen once (round_to_doubles.h).
-    internal::Double_rounding dr = internal::round_to_doubles(mesh_);
+    // No array of nearest pairs: they are the writers' doubles except at the
+    // few vertices the rounding moved (16 bytes a vertex less at this stage).
+    internal::Rounding_options ro;
+    ro.keep_nearest = false;
+    internal::Double_rounding dr = internal::round_to_doubles(mesh_, ro);
     s.non_double_vertices = dr.non_double_vertices;
     s.obtuse_after_rounding = dr.bad;
     s.obtuse_after_nearest_rounding = dr.bad_nearest;
     mesh_.rounded_vertices = std::move(dr.xy);
-    // Angle classes exactly (classify_mesh_triangle.h: double predicates when
-    // the vertices are doubles, rationals otherwise); angle values from the
-    // nearest doubles, for reporting only.
-    nearest_ = std::move(dr.nearest);  // check_mesh needs them too: one conversion pass for both
-    const internal::Vertex_doubles& d = nearest_;
+    const auto& moved = dr.moved_nearest;
+    auto nearest = [&](std::uint32_t v) -> const std::array<double, 2>& {
+      const auto it = std::lower_bound(moved.begin(), moved.end(), v,
+                                       [](const auto& m, std::uint32_t u) { return m.first < u; });
+      return it != moved.end() && it->first == v ? it->second : mesh_.rounded_vertices[v];
+    };
+    // Angle classes exactly (classify_mesh_triangle.h: integers for grid
+    // triangles, rationals otherwise; the non-grid vertices are as good as
+    // never exactly doubles); angle values from the nearest doubles, for
+    // reporting only.
+    const internal::Vertex_doubles no_doubles;
     for (const auto& f : mesh_.triangles) {
-      const internal::Triangle_classes c = internal::classify_mesh_triangle(mesh_.vertices, d, f);
+      const internal::Triangle_classes c = internal::classify_mesh_triangle(mesh_.vertices, no_doubles, f);
       int rights = 0;
       c.verdict(&rights);
       s.right_triangles += rights > 0;
       for (std::size_t i = 0; i < 3; ++i) {
-        const auto& o = d.xy[f[i]];
-        const auto& a = d.xy[f[(i + 1) % 3]];
-        const auto& b = d.xy[f[(i + 2) % 3]];
+        const auto& o = nearest(f[i]);
+        const auto& a = nearest(f[(i + 1) % 3]);
+        const auto& b = nearest(f[(i + 2) % 3]);
         double ux = a[0] - o[0], uy = a[1] - o[1], vx = b[0] - o[0], vy = b[1] - o[1];
         // Scaled by a power of two to unit size: coordinates of 1e300 or
         // 1e-300 would overflow or underflow the products below.
@@ -348,7 +369,6 @@ class Quadtree_mesher_2 {
   Mesher_visitor* visitor_ = &silent_;
   std::unique_ptr<Quadtree_2> qt_;
   Exact_mesh_2 mesh_;
-  internal::Vertex_doubles nearest_;  ///< between the statistics and the check only
   Mesh_statistics stats_;
   Quadtree_size_estimate estimate_;
 };

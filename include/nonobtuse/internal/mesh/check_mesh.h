@@ -46,17 +46,23 @@ namespace check_mesh_detail {
 
 /// Lexicographic (x, then y) order of vertices: the nearest doubles decide
 /// when they differ (rounding to nearest is monotone), the rationals when
-/// they tie and one of the two vertices is not exactly its doubles.
+/// they tie and one of the two vertices is not exactly its doubles. Without
+/// doubles, Mesh_vertices' exact integer comparison of the stored forms.
 class Vertex_order {
  public:
-  Vertex_order(const std::vector<Rational_point>& v, const Vertex_doubles& d) : v_(v), d_(d) {}
+  Vertex_order(const Mesh_vertices& v, const Vertex_doubles& d) : v_(v), d_(d) {}
   int compare(std::uint32_t a, std::uint32_t b) const {
+    if (d_.xy.empty()) {
+      const int c = v_.compare_coordinate(a, b, 0);
+      return c != 0 ? c : v_.compare_coordinate(a, b, 1);
+    }
     const bool exact = d_.exact[a] && d_.exact[b];
     for (std::size_t k = 0; k < 2; ++k) {
       const double da = d_.xy[a][k], db = d_.xy[b][k];
       if (da != db) return da < db ? -1 : 1;
       if (!exact) {
-        const int c = cmp(k == 0 ? v_[a].x : v_[a].y, k == 0 ? v_[b].x : v_[b].y);
+        const Rational_point pa = v_[a], pb = v_[b];
+        const int c = cmp(k == 0 ? pa.x : pa.y, k == 0 ? pb.x : pb.y);
         if (c != 0) return c < 0 ? -1 : 1;
       }
     }
@@ -65,7 +71,7 @@ class Vertex_order {
   bool operator()(std::uint32_t a, std::uint32_t b) const { return compare(a, b) < 0; }
 
  private:
-  const std::vector<Rational_point>& v_;
+  const Mesh_vertices& v_;
   const Vertex_doubles& d_;
 };
 
@@ -78,8 +84,9 @@ inline std::uint32_t to(std::uint64_t k) { return std::uint32_t(k & 0xffffffffu)
 
 /// `rings`: the domain's rings in exact world coordinates, oriented (outer CCW, holes CW).
 /// `d`: the nearest doubles of mesh.vertices and their exactness
-/// (internal::vertex_doubles(mesh.vertices); a caller that has them already,
-/// like Quadtree_mesher_2 after round_to_doubles, passes them).
+/// (internal::vertex_doubles(mesh.vertices)), or empty: then the vertices'
+/// exact integer forms decide the order and grid triangles (Mesh_vertices),
+/// rationals the rest, and the check holds no per-vertex doubles.
 inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<std::vector<Rational_point>>& rings,
                                     const internal::Vertex_doubles& d) {
   using namespace internal::check_mesh_detail;
@@ -89,11 +96,12 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
     r.why = std::move(why);
     return r;
   };
-  const std::vector<Rational_point>& V = mesh.vertices;
+  const Mesh_vertices& V = mesh.vertices;
   const std::size_t nv = V.size();
   if (nv >= std::numeric_limits<std::uint32_t>::max())
     return fail(std::to_string(nv) + " vertices: more than 32-bit vertex indices can name");
-  if (d.xy.size() != nv || d.exact.size() != nv) return fail("internal: vertex doubles of another mesh");
+  if (!(d.xy.empty() && d.exact.empty()) && (d.xy.size() != nv || d.exact.size() != nv))
+    return fail("internal: vertex doubles of another mesh");
 
   // 1. Pairwise distinct vertices.
   const Vertex_order order_of(V, d);
@@ -122,24 +130,6 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
   }
   r.triangles = mesh.triangles.size();
 
-  // 3. Tiling. Directed edges, sorted; a repeated one is an overlap.
-  const std::string not_tiled = "the triangles do not tile the domain: ";
-  std::vector<std::uint64_t> edges;
-  edges.reserve(3 * mesh.triangles.size());
-  for (const auto& f : mesh.triangles)
-    for (std::size_t i = 0; i < 3; ++i) edges.push_back(key(f[i], f[(i + 1) % 3]));
-  std::sort(edges.begin(), edges.end());
-  for (std::size_t i = 1; i < edges.size(); ++i)
-    if (edges[i] == edges[i - 1])
-      return fail(not_tiled + "edge " + internal::show(V[from(edges[i])]) + " -> " + internal::show(V[to(edges[i])]) +
-                  " is used twice in the same direction (overlapping triangles)");
-  // The triangles' boundary: edges whose reverse is absent (sorted by start vertex).
-  std::vector<std::uint64_t> rest;
-  for (std::uint64_t e : edges)
-    if (!std::binary_search(edges.begin(), edges.end(), key(to(e), from(e)))) rest.push_back(e);
-  std::vector<std::uint64_t>().swap(edges);
-  std::vector<std::uint8_t> used(rest.size(), 0);
-
   // A ring point's vertex index, or nv if no vertex is there.
   auto vertex_at = [&](const Rational_point& p) -> std::size_t {
     internal::Point_less less;
@@ -147,12 +137,67 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
                                [&](std::uint32_t a, const Rational_point& q) { return less(V[a], q); });
     return it != order.end() && V[*it] == p ? *it : nv;
   };
-  for (const auto& ring : rings)
-    for (std::size_t i = 0; i < ring.size(); ++i) {
+  // Looked up now, so that `order` is freed before the edges are built.
+  std::vector<std::vector<std::size_t>> ring_vertex(rings.size());
+  for (std::size_t k = 0; k < rings.size(); ++k)
+    for (const Rational_point& p : rings[k]) ring_vertex[k].push_back(vertex_at(p));
+  std::vector<std::uint32_t>().swap(order);
+
+  // 3. Tiling. Directed edges, sorted; a repeated one is an overlap. An
+  // edge and its reverse have the same smaller end, so the edges are
+  // handled in a few passes, each over the edges whose smaller end lies in a
+  // range of vertices: the passes hold an eighth of the 3 x 8 bytes a
+  // triangle that all edges at once would (they were the peak of a run),
+  // for a few more reads of the triangle array.
+  const std::string not_tiled = "the triangles do not tile the domain: ";
+  std::vector<std::uint64_t> rest;  // the triangles' boundary: edges whose reverse is absent
+  {
+    auto low = [](std::uint32_t a, std::uint32_t b) { return a < b ? a : b; };
+    // The passes: ranges [lo, hi) of smaller ends, each with at most
+    // per_pass edges (or a single vertex), and their edge counts.
+    const std::size_t per_pass = std::max<std::size_t>(std::size_t(1) << 16, 3 * mesh.triangles.size() / 8 + 1);
+    std::vector<std::size_t> bounds{0}, counts;
+    {
+      std::vector<std::uint32_t> start(nv + 1, 0);  // edges per smaller end
+      for (const auto& f : mesh.triangles)
+        for (std::size_t i = 0; i < 3; ++i) ++start[low(f[i], f[(i + 1) % 3]) + 1];
+      for (std::size_t lo = 0; lo < nv;) {
+        std::size_t hi = lo, count = 0;
+        while (hi < nv && (hi == lo || count + start[hi + 1] <= per_pass)) count += start[++hi];
+        bounds.push_back(hi);
+        counts.push_back(count);
+        lo = hi;
+      }
+    }
+    std::vector<std::uint64_t> edges;
+    for (std::size_t pass = 0; pass < counts.size(); ++pass) {
+      const std::size_t lo = bounds[pass], hi = bounds[pass + 1], count = counts[pass];
+      edges.clear();
+      edges.reserve(count);
+      for (const auto& f : mesh.triangles)
+        for (std::size_t i = 0; i < 3; ++i) {
+          const std::uint32_t u = f[i], v = f[(i + 1) % 3], m = low(u, v);
+          if (m >= lo && m < hi) edges.push_back(key(u, v));
+        }
+      std::sort(edges.begin(), edges.end());
+      for (std::size_t i = 1; i < edges.size(); ++i)
+        if (edges[i] == edges[i - 1])
+          return fail(not_tiled + "edge " + internal::show(V[from(edges[i])]) + " -> " +
+                      internal::show(V[to(edges[i])]) + " is used twice in the same direction (overlapping triangles)");
+      for (std::uint64_t e : edges)
+        if (!std::binary_search(edges.begin(), edges.end(), key(to(e), from(e)))) rest.push_back(e);
+    }
+  }
+  std::sort(rest.begin(), rest.end());  // by start vertex
+  std::vector<std::uint8_t> used(rest.size(), 0);
+
+  for (std::size_t k = 0; k < rings.size(); ++k)
+    for (std::size_t i = 0; i < rings[k].size(); ++i) {
+      const auto& ring = rings[k];
       const Rational_point& a = ring[i];
       const Rational_point& b = ring[(i + 1) % ring.size()];
-      const std::size_t end = vertex_at(b);
-      std::size_t at = vertex_at(a);
+      const std::size_t end = ring_vertex[k][(i + 1) % ring.size()];
+      std::size_t at = ring_vertex[k][i];
       if (at == nv)
         return fail(not_tiled + "boundary segment " + internal::show(a) + " -> " + internal::show(b) +
                     " is not covered from " + internal::show(a) + ": no mesh vertex there");
@@ -162,7 +207,7 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
         for (auto it = lo; it != rest.end() && from(*it) == at; ++it) {
           const std::size_t j = std::size_t(it - rest.begin());
           if (used[j]) continue;
-          const Rational_point& w = V[to(*it)];
+          const Rational_point w = V[to(*it)];
           // w must lie on the segment, strictly beyond `at` towards b, not beyond b.
           if (internal::orientation(a, b, w) != 0) continue;
           if (internal::dot(V[at], w, b) <= 0 && w != b) continue;
@@ -191,7 +236,12 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
     r.why = std::to_string(mesh.vertices.size()) + " vertices: more than 32-bit vertex indices can name";
     return r;
   }
-  return check_mesh(mesh, rings, internal::vertex_doubles(mesh.vertices));
+  // Doubles pay off only for a mesh of mostly non-grid vertices (one read
+  // from a file under the default frame); a mesher's mesh is mostly grid
+  // points, decided in integers without them.
+  const std::size_t non_grid = mesh.vertices.number_of_compact_points() + mesh.vertices.number_of_gmp_points();
+  if (2 * non_grid > mesh.vertices.size()) return check_mesh(mesh, rings, internal::vertex_doubles(mesh.vertices));
+  return check_mesh(mesh, rings, internal::Vertex_doubles());
 }
 
 }  // namespace nonobtuse

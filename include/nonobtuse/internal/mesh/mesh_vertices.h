@@ -1,0 +1,346 @@
+// Mesh_vertices: the exact vertices of an Exact_mesh_2 in a compact layout.
+//
+// Most vertices of a quadtree mesh are points of the 62-bit dyadic grid
+// (quad corners, midpoints, centres, most constructed points), and the frame
+// maps a grid point g to world coordinates exactly: origin + g * 2^e. So a
+// grid vertex is stored as its two int64 grid coordinates (16 bytes). The
+// others (edge crossings, Steiner points) are rationals in grid units; those
+// whose numerators fit 126 bits and denominators 64 bits (on the shared
+// domains, all of them: crossings of an input edge with a grid line have
+// the edge's small grid direction as denominator) are stored in 48 bytes
+// without a heap block, the rest as GMP rationals in world coordinates. Two
+// GMP rationals with their four limb blocks take about 190 bytes in glibc's
+// malloc, and they scatter small blocks over the heap.
+//
+// Nothing is rounded: operator[] rebuilds the exact Rational_point (by
+// value; `const Rational_point& p = v[i]` extends the temporary's life), and
+// push_back stores a world point as a grid point only when it is one
+// exactly, and in the fixed-width form only when it fits. Readers that can
+// work in integers ask is_grid / grid_point; the frame is the same for every
+// grid vertex, so orientation and angle classes of three grid vertices are
+// those of their grid coordinates (the map is a translation and a scaling by
+// a power of two).
+#ifndef NONOBTUSE_INTERNAL_MESH_MESH_VERTICES_H
+#define NONOBTUSE_INTERNAL_MESH_MESH_VERTICES_H
+
+#include <nonobtuse/internal/input/grid.h>
+#include <nonobtuse/internal/input/rational.h>
+#include <nonobtuse/internal/quadtree/wide_product.h>
+
+#include <gmpxx.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <initializer_list>
+#include <iterator>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+namespace nonobtuse {
+
+class Mesh_vertices {
+ public:
+  /// Grid unit 1 at the world origin: integer points are grid points.
+  Mesh_vertices() = default;
+  /// world = (x0, y0) + g * 2^unit_exponent for a grid point g.
+  Mesh_vertices(Rational x0, Rational y0, long unit_exponent)
+      : x0_(std::move(x0)), y0_(std::move(y0)), e_(unit_exponent) {}
+  Mesh_vertices(std::initializer_list<Rational_point> points) { assign(points.begin(), points.end()); }
+  Mesh_vertices(const std::vector<Rational_point>& points) { assign(points.begin(), points.end()); }
+
+  /// An empty store with the same frame.
+  Mesh_vertices empty_copy() const { return Mesh_vertices(x0_, y0_, e_); }
+
+  std::size_t size() const { return grid_.size(); }
+  bool empty() const { return grid_.empty(); }
+  void reserve(std::size_t n) { grid_.reserve(n); }
+  std::size_t capacity() const { return grid_.capacity(); }
+  /// The grid array only: the deques waste at most a block each.
+  void shrink_to_fit() { grid_.shrink_to_fit(); }
+  void clear() {
+    grid_.clear();
+    compact_.clear();
+    rational_.clear();
+  }
+  /// New vertices are the grid point (0, 0) (for filling in afterwards).
+  void resize(std::size_t n) {
+    while (size() > n) pop_back();
+    grid_.resize(n, Grid_point{0, 0});
+  }
+
+  /// The exact world coordinates of vertex i.
+  Rational_point operator[](std::size_t i) const {
+    const Grid_point g = grid_[i];
+    if (g.x != rational_tag) return {world(g.x, x0_), world(g.y, y0_)};
+    if (g.y < 0) return rational_[std::size_t(-1 - g.y)];
+    const Compact& c = compact_[std::size_t(g.y)];
+    return {world(c.nx, c.dx, x0_), world(c.ny, c.dy, y0_)};
+  }
+  Rational_point at(std::size_t i) const {
+    if (i >= size()) throw std::out_of_range("Mesh_vertices::at");
+    return (*this)[i];
+  }
+  Rational_point front() const { return (*this)[0]; }
+  Rational_point back() const { return (*this)[size() - 1]; }
+
+  /// Whether vertex i is a grid point of the frame (then grid_point(i) names it).
+  bool is_grid(std::size_t i) const { return grid_[i].x != rational_tag; }
+  Grid_point grid_point(std::size_t i) const { return grid_[i]; }
+  /// Vertices that are not grid points: in the fixed-width form, as GMP rationals.
+  std::size_t number_of_compact_points() const { return compact_.size(); }
+  std::size_t number_of_gmp_points() const { return rational_.size(); }
+
+  void push_grid(Grid_point g) {
+    if (g.x == rational_tag) push_back(world_of(g));  // the tag's value: the form push_back gives it
+    else grid_.push_back(g);
+  }
+  /// Any world point; stored as a grid point when it is one exactly.
+  void push_back(const Rational_point& w) { grid_.push_back(slot_of(grid_units(w.x, x0_), grid_units(w.y, y0_), &w)); }
+  /// A point given in grid units (the frame's integer coordinates, here any rationals).
+  void push_grid_units(const Rational_point& q) { grid_.push_back(slot_of(q.x, q.y, nullptr)); }
+  /// Replaces vertex i (the slot of a replaced non-grid point stays unused).
+  void set(std::size_t i, const Rational_point& w) { grid_[i] = slot_of(grid_units(w.x, x0_), grid_units(w.y, y0_), &w); }
+
+  /// Exact order of coordinate k (0: x, 1: y) of vertices i and j: -1, 0
+  /// or +1. In grid units (the frame's map keeps the order): grid and
+  /// fixed-width points by 256-bit cross products, no GMP; a GMP point by
+  /// its rationals.
+  int compare_coordinate(std::size_t i, std::size_t j, int k) const {
+    const Grid_point gi = grid_[i], gj = grid_[j];
+    if (gi.x != rational_tag && gj.x != rational_tag) {  // two grid points: int64
+      const std::int64_t u = k == 0 ? gi.x : gi.y, w = k == 0 ? gj.x : gj.y;
+      return (u > w) - (u < w);
+    }
+    Int128 ni, nj;
+    std::uint64_t di, dj;
+    if (fixed_coordinate(i, k, ni, di) && fixed_coordinate(j, k, nj, dj))
+      return internal::sign_of_product_difference(ni, Int128(dj), nj, Int128(di));
+    const Rational_point a = (*this)[i], b = (*this)[j];
+    const int c = cmp(k == 0 ? a.x : a.y, k == 0 ? b.x : b.y);
+    return (c > 0) - (c < 0);
+  }
+
+  /// Every point has one stored form (a grid point when it is one, else
+  /// the fixed-width form when it fits, else GMP; all in lowest terms), so
+  /// two vertices are the same point exactly when their forms are equal:
+  /// vertex sharing can hash and compare the forms.
+  bool same_point(std::size_t i, std::size_t j) const {
+    const Grid_point a = grid_[i], b = grid_[j];
+    if (a.x != rational_tag || b.x != rational_tag) return a == b;
+    if ((a.y < 0) != (b.y < 0)) return false;
+    if (a.y < 0) return rational_[std::size_t(-1 - a.y)] == rational_[std::size_t(-1 - b.y)];
+    const Compact &p = compact_[std::size_t(a.y)], &q = compact_[std::size_t(b.y)];
+    return p.nx == q.nx && p.ny == q.ny && p.dx == q.dx && p.dy == q.dy;
+  }
+  std::uint64_t stored_hash(std::size_t i) const {
+    const Grid_point g = grid_[i];
+    if (g.x != rational_tag) return mix(mix(std::uint64_t(g.x)) ^ std::uint64_t(g.y));
+    if (g.y < 0) {
+      const Rational_point& r = rational_[std::size_t(-1 - g.y)];
+      return mix(mpz_get_ui(mpq_numref(r.x.get_mpq_t())) ^ mix(mpz_get_ui(mpq_denref(r.x.get_mpq_t())) ^
+                 mix(mpz_get_ui(mpq_numref(r.y.get_mpq_t())) ^ mix(mpz_get_ui(mpq_denref(r.y.get_mpq_t()))))));
+    }
+    const Compact& c = compact_[std::size_t(g.y)];
+    const auto ux = static_cast<unsigned __int128>(c.nx), uy = static_cast<unsigned __int128>(c.ny);
+    return mix(std::uint64_t(ux) ^ mix(std::uint64_t(ux >> 64) ^ mix(std::uint64_t(uy) ^
+               mix(std::uint64_t(uy >> 64) ^ mix(c.dx ^ mix(c.dy))))));
+  }
+  void pop_back() {
+    const Grid_point g = grid_.back();
+    if (g.x == rational_tag && g.y >= 0 && std::size_t(g.y) + 1 == compact_.size()) compact_.pop_back();
+    if (g.x == rational_tag && g.y < 0 && std::size_t(-1 - g.y) + 1 == rational_.size()) rational_.pop_back();
+    grid_.pop_back();
+  }
+
+  const Rational& origin_x() const { return x0_; }
+  const Rational& origin_y() const { return y0_; }
+  long unit_exponent() const { return e_; }
+
+  /// The same exact points in the same order (the frames may differ).
+  friend bool operator==(const Mesh_vertices& a, const Mesh_vertices& b) {
+    if (a.size() != b.size()) return false;
+    const bool same_frame = a.e_ == b.e_ && a.x0_ == b.x0_ && a.y0_ == b.y0_;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (same_frame && a.is_grid(i) && b.is_grid(i)) {
+        if (a.grid_[i] != b.grid_[i]) return false;
+      } else if (a[i] != b[i]) {
+        return false;
+      }
+    }
+    return true;
+  }
+  friend bool operator!=(const Mesh_vertices& a, const Mesh_vertices& b) { return !(a == b); }
+
+  /// Read-only iteration; dereferencing yields the exact point by value.
+  class const_iterator {
+   public:
+    using iterator_category = std::random_access_iterator_tag;
+    using value_type = Rational_point;
+    using difference_type = std::ptrdiff_t;
+    using reference = Rational_point;
+    using pointer = void;
+    const_iterator() = default;
+    const_iterator(const Mesh_vertices* v, std::size_t i) : v_(v), i_(i) {}
+    Rational_point operator*() const { return (*v_)[i_]; }
+    Rational_point operator[](difference_type k) const { return (*v_)[std::size_t(difference_type(i_) + k)]; }
+    const_iterator& operator++() { return ++i_, *this; }
+    const_iterator operator++(int) { const_iterator t = *this; ++i_; return t; }
+    const_iterator& operator--() { return --i_, *this; }
+    const_iterator operator--(int) { const_iterator t = *this; --i_; return t; }
+    const_iterator& operator+=(difference_type k) { i_ = std::size_t(difference_type(i_) + k); return *this; }
+    const_iterator& operator-=(difference_type k) { return *this += -k; }
+    friend const_iterator operator+(const_iterator a, difference_type k) { return a += k; }
+    friend const_iterator operator+(difference_type k, const_iterator a) { return a += k; }
+    friend const_iterator operator-(const_iterator a, difference_type k) { return a -= k; }
+    friend difference_type operator-(const_iterator a, const_iterator b) { return difference_type(a.i_) - difference_type(b.i_); }
+    friend bool operator==(const_iterator a, const_iterator b) { return a.i_ == b.i_; }
+    friend bool operator!=(const_iterator a, const_iterator b) { return a.i_ != b.i_; }
+    friend bool operator<(const_iterator a, const_iterator b) { return a.i_ < b.i_; }
+    friend bool operator>(const_iterator a, const_iterator b) { return a.i_ > b.i_; }
+    friend bool operator<=(const_iterator a, const_iterator b) { return a.i_ <= b.i_; }
+    friend bool operator>=(const_iterator a, const_iterator b) { return a.i_ >= b.i_; }
+
+   private:
+    const Mesh_vertices* v_ = nullptr;
+    std::size_t i_ = 0;
+  };
+  using iterator = const_iterator;
+  using value_type = Rational_point;
+  using size_type = std::size_t;
+  const_iterator begin() const { return {this, 0}; }
+  const_iterator end() const { return {this, size()}; }
+
+  /// All points as plain rationals (for code that wants a vector).
+  std::vector<Rational_point> to_vector() const { return std::vector<Rational_point>(begin(), end()); }
+
+  /// The world point of grid point g in this frame.
+  Rational_point world_of(Grid_point g) const { return {world(g.x, x0_), world(g.y, y0_)}; }
+
+ private:
+  /// Marks a vertex that is not a grid point; y is then its index in
+  /// compact_ (y >= 0) or -1 - its index in rational_. Grid coordinates of
+  /// the mesher lie in [0, 2^62], so the tag never collides.
+  static constexpr std::int64_t rational_tag = std::numeric_limits<std::int64_t>::min();
+
+  /// A point in grid units, each coordinate n / d in lowest terms, |n| < 2^126, 0 < d < 2^64.
+  struct Compact {
+    Int128 nx, ny;
+    std::uint64_t dx, dy;
+  };
+
+  /// Coordinate k of vertex i in grid units as n / d, unless it is a GMP point.
+  bool fixed_coordinate(std::size_t i, int k, Int128& n, std::uint64_t& d) const {
+    const Grid_point g = grid_[i];
+    if (g.x != rational_tag) {
+      n = k == 0 ? g.x : g.y, d = 1;
+      return true;
+    }
+    if (g.y < 0) return false;
+    const Compact& c = compact_[std::size_t(g.y)];
+    n = k == 0 ? c.nx : c.ny, d = k == 0 ? c.dx : c.dy;
+    return true;
+  }
+
+  template <class It>
+  void assign(It b, It e) {
+    clear();
+    for (; b != e; ++b) push_back(*b);
+  }
+
+  /// The slot for the point (gx, gy) in grid units (world point *w if the
+  /// caller has it): a grid point, else a new compact or GMP entry.
+  Grid_point slot_of(const Rational& gx, const Rational& gy, const Rational_point* w) {
+    Grid_point g;
+    if (integer_of(gx, g.x) && integer_of(gy, g.y)) return g;
+    Compact c;
+    if (fixed_width(gx, c.nx, c.dx) && fixed_width(gy, c.ny, c.dy)) {
+      compact_.push_back(c);
+      return {rational_tag, std::int64_t(compact_.size() - 1)};
+    }
+    if (w) {
+      rational_.push_back(*w);
+    } else {
+      Rational x = gx, y = gy;
+      to_world(x, x0_);
+      to_world(y, y0_);
+      rational_.push_back({std::move(x), std::move(y)});
+    }
+    return {rational_tag, -std::int64_t(rational_.size())};
+  }
+  static std::uint64_t mix(std::uint64_t h) {  // splitmix64's finaliser
+    h ^= h >> 30;
+    h *= 0xbf58476d1ce4e5b9ULL;
+    h ^= h >> 27;
+    h *= 0x94d049bb133111ebULL;
+    return h ^ (h >> 31);
+  }
+
+  /// origin + g * 2^e, exactly (a power-of-two shift keeps the rational canonical).
+  Rational world(std::int64_t g, const Rational& origin) const {
+    Rational v(static_cast<long>(g));
+    to_world(v, origin);
+    return v;
+  }
+  /// n / d, in lowest terms already (so no canonicalize is needed).
+  static Rational fraction(Int128 n, std::uint64_t d) {
+    Rational v;
+    const bool negative = n < 0;
+    const unsigned __int128 m = negative ? -static_cast<unsigned __int128>(n) : static_cast<unsigned __int128>(n);
+    const std::uint64_t words[2] = {std::uint64_t(m), std::uint64_t(m >> 64)};
+    mpz_import(mpq_numref(v.get_mpq_t()), 2, -1, sizeof(std::uint64_t), 0, 0, words);
+    if (negative) mpz_neg(mpq_numref(v.get_mpq_t()), mpq_numref(v.get_mpq_t()));
+    mpz_import(mpq_denref(v.get_mpq_t()), 1, -1, sizeof(std::uint64_t), 0, 0, &d);
+    return v;
+  }
+  /// origin + (n / d) * 2^e.
+  Rational world(Int128 n, std::uint64_t d, const Rational& origin) const {
+    Rational v = fraction(n, d);
+    to_world(v, origin);
+    return v;
+  }
+  void to_world(Rational& v, const Rational& origin) const {
+    if (e_ >= 0) mpq_mul_2exp(v.get_mpq_t(), v.get_mpq_t(), mp_bitcnt_t(e_));
+    else mpq_div_2exp(v.get_mpq_t(), v.get_mpq_t(), mp_bitcnt_t(-e_));
+    v += origin;
+  }
+  /// (w - origin) / 2^e, exactly.
+  Rational grid_units(const Rational& w, const Rational& origin) const {
+    Rational v = w - origin;
+    if (e_ >= 0) mpq_div_2exp(v.get_mpq_t(), v.get_mpq_t(), mp_bitcnt_t(e_));
+    else mpq_mul_2exp(v.get_mpq_t(), v.get_mpq_t(), mp_bitcnt_t(-e_));
+    return v;
+  }
+  /// v as an int64 other than the tag, if it is one.
+  static bool integer_of(const Rational& v, std::int64_t& g) {
+    if (mpz_cmp_ui(mpq_denref(v.get_mpq_t()), 1) != 0 || !mpz_fits_slong_p(mpq_numref(v.get_mpq_t()))) return false;
+    g = std::int64_t(mpz_get_si(mpq_numref(v.get_mpq_t())));
+    return g != rational_tag;
+  }
+  /// v (canonical) as n / d with |n| < 2^126 and d < 2^64, if it fits.
+  static bool fixed_width(const Rational& v, Int128& n, std::uint64_t& d) {
+    const mpz_srcptr num = mpq_numref(v.get_mpq_t()), den = mpq_denref(v.get_mpq_t());
+    if (mpz_sizeinbase(num, 2) > 126 || mpz_sizeinbase(den, 2) > 64) return false;
+    std::uint64_t words[2] = {0, 0};
+    std::size_t count = 0;
+    mpz_export(words, &count, -1, sizeof(std::uint64_t), 0, 0, num);
+    n = Int128((static_cast<unsigned __int128>(words[1]) << 64) | words[0]);
+    if (mpz_sgn(num) < 0) n = -n;
+    d = 0;
+    mpz_export(&d, &count, -1, sizeof(std::uint64_t), 0, 0, den);
+    return true;
+  }
+
+  std::vector<Grid_point> grid_;
+  // Deques: growing them never copies what is stored (for the fixed-width
+  // form, no transient second copy; mpq_class's move is not noexcept).
+  std::deque<Compact> compact_;
+  std::deque<Rational_point> rational_;
+  Rational x0_ = 0, y0_ = 0;
+  long e_ = 0;
+};
+
+}  // namespace nonobtuse
+
+#endif
