@@ -9,6 +9,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/case_tests.h"
+
 #include <algorithm>
 #include <iostream>
 #include <map>
@@ -21,13 +23,8 @@ using namespace nonobtuse;
 using namespace nonobtuse::internal;
 using namespace nonobtuse::internal::cases;
 
-// The cases compute in their own exact number type (internal/cases/case_number.h):
-// the tests use it too, inside this namespace, where these names hide GMP's.
+// The cases' number type, where it hides GMP's (support/case_tests.h).
 namespace case_tests {
-using nonobtuse::internal::cases::Boundary_segment;
-using nonobtuse::internal::cases::Exact_triangle;
-using nonobtuse::internal::cases::Rational;
-using nonobtuse::internal::cases::ratio;
 
 namespace {
 

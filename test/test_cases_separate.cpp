@@ -13,27 +13,18 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/case_tests.h"
+
 #include <map>
 #include <set>
 
 using namespace nonobtuse;
 using namespace nonobtuse::internal::cases;
 
-// The cases' own number type (internal/cases/case_number.h), hiding GMP's.
+// The cases' number type, where it hides GMP's (support/case_tests.h).
 namespace case_tests {
-using nonobtuse::internal::cases::Boundary_segment;
-using nonobtuse::internal::cases::Exact_triangle;
-using nonobtuse::internal::cases::Rational;
-using nonobtuse::internal::cases::ratio;
 
 namespace {
-
-Point border_point_at(const Rational& t) {
-  if (t < 2) return pt(t, Rational(0));
-  if (t < 4) return pt(Rational(2), t - 2);
-  if (t < 6) return pt(2 - (t - 4), Rational(2));
-  return pt(Rational(0), 2 - (t - 6));
-}
 
 /// A chord crosses the open square: its midpoint is strictly inside.
 bool proper_chord(const Point& a, const Point& b) {
@@ -62,7 +53,7 @@ bool separate(const Point& a1, const Point& a2, const Point& b1, const Point& b2
 TEST_CASE("5.4 two edges with separate domain sides: exhaustive over half-unit chords and all midpoint sets",
           "[cases][5.4]") {
   std::vector<Point> border;
-  for (int i = 0; i < 16; ++i) border.push_back(border_point_at(ratio(i, 2)));
+  for (int i = 0; i < 16; ++i) border.push_back(border_point(ratio(i, 2)));
   std::vector<std::pair<Point, Point>> chords;
   for (const Point& a : border)
     for (const Point& b : border)

@@ -8,29 +8,19 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/case_tests.h"
+
 #include <map>
 #include <random>
 
 using namespace nonobtuse;
 using namespace nonobtuse::internal::cases;
 
-// The cases compute in their own exact number type (internal/cases/case_number.h):
-// the tests use it too, inside this namespace, where these names hide GMP's.
+// The cases' number type, where it hides GMP's (support/case_tests.h).
 namespace case_tests {
-using nonobtuse::internal::cases::Boundary_segment;
-using nonobtuse::internal::cases::Exact_triangle;
-using nonobtuse::internal::cases::Rational;
-using nonobtuse::internal::cases::ratio;
 
 namespace {
 
-/// Border point at counter-clockwise parameter t in [0, 8).
-Point border_point(const Rational& t) {
-  if (t < 2) return pt(t, Rational(0));
-  if (t < 4) return pt(Rational(2), t - 2);
-  if (t < 6) return pt(2 - (t - 4), Rational(2));
-  return pt(Rational(0), 2 - (t - 6));
-}
 
 bool on_one_side_line(const Point& a, const Point& b) {
   return (a.x == b.x && (a.x == 0 || a.x == 2)) || (a.y == b.y && (a.y == 0 || a.y == 2));
