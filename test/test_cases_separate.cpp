@@ -74,11 +74,7 @@ TEST_CASE("5.4 two edges with separate domain sides: exhaustive over half-unit c
         std::vector<Boundary_segment> border_of_domain;
         std::string name, why;
         for (const auto& [e1, e2] : {chords[i], chords[j]}) {
-          One_edge_leaf leaf;
-          leaf.e1 = e1;
-          leaf.e2 = e2;
-          for (int m = 0; m < 4; ++m) leaf.midpoint[std::size_t(m)] = (mask >> m) & 1;
-          restrict_midpoints(leaf);
+          const One_edge_leaf leaf = one_edge_leaf(e1, e2, mask);
           const Case_result r = triangulate_one_edge(leaf);
           const Tiling_result v = check_case(leaf, r);
           if (!v.ok && why.empty()) why = v.why;

@@ -30,11 +30,7 @@ std::map<std::string, std::size_t> names;
 
 void check_one_edge(const Point& e1, const Point& e2, int mask) {
   if (e1 == e2 || on_one_side_line(e1, e2)) return;  // not a proper chord
-  One_edge_leaf leaf;
-  leaf.e1 = e1;
-  leaf.e2 = e2;
-  for (int i = 0; i < 4; ++i) leaf.midpoint[std::size_t(i)] = (mask >> i) & 1;
-  restrict_midpoints(leaf);
+  const One_edge_leaf leaf = one_edge_leaf(e1, e2, mask);
   const Case_result r = triangulate_one_edge(leaf);
   const auto t = check_case(leaf, r);
   INFO("chord " << to_string(e1) << " -> " << to_string(e2) << " mask " << mask << ": " << t.why);

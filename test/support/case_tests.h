@@ -6,6 +6,7 @@
 #define NONOBTUSE_TEST_SUPPORT_CASE_TESTS_H
 
 #include <nonobtuse/internal/cases/canonical_leaf.h>
+#include <nonobtuse/internal/cases/leaf_dispatch.h>
 
 namespace case_tests {
 using nonobtuse::internal::cases::Boundary_segment;
@@ -22,6 +23,18 @@ inline Point border_point(const Rational& t) {
   if (t < 4) return pt(Rational(2), t - 2);
   if (t < 6) return pt(2 - (t - 4), Rational(2));
   return pt(Rational(0), 2 - (t - 6));
+}
+
+/// The one-edge leaf of chord e1 -> e2 with the midpoints of `mask` (bit i:
+/// m(i+1)) required where they lie on its region's border, as the
+/// dispatcher restricts them.
+inline nonobtuse::internal::cases::One_edge_leaf one_edge_leaf(const Point& e1, const Point& e2, int mask) {
+  nonobtuse::internal::cases::One_edge_leaf leaf;
+  leaf.e1 = e1;
+  leaf.e2 = e2;
+  for (int i = 0; i < 4; ++i) leaf.midpoint[std::size_t(i)] = (mask >> i) & 1;
+  nonobtuse::internal::cases::restrict_midpoints(leaf);
+  return leaf;
 }
 
 }  // namespace case_tests
