@@ -253,7 +253,7 @@ int main(int argc, char** argv) {
         os << "},\n  \"two_edge_leaves\": {\"max_side_points\": " << max_points
            << ", \"triangles_at_max_side_points\": " << triangles_at_max << ", \"max_triangles\": " << max_triangles;
         os << "},\n  \"time_ms_mesh\": {\"triangulate\": " << m.triangulate_ms << ", \"assemble\": " << m.assemble_ms
-           << ", \"verify\": " << m.verify_ms << "},\n";
+           << ", \"statistics\": " << m.statistics_ms << ", \"verify\": " << m.verify_ms << "},\n";
       }
       os << "  \"leaves_per_level\": [";
       for (std::size_t l = 0; l < s.leaves_per_level.size(); ++l) os << (l ? ", " : "") << s.leaves_per_level[l];

@@ -13,7 +13,8 @@
 // index pairs are equal. Directed edges are sorted as 64-bit keys; a directed
 // edge present twice is an overlap (two counter-clockwise triangles on the
 // same side of it); the edges whose reverse is absent are the triangles'
-// boundary, walked along each ring segment with exact rational predicates.
+// boundary, walked along each ring segment with exact predicates on the
+// vertices' stored forms (mesh_vertex_predicates.h; rationals for GMP points).
 // It uses nothing of the quadtree: only the vertices, the triangles and the
 // rings, so it checks any mesh (nonobtuse-check reads one from a file).
 #ifndef NONOBTUSE_INTERNAL_MESH_CHECK_MESH_H
@@ -24,6 +25,7 @@
 #include <nonobtuse/internal/mesh/classify_mesh_triangle.h>
 #include <nonobtuse/internal/mesh/double_conversion.h>
 #include <nonobtuse/internal/mesh/exact_triangle.h>
+#include <nonobtuse/internal/mesh/mesh_vertex_predicates.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -190,14 +192,28 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
   }
   std::sort(rest.begin(), rest.end());  // by start vertex
   std::vector<std::uint8_t> used(rest.size(), 0);
+  // Whether vertex w lies on segment ab (the ring points, vertices `start`
+  // and `end` when they are ones), strictly beyond vertex `at` towards b and
+  // not beyond b. On the stored forms (mesh_vertex_predicates.h) when all
+  // have one, else in rationals.
+  auto advances = [&](const Rational_point& a, const Rational_point& b, std::size_t start, std::size_t end,
+                      std::size_t at, std::uint32_t w) {
+    int side = 0, ahead = 0, behind = 0;
+    if (end != nv && internal::vertex_orientation(V, start, end, w, side) &&
+        internal::vertex_dot_sign(V, at, w, end, ahead) && internal::vertex_dot_sign(V, w, at, end, behind))
+      return side == 0 && (ahead > 0 || w == end) && behind <= 0;  // distinct vertices: w is b iff w == end
+    const Rational_point p = V[w];
+    return internal::orientation(a, b, p) == 0 && (internal::dot(V[at], p, b) > 0 || p == b) &&
+           internal::dot(p, V[at], b) <= 0;
+  };
 
   for (std::size_t k = 0; k < rings.size(); ++k)
     for (std::size_t i = 0; i < rings[k].size(); ++i) {
       const auto& ring = rings[k];
       const Rational_point& a = ring[i];
       const Rational_point& b = ring[(i + 1) % ring.size()];
-      const std::size_t end = ring_vertex[k][(i + 1) % ring.size()];
-      std::size_t at = ring_vertex[k][i];
+      const std::size_t start = ring_vertex[k][i], end = ring_vertex[k][(i + 1) % ring.size()];
+      std::size_t at = start;
       if (at == nv)
         return fail(not_tiled + "boundary segment " + internal::show(a) + " -> " + internal::show(b) +
                     " is not covered from " + internal::show(a) + ": no mesh vertex there");
@@ -207,11 +223,7 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
         for (auto it = lo; it != rest.end() && from(*it) == at; ++it) {
           const std::size_t j = std::size_t(it - rest.begin());
           if (used[j]) continue;
-          const Rational_point w = V[to(*it)];
-          // w must lie on the segment, strictly beyond `at` towards b, not beyond b.
-          if (internal::orientation(a, b, w) != 0) continue;
-          if (internal::dot(V[at], w, b) <= 0 && w != b) continue;
-          if (internal::dot(w, V[at], b) > 0) continue;
+          if (!advances(a, b, start, end, at, to(*it))) continue;
           found = j;
           break;
         }

@@ -5,13 +5,17 @@
 // are exact (interval filter, exact fallback). Otherwise the rational dot and
 // cross products decide. Either way no tolerance exists; the double path is
 // only faster (most vertices of a dyadic mesh are doubles). Empty
-// Vertex_doubles: no double path (grid vertices need none).
+// Vertex_doubles: no double path (grid vertices need none). A Mesh_vertices
+// without doubles is decided on its stored forms: grid triangles in int64
+// differences, triangles with fixed-width vertices in wide integers
+// (mesh_vertex_predicates.h), rationals only for GMP vertices.
 #ifndef NONOBTUSE_INTERNAL_MESH_CLASSIFY_MESH_TRIANGLE_H
 #define NONOBTUSE_INTERNAL_MESH_CLASSIFY_MESH_TRIANGLE_H
 
 #include <nonobtuse/internal/mesh/double_conversion.h>
 #include <nonobtuse/internal/mesh/exact_triangle.h>
 #include <nonobtuse/internal/mesh/integer_triangle.h>
+#include <nonobtuse/internal/mesh/mesh_vertex_predicates.h>
 #include <nonobtuse/internal/mesh/mesh_vertices.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -62,6 +66,17 @@ inline bool grid_integer_triangle(const std::vector<Rational_point>&, const std:
   return false;
 }
 
+/// The classes from the stored forms of a Mesh_vertices
+/// (mesh_vertex_predicates.h); false when a vertex is a GMP point.
+inline bool fixed_width_classes(const Mesh_vertices& v, const std::array<std::uint32_t, 3>& f, Triangle_classes& c) {
+  return vertex_triangle_classes(v, f, c.orientation, c.angle);
+}
+/// Plain vectors of rationals have no fixed-width form.
+inline bool fixed_width_classes(const std::vector<Rational_point>&, const std::array<std::uint32_t, 3>&,
+                                Triangle_classes&) {
+  return false;
+}
+
 /// `Vertices`: std::vector<Rational_point> or Mesh_vertices (operator[]
 /// gives the exact point).
 template <class Vertices>
@@ -72,18 +87,18 @@ Triangle_classes classify_mesh_triangle(const Vertices& v, const Vertex_doubles&
   // right angles that make Epick's filter fail and fall back to rationals.
   // Grid vertices need no conversion at all.
   Integer_triangle it;
-  const bool doubles = !d.exact.empty() && d.exact[f[0]] && d.exact[f[1]] && d.exact[f[2]];
-  if (grid_integer_triangle(v, f, it) ||
-      (doubles ? to_integer_triangle({d.xy[f[0]][0], d.xy[f[0]][1], d.xy[f[1]][0], d.xy[f[1]][1], d.xy[f[2]][0],
-                                      d.xy[f[2]][1]},
-                                     it)
-               : to_integer_triangle(v[f[0]], v[f[1]], v[f[2]], it))) {
+  auto from_integers = [&] {
     const Integer_triangle_classes k = classes_of(it);
     c.orientation = k.orientation;
     c.angle = k.angle;
     return c;
-  }
-  if (doubles) {
+  };
+  if (grid_integer_triangle(v, f, it)) return from_integers();
+  if (!d.exact.empty() && d.exact[f[0]] && d.exact[f[1]] && d.exact[f[2]]) {
+    if (to_integer_triangle({d.xy[f[0]][0], d.xy[f[0]][1], d.xy[f[1]][0], d.xy[f[1]][1], d.xy[f[2]][0],
+                             d.xy[f[2]][1]},
+                            it))
+      return from_integers();
     using P = CGAL::Epick::Point_2;
     const std::array<P, 3> p{P(d.xy[f[0]][0], d.xy[f[0]][1]), P(d.xy[f[1]][0], d.xy[f[1]][1]),
                              P(d.xy[f[2]][0], d.xy[f[2]][1])};
@@ -92,7 +107,10 @@ Triangle_classes classify_mesh_triangle(const Vertices& v, const Vertex_doubles&
     for (std::size_t i = 0; i < 3; ++i) c.angle[i] = -int(CGAL::angle(p[(i + 1) % 3], p[i], p[(i + 2) % 3]));
     return c;
   }
+  // The stored forms in fixed width (no rational is built), else rationals.
+  if (fixed_width_classes(v, f, c)) return c;
   const Rational_point a = v[f[0]], b = v[f[1]], e = v[f[2]];
+  if (to_integer_triangle(a, b, e, it)) return from_integers();
   c.orientation = orientation(a, b, e);
   c.angle = {angle_kind(a, b, e), angle_kind(b, e, a), angle_kind(e, a, b)};
   return c;

@@ -1,11 +1,15 @@
 // Rationals to doubles, with MPFR (round-to-nearest-even; GMP's mpq_get_d
 // truncates): the nearest double, the double at or below, and whether the
 // rational is exactly a double. One MPFR variable is reused for every call,
-// so converting millions of coordinates allocates nothing per call.
+// so converting millions of coordinates allocates nothing per call. Mesh
+// vertices in their fixed-width form (mesh_vertices.h) are rounded in
+// integers instead (fraction_to_double), to the same doubles: no rational
+// is built for them.
 #ifndef NONOBTUSE_INTERNAL_MESH_DOUBLE_CONVERSION_H
 #define NONOBTUSE_INTERNAL_MESH_DOUBLE_CONVERSION_H
 
 #include <nonobtuse/internal/input/rational.h>
+#include <nonobtuse/internal/mesh/mesh_vertices.h>
 
 #include <gmpxx.h>
 #include <mpfr.h>
@@ -69,12 +73,85 @@ class Double_converter {
   mpfr_t f_;
 };
 
+/// The Double_coordinate of (-1)^negative * m / d * 2^e (d > 0), correctly
+/// rounded in integers: the quotient to at least 54 bits by 128 / 64-bit
+/// division, the rest of it as a sticky remainder, round-to-nearest-even
+/// as MPFR does. False when a result would not be a normal double (then
+/// MPFR decides, as it does for GMP values).
+inline bool fraction_to_double(bool negative, unsigned __int128 m, std::uint64_t d, long e, Double_coordinate& c) {
+  using U128 = unsigned __int128;
+  if (m == 0) {
+    c.nearest = c.down = 0.0;
+    c.exact = true;
+    return true;
+  }
+  U128 q = d == 1 ? m : m / d, r = d == 1 ? 0 : m % d;
+  long shift = 0;  // value = (q + r / d) * 2^(e - shift)
+  while (q < (U128(1) << 54) && r != 0) {  // 64 more quotient bits; r < d < 2^64, so r * 2^64 fits
+    const U128 t = r << 64;
+    q = (q << 64) | U128(t / d);
+    r = t % d;
+    shift += 64;
+  }
+  auto bit_length = [](U128 x) {
+    const std::uint64_t hi = std::uint64_t(x >> 64);
+    return hi != 0 ? 128 - __builtin_clzll(hi) : 64 - __builtin_clzll(std::uint64_t(x));
+  };
+  const int length = bit_length(q);
+  const int drop = length > 53 ? length - 53 : 0;
+  const std::uint64_t floor_mantissa = std::uint64_t(q >> drop);  // |value| = (floor_mantissa + fraction) * 2^E
+  const U128 rest = drop == 0 ? 0 : q & ((U128(1) << drop) - 1);
+  const U128 half = drop == 0 ? 0 : U128(1) << (drop - 1);
+  c.exact = rest == 0 && r == 0;
+  const bool up = !c.exact && (rest > half || (rest == half && (r != 0 || (floor_mantissa & 1))));
+  const long exponent = e - shift + drop;
+  // Normal doubles only: floor_mantissa * 2^E at least 2^-1022, and its
+  // successor (floor_mantissa + 1) * 2^E at most 2^1023.
+  const long top = exponent + bit_length(floor_mantissa) - 1;
+  if (top < -1022 || top + 1 > 1023) return false;
+  auto make = [&](std::uint64_t mantissa) {  // mantissa * 2^exponent, exact (at most 2^53)
+    const double v = std::ldexp(double(mantissa), int(exponent));
+    return negative ? -v : v;
+  };
+  c.nearest = make(floor_mantissa + (up ? 1 : 0));
+  c.down = c.exact ? c.nearest : negative ? make(floor_mantissa + 1) : make(floor_mantissa);
+  return true;
+}
+
 /// Per vertex: the nearest doubles, and whether both coordinates are exactly
 /// those doubles (then double predicates decide the vertex's triangles exactly).
 struct Vertex_doubles {
   std::vector<std::array<double, 2>> xy;
   std::vector<std::uint8_t> exact;
 };
+
+/// The two coordinates of vertex i: from its stored form in integers
+/// (fraction_to_double) when it has a fixed-width form and the frame's
+/// origin is integral in grid units, else by MPFR on the rational.
+inline std::array<Double_coordinate, 2> vertex_double_coordinates(const Mesh_vertices& v, std::size_t i,
+                                                                   Double_converter& conv) {
+  std::array<Double_coordinate, 2> c;
+  bool done = true;
+  for (int k = 0; k < 2 && done; ++k) {
+    Int128 n, s;
+    std::uint64_t d;
+    std::int64_t o;
+    // world = (o + n / d) * 2^e = (o d + n) / d * 2^e; |o d| < 2^127.
+    done = v.integral_origin(k, o) && v.fixed_coordinate(i, k, n, d) && !__builtin_add_overflow(Int128(o) * Int128(d), n, &s) &&
+           fraction_to_double(s < 0, s < 0 ? -static_cast<unsigned __int128>(s) : static_cast<unsigned __int128>(s), d,
+                              v.unit_exponent(), c[std::size_t(k)]);
+  }
+  if (!done) {
+    const Rational_point p = v[i];
+    c = {conv(p.x), conv(p.y)};
+  }
+  return c;
+}
+
+inline std::array<Double_coordinate, 2> vertex_double_coordinates(const std::vector<Rational_point>& v, std::size_t i,
+                                                                   Double_converter& conv) {
+  return {conv(v[i].x), conv(v[i].y)};
+}
 
 /// `Vertices`: std::vector<Rational_point> or Mesh_vertices.
 template <class Vertices>
@@ -84,10 +161,9 @@ Vertex_doubles vertex_doubles(const Vertices& vertices) {
   d.exact.resize(vertices.size());
   Double_converter conv;
   for (std::size_t i = 0; i < vertices.size(); ++i) {
-    const Rational_point p = vertices[i];
-    const Double_coordinate cx = conv(p.x), cy = conv(p.y);
-    d.xy[i] = {cx.nearest, cy.nearest};
-    d.exact[i] = cx.exact && cy.exact;
+    const std::array<Double_coordinate, 2> c = vertex_double_coordinates(vertices, i, conv);
+    d.xy[i] = {c[0].nearest, c[1].nearest};
+    d.exact[i] = c[0].exact && c[1].exact;
   }
   return d;
 }

@@ -46,7 +46,9 @@ class Mesh_vertices {
   Mesh_vertices() = default;
   /// world = (x0, y0) + g * 2^unit_exponent for a grid point g.
   Mesh_vertices(Rational x0, Rational y0, long unit_exponent)
-      : x0_(std::move(x0)), y0_(std::move(y0)), e_(unit_exponent) {}
+      : x0_(std::move(x0)), y0_(std::move(y0)), e_(unit_exponent) {
+    integral_origin_ = integer_of(grid_units(x0_, 0), ox_) && integer_of(grid_units(y0_, 0), oy_);
+  }
   Mesh_vertices(std::initializer_list<Rational_point> points) { assign(points.begin(), points.end()); }
   Mesh_vertices(const std::vector<Rational_point>& points) { assign(points.begin(), points.end()); }
 
@@ -91,6 +93,30 @@ class Mesh_vertices {
   /// Vertices that are not grid points: in the fixed-width form, as GMP rationals.
   std::size_t number_of_compact_points() const { return compact_.size(); }
   std::size_t number_of_gmp_points() const { return rational_.size(); }
+
+  /// Coordinate k of vertex i in grid units as n / d (lowest terms, |n| <
+  /// 2^126, 0 < d < 2^64; d = 1 for a grid point), unless it is a GMP point:
+  /// what the fixed-width predicates and conversions read
+  /// (mesh_vertex_predicates.h, double_conversion.h).
+  bool fixed_coordinate(std::size_t i, int k, Int128& n, std::uint64_t& d) const {
+    const Grid_point g = grid_[i];
+    if (g.x != rational_tag) {
+      n = k == 0 ? g.x : g.y, d = 1;
+      return true;
+    }
+    if (g.y < 0) return false;
+    const Compact& c = compact_[std::size_t(g.y)];
+    n = k == 0 ? c.nx : c.ny, d = k == 0 ? c.dx : c.dy;
+    return true;
+  }
+  /// The origin's coordinate k in grid units (world = (o + g) * 2^e), when
+  /// it is an int64: then every fixed-width vertex has exact world
+  /// coordinates (o d + n) / d * 2^e without GMP. A mesher's frame has its
+  /// origin at grid point (0, 0) scaled, so this holds there.
+  bool integral_origin(int k, std::int64_t& o) const {
+    o = k == 0 ? ox_ : oy_;
+    return integral_origin_;
+  }
 
   void push_grid(Grid_point g) {
     if (g.x == rational_tag) push_back(world_of(g));  // the tag's value: the form push_back gives it
@@ -230,19 +256,6 @@ class Mesh_vertices {
     std::uint64_t dx, dy;
   };
 
-  /// Coordinate k of vertex i in grid units as n / d, unless it is a GMP point.
-  bool fixed_coordinate(std::size_t i, int k, Int128& n, std::uint64_t& d) const {
-    const Grid_point g = grid_[i];
-    if (g.x != rational_tag) {
-      n = k == 0 ? g.x : g.y, d = 1;
-      return true;
-    }
-    if (g.y < 0) return false;
-    const Compact& c = compact_[std::size_t(g.y)];
-    n = k == 0 ? c.nx : c.ny, d = k == 0 ? c.dx : c.dy;
-    return true;
-  }
-
   template <class It>
   void assign(It b, It e) {
     clear();
@@ -339,6 +352,8 @@ class Mesh_vertices {
   std::deque<Rational_point> rational_;
   Rational x0_ = 0, y0_ = 0;
   long e_ = 0;
+  std::int64_t ox_ = 0, oy_ = 0;  // the origin in grid units, if integral_origin_
+  bool integral_origin_ = true;
 };
 
 }  // namespace nonobtuse

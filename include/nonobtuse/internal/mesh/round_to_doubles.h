@@ -148,8 +148,8 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   {
     Double_converter conv;  // (one MPFR variable reused for every coordinate)
     for (std::size_t i = 0; i < nv; ++i) {
-      const Rational_point p = m.vertices[i];
-      const Double_coordinate cx = conv(p.x), cy = conv(p.y);
+      // From the stored form, in integers (double_conversion.h).
+      const auto [cx, cy] = vertex_double_coordinates(m.vertices, i, conv);
       out.xy[i] = {cx.nearest, cy.nearest};
       free_mask[i] = std::uint8_t((cx.exact ? 0 : 1) | (cy.exact ? 0 : 2));
       out.non_double_vertices += free_mask[i] != 0;
@@ -215,11 +215,11 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
     next.clear();
     for (std::uint32_t v : queue) queued[v] &= 2;
     for (std::uint32_t v : queue) {
-      const Rational_point w = m.vertices[v];
-      const Double_coordinate kx = conv(w.x), ky = conv(w.y);
+      const auto [kx, ky] = vertex_double_coordinates(m.vertices, v, conv);
       std::array<double, 2> best = {kx.nearest, ky.nearest};
       std::size_t best_score = score(v, best, std::numeric_limits<std::size_t>::max());
       if (best_score > 0) {
+        const Rational_point w = m.vertices[v];  // exact distances: rationals, for these few vertices
         // Every candidate, by exact distance to the vertex.
         if (free_mask[v] & 1) coordinate_candidates(w.x, kx, width, cx, dx2);
         else cx.assign(1, kx.nearest), dx2.assign(1, Rational(0));
@@ -249,8 +249,8 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   std::vector<std::uint32_t>().swap(first);
   std::sort(touched.begin(), touched.end());
   for (std::uint32_t v : touched) {
-    const Rational_point w = m.vertices[v];
-    const std::array<double, 2> p = {conv(w.x).nearest, conv(w.y).nearest};
+    const auto [kx, ky] = vertex_double_coordinates(m.vertices, v, conv);
+    const std::array<double, 2> p = {kx.nearest, ky.nearest};
     if (out.xy[v] != p) out.moved_nearest.emplace_back(v, p);
   }
   out.moved = out.moved_nearest.size();
