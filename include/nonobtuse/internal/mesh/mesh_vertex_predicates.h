@@ -7,16 +7,18 @@
 // built. A GMP point (beyond 126 / 64 bits) has no fixed-width form: then
 // these return false and the caller decides in rationals.
 //
-// Arithmetic (wide_integer.h): a difference of two coordinates n1/d1 and
-// n2/d2 is (n2 d1 - n1 d2) / (d1 d2), or (n2 - n1) / d when the
-// denominators are equal (always for grid points, d = 1). A cross or dot
-// product's sign is that of a sum of two products with the four positive
-// denominators multiplied out: below 2^638, exact in Wide_integer.
+// Arithmetic: a difference of two coordinates n1/d1 and n2/d2 is
+// (n2 d1 - n1 d2) / (d1 d2), or (n2 - n1) / d when the denominators are
+// equal (always for grid points, d = 1). A cross or dot product's sign is
+// that of a sum of two products with the four positive denominators
+// multiplied out: first in 128-bit factors and a 256-bit product
+// (wide_product.h) when they fit, else in Wide_integer (below 2^638 always).
 #ifndef NONOBTUSE_INTERNAL_MESH_MESH_VERTEX_PREDICATES_H
 #define NONOBTUSE_INTERNAL_MESH_MESH_VERTEX_PREDICATES_H
 
 #include <nonobtuse/internal/mesh/mesh_vertices.h>
 #include <nonobtuse/internal/mesh/wide_integer.h>
+#include <nonobtuse/internal/quadtree/wide_product.h>
 
 #include <array>
 #include <cstdint>
@@ -24,17 +26,72 @@
 namespace nonobtuse {
 namespace internal {
 
-/// A vector (x / dx, y / dy) with dx, dy > 0, in grid units.
+/// A vertex's stored form: coordinate k is n[k] / d[k] in grid units.
+struct Fixed_point {
+  std::array<Int128, 2> n;
+  std::array<std::uint64_t, 2> d;
+};
+inline bool fixed_point(const Mesh_vertices& v, std::size_t i, Fixed_point& p) {
+  return v.fixed_coordinate(i, 0, p.n[0], p.d[0]) && v.fixed_coordinate(i, 1, p.n[1], p.d[1]);
+}
+
+/// Bits of |x| (0 for 0).
+inline int magnitude_bits(Int128 x) {
+  const unsigned __int128 m = x < 0 ? -static_cast<unsigned __int128>(x) : static_cast<unsigned __int128>(x);
+  const std::uint64_t hi = std::uint64_t(m >> 64), lo = std::uint64_t(m);
+  return hi != 0 ? 128 - __builtin_clzll(hi) : lo != 0 ? 64 - __builtin_clzll(lo) : 0;
+}
+
+/// The 128-bit tier: a vector (x / dx, y / dy), dx, dy > 0, whose parts
+/// are below 2^125, so that a cross or dot product's sign is a sign of
+/// a b - c d with factors below 2^126 when each factor, a product of two
+/// parts, has at most 125 bits (wide_product.h, 256 bits). Most triangles
+/// of a mesh are decided here (small denominators, differences of nearby
+/// points); the others take the Wide_integer tier.
+struct Narrow_vector {
+  std::array<Int128, 2> n, d;
+};
+inline bool narrow_difference(const Fixed_point& from, const Fixed_point& to, Narrow_vector& out) {
+  constexpr int limit = 124;  // |n| below 2^125: a difference of two such fits
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Int128 df = Int128(from.d[k]), dt = Int128(to.d[k]);
+    if (df == dt) {
+      if (magnitude_bits(to.n[k]) > limit || magnitude_bits(from.n[k]) > limit) return false;
+      out.n[k] = to.n[k] - from.n[k], out.d[k] = df;
+    } else {
+      if (magnitude_bits(to.n[k]) + magnitude_bits(df) > limit || magnitude_bits(from.n[k]) + magnitude_bits(dt) > limit ||
+          magnitude_bits(df) + magnitude_bits(dt) > limit)
+        return false;
+      out.n[k] = to.n[k] * df - from.n[k] * dt, out.d[k] = df * dt;
+    }
+  }
+  return true;
+}
+/// p q, when it has at most 125 bits.
+inline bool narrow_product(Int128 p, Int128 q, Int128& out) {
+  if (magnitude_bits(p) + magnitude_bits(q) > 125) return false;
+  out = p * q;
+  return true;
+}
+/// Sign of u x v or of u . v, when the factors fit.
+inline bool narrow_sign(const Narrow_vector& u, const Narrow_vector& v, bool cross, int& out) {
+  // cross: ux vy duy dvx - uy vx dux dvy; dot: ux vx duy dvy + uy vy dux dvx.
+  Int128 a, b, c, e;
+  if (!narrow_product(u.n[0], u.d[1], a) || !narrow_product(u.n[1], u.d[0], c)) return false;
+  if (cross ? !narrow_product(v.n[1], v.d[0], b) || !narrow_product(v.n[0], v.d[1], e)
+            : !narrow_product(v.n[0], v.d[1], b) || !narrow_product(v.n[1], v.d[0], e))
+    return false;
+  out = cross ? sign_of_product_difference(a, b, c, e) : sign_of_product_difference(a, b, -c, e);
+  return true;
+}
+
+/// The general tier: a vector (x / dx, y / dy) with dx, dy > 0, in Wide_integer.
 struct Wide_vector {
   Wide_integer x, y, dx, dy;
 };
 
-/// Coordinate k of vertex `to` minus that of vertex `from`, as num / den.
-inline bool coordinate_difference(const Mesh_vertices& v, std::size_t from, std::size_t to, int k, Wide_integer& num,
-                                  Wide_integer& den) {
-  Int128 nf, nt;
-  std::uint64_t df, dt;
-  if (!v.fixed_coordinate(from, k, nf, df) || !v.fixed_coordinate(to, k, nt, dt)) return false;
+inline void wide_coordinate_difference(Int128 nf, std::uint64_t df, Int128 nt, std::uint64_t dt, Wide_integer& num,
+                                       Wide_integer& den) {
   if (df == dt) {  // |nt - nf| < 2^127
     num = Wide_integer(nt - nf);
     den = Wide_integer::from_unsigned(df);
@@ -42,36 +99,47 @@ inline bool coordinate_difference(const Mesh_vertices& v, std::size_t from, std:
     num = Wide_integer(nt) * Wide_integer::from_unsigned(df) - Wide_integer(nf) * Wide_integer::from_unsigned(dt);
     den = Wide_integer::from_unsigned(static_cast<unsigned __int128>(df) * dt);
   }
-  return true;
 }
-
-/// Vertex `to` minus vertex `from`.
-inline bool vertex_difference(const Mesh_vertices& v, std::size_t from, std::size_t to, Wide_vector& out) {
-  return coordinate_difference(v, from, to, 0, out.x, out.dx) && coordinate_difference(v, from, to, 1, out.y, out.dy);
+inline Wide_vector wide_difference(const Fixed_point& from, const Fixed_point& to) {
+  Wide_vector w;
+  wide_coordinate_difference(from.n[0], from.d[0], to.n[0], to.d[0], w.x, w.dx);
+  wide_coordinate_difference(from.n[1], from.d[1], to.n[1], to.d[1], w.y, w.dy);
+  return w;
 }
-
-/// Sign of u x v (the z component of the cross product).
-inline int sign_of_cross(const Wide_vector& u, const Wide_vector& v) {
-  return sign_of_sum(u.x * v.y * (u.dy * v.dx), -(u.y * v.x * (u.dx * v.dy)));
-}
-/// Sign of u . v.
-inline int sign_of_dot(const Wide_vector& u, const Wide_vector& v) {
+inline int wide_sign(const Wide_vector& u, const Wide_vector& v, bool cross) {
+  if (cross) return sign_of_sum(u.x * v.y * (u.dy * v.dx), -(u.y * v.x * (u.dx * v.dy)));
   return sign_of_sum(u.x * v.x * (u.dy * v.dy), u.y * v.y * (u.dx * v.dx));
+}
+
+/// Signs of (b - a) x (d - c) (cross) or (b - a) . (d - c), in pairs
+/// (pairs[i] = {a, b, c, d}, cross[i]): the 128-bit tier, else the wide one.
+template <std::size_t N>
+std::array<int, N> difference_signs(const std::array<std::array<const Fixed_point*, 4>, N>& pairs,
+                                    const std::array<bool, N>& cross) {
+  std::array<int, N> out{};
+  for (std::size_t i = 0; i < N; ++i) {
+    const auto& p = pairs[i];
+    Narrow_vector u, v;
+    if (narrow_difference(*p[0], *p[1], u) && narrow_difference(*p[2], *p[3], v) && narrow_sign(u, v, cross[i], out[i]))
+      continue;
+    out[i] = wide_sign(wide_difference(*p[0], *p[1]), wide_difference(*p[2], *p[3]), cross[i]);
+  }
+  return out;
 }
 
 /// Orientation of vertices (a, b, c): +1 counter-clockwise, 0 collinear.
 inline bool vertex_orientation(const Mesh_vertices& v, std::size_t a, std::size_t b, std::size_t c, int& out) {
-  Wide_vector u, w;
-  if (!vertex_difference(v, a, b, u) || !vertex_difference(v, a, c, w)) return false;
-  out = sign_of_cross(u, w);
+  Fixed_point p, q, r;
+  if (!fixed_point(v, a, p) || !fixed_point(v, b, q) || !fixed_point(v, c, r)) return false;
+  out = difference_signs<1>({{{&p, &q, &p, &r}}}, {true})[0];
   return true;
 }
 
 /// Sign of (a - o) . (b - o).
 inline bool vertex_dot_sign(const Mesh_vertices& v, std::size_t o, std::size_t a, std::size_t b, int& out) {
-  Wide_vector u, w;
-  if (!vertex_difference(v, o, a, u) || !vertex_difference(v, o, b, w)) return false;
-  out = sign_of_dot(u, w);
+  Fixed_point p, q, r;
+  if (!fixed_point(v, o, p) || !fixed_point(v, a, q) || !fixed_point(v, b, r)) return false;
+  out = difference_signs<1>({{{&p, &q, &p, &r}}}, {false})[0];
   return true;
 }
 
@@ -79,14 +147,14 @@ inline bool vertex_dot_sign(const Mesh_vertices& v, std::size_t o, std::size_t a
 /// (-1 acute, 0 right, +1 obtuse).
 inline bool vertex_triangle_classes(const Mesh_vertices& v, const std::array<std::uint32_t, 3>& f, int& orientation,
                                     std::array<int, 3>& angle) {
-  Wide_vector e0, e1, e2;  // b - a, c - b, a - c
-  if (!vertex_difference(v, f[0], f[1], e0) || !vertex_difference(v, f[1], f[2], e1) ||
-      !vertex_difference(v, f[2], f[0], e2))
-    return false;
-  orientation = -sign_of_cross(e0, e2);  // (b - a) x (c - a) = -(e0 x e2)
-  angle[0] = sign_of_dot(e0, e2);        // -((b - a) . (c - a))
-  angle[1] = sign_of_dot(e0, e1);        // -((c - b) . (a - b))
-  angle[2] = sign_of_dot(e1, e2);        // -((a - c) . (b - c))
+  Fixed_point a, b, c;
+  if (!fixed_point(v, f[0], a) || !fixed_point(v, f[1], b) || !fixed_point(v, f[2], c)) return false;
+  // (b - a) x (c - a), then -((b - a) . (c - a)) and so on: the classes.
+  const std::array<int, 4> s =
+      difference_signs<4>({{{&a, &b, &a, &c}, {&a, &b, &a, &c}, {&b, &c, &b, &a}, {&c, &a, &c, &b}}},
+                          {true, false, false, false});
+  orientation = s[0];
+  angle = {-s[1], -s[2], -s[3]};
   return true;
 }
 

@@ -1,0 +1,213 @@
+// The fixed-width paths of the mesh-wide stages against their GMP
+// references, on random values: Wide_integer (wide_integer.h) against mpz,
+// the vertex predicates and classify_mesh_triangle on stored forms
+// (mesh_vertex_predicates.h) against rational cross and dot products of the
+// world points, and fraction_to_double / vertex_double_coordinates
+// (double_conversion.h) against MPFR. Values reach the limits of the
+// fixed-width form (126-bit numerators, 64-bit denominators) and beyond it
+// (GMP points, where the fixed-width paths must decline and the fallback
+// decide), and exponents at the edge of the normal doubles.
+#include <nonobtuse/internal/input/grid_frame.h>
+#include <nonobtuse/internal/mesh/classify_mesh_triangle.h>
+#include <nonobtuse/internal/mesh/double_conversion.h>
+#include <nonobtuse/internal/mesh/mesh_vertex_predicates.h>
+#include <nonobtuse/internal/mesh/wide_integer.h>
+
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <random>
+#include <vector>
+
+using namespace nonobtuse;
+using internal::Wide_integer;
+
+namespace fixed_width_test {
+using U128 = unsigned __int128;
+
+/// A random magnitude of 0 to `max_bits` bits, often at the top of its length.
+U128 random_magnitude(std::mt19937_64& rng, int max_bits) {
+  const int bits = int(rng() % std::uint64_t(max_bits + 1));
+  if (bits == 0) return 0;
+  U128 m = (U128(rng()) << 64) | rng();
+  if (bits < 128) m &= (U128(1) << bits) - 1;
+  if (rng() % 3 == 0) m |= U128(1) << (bits - 1);                  // exactly `bits` bits
+  if (rng() % 5 == 0 && bits >= 3 && bits < 128) m = (U128(1) << bits) - 1 - (rng() % 3);  // near 2^bits
+  return m;
+}
+Rational from_unsigned(U128 m) {
+  Rational r;
+  const std::uint64_t w[2] = {std::uint64_t(m), std::uint64_t(m >> 64)};
+  mpz_import(mpq_numref(r.get_mpq_t()), 2, -1, sizeof(std::uint64_t), 0, 0, w);
+  return r;
+}
+Rational to_rational(const Wide_integer& w) {
+  Rational r = 0;
+  for (std::size_t i = w.size(); i-- > 0;) r = r * internal::power_of_two(64) + from_unsigned(w.limb(i));
+  return w.sign() < 0 ? Rational(-r) : r;
+}
+Int128 random_signed(std::mt19937_64& rng, int max_bits) {
+  const Int128 m = Int128(random_magnitude(rng, max_bits));
+  return rng() % 2 ? -m : m;
+}
+int sign_of(const Rational& r) { return r > 0 ? 1 : r < 0 ? -1 : 0; }
+
+/// A coordinate in grid units: an integer, a fixed-width fraction (up to
+/// the limits) or, now and then, one beyond them (a GMP point).
+Rational random_grid_coordinate(std::mt19937_64& rng) {
+  switch (rng() % 6) {
+    case 0: return Rational(static_cast<long>(rng() >> 2));  // a grid coordinate below 2^62
+    case 1: return Rational(long(rng() % 5) + 1) / 7 - Rational(static_cast<long>(rng() >> 3));
+    case 2: {  // at the limits: numerator below 2^126, denominator below 2^64
+      const Rational q = from_unsigned(random_magnitude(rng, 125) | 1) / from_unsigned(random_magnitude(rng, 64) | 1);
+      return rng() % 2 ? Rational(-q) : q;
+    }
+    case 3: return from_unsigned(random_magnitude(rng, 80)) / from_unsigned(random_magnitude(rng, 20) + 1);
+    case 4: return Rational(1) / (internal::power_of_two(64) + 1);  // denominator too large: GMP
+    default: return (internal::power_of_two(130) + 1) / 3;          // numerator too large: GMP
+  }
+}
+}  // namespace fixed_width_test
+using namespace fixed_width_test;
+
+TEST_CASE("fixed width: Wide_integer products, sums and signs agree with GMP", "[mesh][fixed_width]") {
+  std::mt19937_64 rng(9);
+  for (int n = 0; n < 10000; ++n) {
+    // Two products of four factors of the predicates' sizes (191, 191, 128, 128 bits at most).
+    const Wide_integer a = Wide_integer(random_signed(rng, 127)) * Wide_integer(random_signed(rng, 64)) +
+                           Wide_integer(random_signed(rng, 127)) * Wide_integer(random_signed(rng, 64));
+    const Wide_integer b = Wide_integer(random_signed(rng, 127));
+    const Wide_integer c = Wide_integer::from_unsigned(random_magnitude(rng, 128));
+    const Wide_integer d = Wide_integer::from_unsigned(random_magnitude(rng, 128));
+    const Wide_integer p = a * b * (c * d), q = b * a * (d * c);
+    const Rational ra = to_rational(a), rb = to_rational(b), rc = to_rational(c), rd = to_rational(d);
+    REQUIRE(to_rational(p) == ra * rb * rc * rd);
+    REQUIRE(to_rational(a - b) == ra - rb);
+    REQUIRE(sign_of_sum(p, -q) == 0);
+    REQUIRE(sign_of_sum(p, q) == sign_of(Rational(2 * ra * rb * rc * rd)));
+    const Wide_integer e = a * c;
+    REQUIRE(sign_of_sum(e, -(b * d)) == sign_of(Rational(ra * rc - rb * rd)));
+    REQUIRE(sign_of_sum(e, b) == sign_of(Rational(ra * rc + rb)));
+  }
+}
+
+TEST_CASE("fixed width: vertex predicates and triangle classes agree with rationals", "[mesh][fixed_width]") {
+  std::mt19937_64 rng(19);
+  // The mesher's kind of frame (origin integral in grid units) and the default one.
+  for (const Mesh_vertices& frame : {Mesh_vertices(Rational(-256), Rational(5) / 8, 9 - grid_bits), Mesh_vertices()}) {
+    Mesh_vertices v = frame.empty_copy();
+    std::vector<Rational_point> grid_units;  // the reference: the same points in grid units
+    auto add = [&](const Rational_point& q) {
+      v.push_grid_units(q);
+      grid_units.push_back(q);
+    };
+    for (int i = 0; i < 300; ++i) add({random_grid_coordinate(rng), random_grid_coordinate(rng)});
+    // Degenerate triples, in the fixed-width form: collinear points and
+    // right angles at fractions (the signs a filter cannot decide), small
+    // enough for the 128-bit tier or, scaled by 2^56, only for the wide one.
+    for (int i = 0; i < 200; ++i) {
+      const Rational scale = i % 2 ? Rational(1) : internal::power_of_two(56);
+      const Rational_point a{Rational(long(rng() >> 4)) * scale / 3, Rational(long(rng() >> 4)) * scale / 5};
+      const Rational dx = Rational(long(rng() >> 20)) * scale / 7, dy = Rational(long(rng() >> 20)) * scale / 11;
+      const Rational t = Rational(long(rng() % 1000) - 300) / 13;
+      add(a);
+      add({a.x + dx, a.y + dy});
+      add({a.x + t * dx, a.y + t * dy});          // on the line through the last two
+      add({a.x + dx - t * dy, a.y + dy + t * dx});  // a right angle at a + (dx, dy)
+    }
+    std::size_t fixed = 0, fallback = 0;
+    auto reference_classes = [&](const std::array<std::uint32_t, 3>& f) {
+      const Rational_point &a = grid_units[f[0]], &b = grid_units[f[1]], &c = grid_units[f[2]];
+      internal::Triangle_classes r;
+      r.orientation = sign_of(internal::cross(a, b, c));
+      r.angle = {-sign_of(internal::dot(a, b, c)), -sign_of(internal::dot(b, c, a)), -sign_of(internal::dot(c, a, b))};
+      return r;
+    };
+    auto has_form = [&](std::uint32_t i) {
+      Int128 n;
+      std::uint64_t d;
+      return v.fixed_coordinate(i, 0, n, d) && v.fixed_coordinate(i, 1, n, d);
+    };
+    auto check = [&](const std::array<std::uint32_t, 3>& f) {
+      const internal::Triangle_classes r = reference_classes(f);
+      // In world coordinates, by the rational path, too: the frame keeps the classes.
+      const internal::Triangle_classes w = internal::classify_mesh_triangle(v, internal::Vertex_doubles(), f);
+      REQUIRE(w.orientation == r.orientation);
+      REQUIRE(w.angle == r.angle);
+      int o = 9;
+      std::array<int, 3> angle{};
+      const bool all_fixed = has_form(f[0]) && has_form(f[1]) && has_form(f[2]);
+      REQUIRE(internal::vertex_triangle_classes(v, f, o, angle) == all_fixed);
+      int s = 9, t = 9;
+      REQUIRE(internal::vertex_orientation(v, f[0], f[1], f[2], s) == all_fixed);
+      REQUIRE(internal::vertex_dot_sign(v, f[0], f[1], f[2], t) == all_fixed);
+      if (!all_fixed) {
+        ++fallback;
+        return;
+      }
+      ++fixed;
+      REQUIRE(o == r.orientation);
+      REQUIRE(angle == r.angle);
+      REQUIRE(s == r.orientation);
+      REQUIRE(t == -r.angle[0]);
+    };
+    for (std::uint32_t i = 300; i + 3 < v.size(); i += 4) {
+      check({i, i + 1, i + 2});  // collinear
+      check({i, i + 1, i + 3});  // right at i + 1
+      check({i + 3, i, i + 1});
+    }
+    for (int n = 0; n < 10000; ++n) {
+      const std::uint32_t a = std::uint32_t(rng() % v.size()), b = std::uint32_t(rng() % v.size()),
+                          c = std::uint32_t(rng() % v.size());
+      check({a, b, c});
+    }
+    CHECK(fixed > 5000);
+    CHECK(fallback > 1000);
+  }
+}
+
+TEST_CASE("fixed width: doubles of fractions and of mesh vertices agree with MPFR", "[mesh][fixed_width][rounding]") {
+  std::mt19937_64 rng(29);
+  internal::Double_converter mpfr;
+  auto same = [](const internal::Double_coordinate& a, const internal::Double_coordinate& b) {
+    return a.exact == b.exact && a.nearest == b.nearest && a.down == b.down &&
+           std::signbit(a.nearest) == std::signbit(b.nearest);
+  };
+  std::size_t declined = 0;
+  for (int n = 0; n < 30000; ++n) {
+    const bool negative = rng() % 2;
+    const U128 m = random_magnitude(rng, 128);
+    std::uint64_t d = std::uint64_t(random_magnitude(rng, 64));
+    if (d == 0) d = 1;
+    // Mostly mesh-like exponents, some at the ends of the normal range.
+    const long e = rng() % 4 ? long(rng() % 200) - 100 : long(rng() % 2300) - 1150;
+    internal::Double_coordinate c;
+    const Rational r = (negative ? -1 : 1) * from_unsigned(m) / from_unsigned(d) * internal::power_of_two(e);
+    if (!internal::fraction_to_double(negative, m, d, e, c)) {
+      ++declined;
+      continue;
+    }
+    REQUIRE(same(c, mpfr(r)));
+  }
+  CHECK(declined > 100);   // the range ends were reached
+  CHECK(declined < 10000);
+
+  // Vertices of a mesher's frame, the default one, one whose origin is not
+  // integral in grid units and one whose origin o makes o d + n overflow
+  // 128 bits: the stored form, or MPFR on the rational for GMP points.
+  const Rational far = -(internal::power_of_two(63) - 1);
+  for (const Mesh_vertices& frame : {Mesh_vertices(Rational(-256), Rational(5) / 8, 9 - grid_bits), Mesh_vertices(),
+                                     Mesh_vertices(Rational(1) / 3, Rational(0), -20), Mesh_vertices(far, far, 0)}) {
+    Mesh_vertices v = frame.empty_copy();
+    for (int i = 0; i < 3000; ++i) v.push_grid_units({random_grid_coordinate(rng), random_grid_coordinate(rng)});
+    const internal::Vertex_doubles all = internal::vertex_doubles(v);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const Rational_point p = v[i];
+      const auto c = internal::vertex_double_coordinates(v, i, mpfr);
+      REQUIRE(same(c[0], mpfr(p.x)));
+      REQUIRE(same(c[1], mpfr(p.y)));
+      REQUIRE(all.xy[i] == std::array<double, 2>{c[0].nearest, c[1].nearest});
+      REQUIRE(bool(all.exact[i]) == (c[0].exact && c[1].exact));
+    }
+  }
+}
