@@ -163,6 +163,15 @@ TEST_CASE("fixed width: vertex predicates and triangle classes agree with ration
     }
     CHECK(fixed > 5000);
     CHECK(fallback > 1000);
+    // Coordinates against grid coordinates (check_mesh's ring lookup), ties included.
+    for (std::size_t i = 0; i < v.size(); ++i)
+      for (int k = 0; k < 2; ++k) {
+        const Rational& q = k == 0 ? grid_units[i].x : grid_units[i].y;
+        const mpz_class whole = q.get_num() / q.get_den();  // truncated: equal for integers
+        if (abs(whole) >= mpz_class(1) << 62) continue;  // (so that whole +- 1 is a long)
+        for (long g : {whole.get_si(), whole.get_si() - 1, whole.get_si() + 1, long(rng() >> 2)})
+          REQUIRE(v.compare_coordinate_to_grid(i, k, g) == sign_of(Rational(q - g)));
+      }
   }
 }
 

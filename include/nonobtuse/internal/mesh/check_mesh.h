@@ -70,7 +70,13 @@ class Vertex_order {
     }
     return 0;
   }
-  bool operator()(std::uint32_t a, std::uint32_t b) const { return compare(a, b) < 0; }
+  bool operator()(std::uint32_t a, std::uint32_t b) const {
+    if (d_.xy.empty() && v_.is_grid(a) && v_.is_grid(b)) {  // the common case, inline: two int64 pairs
+      const Grid_point p = v_.grid_point(a), q = v_.grid_point(b);
+      return p.x < q.x || (p.x == q.x && p.y < q.y);
+    }
+    return compare(a, b) < 0;
+  }
 
  private:
   const Mesh_vertices& v_;
@@ -134,6 +140,16 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
 
   // A ring point's vertex index, or nv if no vertex is there.
   auto vertex_at = [&](const Rational_point& p) -> std::size_t {
+    Grid_point g;
+    if (V.grid_point_at(p, g)) {  // (ring points are grid points for a mesher's mesh) in integers
+      auto compare = [&](std::uint32_t a) {
+        const int c = V.compare_coordinate_to_grid(a, 0, g.x);
+        return c != 0 ? c : V.compare_coordinate_to_grid(a, 1, g.y);
+      };
+      auto it = std::lower_bound(order.begin(), order.end(), g,
+                                 [&](std::uint32_t a, const Grid_point&) { return compare(a) < 0; });
+      return it != order.end() && compare(*it) == 0 ? *it : nv;
+    }
     internal::Point_less less;
     auto it = std::lower_bound(order.begin(), order.end(), p,
                                [&](std::uint32_t a, const Rational_point& q) { return less(V[a], q); });

@@ -22,6 +22,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 
 namespace nonobtuse {
 namespace internal {
@@ -111,27 +112,36 @@ inline int wide_sign(const Wide_vector& u, const Wide_vector& v, bool cross) {
   return sign_of_sum(u.x * v.x * (u.dy * v.dy), u.y * v.y * (u.dx * v.dx));
 }
 
-/// Signs of (b - a) x (d - c) (cross) or (b - a) . (d - c), in pairs
-/// (pairs[i] = {a, b, c, d}, cross[i]): the 128-bit tier, else the wide one.
-template <std::size_t N>
-std::array<int, N> difference_signs(const std::array<std::array<const Fixed_point*, 4>, N>& pairs,
-                                    const std::array<bool, N>& cross) {
-  std::array<int, N> out{};
-  for (std::size_t i = 0; i < N; ++i) {
-    const auto& p = pairs[i];
-    Narrow_vector u, v;
-    if (narrow_difference(*p[0], *p[1], u) && narrow_difference(*p[2], *p[3], v) && narrow_sign(u, v, cross[i], out[i]))
-      continue;
-    out[i] = wide_sign(wide_difference(*p[0], *p[1]), wide_difference(*p[2], *p[3]), cross[i]);
+/// A vertex difference in both tiers: the 128-bit one when it fits, the
+/// wide one formed on first use.
+class Vertex_difference {
+ public:
+  Vertex_difference(const Fixed_point& from, const Fixed_point& to)
+      : from_(from), to_(to), narrow_fits_(narrow_difference(from, to, narrow_)) {}
+  /// Sign of this x other (cross) or this . other.
+  int sign_with(Vertex_difference& other, bool cross) {
+    int s = 0;
+    if (narrow_fits_ && other.narrow_fits_ && narrow_sign(narrow_, other.narrow_, cross, s)) return s;
+    return wide_sign(wide(), other.wide(), cross);
   }
-  return out;
-}
+
+ private:
+  const Wide_vector& wide() {
+    if (!wide_) wide_.emplace(wide_difference(from_, to_));
+    return *wide_;
+  }
+  const Fixed_point &from_, &to_;
+  Narrow_vector narrow_;
+  bool narrow_fits_;
+  std::optional<Wide_vector> wide_;  // (not built, not even zeroed, while the narrow tier decides)
+};
 
 /// Orientation of vertices (a, b, c): +1 counter-clockwise, 0 collinear.
 inline bool vertex_orientation(const Mesh_vertices& v, std::size_t a, std::size_t b, std::size_t c, int& out) {
   Fixed_point p, q, r;
   if (!fixed_point(v, a, p) || !fixed_point(v, b, q) || !fixed_point(v, c, r)) return false;
-  out = difference_signs<1>({{{&p, &q, &p, &r}}}, {true})[0];
+  Vertex_difference u(p, q), w(p, r);
+  out = u.sign_with(w, true);
   return true;
 }
 
@@ -139,7 +149,8 @@ inline bool vertex_orientation(const Mesh_vertices& v, std::size_t a, std::size_
 inline bool vertex_dot_sign(const Mesh_vertices& v, std::size_t o, std::size_t a, std::size_t b, int& out) {
   Fixed_point p, q, r;
   if (!fixed_point(v, o, p) || !fixed_point(v, a, q) || !fixed_point(v, b, r)) return false;
-  out = difference_signs<1>({{{&p, &q, &p, &r}}}, {false})[0];
+  Vertex_difference u(p, q), w(p, r);
+  out = u.sign_with(w, false);
   return true;
 }
 
@@ -149,12 +160,11 @@ inline bool vertex_triangle_classes(const Mesh_vertices& v, const std::array<std
                                     std::array<int, 3>& angle) {
   Fixed_point a, b, c;
   if (!fixed_point(v, f[0], a) || !fixed_point(v, f[1], b) || !fixed_point(v, f[2], c)) return false;
-  // (b - a) x (c - a), then -((b - a) . (c - a)) and so on: the classes.
-  const std::array<int, 4> s =
-      difference_signs<4>({{{&a, &b, &a, &c}, {&a, &b, &a, &c}, {&b, &c, &b, &a}, {&c, &a, &c, &b}}},
-                          {true, false, false, false});
-  orientation = s[0];
-  angle = {-s[1], -s[2], -s[3]};
+  Vertex_difference e0(a, b), e1(b, c), e2(c, a);
+  orientation = -e0.sign_with(e2, true);  // (b - a) x (c - a) = -(e0 x e2)
+  angle[0] = e0.sign_with(e2, false);     // -((b - a) . (c - a))
+  angle[1] = e0.sign_with(e1, false);     // -((c - b) . (a - b))
+  angle[2] = e1.sign_with(e2, false);     // -((a - c) . (b - c))
   return true;
 }
 

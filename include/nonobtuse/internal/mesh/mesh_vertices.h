@@ -148,6 +148,22 @@ class Mesh_vertices {
     return (c > 0) - (c < 0);
   }
 
+  /// The grid point at world point w, if w is one of this frame.
+  bool grid_point_at(const Rational_point& w, Grid_point& g) const {
+    return integer_of(grid_units(w.x, x0_), g.x) && integer_of(grid_units(w.y, y0_), g.y);
+  }
+  /// Exact order of coordinate k of vertex i and the grid coordinate g
+  /// (-1, 0 or +1): in integers unless vertex i is a GMP point.
+  int compare_coordinate_to_grid(std::size_t i, int k, std::int64_t g) const {
+    Int128 n;
+    std::uint64_t d;
+    if (fixed_coordinate(i, k, n, d))
+      return d == 1 ? (n > g) - (n < g) : internal::sign_of_product_difference(n, 1, g, Int128(d));
+    const Rational_point a = (*this)[i];
+    const int c = cmp(grid_units(k == 0 ? a.x : a.y, k == 0 ? x0_ : y0_), Rational(static_cast<long>(g)));
+    return (c > 0) - (c < 0);
+  }
+
   /// Every point has one stored form (a grid point when it is one, else
   /// the fixed-width form when it fits, else GMP; all in lowest terms), so
   /// two vertices are the same point exactly when their forms are equal:

@@ -18,7 +18,10 @@
 // Verdict of a rounded triangle
 //   good = counter-clockwise with positive area and no obtuse angle, decided
 //   with CGAL::Epick's orientation_2 and angle_2 on the doubles: these are
-//   exact (filtered, exact fallback) on double input. No epsilon.
+//   exact (filtered, exact fallback) on double input. No epsilon. A triangle
+//   of grid vertices that are exactly doubles (they never move) is decided
+//   on their grid integers instead, the same verdict without conversions;
+//   the final count re-decides only triangles with a vertex that moved.
 //
 // Greedy
 //   Every vertex starts at its nearest pair. The non-double vertices of the
@@ -49,6 +52,7 @@
 
 #include <nonobtuse/Exact_mesh_2.h>
 #include <nonobtuse/internal/input/rational.h>
+#include <nonobtuse/internal/mesh/classify_mesh_triangle.h>
 #include <nonobtuse/internal/mesh/double_conversion.h>
 #include <nonobtuse/internal/mesh/integer_triangle.h>
 
@@ -94,12 +98,12 @@ using Point = CGAL::Epick::Point_2;
 /// Counter-clockwise, positive area, no angle above 90 degrees: exact on
 /// doubles. First in 128-bit integers (integer_triangle.h), which decides the
 /// right angles where Epick's filter fails and falls back to rationals.
+inline bool good(const Integer_triangle_classes& k) {
+  return k.orientation > 0 && k.angle[0] <= 0 && k.angle[1] <= 0 && k.angle[2] <= 0;
+}
 inline bool good(const Point& a, const Point& b, const Point& c) {
   Integer_triangle t;
-  if (to_integer_triangle({a.x(), a.y(), b.x(), b.y(), c.x(), c.y()}, t)) {
-    const Integer_triangle_classes k = classes_of(t);
-    return k.orientation > 0 && k.angle[0] <= 0 && k.angle[1] <= 0 && k.angle[2] <= 0;
-  }
+  if (to_integer_triangle({a.x(), a.y(), b.x(), b.y(), c.x(), c.y()}, t)) return good(classes_of(t));
   if (CGAL::orientation(a, b, c) != CGAL::LEFT_TURN) return false;
   return CGAL::angle(c, a, b) != CGAL::OBTUSE && CGAL::angle(a, b, c) != CGAL::OBTUSE &&
          CGAL::angle(b, c, a) != CGAL::OBTUSE;
@@ -162,6 +166,11 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   auto point = [&](std::uint32_t v) { return Point(out.xy[v][0], out.xy[v][1]); };
   auto triangle_good = [&](std::size_t t) {
     const auto& f = m.triangles[t];
+    // Vertices that are exactly their doubles never move, and grid ones
+    // decide in their integers (the frame keeps the classes): no conversion.
+    Integer_triangle it;
+    if ((free_mask[f[0]] | free_mask[f[1]] | free_mask[f[2]]) == 0 && grid_integer_triangle(m.vertices, f, it))
+      return good(classes_of(it));
     return good(point(f[0]), point(f[1]), point(f[2]));
   };
 
@@ -188,9 +197,11 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
 
   std::vector<std::uint8_t> queued(nv, 0);  // bit 0: queued; bit 1: moved at some time (in `touched`)
   std::vector<std::uint32_t> queue, next, touched;
+  std::vector<bool> bad_at_nearest(nt, false);  // for the final count: 1 bit a triangle
   for (std::size_t t = 0; t < nt; ++t) {
     if (triangle_good(t)) continue;
     ++out.bad_nearest;
+    bad_at_nearest[t] = true;
     for (std::uint32_t v : m.triangles[t])
       if (free_mask[v] && !queued[v]) queued[v] = 1, queue.push_back(v);
   }
@@ -244,7 +255,11 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
     queue.swap(next);
   }
 
-  for (std::size_t t = 0; t < nt; ++t) out.bad += !triangle_good(t);
+  // Only a triangle with a vertex that ever moved (bit 1 of queued) can have changed.
+  for (std::size_t t = 0; t < nt; ++t) {
+    const auto& f = m.triangles[t];
+    out.bad += ((queued[f[0]] | queued[f[1]] | queued[f[2]]) & 2) ? !triangle_good(t) : bool(bad_at_nearest[t]);
+  }
   std::vector<std::uint32_t>().swap(incident);
   std::vector<std::uint32_t>().swap(first);
   std::sort(touched.begin(), touched.end());
