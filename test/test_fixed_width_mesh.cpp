@@ -163,6 +163,14 @@ TEST_CASE("fixed width: vertex predicates and triangle classes agree with ration
     }
     CHECK(fixed > 5000);
     CHECK(fallback > 1000);
+    // Coordinates of two vertices (check_mesh's vertex order), ties included.
+    for (int n = 0; n < 20000; ++n) {
+      const std::size_t i = rng() % v.size(), j = n % 4 == 0 ? i ^ 1 : rng() % v.size();
+      if (j >= v.size()) continue;
+      for (int k = 0; k < 2; ++k)
+        REQUIRE(v.compare_coordinate(i, j, k) ==
+                sign_of(Rational(k == 0 ? grid_units[i].x - grid_units[j].x : grid_units[i].y - grid_units[j].y)));
+    }
     // Coordinates against grid coordinates (check_mesh's ring lookup), ties included.
     for (std::size_t i = 0; i < v.size(); ++i)
       for (int k = 0; k < 2; ++k) {

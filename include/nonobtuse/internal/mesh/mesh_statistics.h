@@ -66,7 +66,10 @@ inline void compute_mesh_statistics(Exact_mesh_2& mesh, Mesh_statistics& s) {
   s.obtuse_after_nearest_rounding = dr.bad_nearest;
   mesh.rounded_vertices = std::move(dr.xy);
   const auto& moved = dr.moved_nearest;
+  std::vector<bool> is_moved(mesh.vertices.size(), false);  // 1 bit a vertex: most need no search
+  for (const auto& m : moved) is_moved[m.first] = true;
   auto nearest = [&](std::uint32_t v) -> const std::array<double, 2>& {
+    if (!is_moved[v]) return mesh.rounded_vertices[v];
     const auto it = std::lower_bound(moved.begin(), moved.end(), v,
                                      [](const auto& m, std::uint32_t u) { return m.first < u; });
     return it != moved.end() && it->first == v ? it->second : mesh.rounded_vertices[v];
