@@ -4,6 +4,11 @@
 // exact vertices, and the exact check of the result. The leaves are
 // triangulated on all cores (Mesher_options::threads) with the same mesh for
 // any number of threads; progress goes to an optional Mesher_visitor.
+//
+// This header is the interface: the options, the constructor (which builds
+// the quadtree and runs the pipeline) and the accessors. The machinery is in
+// internal/mesh/: run_mesher.h (leaves, fallbacks, statistics, check),
+// assemble_mesh.h (the leaf loop and chunk assembly), mesh_statistics_pass.h.
 #ifndef NONOBTUSE_QUADTREE_MESHER_2_H
 #define NONOBTUSE_QUADTREE_MESHER_2_H
 
@@ -13,21 +18,11 @@
 #include <nonobtuse/Polygonal_domain_2.h>
 #include <nonobtuse/Quadtree_2.h>
 #include <nonobtuse/internal/adapt/refine_to_size.h>
-#include <nonobtuse/internal/cases/leaf_dispatch.h>
-#include <nonobtuse/internal/mesh/check_mesh.h>
-#include <nonobtuse/internal/mesh/classify_mesh_triangle.h>
 #include <nonobtuse/internal/mesh/leaf_chunk.h>
-#include <nonobtuse/internal/mesh/parallel_chunks.h>
-#include <nonobtuse/internal/mesh/round_to_doubles.h>
 #include <nonobtuse/internal/mesh/vertex_origin_in_leaf.h>
-#include <nonobtuse/internal/mesh/rounding.h>
 
 #include <algorithm>
-#include <array>
-#include <atomic>
 #include <chrono>
-#include <cmath>
-#include <map>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -87,7 +82,8 @@ class Quadtree_mesher_2 {
     qt_ = std::make_unique<Quadtree_2>(domain, opt_.limits);
     if (opt_.max_size > 0) internal::refine_tree_to_level(*qt_, size_level);
     stats_.quadtree_ms = ms_since(t0);
-    visitor_->stage_end(Mesher_stage::quadtree, stats_.quadtree_ms, std::to_string(qt_->statistics().leaves) + " leaves");
+    visitor_->stage_end(Mesher_stage::quadtree, stats_.quadtree_ms,
+                        std::to_string(qt_->statistics().leaves) + " leaves");
     run();
     visitor_ = &silent_;  // the printer dies here; the visitor is only used while constructing
   }
@@ -105,37 +101,9 @@ class Quadtree_mesher_2 {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
   }
 
-  void run() {
-    for (int attempt = 0;; ++attempt) {
-      try {
-        triangulate();
-        break;
-      } catch (const Leaf_failure& f) {
-        if (attempt >= opt_.max_fallbacks)
-          throw Error(std::string(f.what()) + " (after " + std::to_string(attempt) + " fallback deepenings)");
-        ++stats_.fallbacks;
-        visitor_->fallback(f.what());
-        qt_->refine_leaf(f.leaf);
-      }
-    }
-    {
-      visitor_->stage_begin(Mesher_stage::statistics);
-      const auto t = std::chrono::steady_clock::now();
-      compute_statistics();
-      stats_.statistics_ms = ms_since(t);
-      visitor_->stage_end(Mesher_stage::statistics, stats_.statistics_ms, "statistics and doubles for the writers");
-    }
-    if (opt_.verify) {
-      visitor_->stage_begin(Mesher_stage::verify);
-      const auto t = std::chrono::steady_clock::now();
-      // Without per-vertex doubles: grid triangles are decided in integers,
-      // and the check's peak is a few bytes a triangle above the mesh.
-      const Mesh_check_result r = check_mesh(mesh_, rings_, internal::Vertex_doubles());
-      stats_.verify_ms += ms_since(t);
-      visitor_->stage_end(Mesher_stage::verify, stats_.verify_ms, "mesh checked exactly");
-      if (!r.ok) throw Error("mesh check failed: " + r.why);
-    }
-  }
+  // The pipeline after the quadtree: leaves, fallbacks, statistics, check
+  // (internal/mesh/run_mesher.h).
+  void run();
 
   struct Leaf_failure : Error {
     Leaf_failure(const std::string& w, std::int32_t n) : Error(w), leaf(n) {}
@@ -146,214 +114,15 @@ class Quadtree_mesher_2 {
   /// small enough that two threads stay balanced on 10^4 leaves.
   static constexpr std::size_t chunk_leaves = 1024;
 
-  /// Section 5 on every in-domain leaf, in parallel chunks of consecutive
-  /// leaves (leaf_chunk.h), then the ordered merge. The quadtree is only
-  /// read here; a failing leaf stops its chunk, and the lowest failing leaf
-  /// (the one a sequential loop meets first) is deepened by run().
-  void triangulate() {
-    mesh_ = Exact_mesh_2();
-    // The grid frame: vertices on the 62-bit grid are stored as grid points.
-    mesh_.vertices = Mesh_vertices(frame_.x0(), frame_.y0(), frame_.side_exponent() - grid_bits);
-    stats_.cases.clear();
-    if (input_vertices_.empty())
-      for (const Grid_ring& r : qt_->domain().rings) input_vertices_.insert(r.points.begin(), r.points.end());
-    const std::vector<std::int32_t> leaf_list = qt_->leaves();
-    const std::size_t leaves = leaf_list.size(), chunks = (leaves + chunk_leaves - 1) / chunk_leaves;
-    std::vector<internal::Leaf_chunk> out(chunks);
-    const unsigned threads = internal::resolve_threads(opt_.threads);
-    stats_.threads = threads;
-
-    // The constructing thread merges finished chunks, in order, between its
-    // own chunks: a chunk's buffers are freed soon after it is done, so the
-    // chunks never hold a second copy of the whole mesh.
-    std::unique_ptr<std::atomic<bool>[]> ready(new std::atomic<bool>[chunks]);
-    for (std::size_t i = 0; i < chunks; ++i) ready[i].store(false);
-    auto merger = std::make_unique<internal::Chunk_merger>(mesh_, stats_.cases, leaves);
-    // Room for more than the shared domains need (1.3-1.4 vertices, 2.4
-    // triangles a leaf): a vector that outgrows its capacity holds the old
-    // and the new array at once, and one shrunk at the end is copied, while
-    // capacity never written to is never resident (a large block is fresh
-    // mapped memory). So reserve generously and keep what was not used.
-    internal::release_free_memory();
-    mesh_.vertices.reserve(leaves + leaves / 2);
-    mesh_.vertex_origin.reserve(leaves + leaves / 2);
-    mesh_.triangles.reserve(3 * leaves);
-    mesh_.triangle_case.reserve(3 * leaves);
-    mesh_.triangle_level.reserve(3 * leaves);
-    std::size_t merged = 0;
-    double merge_ms = 0;
-    auto merge_ready = [&](bool all) {
-      const auto t = std::chrono::steady_clock::now();
-      while (merged < chunks && (all || ready[merged].load(std::memory_order_acquire)) && !out[merged].failed)
-        merger->merge(out[merged++]);
-      merge_ms += ms_since(t);
-    };
-
-    visitor_->stage_begin(Mesher_stage::triangulate);
-    const auto t0 = std::chrono::steady_clock::now();
-    const std::size_t stopped = internal::run_tasks(
-        chunks, threads,
-        [&](std::size_t i) {
-          const std::size_t b = i * chunk_leaves, e = std::min(leaves, b + chunk_leaves);
-          const bool ok = fill_chunk(out[i], leaf_list, b, e);
-          ready[i].store(true, std::memory_order_release);
-          return ok;
-        },
-        [&](std::size_t done) {
-          merge_ready(false);
-          visitor_->leaves_done(std::min(leaves, done * chunk_leaves), leaves);
-        });
-    const double phase_ms = ms_since(t0);
-    if (stopped < chunks) {
-      stats_.triangulate_ms = phase_ms;
-      visitor_->stage_end(Mesher_stage::triangulate, phase_ms, "stopped at a failing leaf");
-      throw Leaf_failure(out[stopped].failure, out[stopped].failed_leaf);
-    }
-    // Triangulate: the per-leaf phase less the merging the constructing
-    // thread did meanwhile; assemble: all merging. They add up to wall time.
-    stats_.triangulate_ms = phase_ms - merge_ms;
-    visitor_->stage_end(Mesher_stage::triangulate, stats_.triangulate_ms,
-                        std::to_string(leaves) + " leaves on " + std::to_string(threads) + " thread(s)");
-
-    visitor_->stage_begin(Mesher_stage::assemble);
-    merge_ready(true);
-    const auto t1 = std::chrono::steady_clock::now();
-    merger.reset();
-    std::vector<internal::Leaf_chunk>().swap(out);
-    internal::release_free_memory();
-    // Unused capacity is not resident (see the reserve above): shrink only
-    // what outgrew the reserve and doubled, where half may be unused and
-    // the copy is the smaller cost.
-    auto shrink = [](auto& v) {
-      if (v.capacity() > v.size() + v.size() / 2) v.shrink_to_fit();
-    };
-    shrink(mesh_.vertices);
-    shrink(mesh_.vertex_origin);
-    shrink(mesh_.triangles);
-    shrink(mesh_.triangle_case);
-    shrink(mesh_.triangle_level);
-    stats_.assemble_ms = merge_ms + ms_since(t1);
-    visitor_->stage_end(Mesher_stage::assemble, stats_.assemble_ms,
-                        std::to_string(mesh_.triangles.size()) + " triangles");
-  }
-
-  /// Leaves [b, e) of the leaf list into chunk c; false if a leaf failed.
+  // Section 5 on every in-domain leaf, in parallel chunks, and the ordered
+  // merge (internal/mesh/assemble_mesh.h).
+  void triangulate();
   bool fill_chunk(internal::Leaf_chunk& c, const std::vector<std::int32_t>& leaf_list, std::size_t b,
-                  std::size_t e) const {
-    internal::Leaf_chunk_builder out(c, 2 * (e - b));
-    // Interior leaves: the case index of each of the 16 patterns, looked up once.
-    std::array<std::uint16_t, 16> pattern_case{};
-    std::array<bool, 16> pattern_seen{};
-    std::vector<std::array<Grid_point, 3>> grid_triangles;
-    for (std::size_t k = b; k < e; ++k) {
-      const std::int32_t n = leaf_list[k];
-      const Quad_node& q = qt_->node(n);
-      if (!q.in_domain()) continue;
-      try {
-        if (q.cls == Quad_class::interior) {
-          // Integer path (leaf_dispatch.h): the pattern was checked once in its frame.
-          grid_triangles.clear();
-          const unsigned mask = internal::cases::interior_midpoint_mask(*qt_, n);
-          const internal::cases::Interior_pattern& pat =
-              internal::cases::triangulate_interior_leaf_on_grid(*qt_, n, mask, grid_triangles);
-          if (!pattern_seen[mask]) pattern_seen[mask] = true, pattern_case[mask] = out.case_of_leaf(pat.name);
-          else ++c.case_leaves[pattern_case[mask]];
-          const std::uint16_t ci = pattern_case[mask];
-          for (const auto& t : grid_triangles) {
-            std::array<std::uint32_t, 3> f{};
-            for (std::size_t i = 0; i < 3; ++i) f[i] = out.vertex(t[i], origin_in_leaf(q, t[i]), ci);
-            out.triangle(f, ci, q.cell.level);
-          }
-          continue;
-        }
-        const auto lt = internal::cases::triangulate_leaf_in_case_numbers(*qt_, n, opt_.verify);
-        const std::uint16_t ci = out.case_of_leaf(lt.case_name);
-        for (const auto& t : lt.triangles) {
-          std::array<std::uint32_t, 3> f{};
-          for (std::size_t i = 0; i < 3; ++i) f[i] = out.vertex(t.v[i], origin_in_leaf(q, t.v[i]), ci);
-          out.triangle(f, ci, q.cell.level);
-        }
-      } catch (const Error& err) {
-        c.failed = true;
-        c.failed_leaf = n;
-        c.failure = err.what();
-        return false;
-      }
-    }
-    return true;
-  }
-
-  void compute_statistics() {
-    Mesh_statistics& s = stats_;
-    s.vertices = mesh_.vertices.size();
-    s.triangles = mesh_.triangles.size();
-    s.max_depth = qt_->statistics().max_depth;
-    s.right_triangles = 0;
-    s.min_angle = 180;
-    s.max_angle = 0;
-    // The doubles every floating-point writer outputs, chosen once (round_to_doubles.h).
-    // No array of nearest pairs: they are the writers' doubles except at the
-    // few vertices the rounding moved (16 bytes a vertex less at this stage).
-    internal::Rounding_options ro;
-    ro.keep_nearest = false;
-    internal::Double_rounding dr = internal::round_to_doubles(mesh_, ro);
-    s.non_double_vertices = dr.non_double_vertices;
-    s.obtuse_after_rounding = dr.bad;
-    s.obtuse_after_nearest_rounding = dr.bad_nearest;
-    mesh_.rounded_vertices = std::move(dr.xy);
-    const auto& moved = dr.moved_nearest;
-    auto nearest = [&](std::uint32_t v) -> const std::array<double, 2>& {
-      const auto it = std::lower_bound(moved.begin(), moved.end(), v,
-                                       [](const auto& m, std::uint32_t u) { return m.first < u; });
-      return it != moved.end() && it->first == v ? it->second : mesh_.rounded_vertices[v];
-    };
-    // Angle classes exactly (classify_mesh_triangle.h: integers for grid
-    // triangles, rationals otherwise; the non-grid vertices are as good as
-    // never exactly doubles); angle values from the nearest doubles, for
-    // reporting only.
-    const internal::Vertex_doubles no_doubles;
-    for (const auto& f : mesh_.triangles) {
-      const internal::Triangle_classes c = internal::classify_mesh_triangle(mesh_.vertices, no_doubles, f);
-      int rights = 0;
-      c.verdict(&rights);
-      s.right_triangles += rights > 0;
-      for (std::size_t i = 0; i < 3; ++i) {
-        const auto& o = nearest(f[i]);
-        const auto& a = nearest(f[(i + 1) % 3]);
-        const auto& b = nearest(f[(i + 2) % 3]);
-        double ux = a[0] - o[0], uy = a[1] - o[1], vx = b[0] - o[0], vy = b[1] - o[1];
-        // Scaled by a power of two to unit size: coordinates of 1e300 or
-        // 1e-300 would overflow or underflow the products below.
-        int e = 0;
-        std::frexp(std::max({std::abs(ux), std::abs(uy), std::abs(vx), std::abs(vy)}), &e);
-        ux = std::ldexp(ux, -e), uy = std::ldexp(uy, -e), vx = std::ldexp(vx, -e), vy = std::ldexp(vy, -e);
-        // Every triangle has positive area (checked exactly); flat in doubles
-        // means vertices closer than the doubles near them resolve (precision
-        // 61 at 1e300): the differences from the exact coordinates instead.
-        if (ux * vy - uy * vx == 0) exact_unit_differences(f[i], f[(i + 1) % 3], f[(i + 2) % 3], ux, uy, vx, vy);
-        double ang = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / M_PI;
-        if (c.angle[i] == 0) ang = 90;
-        else if (c.angle[i] < 0 && ang >= 90) ang = std::nextafter(90.0, 0.0);  // acute, decided exactly
-        else if (c.angle[i] > 0 && ang <= 90) ang = std::nextafter(90.0, 180.0);  // obtuse, decided exactly
-        s.min_angle = std::min(s.min_angle, ang);
-        s.max_angle = std::max(s.max_angle, ang);
-      }
-    }
-    if (s.triangles == 0) s.min_angle = 0;
-  }
-
-  /// The differences a - o and b - o of mesh vertices, exactly, divided by
-  /// the largest of their absolute values, as doubles (for reporting an angle).
+                  std::size_t e) const;
+  // The statistics of the finished mesh (internal/mesh/mesh_statistics_pass.h).
+  void compute_statistics();
   void exact_unit_differences(std::uint32_t o, std::uint32_t a, std::uint32_t b, double& ux, double& uy, double& vx,
-                              double& vy) const {
-    const Rational_point &p = mesh_.vertices[o], &q = mesh_.vertices[a], &r = mesh_.vertices[b];
-    Rational d[4] = {q.x - p.x, q.y - p.y, r.x - p.x, r.y - p.y};
-    Rational m = 0;
-    for (const Rational& x : d) m = std::max(m, Rational(abs(x)));
-    if (m == 0) return;
-    ux = Rational(d[0] / m).get_d(), uy = Rational(d[1] / m).get_d(), vx = Rational(d[2] / m).get_d(),
-    vy = Rational(d[3] / m).get_d();
-  }
+                              double& vy) const;
 
   /// Origin of a vertex emitted by leaf q, before priorities (internal/mesh/vertex_origin_in_leaf.h).
   template <class P>
@@ -378,5 +147,10 @@ template <class K>
 Quadtree_mesher_2(const Polygonal_domain_2<K>&, const Mesher_options& = {}) -> Quadtree_mesher_2<K>;
 
 }  // namespace nonobtuse
+
+// The member functions' definitions: machinery, one file per idea.
+#include <nonobtuse/internal/mesh/assemble_mesh.h>
+#include <nonobtuse/internal/mesh/mesh_statistics_pass.h>
+#include <nonobtuse/internal/mesh/run_mesher.h>
 
 #endif

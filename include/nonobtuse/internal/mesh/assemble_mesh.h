@@ -1,0 +1,168 @@
+// Quadtree_mesher_2's leaf loop and assembly (paper section 5): every
+// in-domain leaf triangulated in parallel chunks of consecutive leaves
+// (leaf_chunk.h, parallel_chunks.h), interior leaves on the integer path,
+// the others through the case dispatch; the constructing thread merges the
+// finished chunks in order into one mesh with shared exact vertices.
+// The class first, outside the guard: included on its own, this file then
+// comes back through Quadtree_mesher_2.h's list of definitions.
+#include <nonobtuse/Quadtree_mesher_2.h>
+#ifndef NONOBTUSE_INTERNAL_MESH_ASSEMBLE_MESH_H
+#define NONOBTUSE_INTERNAL_MESH_ASSEMBLE_MESH_H
+
+#include <nonobtuse/internal/cases/leaf_dispatch.h>
+#include <nonobtuse/internal/mesh/leaf_chunk.h>
+#include <nonobtuse/internal/mesh/parallel_chunks.h>
+#include <nonobtuse/internal/mesh/rounding.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace nonobtuse {
+
+/// Section 5 on every in-domain leaf, in parallel chunks of consecutive
+/// leaves (leaf_chunk.h), then the ordered merge. The quadtree is only
+/// read here; a failing leaf stops its chunk, and the lowest failing leaf
+/// (the one a sequential loop meets first) is deepened by run().
+template <class Traits>
+void Quadtree_mesher_2<Traits>::triangulate() {
+  mesh_ = Exact_mesh_2();
+  // The grid frame: vertices on the 62-bit grid are stored as grid points.
+  mesh_.vertices = Mesh_vertices(frame_.x0(), frame_.y0(), frame_.side_exponent() - grid_bits);
+  stats_.cases.clear();
+  if (input_vertices_.empty())
+    for (const Grid_ring& r : qt_->domain().rings) input_vertices_.insert(r.points.begin(), r.points.end());
+  const std::vector<std::int32_t> leaf_list = qt_->leaves();
+  const std::size_t leaves = leaf_list.size(), chunks = (leaves + chunk_leaves - 1) / chunk_leaves;
+  std::vector<internal::Leaf_chunk> out(chunks);
+  const unsigned threads = internal::resolve_threads(opt_.threads);
+  stats_.threads = threads;
+
+  // The constructing thread merges finished chunks, in order, between its
+  // own chunks: a chunk's buffers are freed soon after it is done, so the
+  // chunks never hold a second copy of the whole mesh.
+  std::unique_ptr<std::atomic<bool>[]> ready(new std::atomic<bool>[chunks]);
+  for (std::size_t i = 0; i < chunks; ++i) ready[i].store(false);
+  auto merger = std::make_unique<internal::Chunk_merger>(mesh_, stats_.cases, leaves);
+  // Room for more than the shared domains need (1.3-1.4 vertices, 2.4
+  // triangles a leaf): a vector that outgrows its capacity holds the old
+  // and the new array at once, and one shrunk at the end is copied, while
+  // capacity never written to is never resident (a large block is fresh
+  // mapped memory). So reserve generously and keep what was not used.
+  internal::release_free_memory();
+  mesh_.vertices.reserve(leaves + leaves / 2);
+  mesh_.vertex_origin.reserve(leaves + leaves / 2);
+  mesh_.triangles.reserve(3 * leaves);
+  mesh_.triangle_case.reserve(3 * leaves);
+  mesh_.triangle_level.reserve(3 * leaves);
+  std::size_t merged = 0;
+  double merge_ms = 0;
+  auto merge_ready = [&](bool all) {
+    const auto t = std::chrono::steady_clock::now();
+    while (merged < chunks && (all || ready[merged].load(std::memory_order_acquire)) && !out[merged].failed)
+      merger->merge(out[merged++]);
+    merge_ms += ms_since(t);
+  };
+
+  visitor_->stage_begin(Mesher_stage::triangulate);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::size_t stopped = internal::run_tasks(
+      chunks, threads,
+      [&](std::size_t i) {
+        const std::size_t b = i * chunk_leaves, e = std::min(leaves, b + chunk_leaves);
+        const bool ok = fill_chunk(out[i], leaf_list, b, e);
+        ready[i].store(true, std::memory_order_release);
+        return ok;
+      },
+      [&](std::size_t done) {
+        merge_ready(false);
+        visitor_->leaves_done(std::min(leaves, done * chunk_leaves), leaves);
+      });
+  const double phase_ms = ms_since(t0);
+  if (stopped < chunks) {
+    stats_.triangulate_ms = phase_ms;
+    visitor_->stage_end(Mesher_stage::triangulate, phase_ms, "stopped at a failing leaf");
+    throw Leaf_failure(out[stopped].failure, out[stopped].failed_leaf);
+  }
+  // Triangulate: the per-leaf phase less the merging the constructing
+  // thread did meanwhile; assemble: all merging. They add up to wall time.
+  stats_.triangulate_ms = phase_ms - merge_ms;
+  visitor_->stage_end(Mesher_stage::triangulate, stats_.triangulate_ms,
+                      std::to_string(leaves) + " leaves on " + std::to_string(threads) + " thread(s)");
+
+  visitor_->stage_begin(Mesher_stage::assemble);
+  merge_ready(true);
+  const auto t1 = std::chrono::steady_clock::now();
+  merger.reset();
+  std::vector<internal::Leaf_chunk>().swap(out);
+  internal::release_free_memory();
+  // Unused capacity is not resident (see the reserve above): shrink only
+  // what outgrew the reserve and doubled, where half may be unused and
+  // the copy is the smaller cost.
+  auto shrink = [](auto& v) {
+    if (v.capacity() > v.size() + v.size() / 2) v.shrink_to_fit();
+  };
+  shrink(mesh_.vertices);
+  shrink(mesh_.vertex_origin);
+  shrink(mesh_.triangles);
+  shrink(mesh_.triangle_case);
+  shrink(mesh_.triangle_level);
+  stats_.assemble_ms = merge_ms + ms_since(t1);
+  visitor_->stage_end(Mesher_stage::assemble, stats_.assemble_ms,
+                      std::to_string(mesh_.triangles.size()) + " triangles");
+}
+
+/// Leaves [b, e) of the leaf list into chunk c; false if a leaf failed.
+template <class Traits>
+bool Quadtree_mesher_2<Traits>::fill_chunk(internal::Leaf_chunk& c, const std::vector<std::int32_t>& leaf_list,
+                                           std::size_t b, std::size_t e) const {
+  internal::Leaf_chunk_builder out(c, 2 * (e - b));
+  // Interior leaves: the case index of each of the 16 patterns, looked up once.
+  std::array<std::uint16_t, 16> pattern_case{};
+  std::array<bool, 16> pattern_seen{};
+  std::vector<std::array<Grid_point, 3>> grid_triangles;
+  for (std::size_t k = b; k < e; ++k) {
+    const std::int32_t n = leaf_list[k];
+    const Quad_node& q = qt_->node(n);
+    if (!q.in_domain()) continue;
+    try {
+      if (q.cls == Quad_class::interior) {
+        // Integer path (leaf_dispatch.h): the pattern was checked once in its frame.
+        grid_triangles.clear();
+        const unsigned mask = internal::cases::interior_midpoint_mask(*qt_, n);
+        const internal::cases::Interior_pattern& pat =
+            internal::cases::triangulate_interior_leaf_on_grid(*qt_, n, mask, grid_triangles);
+        if (!pattern_seen[mask]) pattern_seen[mask] = true, pattern_case[mask] = out.case_of_leaf(pat.name);
+        else ++c.case_leaves[pattern_case[mask]];
+        const std::uint16_t ci = pattern_case[mask];
+        for (const auto& t : grid_triangles) {
+          std::array<std::uint32_t, 3> f{};
+          for (std::size_t i = 0; i < 3; ++i) f[i] = out.vertex(t[i], origin_in_leaf(q, t[i]), ci);
+          out.triangle(f, ci, q.cell.level);
+        }
+        continue;
+      }
+      const auto lt = internal::cases::triangulate_leaf_in_case_numbers(*qt_, n, opt_.verify);
+      const std::uint16_t ci = out.case_of_leaf(lt.case_name);
+      for (const auto& t : lt.triangles) {
+        std::array<std::uint32_t, 3> f{};
+        for (std::size_t i = 0; i < 3; ++i) f[i] = out.vertex(t.v[i], origin_in_leaf(q, t.v[i]), ci);
+        out.triangle(f, ci, q.cell.level);
+      }
+    } catch (const Error& err) {
+      c.failed = true;
+      c.failed_leaf = n;
+      c.failure = err.what();
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace nonobtuse
+
+#endif

@@ -1,0 +1,167 @@
+// Quadtree_2's construction (paper sections 3-5): the root's edge lists,
+// then breadth-first, level by level, a quad is subdivided while the vertex
+// or edge condition holds (conditions.h); each fresh child is classified from
+// its parent and its siblings alone (classify_child.h, exterior_test.h,
+// border_walk.h). A split checks the leaf limit before it allocates and
+// takes its four sibling slots from the free list or the end of the array.
+// The class first, outside the guard: included on its own, this file then
+// comes back through Quadtree_2.h's list of definitions, in its order.
+#include <nonobtuse/Quadtree_2.h>
+#ifndef NONOBTUSE_INTERNAL_QUADTREE_BUILD_H
+#define NONOBTUSE_INTERNAL_QUADTREE_BUILD_H
+
+#include <nonobtuse/Errors.h>
+#include <nonobtuse/internal/quadtree/classify_child.h>
+#include <nonobtuse/internal/quadtree/segment_box.h>
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace nonobtuse {
+
+/// Fills edges/proper_edges/cls/kind of a fresh child from its parent's closed edge list.
+inline void Quadtree_2::classify_child(std::int32_t child, std::int32_t parent) {
+  const Quad_node& p = nodes_[std::size_t(parent)];
+  const Quad_node* siblings[4];
+  for (int i = 0; i < 4; ++i) siblings[i] = &nodes_[std::size_t(p.first_child + i)];
+  internal::classify_child(*domain_, p, siblings, nodes_[std::size_t(child)], scratch_proper_, scratch_touching_);
+}
+
+inline void Quadtree_2::set_kind(Quad_node& q) const { q.kind = internal::boundary_kind(*domain_, q); }
+
+/// Why quad n must be subdivided by the vertex or edge condition.
+inline internal::Split_reason Quadtree_2::split_reason(const Quad_node& q) const {
+  return internal::split_reason(*domain_, q);
+}
+
+inline void Quadtree_2::depth_limit(const Quad_node& q, const internal::Split_reason& r) const {
+  std::string what;
+  switch (r.kind) {
+    case internal::Split_reason::vertex:
+      what = "vertex " + domain_->source_label(std::size_t(r.a)) + " lies on it, not at a corner";
+      break;
+    case internal::Split_reason::too_many_edges:
+      what = "three edges cross it: " + describe_edge(r.a) + "; " + describe_edge(r.b) + "; " + describe_edge(r.c);
+      break;
+    default: {
+      const auto s = internal::shared_vertex(*domain_, std::size_t(r.a), std::size_t(r.b));
+      if (s.exists)
+        what = "the acute angle at vertex " + domain_->target_label(s.in) + " between " + describe_edge(long(s.in)) +
+               " and " + describe_edge(long(s.out)) + " needs smaller quads";
+      else what = "two edges whose domain sides meet cross it: " + describe_edge(r.a) + "; " + describe_edge(r.b);
+    }
+  }
+  throw Depth_limit_error("depth limit " + std::to_string(max_depth_) + " reached at " + describe_cell(q.cell) + ": " +
+                          what + " (raise --max-depth, at most " + std::to_string(max_supported_depth) + ")");
+}
+
+/// A split adds three leaves; refuse it, before any allocation, if that passes the limit.
+inline void Quadtree_2::check_leaf_limit(std::int32_t n, Split_origin why) const {
+  if (stats_.leaves + 3 <= max_leaves_) return;
+  const char* what = why == Split_origin::balance     ? "the balance condition"
+                     : why == Split_origin::condition ? "the vertex or edge condition"
+                                                      : "a refinement";
+  throw Leaf_limit_error("leaf limit reached: the quadtree has " + std::to_string(stats_.leaves) +
+                         " leaves (max depth so far " + std::to_string(deepest_level()) + ") and splitting " +
+                         describe_cell(node(n).cell) + " for " + what + " would pass the " + limits_.describe());
+}
+
+inline int Quadtree_2::deepest_level() const {
+  for (std::size_t l = level_count_.size(); l-- > 0;)
+    if (level_count_[l] > 0) return int(l);
+  return 0;
+}
+
+inline void Quadtree_2::split(std::int32_t n, Split_origin why, std::int32_t chain) {
+  check_leaf_limit(n, why);
+  std::int32_t first;
+  bool appended = false;
+  if (!free_blocks_.empty()) {
+    first = free_blocks_.back();
+    free_blocks_.pop_back();
+  } else {
+    first = std::int32_t(nodes_.size());
+    nodes_.grow_by(4);
+    appended = true;
+  }
+  count_leaf(nodes_[std::size_t(n)], -1);
+  for (int i = 0; i < 4; ++i) {
+    Quad_node c;
+    c.cell = nodes_[std::size_t(n)].cell.child(i);
+    c.parent = n;
+    c.adapted = open_ > 0;
+    nodes_[std::size_t(first + i)] = std::move(c);
+  }
+  nodes_[std::size_t(n)].first_child = first;
+  nodes_[std::size_t(n)].split_origin = why;
+  for (int i = 0; i < 4; ++i) {
+    classify_child(first + i, n);
+    count_leaf(nodes_[std::size_t(first + i)], +1);
+  }
+  if (open_ > 0) {
+    Adaptation_step st;
+    st.split = true;
+    st.node = n;
+    st.origin = why;
+    st.chain = chain;
+    st.block = first;
+    st.appended = appended;
+    journal_.push_back(st);
+    const std::size_t b = std::size_t((first - 1) / 4);
+    if (chain_of_block_.size() <= b) chain_of_block_.resize(b + 1, 0);
+    chain_of_block_[b] = chain;
+  }
+}
+
+/// Breadth-first, level by level: subdivide while the vertex or edge condition holds.
+inline void Quadtree_2::enforce_conditions(std::vector<std::int32_t> current) {
+  std::vector<std::int32_t> next;
+  while (!current.empty()) {
+    next.clear();
+    for (std::int32_t n : current) {
+      const internal::Split_reason why = split_reason(node(n));
+      if (why.kind == internal::Split_reason::none) continue;
+      if (node(n).cell.level >= max_depth_) depth_limit(node(n), why);
+      (why.kind == internal::Split_reason::vertex ? stats_.vertex_splits : stats_.edge_splits) += 1;
+      split(n, Split_origin::condition, open_ > 0 ? chain_of(n) : 0);
+      for (int i = 0; i < 4; ++i) next.push_back(node(n).first_child + i);
+    }
+    current.swap(next);
+  }
+}
+
+inline void Quadtree_2::build() {
+  const auto t0 = std::chrono::steady_clock::now();
+  nodes_.clear();
+  Quad_node r;
+  r.cell = Cell{0, 0, 0};
+  std::vector<std::int32_t> proper, touching;
+  for (std::size_t e = 0; e < domain_->edges.size(); ++e) {
+    const Grid_edge& g = domain_->edges[e];
+    (internal::meets_open_box(r.cell, g.source, g.target) ? proper : touching).push_back(std::int32_t(e));
+  }
+  r.proper_edges = std::int32_t(proper.size());
+  r.edges.assign(proper.data(), proper.data() + proper.size(), touching.data(), touching.data() + touching.size());
+  // The domain lies in the closed root. If no edge meets the open root the
+  // domain fills it; the root's border is exterior (or on the curve).
+  r.cls = r.proper_edges > 0 ? Quad_class::boundary : Quad_class::interior;
+  r.border_class = Quad_class::exterior;
+  set_kind(r);
+  nodes_.grow_by(1);
+  nodes_[0] = std::move(r);
+  count_leaf(nodes_[0], +1);  // the leaf count the limit checks; compute_statistics() recounts at the end
+
+  enforce_conditions({root()});
+  const auto t1 = std::chrono::steady_clock::now();
+
+  balance_base();
+  const auto t2 = std::chrono::steady_clock::now();
+  stats_.build_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  stats_.balance_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
+  compute_statistics();
+}
+
+}  // namespace nonobtuse
+
+#endif
