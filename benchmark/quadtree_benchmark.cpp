@@ -13,14 +13,18 @@
 // border walk),
 // the constructor's CPU time (this thread's clock: the wall times count
 // other processes on a loaded machine), leaves per second of build plus
-// balance by wall and by CPU time, and bytes per leaf (node array plus the
-// nodes' edge lists).
+// balance by wall and by CPU time, bytes per leaf (node array plus the
+// nodes' edge lists), and the tree's fingerprint (internal/quadtree/
+// tree_fingerprint.h: equal before and after a change of the build means the
+// same nodes with the same classes).
 #include <nonobtuse/Polygonal_domain_2.h>
 #include <nonobtuse/Quadtree_2.h>
+#include <nonobtuse/internal/quadtree/tree_fingerprint.h>
 #include <nonobtuse/io/read_domain.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cinttypes>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -93,8 +97,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::printf("run of median CPU time of %d, one core; p4est 2.2: 1.5-3 M quadrants/s/core\n", runs);
-  std::printf("%-26s %9s %9s %8s %10s %8s %8s %8s %10s %10s %7s %8s\n", "domain", "leaves", "nodes", "cond_ms",
-              "balance_ms", "exter_ms", "total_ms", "cpu_ms", "leaves/s", "leaves/cpu-s", "B/leaf", "walks");
+  std::printf("%-26s %9s %9s %8s %10s %8s %8s %8s %10s %10s %7s %8s %16s\n", "domain", "leaves", "nodes", "cond_ms",
+              "balance_ms", "exter_ms", "total_ms", "cpu_ms", "leaves/s", "leaves/cpu-s", "B/leaf", "walks",
+              "fingerprint");
   for (const std::string& spec : specs) {
     std::string file = spec;
     Domain_options opt;
@@ -109,6 +114,7 @@ int main(int argc, char** argv) {
       const Polygonal_domain_2<> domain(read_domain_file(file), opt);
       std::vector<Run> r;
       std::size_t leaves = 0, nodes = 0, bytes = 0, checksum = 0, walks = 0;
+      std::uint64_t fingerprint = 0;
       for (int k = 0; k < runs; ++k) {
         const double c0 = thread_cpu_ms();
         const Quadtree_2 qt(domain);
@@ -122,15 +128,16 @@ int main(int argc, char** argv) {
         leaves = qt.statistics().leaves;
         nodes = qt.number_of_nodes();
         bytes = qt.memory_bytes();
+        fingerprint = internal::tree_fingerprint(qt);
       }
       std::sort(r.begin(), r.end(), [](const Run& a, const Run& b) { return a.cpu_ms < b.cpu_ms; });
       const Run& m = r[r.size() / 2];
       const double total = m.build_ms + m.balance_ms;
       std::string name = spec.substr(spec.find_last_of('/') + 1);
-      std::printf("%-26s %9zu %9zu %8.1f %10.1f %8.1f %8.1f %8.1f %10.0f %10.0f %7.1f %8zu\n", name.c_str(), leaves,
-                  nodes, m.build_ms, m.balance_ms, m.exterior_ms, total, m.cpu_ms,
+      std::printf("%-26s %9zu %9zu %8.1f %10.1f %8.1f %8.1f %8.1f %10.0f %10.0f %7.1f %8zu %016" PRIx64 "\n",
+                  name.c_str(), leaves, nodes, m.build_ms, m.balance_ms, m.exterior_ms, total, m.cpu_ms,
                   total > 0 ? double(leaves) / total * 1000 : 0, m.cpu_ms > 0 ? double(leaves) / m.cpu_ms * 1000 : 0,
-                  double(bytes) / double(leaves), walks);
+                  double(bytes) / double(leaves), walks, fingerprint);
       if (checksum == std::size_t(-1)) std::printf("\n");
     } catch (const std::exception& e) { std::printf("%-28s error: %s\n", spec.c_str(), e.what()); }
   }

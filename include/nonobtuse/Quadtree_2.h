@@ -243,6 +243,7 @@ class Quadtree_2 {
   std::vector<std::int32_t> chain_of_block_;
   bool stats_dirty_ = false;
   std::vector<std::int32_t> scratch_proper_, scratch_touching_;  // classify_child's buffers
+  std::vector<std::uint8_t> scratch_contacts_;                   // a split's child_contacts
 };
 
 }  // namespace nonobtuse

@@ -52,14 +52,16 @@ inline bool walks_before(const Border_stop& a, const Border_stop& b, int start) 
   return Int128(a.r) * b.den < Int128(b.r) * a.den;
 }
 
-/// Calls visit(stop) for every contact of edge e with the border of c: the
-/// crossing of each side, or both ends of a stretch along a side (the same
-/// points as border_contacts).
+/// Calls visit(stop) for every contact of edge e with side k of c: the
+/// crossing of the side, or both ends of a stretch along it (the same points
+/// as border_contacts). A contact at the side's end is reported as the start
+/// of side k + 1. `corners` are c's corners 0, 1, 2, 3, 0.
 template <class Visit>
-void border_stops(const Cell& c, const Grid_domain& g, std::int32_t e, Visit&& visit) {
+void border_stops_on_side(const Cell& c, const Grid_point (&corners)[5], const Grid_domain& g, std::int32_t e, int k,
+                          Visit&& visit) {
   const Grid_point a = g.edges[std::size_t(e)].source, b = g.edges[std::size_t(e)].target;
   const std::int64_t L = c.size();
-  auto grid_stop = [&](int k, std::int64_t d, Grid_point p) {
+  auto grid_stop = [&](std::int64_t d, Grid_point p) {
     Border_stop s;
     s.side = d == L ? ((k + 1) & 3) : k;
     s.q = d == L ? 0 : d;
@@ -67,63 +69,72 @@ void border_stops(const Cell& c, const Grid_domain& g, std::int32_t e, Visit&& v
     s.at = p == a ? Border_stop::source : p == b ? Border_stop::target : Border_stop::interior;
     visit(s);
   };
-  const std::int64_t exmin = std::min(a.x, b.x), exmax = std::max(a.x, b.x);
-  const std::int64_t eymin = std::min(a.y, b.y), eymax = std::max(a.y, b.y);
-  for (int k = 0; k < 4; ++k) {
-    const Grid_point c0 = c.corner(k), c1 = c.corner(k + 1);
-    // The edge's bounding box must meet the side (a cheap test before the orientations).
-    if (std::max(c0.x, c1.x) < exmin || std::min(c0.x, c1.x) > exmax || std::max(c0.y, c1.y) < eymin ||
-        std::min(c0.y, c1.y) > eymax)
-      continue;
-    const int oa = orientation(c0, c1, a), ob = orientation(c0, c1, b);
-    if (oa == 0 && ob == 0) {
-      const std::int64_t da = side_distance(c, k, a), db = side_distance(c, k, b);
-      const std::int64_t lo = std::max<std::int64_t>(std::min(da, db), 0), hi = std::min(std::max(da, db), L);
-      if (lo > hi) continue;
-      auto point = [&](std::int64_t d) {  // the grid point of the side line at distance d
-        switch (k) {
-          case bottom:
-            return Grid_point{c.xmin() + d, c.ymin()};
-          case right:
-            return Grid_point{c.xmax(), c.ymin() + d};
-          case top:
-            return Grid_point{c.xmax() - d, c.ymax()};
-          default:
-            return Grid_point{c.xmin(), c.ymax() - d};
-        }
-      };
-      grid_stop(k, lo, point(lo));
-      grid_stop(k, hi, point(hi));
-      continue;
-    }
-    if (oa != 0 && oa == ob) continue;
-    if (oa == 0 || ob == 0) {
-      const Grid_point p = oa == 0 ? a : b;
-      const std::int64_t d = side_distance(c, k, p);
-      if (d < 0 || d > L) continue;
-      grid_stop(k, d, p);
-      continue;
-    }
-    // A proper crossing of the side line at coordinate N / D along the side's axis.
-    const bool horizontal = (k == bottom || k == top);
-    const std::int64_t line = horizontal ? c0.y : c0.x;
-    const std::int64_t au = horizontal ? a.x : a.y, av = horizontal ? a.y : a.x;
-    const std::int64_t bu = horizontal ? b.x : b.y, bv = horizontal ? b.y : b.x;
-    Int128 D = Int128(bv) - av;
-    Int128 N = Int128(au) * D + (Int128(line) - av) * (Int128(bu) - au);
-    if (D < 0) D = -D, N = -N;
-    const std::int64_t lo = horizontal ? c.xmin() : c.ymin(), hi = lo + L;
-    const Int128 num = (k == bottom || k == right) ? N - Int128(lo) * D : Int128(hi) * D - N;
-    if (num < 0 || num > Int128(L) * D) continue;
-    Border_stop s;
-    s.q = std::int64_t(num / D);
-    s.r = std::int64_t(num % D);
-    s.den = std::int64_t(D);
-    s.side = k;
-    if (s.q == L) s.side = (k + 1) & 3, s.q = 0;  // r == 0 here
-    s.edge = e;
-    visit(s);
+  const Grid_point c0 = corners[k], c1 = corners[k + 1];
+  // The edge's bounding box must meet the side (a cheap test before the orientations).
+  if (std::max(c0.x, c1.x) < std::min(a.x, b.x) || std::min(c0.x, c1.x) > std::max(a.x, b.x) ||
+      std::max(c0.y, c1.y) < std::min(a.y, b.y) || std::min(c0.y, c1.y) > std::max(a.y, b.y))
+    return;
+  const int oa = orientation(c0, c1, a), ob = orientation(c0, c1, b);
+  if (oa == 0 && ob == 0) {
+    const std::int64_t da = side_distance(c, k, a), db = side_distance(c, k, b);
+    const std::int64_t lo = std::max<std::int64_t>(std::min(da, db), 0), hi = std::min(std::max(da, db), L);
+    if (lo > hi) return;
+    auto point = [&](std::int64_t d) {  // the grid point of the side line at distance d
+      switch (k) {
+        case bottom:
+          return Grid_point{c.xmin() + d, c.ymin()};
+        case right:
+          return Grid_point{c.xmax(), c.ymin() + d};
+        case top:
+          return Grid_point{c.xmax() - d, c.ymax()};
+        default:
+          return Grid_point{c.xmin(), c.ymax() - d};
+      }
+    };
+    grid_stop(lo, point(lo));
+    grid_stop(hi, point(hi));
+    return;
   }
+  if (oa != 0 && oa == ob) return;
+  if (oa == 0 || ob == 0) {
+    const Grid_point p = oa == 0 ? a : b;
+    const std::int64_t d = side_distance(c, k, p);
+    if (d < 0 || d > L) return;
+    grid_stop(d, p);
+    return;
+  }
+  // A proper crossing of the side line at coordinate N / D along the side's axis.
+  const bool horizontal = (k == bottom || k == top);
+  const std::int64_t line = horizontal ? c0.y : c0.x;
+  const std::int64_t au = horizontal ? a.x : a.y, av = horizontal ? a.y : a.x;
+  const std::int64_t bu = horizontal ? b.x : b.y, bv = horizontal ? b.y : b.x;
+  Int128 D = Int128(bv) - av;
+  Int128 N = Int128(au) * D + (Int128(line) - av) * (Int128(bu) - au);
+  if (D < 0) D = -D, N = -N;
+  const std::int64_t lo = horizontal ? c.xmin() : c.ymin(), hi = lo + L;
+  const Int128 num = (k == bottom || k == right) ? N - Int128(lo) * D : Int128(hi) * D - N;
+  if (num < 0 || num > Int128(L) * D) return;
+  Border_stop s;
+  s.q = std::int64_t(num / D);
+  s.r = std::int64_t(num % D);
+  s.den = std::int64_t(D);
+  s.side = k;
+  if (s.q == L) s.side = (k + 1) & 3, s.q = 0;  // r == 0 here
+  s.edge = e;
+  visit(s);
+}
+
+/// c's corners 0, 1, 2, 3 and 0 again (side k runs from corners[k] to corners[k + 1]).
+inline void border_corners(const Cell& c, Grid_point (&corners)[5]) {
+  for (int k = 0; k < 5; ++k) corners[k] = c.corner(k);
+}
+
+/// Calls visit(stop) for every contact of edge e with the border of c, side by side.
+template <class Visit>
+void border_stops(const Cell& c, const Grid_domain& g, std::int32_t e, Visit&& visit) {
+  Grid_point corners[5];
+  border_corners(c, corners);
+  for (int k = 0; k < 4; ++k) border_stops_on_side(c, corners, g, e, k, visit);
 }
 
 /// Is direction d strictly on the domain side at the point of edge e that stop s names?
@@ -143,16 +154,35 @@ Quad_class border_point_class(const Cell& P, Quad_class P_border_class, const Gr
                               int corner) {
   Border_stop best;
   bool found = false;
-  for (std::int32_t e : P_edges)
-    border_stops(P, g, e, [&](const Border_stop& s) {
-      assert(!(s.side == corner && s.q == 0 && s.r == 0) && "the anchor is on the curve");
-      // Prefer a vertex among stops at the same point: the vertex's sector decides there.
-      if (!found || walks_before(s, best, corner) ||
-          (best.at == Border_stop::interior && s.at != Border_stop::interior && !walks_before(best, s, corner))) {
-        best = s;
-        found = true;
-      }
-    });
+  // An edge with both ends in the open square (the open square is convex)
+  // misses the border: no stops, so no side tests. On coastlines most of a
+  // deep parent's edges are such short ones.
+  const std::int64_t xmin = P.xmin(), xmax = P.xmax(), ymin = P.ymin(), ymax = P.ymax();
+  auto inside = [&](Grid_point p) { return xmin < p.x && p.x < xmax && ymin < p.y && p.y < ymax; };
+  Grid_point corners[5];
+  border_corners(P, corners);
+  // Side by side in walk order: the sides from `corner` on. Side k's stops lie
+  // on it or at the start of the next side, so once the sides up to the j-th
+  // are done every stop up to the j-th side's end is known: a stop found on
+  // them is the first one, and the later sides (usually three of four, each
+  // with every edge of P) need no tests. Stops at one point can only be the
+  // two edges at a vertex (the curve is simple), which name the same sector.
+  for (int j = 0; j < 4 && !(found && ((best.side - corner) & 3) <= j); ++j) {
+    const int k = (corner + j) & 3;
+    for (std::int32_t e : P_edges) {
+      const Grid_edge& ge = g.edges[std::size_t(e)];
+      if (inside(ge.source) && inside(ge.target)) continue;
+      border_stops_on_side(P, corners, g, e, k, [&](const Border_stop& s) {
+        assert(!(s.side == corner && s.q == 0 && s.r == 0) && "the anchor is on the curve");
+        // Prefer a vertex among stops at the same point: the vertex's sector decides there.
+        if (!found || walks_before(s, best, corner) ||
+            (best.at == Border_stop::interior && s.at != Border_stop::interior && !walks_before(best, s, corner))) {
+          best = s;
+          found = true;
+        }
+      });
+    }
+  }
   if (!found) return P_border_class;
   // The walk arrives along the stop's side, or along the previous side at a corner.
   const int side = (best.q == 0 && best.r == 0) ? ((best.side + 3) & 3) : best.side;
@@ -211,6 +241,10 @@ Quad_class non_boundary_child_class(const Cell& P, Quad_class P_border_class, co
   const Grid_point a = P.corner(anchor);
   for (std::int32_t e : P_edges) {
     const Grid_edge& ge = g.edges[std::size_t(e)];
+    // The bounding box first: most edges are far from the anchor.
+    if (a.x < std::min(ge.source.x, ge.target.x) || a.x > std::max(ge.source.x, ge.target.x) ||
+        a.y < std::min(ge.source.y, ge.target.y) || a.y > std::max(ge.source.y, ge.target.y))
+      continue;
     if (on_segment(ge.source, ge.target, a)) {
       // The anchor is on the curve: into Q along its diagonal, towards the corner opposite the anchor.
       const Grid_point o = Q.corner((anchor + 2) & 3);

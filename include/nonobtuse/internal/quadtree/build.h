@@ -20,12 +20,14 @@
 
 namespace nonobtuse {
 
-/// Fills edges/proper_edges/cls/kind of a fresh child from its parent's closed edge list.
+/// Fills edges/proper_edges/cls/kind of a fresh child from its parent's closed edge list
+/// (scratch_contacts_ holds child_contacts of the parent).
 inline void Quadtree_2::classify_child(std::int32_t child, std::int32_t parent) {
   const Quad_node& p = nodes_[std::size_t(parent)];
   const Quad_node* siblings[4];
   for (int i = 0; i < 4; ++i) siblings[i] = &nodes_[std::size_t(p.first_child + i)];
-  internal::classify_child(*domain_, p, siblings, nodes_[std::size_t(child)], scratch_proper_, scratch_touching_);
+  internal::classify_child(*domain_, p, siblings, nodes_[std::size_t(child)], scratch_contacts_, scratch_proper_,
+                           scratch_touching_);
 }
 
 inline void Quadtree_2::set_kind(Quad_node& q) const { q.kind = internal::boundary_kind(*domain_, q); }
@@ -95,6 +97,7 @@ inline void Quadtree_2::split(std::int32_t n, Split_origin why, std::int32_t cha
   }
   nodes_[std::size_t(n)].first_child = first;
   nodes_[std::size_t(n)].split_origin = why;
+  internal::child_contacts(*domain_, nodes_[std::size_t(n)], scratch_contacts_);
   for (int i = 0; i < 4; ++i) {
     classify_child(first + i, n);
     count_leaf(nodes_[std::size_t(first + i)], +1);

@@ -44,19 +44,34 @@ inline Split_reason split_reason(const Grid_domain& d, const Quad_node& q) {
   return r;
 }
 
-/// Fills edges, proper_edges, cls, border_class and kind of the fresh child q
-/// of p from p's closed edge list. `siblings` are p's four children; those
-/// before q in child order are classified already. proper and touching are
-/// scratch buffers (kept by the caller so that no child allocates them).
-inline void classify_child(const Grid_domain& d, const Quad_node& p, const Quad_node* const siblings[4], Quad_node& q,
-                           std::vector<std::int32_t>& proper, std::vector<std::int32_t>& touching) {
-  proper.clear();
-  touching.clear();
+/// box_contact of each of p's edges with each of its children, from one pass
+/// over the edges (child_box_contacts): contacts[4 * k + i] for edge k of
+/// p's list and child i.
+inline void child_contacts(const Grid_domain& d, const Quad_node& p, std::vector<std::uint8_t>& contacts) {
+  contacts.resize(4 * p.edges.size());
+  std::uint8_t* out = contacts.data();
   for (std::int32_t e : p.edges) {
     const Grid_edge& g = d.edges[std::size_t(e)];
-    const int contact = box_contact(q.cell, g.source, g.target);
-    if (contact == 2) proper.push_back(e);
-    else if (contact == 1) touching.push_back(e);
+    child_box_contacts(p.cell, g.source, g.target, out);
+    out += 4;
+  }
+}
+
+/// Fills edges, proper_edges, cls, border_class and kind of the fresh child q
+/// of p from p's closed edge list. `siblings` are p's four children; those
+/// before q in child order are classified already. `contacts` are
+/// child_contacts(d, p); proper and touching are scratch buffers (kept by the
+/// caller so that no child allocates them).
+inline void classify_child(const Grid_domain& d, const Quad_node& p, const Quad_node* const siblings[4], Quad_node& q,
+                           const std::vector<std::uint8_t>& contacts, std::vector<std::int32_t>& proper,
+                           std::vector<std::int32_t>& touching) {
+  proper.clear();
+  touching.clear();
+  const std::uint8_t* contact = contacts.data() + q.cell.child_index();
+  for (std::int32_t e : p.edges) {
+    if (*contact == 2) proper.push_back(e);
+    else if (*contact == 1) touching.push_back(e);
+    contact += 4;
   }
   q.proper_edges = std::int32_t(proper.size());
   q.edges.assign(proper.data(), proper.data() + proper.size(), touching.data(), touching.data() + touching.size());

@@ -11,6 +11,7 @@
 #include <nonobtuse/internal/quadtree/cell.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <vector>
 
 namespace nonobtuse {
@@ -60,6 +61,33 @@ inline int box_contact(const Cell& c, Grid_point p, Grid_point q) {
   if (plus == 4 || minus == 4) return 0;
   if (xhi <= c.xmin() || xlo >= c.xmax() || yhi <= c.ymin() || ylo >= c.ymax()) return 1;
   return plus > 0 && minus > 0 ? 2 : 1;
+}
+
+/// box_contact of pq with each of the four children of c (child index
+/// order), in one pass: the side value at the 3 x 3 grid of the children's
+/// corners is one determinant and two steps of it, so a split classifies its
+/// parent's edges for all four children at the cost of about one.
+inline void child_box_contacts(const Cell& c, Grid_point p, Grid_point q, std::uint8_t contact[4]) {
+  const std::int64_t xlo = std::min(p.x, q.x), xhi = std::max(p.x, q.x), ylo = std::min(p.y, q.y),
+                     yhi = std::max(p.y, q.y);
+  const std::int64_t h = c.size() / 2, x0 = c.xmin(), y0 = c.ymin();
+  const std::int64_t xs[3] = {x0, x0 + h, x0 + 2 * h}, ys[3] = {y0, y0 + h, y0 + 2 * h};
+  const Int128 dx = Int128(q.x) - p.x, dy = Int128(q.y) - p.y;
+  const Int128 f00 = dx * (Int128(y0) - p.y) - dy * (Int128(x0) - p.x), step_x = -dy * h, step_y = dx * h;
+  for (int k = 0; k < 4; ++k) {
+    const int i = k & 1, j = k >> 1;
+    if (xhi < xs[i] || xlo > xs[i + 1] || yhi < ys[j] || ylo > ys[j + 1]) {
+      contact[k] = 0;
+      continue;
+    }
+    const Int128 v00 = f00 + step_x * i + step_y * j;
+    const Int128 v10 = v00 + step_x, v01 = v00 + step_y, v11 = v10 + step_y;
+    const int plus = (v00 > 0) + (v10 > 0) + (v01 > 0) + (v11 > 0);
+    const int minus = (v00 < 0) + (v10 < 0) + (v01 < 0) + (v11 < 0);
+    if (plus == 4 || minus == 4) contact[k] = 0;
+    else if (xhi <= xs[i] || xlo >= xs[i + 1] || yhi <= ys[j] || ylo >= ys[j + 1]) contact[k] = 1;
+    else contact[k] = plus > 0 && minus > 0 ? 2 : 1;
+  }
 }
 
 /// An exact point in grid units (rational: crossings of edges with quad sides).
