@@ -129,14 +129,6 @@ inline void border_corners(const Cell& c, Grid_point (&corners)[5]) {
   for (int k = 0; k < 5; ++k) corners[k] = c.corner(k);
 }
 
-/// Calls visit(stop) for every contact of edge e with the border of c, side by side.
-template <class Visit>
-void border_stops(const Cell& c, const Grid_domain& g, std::int32_t e, Visit&& visit) {
-  Grid_point corners[5];
-  border_corners(c, corners);
-  for (int k = 0; k < 4; ++k) border_stops_on_side(c, corners, g, e, k, visit);
-}
-
 /// Is direction d strictly on the domain side at the point of edge e that stop s names?
 inline bool stop_direction_in_domain(const Grid_domain& g, const Border_stop& s, Grid_point d) {
   const std::size_t e = std::size_t(s.edge);
