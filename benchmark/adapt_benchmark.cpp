@@ -43,6 +43,21 @@ void perf_control(const char* command) {
   }
 }
 
+/// The process's peak resident set so far (VmHWM, bytes; 0 where /proc is missing).
+double peak_rss_bytes() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmHWM:") {
+      double kb = 0;
+      status >> kb;
+      return kb * 1024;
+    }
+    status.ignore(1 << 20, '\n');
+  }
+  return 0;
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -152,12 +167,17 @@ int main(int argc, char** argv) {
       coarsen_us.push_back(down.microseconds);
     }
     perf_control("disable");
+    // Before the whole-mesh check (an Exact_mesh_2 copy and its checker):
+    // the live mesh's own peak, its build and the operations.
+    const double peak_rss = peak_rss_bytes();
     const Mesh_check_result check = mesh.check();
     std::cout << std::fixed << std::setprecision(1);
     std::cout << "domain                 " << compare_with_cgal::base_name(file) << " (precision " << precision << ")\n"
               << "mesh                   " << mesh.number_of_triangles() << " triangles, " << mesh.number_of_vertices()
               << " vertices, " << mesh.quadtree().statistics().leaves << " leaves, "
               << double(mesh.bytes()) / double(mesh.number_of_triangles()) << " bytes/triangle (store + tree)\n"
+              << "peak RSS               " << peak_rss / double(mesh.number_of_triangles())
+              << " bytes/triangle before the whole-mesh check" << (rebuild ? " (a rebuild included)" : "") << "\n"
               << "whole-mesh check       " << (check.ok ? "ok" : "FAILED: " + check.why) << " after " << refine_us.size()
               << " refine + coarsen pairs\n"
               << "rebuild (base + size)  " << rebuild_ms << " ms\n"

@@ -77,6 +77,76 @@ Domain_options precision(int b) {
   return o;
 }
 
+/// One random operation of the mix these tests run, near the base level:
+/// refine a leaf, coarsen its parent, refine a disk or coarsen a box. False
+/// (and nothing done) when the drawn leaf is already 4 levels below its base.
+bool random_operation(Mesh& m, std::mt19937_64& rng, Mesh_changes& ch) {
+  const std::vector<std::int32_t> leaves = in_domain_leaves(m);
+  const std::int32_t n = leaves[rng() % leaves.size()];
+  const int kind = int(rng() % 8);
+  if (kind < 3) {
+    if (m.quadtree().node(n).cell.level + 1 > m.base_level(n) + 4) return false;  // stay near the base level
+    ch = m.refine_leaf(n);
+    CHECK(ch.leaves_refined >= 1);
+  } else if (kind < 6) {
+    ch = m.coarsen_leaves({n});
+  } else if (kind == 6) {
+    const Cell& cell = m.quadtree().node(n).cell;
+    const Rational_point p = m.frame().world(cell.center());
+    const Rational r = m.frame().side() / Rational(std::int64_t(1) << std::min(cell.level + 1, 62));
+    ch = m.refine(Cell_selection::disk(p.x, p.y, r), std::min(cell.level + 1, m.base_level(n) + 3));
+  } else {
+    const Cell& cell = m.quadtree().node(n).cell;
+    const Rational_point p = m.frame().world(cell.center());
+    const Rational r = m.frame().side() / Rational(std::int64_t(1) << std::max(cell.level - 2, 0));
+    ch = m.coarsen(Cell_selection::box(p.x - r, p.y - r, p.x + r, p.y + r));
+  }
+  return true;
+}
+
+/// The live mesh against a static rebuild of its own quadtree: the static
+/// mesher's leaf loop (Quadtree_mesher_2::fill_chunk: interior patterns on
+/// the grid, the other leaves through the case dispatch, here its GMP entry
+/// point triangulate_leaf) run on m.quadtree(). Leaf by leaf the same
+/// triangles with the same vertices in the same order, exactly (the live
+/// mesh keeps its vertices in fixed-width forms, the rebuild in GMP
+/// rationals); and the live mesh shares vertices by exact identity: as many
+/// as the rebuild has distinct points.
+void require_same_as_static_rebuild(const Mesh& m) {
+  const Quadtree_2& qt = m.quadtree();
+  using Triple = std::array<Rational_point, 3>;
+  std::set<Rational_point, internal::Point_less> points;
+  std::size_t triangles = 0;
+  std::vector<std::array<Grid_point, 3>> grid;
+  for (std::int32_t n : qt.leaves()) {
+    if (!qt.node(n).in_domain()) continue;
+    std::vector<Triple> rebuilt;
+    if (qt.node(n).cls == Quad_class::interior) {
+      grid.clear();
+      internal::cases::triangulate_interior_leaf_on_grid(qt, n, grid);
+      for (const auto& t : grid) {
+        Triple r;
+        for (std::size_t i = 0; i < 3; ++i) r[i] = {Rational(t[i].x), Rational(t[i].y)};
+        rebuilt.push_back(r);
+      }
+    } else {
+      for (const Exact_triangle& t : internal::cases::triangulate_leaf(qt, n, /*verify=*/true).triangles)
+        rebuilt.push_back(t.v);
+    }
+    std::vector<Triple> live;
+    for (std::uint32_t t : m.triangles_of_leaf(n)) {
+      const auto& f = m.triangle(t);
+      live.push_back({m.grid_point(f[0]), m.grid_point(f[1]), m.grid_point(f[2])});
+    }
+    INFO(qt.describe_cell(qt.node(n).cell));
+    REQUIRE(live == rebuilt);
+    triangles += rebuilt.size();
+    for (const Triple& t : rebuilt) points.insert(t.begin(), t.end());
+  }
+  REQUIRE(triangles == m.number_of_triangles());
+  REQUIRE(points.size() == m.number_of_vertices());
+}
+
 }  // namespace
 
 TEST_CASE("section 6: the live mesh starts as the static mesh", "[adaptivity]") {
@@ -124,27 +194,8 @@ TEST_CASE("section 6: random refine/coarsen sequences checked exactly", "[adapti
     std::size_t refined = 0, coarsened = 0, unchanged = 0;
     for (int op = 0; op < operations; ++op) {
       INFO("operation " << op);
-      const std::vector<std::int32_t> leaves = in_domain_leaves(m);
-      const std::int32_t n = leaves[rng() % leaves.size()];
-      const int kind = int(rng() % 8);
       Mesh_changes ch;
-      if (kind < 3) {
-        if (m.quadtree().node(n).cell.level + 1 > m.base_level(n) + 4) continue;  // stay near the base level
-        ch = m.refine_leaf(n);
-        CHECK(ch.leaves_refined >= 1);
-      } else if (kind < 6) {
-        ch = m.coarsen_leaves({n});
-      } else if (kind == 6) {
-        const Cell& cell = m.quadtree().node(n).cell;
-        const Rational_point p = m.frame().world(cell.center());
-        const Rational r = m.frame().side() / Rational(std::int64_t(1) << std::min(cell.level + 1, 62));
-        ch = m.refine(Cell_selection::disk(p.x, p.y, r), std::min(cell.level + 1, m.base_level(n) + 3));
-      } else {
-        const Cell& cell = m.quadtree().node(n).cell;
-        const Rational_point p = m.frame().world(cell.center());
-        const Rational r = m.frame().side() / Rational(std::int64_t(1) << std::max(cell.level - 2, 0));
-        ch = m.coarsen(Cell_selection::box(p.x - r, p.y - r, p.x + r, p.y + r));
-      }
+      if (!random_operation(m, rng, ch)) continue;
       refined += ch.leaves_refined;
       coarsened += ch.leaves_coarsened;
       unchanged += ch.empty();
@@ -165,6 +216,47 @@ TEST_CASE("section 6: random refine/coarsen sequences checked exactly", "[adapti
     require_valid(m);
     CHECK(refined > 100);
     CHECK(coarsened > 50);
+  }
+}
+
+TEST_CASE("section 6: after random refine/coarsen sequences the live mesh is a static rebuild of its quadtree",
+          "[adaptivity][rebuild]") {
+  struct Case {
+    const char* name;
+    Polygonal_domain_2<> domain;
+  };
+  test::Random_domain_options holes;
+  holes.max_holes = 3;
+  holes.min_angle_cot = 30;
+  std::vector<Case> cases;
+  // Boundary-heavy: most leaves are boundary leaves, their vertices mostly
+  // edge crossings in the fixed-width form.
+  cases.push_back({"cgshop_simple_polygon_250", Polygonal_domain_2<>(shared("cgshop_simple_polygon_250.poly"))});
+  cases.push_back({"naca0012", Polygonal_domain_2<>(shared("naca0012.poly"), precision(16))});
+  cases.push_back({"random 11 (holes, acute)", Polygonal_domain_2<>(test::random_domain(11, holes))});
+  for (Case& c : cases) {
+    INFO(c.name);
+    Mesh m(c.domain);
+    require_same_as_static_rebuild(m);
+    const Exact_mesh_2 base = m.exact_mesh();
+    CHECK(base.vertices.number_of_compact_points() > 0);  // the fixed-width forms are exercised
+    std::mt19937_64 rng(777);
+    std::size_t refined = 0, coarsened = 0;
+    for (int op = 0; op < 200; ++op) {
+      INFO("operation " << op);
+      Mesh_changes ch;
+      if (!random_operation(m, rng, ch)) continue;
+      refined += ch.leaves_refined;
+      coarsened += ch.leaves_coarsened;
+      if (op == 99) {
+        require_same_as_static_rebuild(m);
+        require_valid(m);
+      }
+    }
+    require_same_as_static_rebuild(m);
+    require_valid(m);
+    CHECK(refined > 20);
+    CHECK(coarsened > 10);
   }
 }
 

@@ -132,13 +132,22 @@ class Adaptive_quadtree_mesh_2 {
     for (const Grid_ring& r : qt_.domain().rings) input_vertices_.insert(r.points.begin(), r.points.end());
     for (int attempt = 0;; ++attempt) {
       try {
+        store_ = internal::Mesh_store();
+        leaf_.clear();
         std::vector<std::int32_t> all;
         for (std::int32_t n : qt_.leaves())
           if (qt_.node(n).in_domain()) all.push_back(n);
-        std::vector<Staged> staged(all.size());
-        for (std::size_t k = 0; k < all.size(); ++k) stage(all[k], staged[k]);
-        Mesh_changes ignored;
-        apply(staged, staged.size(), {}, ignored, /*check_conformity=*/false);
+        // In batches of leaves, each applied as its own transaction, in leaf
+        // order (so with the ids one would give): the staged triangulations
+        // and the undo log never hold a second copy of the whole mesh.
+        std::vector<Staged>& staged = scratch_.staged;
+        staged.resize(std::min(all.size(), base_batch_leaves));
+        for (std::size_t b = 0; b < all.size(); b += base_batch_leaves) {
+          const std::size_t e = std::min(all.size(), b + base_batch_leaves);
+          for (std::size_t k = b; k < e; ++k) stage(all[k], staged[k - b]);
+          Mesh_changes ignored;
+          apply(staged, e - b, {}, ignored, /*check_conformity=*/false);
+        }
         break;
       } catch (const Leaf_failure& f) {
         // Safety net, as Quadtree_mesher_2's: deepen the failing leaf (0 times on every test domain).
@@ -184,7 +193,7 @@ class Adaptive_quadtree_mesh_2 {
   std::size_t fallbacks() const { return fallbacks_; }
   std::size_t bytes() const {
     std::size_t b = store_.bytes() + leaf_.capacity() * sizeof(Leaf_record) + qt_.number_of_nodes() * sizeof(Quad_node);
-    for (const Leaf_record& r : leaf_) b += r.triangles.capacity() * 4 + r.side_points.capacity() * sizeof(Grid_point);
+    for (const Leaf_record& r : leaf_) b += r.triangles.capacity() * 4;
     return b;
   }
 
@@ -332,17 +341,23 @@ class Adaptive_quadtree_mesh_2 {
     Leaf_failure(const std::string& w, std::int32_t n) : Error(w), leaf(n) {}
     std::int32_t leaf;
   };
+  /// Leaves staged at once while the base mesh is built (a few MB of buffers).
+  static constexpr std::size_t base_batch_leaves = 4096;
   struct Leaf_record {
     std::vector<std::uint32_t> triangles;
-    std::vector<Grid_point> side_points;  ///< what the triangulation was built against
+    /// The side points the triangulation was built against (midpoint_mask).
+    std::uint8_t side_midpoints = 0;
   };
   /// A leaf's new triangulation, computed and checked before the mesh changes.
   struct Staged {
     std::int32_t leaf = -1;
     std::uint16_t case_index = 0;
     std::vector<std::array<Grid_point, 3>> grid;  ///< interior leaves
-    std::vector<Exact_triangle> exact;            ///< boundary leaves (grid units)
-    std::vector<Grid_point> side_points;
+    /// Boundary leaves: the cases' own exact output in grid units (fixed
+    /// width where it fits), taken into the store without GMP.
+    std::vector<internal::cases::Exact_triangle> exact;
+    std::vector<Grid_point> side_points;  ///< buffer
+    std::uint8_t side_midpoints = 0;
     std::vector<std::array<std::uint32_t, 3>> ids;
   };
 
@@ -350,6 +365,23 @@ class Adaptive_quadtree_mesh_2 {
   void side_points_of(std::int32_t n, std::vector<Grid_point>& out) const {
     out.clear();
     for (int s = 0; s < 4; ++s) qt_.append_side_points(n, s, out, scratch_.across);
+  }
+  /// Side points of leaf n as a mask: bit s for the midpoint of side s. In
+  /// a balanced tree a side's only possible side point is its midpoint (the
+  /// cases refuse any other), so the mask names the side points exactly, in
+  /// one byte a leaf where the list took a vector; any other point sets bit
+  /// 7, and a leaf with bit 7 is always re-staged.
+  std::uint8_t midpoint_mask(std::int32_t n, const std::vector<Grid_point>& points) const {
+    const Cell& c = qt_.node(n).cell;
+    const Grid_point m = c.center();
+    const Grid_point mid[4] = {{m.x, c.ymin()}, {c.xmax(), m.y}, {m.x, c.ymax()}, {c.xmin(), m.y}};
+    std::uint8_t mask = 0;
+    for (Grid_point p : points) {
+      int s = 0;
+      while (s < 4 && p != mid[s]) ++s;
+      mask |= std::uint8_t(s < 4 ? 1 << s : 0x80);
+    }
+    return mask;
   }
 
   std::uint16_t index_of_case(const std::string& name) {
@@ -369,12 +401,13 @@ class Adaptive_quadtree_mesh_2 {
     s.exact.clear();
     s.ids.clear();
     side_points_of(n, s.side_points);
+    s.side_midpoints = midpoint_mask(n, s.side_points);
     try {
       if (qt_.node(n).cls == Quad_class::interior) {
         const auto& pat = internal::cases::triangulate_interior_leaf_on_grid(qt_, n, s.grid);
         s.case_index = index_of_case(pat.name);
       } else {
-        internal::cases::Leaf_triangulation lt = internal::cases::triangulate_leaf(qt_, n, /*verify=*/true);
+        auto lt = internal::cases::triangulate_leaf_in_case_numbers(qt_, n, /*verify=*/true);
         s.case_index = index_of_case(lt.case_name);
         s.exact = std::move(lt.triangles);
       }
@@ -401,8 +434,10 @@ class Adaptive_quadtree_mesh_2 {
       }
       for (const auto& t : s.exact) {
         std::array<std::uint32_t, 3> f{};
-        for (std::size_t i = 0; i < 3; ++i)
-          f[i] = store_.acquire(t.v[i], {internal::origin_in_leaf(qt_, input_vertices_, q, t.v[i]), s.case_index});
+        for (std::size_t i = 0; i < 3; ++i) {
+          const internal::Stored_point p = internal::stored_point(t.v[i]);
+          f[i] = store_.acquire(p, {internal::origin_in_leaf(qt_, input_vertices_, q, p), s.case_index});
+        }
         s.ids.push_back(f);
       }
     }
@@ -431,7 +466,7 @@ class Adaptive_quadtree_mesh_2 {
         for (std::uint32_t v : f) store_.release(v);
       }
       r.triangles.clear();
-      r.side_points.clear();
+      r.side_midpoints = 0;
     };
     for (std::int32_t n : cleared) clear_leaf(n);
     for (const Staged& s : staged()) clear_leaf(s.leaf);
@@ -444,7 +479,7 @@ class Adaptive_quadtree_mesh_2 {
         ch.triangles_added.push_back(t);
         ch.leaf_of_added.push_back(s.leaf);
       }
-      r.side_points.swap(s.side_points);  // the staged buffer takes the old one's capacity
+      r.side_midpoints = s.side_midpoints;
     }
     ch.vertices_added = store_.added_vertices();
     ch.vertices_removed = store_.removed_vertices();
@@ -585,7 +620,9 @@ class Adaptive_quadtree_mesh_2 {
     sort_unique(w.candidates);
     for (std::int32_t m : w.candidates) {
       side_points_of(m, w.side_now);
-      if (std::size_t(m) >= leaf_.size() || w.side_now != leaf_[std::size_t(m)].side_points) w.order.push_back(m);
+      const std::uint8_t now = midpoint_mask(m, w.side_now);  // bit 7: not named by the mask, so re-staged
+      if (std::size_t(m) >= leaf_.size() || (now & 0x80) || now != leaf_[std::size_t(m)].side_midpoints)
+        w.order.push_back(m);
     }
     sort_unique(w.order);
     if (w.staged.size() < w.order.size()) w.staged.resize(w.order.size());

@@ -58,7 +58,8 @@ inline bool vertex_in_box(const Mesh_store& store, std::uint32_t v, std::int64_t
 /// Does the segment from vertex a to vertex b lie on an input edge of leaf q,
 /// in its direction? Both ends must lie in the edge's bounding box (exact,
 /// from the floors) and on its line: integer predicates when both are grid
-/// points (almost always), exact rationals otherwise.
+/// points (almost always), the fixed-width forms' wide products otherwise,
+/// GMP rationals only beyond them.
 inline bool on_input_edge(const Quadtree_2& qt, const Mesh_store& store, const Quad_node& q, std::uint32_t a,
                           std::uint32_t b) {
   const bool grid = !store.vertex_is_rational(a) && !store.vertex_is_rational(b);
@@ -73,6 +74,17 @@ inline bool on_input_edge(const Quadtree_2& qt, const Mesh_store& store, const Q
       const Int128 d = (Int128(pb.x) - pa.x) * (Int128(g.target.x) - g.source.x) +
                        (Int128(pb.y) - pa.y) * (Int128(g.target.y) - g.source.y);
       if (d > 0) return true;
+      continue;
+    }
+    if (!store.vertex_is_gmp(a) && !store.vertex_is_gmp(b)) {
+      // Fixed-width forms (stored_point.h): exact in 256-bit products, no GMP.
+      const Fixed_width_point pa = store.vertex_fixed(a), pb = store.vertex_fixed(b);
+      if (!on_line(g.source, g.target, pa) || !on_line(g.source, g.target, pb)) continue;
+      // b - a is parallel to the edge and not zero: its direction is the sign
+      // of one coordinate the edge changes.
+      const int k = g.source.x != g.target.x ? 0 : 1;
+      const std::int64_t step = k == 0 ? g.target.x - g.source.x : g.target.y - g.source.y;
+      if (compare_coordinate(pb, pa, k) * (step > 0 ? 1 : -1) > 0) return true;
       continue;
     }
     const Rational_point pa = store.vertex_point(a), pb = store.vertex_point(b);

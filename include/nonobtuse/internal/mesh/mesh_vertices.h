@@ -339,6 +339,13 @@ class Mesh_vertices {
   std::deque<Rational_point> rational_;
   Rational x0_ = 0, y0_ = 0;
   long e_ = 0;
+
+ public:
+  // The fixed-width form and its conversions, for the live mesh's store,
+  // which keeps its vertices in the same forms (adapt/mesh_store.h).
+  using Fixed_width_point = Compact;
+  static bool to_fixed_width(const Rational& v, Int128& n, std::uint64_t& d) { return fixed_width(v, n, d); }
+  static Rational from_fixed_width(Int128 n, std::uint64_t d) { return fraction(n, d); }
 };
 
 }  // namespace nonobtuse
