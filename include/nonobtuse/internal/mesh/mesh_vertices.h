@@ -381,6 +381,13 @@ class Mesh_vertices {
   long e_ = 0;
   std::int64_t ox_ = 0, oy_ = 0;  // the origin in grid units, if integral_origin_
   bool integral_origin_ = true;
+
+ public:
+  // The fixed-width form and its conversions, for the live mesh's store,
+  // which keeps its vertices in the same forms (adapt/mesh_store.h).
+  using Fixed_width_point = Compact;
+  static bool to_fixed_width(const Rational& v, Int128& n, std::uint64_t& d) { return fixed_width(v, n, d); }
+  static Rational from_fixed_width(Int128 n, std::uint64_t d) { return fraction(n, d); }
 };
 
 }  // namespace nonobtuse
