@@ -34,7 +34,7 @@
 #include <nonobtuse/internal/mesh/check_mesh.h>
 #include <nonobtuse/internal/mesh/classify_mesh_triangle.h>
 #include <nonobtuse/internal/mesh/round_to_doubles.h>
-#include <nonobtuse/internal/mesh/exact_triangle.h>
+#include <nonobtuse/internal/geometry/exact_triangle.h>
 #include <nonobtuse/internal/mesh/rounding.h>
 #include <nonobtuse/io/read_domain.h>
 #include <nonobtuse/io/write_svg_mesh.h>

@@ -14,7 +14,7 @@ endif()
 # namespace (cmake/symbolic_cases.cmake) and compiled a second time on the
 # prover's rational-function number type.
 set(NONOBTUSE_SYM_HEADERS_IN
-  mesh/exact_triangle.h mesh/check_tiling.h
+  geometry/exact_triangle.h geometry/check_tiling.h
   cases/canonical_leaf.h cases/constructions.h cases/square_symmetry.h cases/interior.h
   cases/adjacent_below_left.h cases/adjacent_below_right.h cases/adjacent_above_right.h cases/adjacent.h
   cases/opposite.h)

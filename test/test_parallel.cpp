@@ -7,7 +7,7 @@
 #include <nonobtuse/Mesher_visitor.h>
 #include <nonobtuse/Quadtree_mesher_2.h>
 #include <nonobtuse/internal/mesh/check_mesh.h>
-#include <nonobtuse/internal/mesh/integer_triangle.h>
+#include <nonobtuse/internal/geometry/integer_triangle.h>
 #include <nonobtuse/internal/mesh/parallel_chunks.h>
 
 #include <catch2/catch.hpp>

@@ -7,7 +7,7 @@
 #include "support/random_domains.h"
 
 #include <nonobtuse/Quadtree_mesher_2.h>
-#include <nonobtuse/internal/mesh/exact_triangle.h>
+#include <nonobtuse/internal/geometry/exact_triangle.h>
 #include <nonobtuse/internal/mesh/round_to_doubles.h>
 #include <nonobtuse/internal/mesh/rounding.h>
 

@@ -5,7 +5,7 @@
 // and comparison, exact equality of the results and of their printed form,
 // and the canonical representation (a value that fits is stored small).
 #include <nonobtuse/internal/input/small_rational.h>
-#include <nonobtuse/internal/mesh/small_point.h>
+#include <nonobtuse/internal/geometry/small_point.h>
 
 #include <catch2/catch.hpp>
 

@@ -4,7 +4,7 @@
 #define NONOBTUSE_IO_WRITE_SVG_MESH_H
 
 #include <nonobtuse/Exact_mesh_2.h>
-#include <nonobtuse/internal/mesh/exact_triangle.h>
+#include <nonobtuse/internal/geometry/exact_triangle.h>
 
 #include <algorithm>
 #include <ostream>

@@ -18,7 +18,7 @@
 
 #include <nonobtuse/Quadtree_2.h>
 #include <nonobtuse/internal/adapt/mesh_store.h>
-#include <nonobtuse/internal/mesh/exact_triangle.h>
+#include <nonobtuse/internal/geometry/exact_triangle.h>
 
 #include <algorithm>
 #include <cstdint>

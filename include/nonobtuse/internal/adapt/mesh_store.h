@@ -27,7 +27,7 @@
 #include <nonobtuse/Exact_mesh_2.h>
 #include <nonobtuse/internal/input/grid.h>
 #include <nonobtuse/internal/input/rational.h>
-#include <nonobtuse/internal/mesh/check_tiling.h>
+#include <nonobtuse/internal/geometry/check_tiling.h>
 #include <nonobtuse/internal/mesh/grid_point_index.h>
 
 #include <array>

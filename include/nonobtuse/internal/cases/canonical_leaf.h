@@ -20,8 +20,8 @@
 #define NONOBTUSE_INTERNAL_CASES_CANONICAL_LEAF_H
 
 #include <nonobtuse/internal/cases/case_number.h>
-#include <nonobtuse/internal/mesh/check_tiling.h>
-#include <nonobtuse/internal/mesh/exact_triangle.h>
+#include <nonobtuse/internal/geometry/check_tiling.h>
+#include <nonobtuse/internal/geometry/exact_triangle.h>
 
 #include <algorithm>
 #include <array>

@@ -2,7 +2,7 @@
 //
 // The case headers compute in the paper's [0,2]^2 frame with `Rational` and
 // `Point`. In this namespace those names are Small_rational and Small_point
-// (input/small_rational.h, mesh/small_point.h): exact rationals kept in two
+// (input/small_rational.h, geometry/small_point.h): exact rationals kept in two
 // machine words while they fit, in GMP when they do not, so the values and
 // every decision are those of mpq_class, without its two heap blocks per
 // temporary. Defining NONOBTUSE_CASES_USE_MPQ for the WHOLE program (every
@@ -16,9 +16,9 @@
 
 #include <nonobtuse/internal/input/rational.h>
 #include <nonobtuse/internal/input/small_rational.h>
-#include <nonobtuse/internal/mesh/check_tiling.h>
-#include <nonobtuse/internal/mesh/exact_triangle.h>
-#include <nonobtuse/internal/mesh/small_point.h>
+#include <nonobtuse/internal/geometry/check_tiling.h>
+#include <nonobtuse/internal/geometry/exact_triangle.h>
+#include <nonobtuse/internal/geometry/small_point.h>
 
 namespace nonobtuse {
 namespace internal {

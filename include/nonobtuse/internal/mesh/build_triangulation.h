@@ -93,7 +93,7 @@
 #include <nonobtuse/Errors.h>
 #include <nonobtuse/Exact_mesh_2.h>
 #include <nonobtuse/internal/kernel_traits.h>
-#include <nonobtuse/internal/mesh/check_tiling.h>
+#include <nonobtuse/internal/geometry/check_tiling.h>
 #include <nonobtuse/internal/mesh/rounding.h>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>

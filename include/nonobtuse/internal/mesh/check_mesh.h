@@ -20,10 +20,10 @@
 #define NONOBTUSE_INTERNAL_MESH_CHECK_MESH_H
 
 #include <nonobtuse/Exact_mesh_2.h>
-#include <nonobtuse/internal/mesh/check_tiling.h>
+#include <nonobtuse/internal/geometry/check_tiling.h>
 #include <nonobtuse/internal/mesh/classify_mesh_triangle.h>
 #include <nonobtuse/internal/mesh/double_conversion.h>
-#include <nonobtuse/internal/mesh/exact_triangle.h>
+#include <nonobtuse/internal/geometry/exact_triangle.h>
 
 #include <algorithm>
 #include <cstdint>

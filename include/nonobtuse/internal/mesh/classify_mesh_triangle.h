@@ -10,8 +10,8 @@
 #define NONOBTUSE_INTERNAL_MESH_CLASSIFY_MESH_TRIANGLE_H
 
 #include <nonobtuse/internal/mesh/double_conversion.h>
-#include <nonobtuse/internal/mesh/exact_triangle.h>
-#include <nonobtuse/internal/mesh/integer_triangle.h>
+#include <nonobtuse/internal/geometry/exact_triangle.h>
+#include <nonobtuse/internal/geometry/integer_triangle.h>
 #include <nonobtuse/internal/mesh/mesh_vertices.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -17,9 +17,9 @@
 #include <nonobtuse/Exact_mesh_2.h>
 #include <nonobtuse/internal/input/grid.h>
 #include <nonobtuse/internal/input/grid_frame.h>
-#include <nonobtuse/internal/mesh/check_tiling.h>
+#include <nonobtuse/internal/geometry/check_tiling.h>
 #include <nonobtuse/internal/mesh/grid_point_index.h>
-#include <nonobtuse/internal/mesh/small_point.h>
+#include <nonobtuse/internal/geometry/small_point.h>
 
 #include <gmpxx.h>
 

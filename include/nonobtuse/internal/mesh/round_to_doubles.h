@@ -50,7 +50,7 @@
 #include <nonobtuse/Exact_mesh_2.h>
 #include <nonobtuse/internal/input/rational.h>
 #include <nonobtuse/internal/mesh/double_conversion.h>
-#include <nonobtuse/internal/mesh/integer_triangle.h>
+#include <nonobtuse/internal/geometry/integer_triangle.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 

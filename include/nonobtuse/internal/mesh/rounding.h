@@ -7,7 +7,7 @@
 #define NONOBTUSE_INTERNAL_MESH_ROUNDING_H
 
 #include <nonobtuse/internal/input/rational.h>
-#include <nonobtuse/internal/mesh/exact_triangle.h>
+#include <nonobtuse/internal/geometry/exact_triangle.h>
 #include <nonobtuse/internal/mesh/round_to_doubles.h>
 
 #include <gmpxx.h>

@@ -9,7 +9,7 @@
 
 #include <nonobtuse/Exact_mesh_2.h>
 #include <nonobtuse/Quadtree_2.h>
-#include <nonobtuse/internal/mesh/small_point.h>
+#include <nonobtuse/internal/geometry/small_point.h>
 
 #include <unordered_set>
 

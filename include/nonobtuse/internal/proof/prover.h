@@ -12,7 +12,7 @@
 //     is left is exactly the region boundary, fixed quad-side pieces as single
 //     edges, the free chord as a chain of points identically on its line.
 //     With every triangle counter-clockwise of positive area this is the
-//     winding-number argument of internal/mesh/check_tiling.h, for every
+//     winding-number argument of internal/geometry/check_tiling.h, for every
 //     parameter of the path at once;
 //  3. certifies every sign condition of every path (certify.h): orientation
 //     > 0 and three dot products >= 0 per triangle, divisors != 0;
@@ -26,8 +26,8 @@
 
 #include <nonobtuse/internal/proof/certify.h>
 #include <nonobtuse/internal/proof/sym_rational.h>
-#include "sym/mesh/check_tiling.h"
-#include "sym/mesh/exact_triangle.h"
+#include "sym/geometry/check_tiling.h"
+#include "sym/geometry/exact_triangle.h"
 
 #include <chrono>
 #include <cstdlib>

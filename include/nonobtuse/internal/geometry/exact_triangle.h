@@ -1,10 +1,10 @@
 // Exact triangle predicates: orientation and the right/obtuse decision by
 // dot-product signs (no angle is ever computed, no tolerance exists).
-#ifndef NONOBTUSE_INTERNAL_MESH_EXACT_TRIANGLE_H
-#define NONOBTUSE_INTERNAL_MESH_EXACT_TRIANGLE_H
+#ifndef NONOBTUSE_INTERNAL_GEOMETRY_EXACT_TRIANGLE_H
+#define NONOBTUSE_INTERNAL_GEOMETRY_EXACT_TRIANGLE_H
 
 #include <nonobtuse/internal/input/rational.h>
-#include <nonobtuse/internal/mesh/integer_triangle.h>
+#include <nonobtuse/internal/geometry/integer_triangle.h>
 
 #include <array>
 

@@ -9,10 +9,10 @@
 // winding number one inside the region and zero outside: no gap, no overlap,
 // no hanging vertex (a T-junction leaves uncancelled pieces). A directed
 // edge used twice is an overlap and fails at once (as in check_mesh.h).
-#ifndef NONOBTUSE_INTERNAL_MESH_CHECK_TILING_H
-#define NONOBTUSE_INTERNAL_MESH_CHECK_TILING_H
+#ifndef NONOBTUSE_INTERNAL_GEOMETRY_CHECK_TILING_H
+#define NONOBTUSE_INTERNAL_GEOMETRY_CHECK_TILING_H
 
-#include <nonobtuse/internal/mesh/exact_triangle.h>
+#include <nonobtuse/internal/geometry/exact_triangle.h>
 
 #include <gmpxx.h>
 
@@ -77,7 +77,7 @@ std::uint64_t tiling_hash(const R&, std::uint64_t h, long) {
 /// The distinct points of a few triangles, each with a small index, found by
 /// a hash of the exact values and confirmed by exact equality. (A number
 /// type of its own brings tiling_hash(r, h, 0), found by argument-dependent
-/// lookup: Small_rational's is in mesh/small_point.h.)
+/// lookup: Small_rational's is in geometry/small_point.h.)
 template <class Point>
 class Point_table {
  public:

@@ -3,12 +3,12 @@
 // the same functions as for Rational_point (exact_triangle.h), with the
 // same 128-bit fast path, read straight from the small numerators and
 // denominators instead of from GMP limbs.
-#ifndef NONOBTUSE_INTERNAL_MESH_SMALL_POINT_H
-#define NONOBTUSE_INTERNAL_MESH_SMALL_POINT_H
+#ifndef NONOBTUSE_INTERNAL_GEOMETRY_SMALL_POINT_H
+#define NONOBTUSE_INTERNAL_GEOMETRY_SMALL_POINT_H
 
 #include <nonobtuse/internal/input/rational.h>
 #include <nonobtuse/internal/input/small_rational.h>
-#include <nonobtuse/internal/mesh/integer_triangle.h>
+#include <nonobtuse/internal/geometry/integer_triangle.h>
 
 #include <array>
 #include <cstdint>

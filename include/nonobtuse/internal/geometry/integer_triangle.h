@@ -16,8 +16,8 @@
 // point filter always fails (the dot product is exactly zero) and CGAL's
 // Epick falls back to GMP rationals; and the leaf cases check every triangle
 // in GMP rationals whose values are small.
-#ifndef NONOBTUSE_INTERNAL_MESH_INTEGER_TRIANGLE_H
-#define NONOBTUSE_INTERNAL_MESH_INTEGER_TRIANGLE_H
+#ifndef NONOBTUSE_INTERNAL_GEOMETRY_INTEGER_TRIANGLE_H
+#define NONOBTUSE_INTERNAL_GEOMETRY_INTEGER_TRIANGLE_H
 
 #include <nonobtuse/internal/input/grid.h>
 #include <nonobtuse/internal/input/rational.h>
