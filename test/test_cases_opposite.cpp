@@ -432,13 +432,11 @@ TEST_CASE("opposite: regression - the text's constructions outside their normal 
   // above-below chord (0, 3/2) -> (2, 1/2) onto (0, 3/2) <- (2, 1/2), again
   // above-below; the reflection x -> 2 - x gives below-above.
   {
-    Opposite_symmetry rot;
-    rot.flip_x = rot.flip_y = true;
+    const Square_symmetry rot = Square_symmetry::rotation(2);
     const Point a = rot(L(q(3, 2))), b = rot(R(q(1, 2)));
     CHECK(b == L(q(3, 2)));
     CHECK(a == R(q(1, 2)));
-    Opposite_symmetry rx;
-    rx.flip_x = true;
+    const Square_symmetry rx = Square_symmetry::horizontal_flip();
     CHECK(rx(L(q(3, 2))) == R(q(3, 2)));
     CHECK(rx(R(q(1, 2))) == L(q(1, 2)));
   }

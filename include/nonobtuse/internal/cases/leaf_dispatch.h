@@ -29,27 +29,6 @@ namespace cases {
 
 inline bool is_frame_corner(const Point& p) { return (p.x == 0 || p.x == 2) && (p.y == 0 || p.y == 2); }
 
-/// Square_symmetry applied to a case's triangles, with one rational
-/// operation a coordinate at most: each row of its matrix has a single
-/// entry +-1, so a coordinate maps to x, y, 2 - x or 2 - y (the same exact
-/// values as Square_symmetry::operator(), which multiplies and adds).
-inline void apply_fast(const Square_symmetry& s, Case_result& r) {
-  auto coordinate = [](int a, int b, const Point& p) -> Rational {
-    if (a == 1) return p.x;
-    if (a == -1) return 2 - p.x;
-    if (b == 1) return p.y;
-    return 2 - p.y;
-  };
-  const bool reverse = s.reverses_orientation();
-  for (Exact_triangle& t : r.triangles) {
-    for (Point& p : t.v) {
-      Point q{coordinate(s.a, s.b, p), coordinate(s.c, s.d, p)};
-      p = std::move(q);
-    }
-    if (reverse) std::swap(t.v[1], t.v[2]);
-  }
-}
-
 /// Any one-edge leaf in the 2x2 frame (flags already restricted to its region).
 inline Case_result triangulate_one_edge(const One_edge_leaf& leaf) {
   const bool corner = is_frame_corner(leaf.e1) || is_frame_corner(leaf.e2);
@@ -73,7 +52,7 @@ inline Case_result triangulate_one_edge(const One_edge_leaf& leaf) {
     s = Square_symmetry::rotation(turns);
   }
   Case_result r = opposite_family ? triangulate_opposite(s(leaf)) : triangulate_adjacent(s(leaf));
-  apply_fast(s.inverse(), r);
+  s.inverse().apply(r);
   return r;
 }
 
@@ -119,7 +98,7 @@ inline Case_result triangulate_two_edge_frame(const Point& v, const Point& q, co
   std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& x : pts) leaf.side_points.push_back(x.second);
   Case_result r = triangulate_two_edge(leaf);
-  apply_fast(s.inverse(), r);
+  s.inverse().apply(r);
   return r;
 }
 

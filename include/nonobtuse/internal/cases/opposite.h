@@ -47,6 +47,7 @@
 
 #include <nonobtuse/internal/cases/canonical_leaf.h>
 #include <nonobtuse/internal/cases/constructions.h>
+#include <nonobtuse/internal/cases/square_symmetry.h>
 
 #include <stdexcept>
 #include <string>
@@ -245,18 +246,10 @@ inline Case_result triangulate_BBp_1(const Opposite_normal_form& f) {
 // ---------------------------------------------------------------------------
 // Routing.
 
-/// The symmetry taking a leaf to its normal form (an involution).
-struct Opposite_symmetry {
-  bool flip_x = false, flip_y = false;
-  Point operator()(const Point& p) const {
-    return pt(flip_x ? Rational(2 - p.x) : p.x, flip_y ? Rational(2 - p.y) : p.y);
-  }
-  bool reverses_orientation() const { return flip_x != flip_y; }
-};
-
-/// The normal form of a section-5.3 leaf and the symmetry that produces it.
+/// The normal form of a section-5.3 leaf and the symmetry that produces it:
+/// a product of the flips x -> 2 - x and y -> 2 - y, so an involution.
 /// Throws std::invalid_argument outside the contract.
-inline std::pair<Opposite_normal_form, Opposite_symmetry> opposite_normal_form(const One_edge_leaf& leaf) {
+inline std::pair<Opposite_normal_form, Square_symmetry> opposite_normal_form(const One_edge_leaf& leaf) {
   const bool left_to_right = leaf.e1.x == 0 && leaf.e2.x == 2;
   if (!(left_to_right || (leaf.e1.x == 2 && leaf.e2.x == 0)))
     throw std::invalid_argument("triangulate_opposite: chord must join the left and right sides");
@@ -265,25 +258,24 @@ inline std::pair<Opposite_normal_form, Opposite_symmetry> opposite_normal_form(c
   if (l.y < 0 || l.y > 2 || r.y < 0 || r.y > 2 || (l.y == r.y && (l.y == 0 || l.y == 2)))
     throw std::invalid_argument("triangulate_opposite: chord " + to_string(leaf.e1) + " -> " + to_string(leaf.e2) +
                                 " is outside the contract");
-  Opposite_symmetry s;
+  Square_symmetry s;
   Rational yl = l.y, yr = r.y;
   // 1. domain below (right-to-left chord): rotate by pi.
   if (!left_to_right) {
-    s.flip_x = s.flip_y = true;
+    s = Square_symmetry::rotation(2);
     std::swap(yl, yr);
     yl = 2 - yl;
     yr = 2 - yr;
   }
   // 2. negative slope: reflect x -> 2 - x.
   if (yl > yr) {
-    s.flip_x = !s.flip_x;
+    s = Square_symmetry::horizontal_flip().after(s);
     std::swap(yl, yr);
   }
   Opposite_normal_form f;
   // 3. above-above: rotate by pi onto the lower side of a below-below chord.
   if (yl >= 1 && yr > 1) {
-    s.flip_x = !s.flip_x;
-    s.flip_y = !s.flip_y;
+    s = Square_symmetry::rotation(2).after(s);
     f.upper = false;
     f.yl = 2 - yr;
     f.yr = 2 - yl;
@@ -330,10 +322,7 @@ inline Case_result triangulate_opposite_normal_form(const Opposite_normal_form& 
 inline Case_result triangulate_opposite(const One_edge_leaf& leaf) {
   const auto [f, s] = opposite_normal_form(leaf);
   Case_result r = triangulate_opposite_normal_form(f);
-  for (Exact_triangle& t : r.triangles) {
-    for (Point& p : t.v) p = s(p);
-    if (s.reverses_orientation()) std::swap(t.v[1], t.v[2]);
-  }
+  s.inverse().apply(r);
   return r;
 }
 

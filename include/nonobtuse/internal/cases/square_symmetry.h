@@ -1,14 +1,17 @@
 // The eight symmetries of the square [0,2]^2 (rotations and reflections about
 // its centre), exact, used to bring a leaf into the canonical position of its
-// case family and its triangles back. A reflection reverses orientation:
-// chords are reversed to keep the domain on their left, and triangles get
-// their vertex order reversed to stay counter-clockwise.
+// case family and its triangles back: the dispatcher's rotations, the
+// adjacent families' diagonal reflection and the opposite family's normal
+// form (x -> 2 - x and the half turn) are all this one type. A reflection
+// reverses orientation: chords are reversed to keep the domain on their left,
+// and triangles get their vertex order reversed to stay counter-clockwise.
 #ifndef NONOBTUSE_INTERNAL_CASES_SQUARE_SYMMETRY_H
 #define NONOBTUSE_INTERNAL_CASES_SQUARE_SYMMETRY_H
 
 #include <nonobtuse/internal/cases/canonical_leaf.h>
 
 #include <array>
+#include <utility>
 
 namespace nonobtuse {
 namespace internal {
@@ -30,7 +33,7 @@ struct Square_symmetry {
   static Square_symmetry diagonal_reflection() { return {0, 1, 1, 0}; }
   /// Reflection across the anti-diagonal x + y = 2 (through c2 and c4).
   static Square_symmetry antidiagonal_reflection() { return {0, -1, -1, 0}; }
-  /// Reflection across the vertical bisector x = 1.
+  /// Reflection across the vertical bisector x = 1 (x -> 2 - x).
   static Square_symmetry horizontal_flip() { return {-1, 0, 0, 1}; }
 
   bool reverses_orientation() const { return a * d - b * c < 0; }
@@ -41,10 +44,10 @@ struct Square_symmetry {
   /// Inverse (M is orthogonal: its transpose).
   Square_symmetry inverse() const { return {a, c, b, d}; }
 
-  Point operator()(const Point& p) const {
-    const Rational u = p.x - 1, v = p.y - 1;
-    return {1 + Rational(a) * u + Rational(b) * v, 1 + Rational(c) * u + Rational(d) * v};
-  }
+  /// p -> centre + M (p - centre) with one rational operation a coordinate
+  /// at most: each row of M has a single entry +-1, so a coordinate maps to
+  /// x, y, 2 - x or 2 - y (no products, no multiplication by +-1).
+  Point operator()(const Point& p) const { return {coordinate(a, b, p), coordinate(c, d, p)}; }
 
   /// Midpoint flags (paper order m1..m4) moved by this symmetry.
   std::array<bool, 4> operator()(const std::array<bool, 4>& m) const {
@@ -73,8 +76,22 @@ struct Square_symmetry {
     return out;
   }
 
+  /// Maps a case's triangles in place (counter-clockwise kept).
   void apply(Case_result& r) const {
-    for (auto& t : r.triangles) t = (*this)(t);
+    const bool reverse = reverses_orientation();
+    for (Exact_triangle& t : r.triangles) {
+      for (Point& p : t.v) p = (*this)(p);
+      if (reverse) std::swap(t.v[1], t.v[2]);
+    }
+  }
+
+ private:
+  /// The coordinate of M p for the matrix row (u, v), in the square's frame.
+  static Rational coordinate(int u, int v, const Point& p) {
+    if (u == 1) return p.x;
+    if (u == -1) return 2 - p.x;
+    if (v == 1) return p.y;
+    return 2 - p.y;
   }
 };
 
