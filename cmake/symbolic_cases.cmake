@@ -16,7 +16,7 @@ function(write_if_changed path text)
 endfunction()
 set(headers
   geometry/exact_triangle.h geometry/check_tiling.h
-  cases/canonical_leaf.h cases/constructions.h cases/square_symmetry.h cases/interior.h
+  cases/canonical_leaf.h cases/case_registry.h cases/constructions.h cases/square_symmetry.h cases/interior.h
   cases/adjacent_below_left.h cases/adjacent_below_right.h cases/adjacent_above_right.h cases/adjacent.h
   cases/opposite.h cases/two_edge.h)
 # exact_triangle.h takes a 128-bit integer fast path when the coordinates are

@@ -7,6 +7,10 @@
 // selects at every sample of a family's parameters, every sample's
 // triangulation checked exactly). Also writes OUTDIR/index.md listing the
 // pictures. The repository keeps the result in doc/cases/.
+//
+// case-atlas --case-table: prints the case table of doc/cases.md ("Every
+// case"), one row per entry of the case registry (internal/cases/
+// case_registry.h). The pictures and the table come from the same tables.
 #include <nonobtuse/internal/cases/adjacent_above_right.h>
 #include <nonobtuse/internal/cases/adjacent_below_left.h>
 #include <nonobtuse/internal/cases/adjacent_below_right.h>
@@ -61,8 +65,24 @@ struct Atlas {
     pictures[r.name] = f;
   }
 
-  void one_edge(const One_edge_leaf& leaf, Case_result (*fn)(const One_edge_leaf&)) {
-    const Case_result r = fn(leaf);
+  /// The picture of one registry entry: its example through the family's
+  /// entry function, which must select the entry itself.
+  template <class Entry, class Leaf>
+  Case_result reached(const Entry& e, const Leaf& leaf, Case_result (*family)(const Leaf&)) {
+    Case_result r = family(leaf);
+    if (r.name != e.name) {
+      std::cerr << "case-atlas: the example of " << e.name << " reaches " << r.name << "\n";
+      ++failures;
+    }
+    return r;
+  }
+
+  template <class Table>
+  void one_edge(const Table& table, Case_result (*family)(const One_edge_leaf&)) {
+    for (const auto& e : table) one_edge(e.example(), reached(e, e.example(), family));
+  }
+
+  void one_edge(const One_edge_leaf& leaf, const Case_result& r) {
     std::vector<Point> dots{leaf.e1, leaf.e2};
     for (int i = 0; i < 4; ++i)
       if (leaf.midpoint[std::size_t(i)]) dots.push_back(midpoint(i));
@@ -260,15 +280,44 @@ void draw_maps(const std::string& dir, int n, Map_sweep& sweep) {
 
 }  // namespace
 
+/// The case table's rows of one family.
+template <class Table>
+void case_table_rows(std::ostream& os, const char* section, const Table& table) {
+  for (const auto& e : table) {
+    std::string when = e.key == any_key ? std::string() : key_text(e.key);
+    if (e.key == 0u && std::string(section) == "5.5") when = "e2 on the bottom side";
+    if (*e.region) when += std::string(when.empty() ? "" : "; ") + e.region;
+    os << "| " << e.name << " | " << section << " | " << when << " | " << e.lemma << " | [picture](cases/"
+       << file_name(e.name) << ".svg) |\n";
+  }
+}
+
+/// The case table of doc/cases.md, from the registry.
+void print_case_table(std::ostream& os) {
+  os << "| case | section | selected when (midpoint set; parameter region, first match in table order) | rests on "
+        "| atlas |\n|---|---|---|---|---|\n";
+  case_table_rows(os, "5.1", interior_cases());
+  case_table_rows(os, "5.2.1", BL_cases());
+  case_table_rows(os, "5.2.2", BR_cases());
+  case_table_rows(os, "5.2.3", AR_cases());
+  case_table_rows(os, "5.3", opposite_cases());
+  case_table_rows(os, "5.5", two_edge_cases());
+}
+
 int main(int argc, char** argv) {
+  if (argc == 2 && std::string(argv[1]) == "--case-table") {
+    print_case_table(std::cout);
+    return 0;
+  }
   if (argc != 2) {
-    std::cerr << "usage: case-atlas OUTDIR\n";
+    std::cerr << "usage: case-atlas OUTDIR | case-atlas --case-table\n";
     return 2;
   }
   Atlas a;
   a.dir = argv[1];
-  for (const auto& m : atlas_examples_interior()) {
-    const Case_result r = triangulate_interior(m);
+  for (const auto& e : interior_cases()) {
+    const std::array<bool, 4> m = e.example();
+    const Case_result r = a.reached(e, m, triangulate_interior);
     std::vector<Point> dots;
     std::vector<internal::cases::Boundary_segment> b;
     for (int i = 0; i < 4; ++i)
@@ -276,12 +325,13 @@ int main(int argc, char** argv) {
     border_stretch(c1(), c1(), dots, b);
     a.draw(r, {}, dots, internal::check_tiling(r.triangles, b), "interior");
   }
-  for (const auto& l : atlas_examples_BL()) a.one_edge(l, triangulate_BL);
-  for (const auto& l : atlas_examples_BR()) a.one_edge(l, triangulate_BR);
-  for (const auto& l : atlas_examples_AR()) a.one_edge(l, triangulate_AR);
-  for (const auto& l : atlas_examples_opposite()) a.one_edge(l, triangulate_opposite);
-  for (const auto& l : atlas_examples_two_edge()) {
-    const Case_result r = triangulate_two_edge(l);
+  a.one_edge(BL_cases(), triangulate_BL);
+  a.one_edge(BR_cases(), triangulate_BR);
+  a.one_edge(AR_cases(), triangulate_AR);
+  a.one_edge(opposite_cases(), triangulate_opposite);
+  for (const auto& e : two_edge_cases()) {
+    const Two_edge_leaf l = e.example();
+    const Case_result r = a.reached(e, l, triangulate_two_edge);
     std::vector<Point> dots = l.side_points;
     dots.push_back(l.e1);
     dots.push_back(l.e2);

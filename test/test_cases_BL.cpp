@@ -77,13 +77,13 @@ struct Harness {
   }
 
   void require_all_cases_hit() const {
-    for (const std::string& n : case_names_BL()) {
+    for (const std::string& n : case_names(BL_cases())) {
       INFO("case " << n);
       const auto it = hits.find(n);
       REQUIRE(it != hits.end());
       REQUIRE(it->second > 0);
     }
-    REQUIRE(hits.size() == case_names_BL().size());
+    REQUIRE(hits.size() == case_names(BL_cases()).size());
   }
 
   void print(const char* title) const {
@@ -191,8 +191,8 @@ TEST_CASE("BL: heavier random sweep", "[cases][BL][slow]") {
 }
 
 TEST_CASE("BL: one atlas example per case name, each checked", "[cases][BL]") {
-  const std::vector<One_edge_leaf> atlas = atlas_examples_BL();
-  const std::vector<std::string> names = case_names_BL();
+  const std::vector<One_edge_leaf> atlas = atlas_examples(BL_cases());
+  const std::vector<std::string> names = case_names(BL_cases());
   REQUIRE(atlas.size() == names.size());
   for (std::size_t i = 0; i < atlas.size(); ++i) {
     const Case_result r = triangulate_BL(atlas[i]);

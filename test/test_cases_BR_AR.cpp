@@ -502,11 +502,10 @@ TEST_CASE("5.2.2/5.2.3: chords outside the BR/AR contracts are refused", "[cases
 }
 
 TEST_CASE("5.2.2/5.2.3: atlas examples, one per case name, all valid", "[cases][BR][AR]") {
-  const std::vector<std::string> br{"BR-0a",   "BR-0b",  "BR-1.1", "BR-1.2", "BR-1.3", "BR-2.1a",
-                                    "BR-2.1b", "BR-2.2", "BR-2.3", "BR-3",   "BR'-0",  "BR'-1"};
-  const std::vector<std::string> ar{"AR-0", "AR-1.1", "AR-1.2", "AR-2", "AR'-0", "AR'-1.1", "AR'-1.2", "AR'-2"};
-  const auto lb = atlas_examples_BR();
-  const auto la = atlas_examples_AR();
+  const std::vector<std::string> br = case_names(BR_cases());
+  const std::vector<std::string> ar = case_names(AR_cases());
+  const auto lb = atlas_examples(BR_cases());
+  const auto la = atlas_examples(AR_cases());
   REQUIRE(lb.size() == br.size());
   REQUIRE(la.size() == ar.size());
   for (std::size_t i = 0; i < lb.size(); ++i) {

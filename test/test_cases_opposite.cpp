@@ -30,9 +30,7 @@ namespace {
 
 Rational q(long n, long d) { return ratio(n, d); }
 
-const std::vector<std::string> opposite_case_names{"BA-0",   "BA-1.1", "BA-1.2", "BA-2a", "BA-2b",
-                                                   "BB-0",   "BB-1.1", "BB-1.2", "BB-1.3", "BB-2.1",
-                                                   "BB-2.2", "BB-2.3", "BB-3",   "BB'-0", "BB'-1"};
+const std::vector<std::string> opposite_case_names = case_names(opposite_cases());
 
 std::string describe(const One_edge_leaf& leaf) {
   std::string s = "leaf e1 = " + to_string(leaf.e1) + ", e2 = " + to_string(leaf.e2) + ", midpoints {";
@@ -454,7 +452,7 @@ TEST_CASE("opposite: regression - the text's constructions outside their normal 
 }
 
 TEST_CASE("opposite: atlas examples hit their cases", "[cases][opposite][BA][BB]") {
-  const std::vector<One_edge_leaf> atlas = atlas_examples_opposite();
+  const std::vector<One_edge_leaf> atlas = atlas_examples(opposite_cases());
   REQUIRE(atlas.size() == opposite_case_names.size());
   for (std::size_t i = 0; i < atlas.size(); ++i) {
     INFO(describe(atlas[i]));
@@ -463,7 +461,7 @@ TEST_CASE("opposite: atlas examples hit their cases", "[cases][opposite][BA][BB]
     CHECK(check_case(atlas[i], r).ok);
   }
   // The BA-1.2 example is one where note 1 splits at m2.
-  CHECK(triangulate_opposite(atlas[2]).triangles.size() == 4);
+  CHECK(triangulate_opposite(atlas[10]).triangles.size() == 4);
 }
 
 TEST_CASE("opposite: contract violations throw", "[cases][opposite]") {

@@ -29,7 +29,7 @@ namespace case_tests {
 namespace {
 
 using Rs = std::vector<Rational>;
-const std::vector<std::string> all_names{"5.5.1", "5.5.1*", "5.5.2", "5.5.2*"};
+const std::vector<std::string> all_names = case_names(two_edge_cases());
 
 std::map<std::string, long>& global_hits() {
   static std::map<std::string, long> h;
@@ -287,7 +287,7 @@ TEST_CASE("two-edge 5.5.1: the text's construction fails on the known counterexa
 }
 
 TEST_CASE("two-edge 5.5.2: the text's construction fails on its upper triangle", "[cases][two-edge]") {
-  const Two_edge_leaf l = atlas_examples_two_edge()[3];
+  const Two_edge_leaf l = atlas_examples(two_edge_cases())[3];
   const Tiling_result text = check_case(l, triangulate_two_edge_text_5_5_2(l));
   INFO(text.why);
   REQUIRE_FALSE(text.ok);
@@ -625,12 +625,12 @@ TEST_CASE("two-edge: extreme wedges and many clustered points", "[cases][two-edg
 TEST_CASE("two-edge: atlas examples, one per case name", "[cases][two-edge]") {
   Harness h;
   std::set<std::string> names;
-  for (const Two_edge_leaf& l : atlas_examples_two_edge()) {
+  for (const Two_edge_leaf& l : atlas_examples(two_edge_cases())) {
     h.run(l);
     names.insert(triangulate_two_edge(l).name);
   }
   CHECK(names == std::set<std::string>(all_names.begin(), all_names.end()));
-  CHECK(atlas_examples_two_edge().size() == all_names.size());
+  CHECK(atlas_examples(two_edge_cases()).size() == all_names.size());
 }
 
 TEST_CASE("two-edge: leaves outside the canonical contract are rejected", "[cases][two-edge]") {
@@ -667,7 +667,7 @@ TEST_CASE("two-edge: heavy random sweep", "[cases][two-edge][slow]") {
 
 TEST_CASE("two-edge: every case name is hit by the harness", "[cases][two-edge]") {
   Harness h;
-  for (const Two_edge_leaf& l : atlas_examples_two_edge()) h.run(l);  // so this case also stands alone
+  for (const Two_edge_leaf& l : atlas_examples(two_edge_cases())) h.run(l);  // so this case also stands alone
   for (const std::string& n : all_names) {
     INFO(n << ": " << global_hits()[n] << " harness inputs");
     CHECK(global_hits()[n] >= 1);

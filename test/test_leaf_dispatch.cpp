@@ -12,6 +12,9 @@
 
 #include <map>
 #include <random>
+#include <set>
+#include <string>
+#include <vector>
 
 using namespace nonobtuse;
 using namespace nonobtuse::internal::cases;
@@ -145,6 +148,105 @@ TEST_CASE("Leaf_mapper::chord: Quadtree_2's clipped edge mapped into the frame, 
     ++tested;
   }
   CHECK(tested > 19000);
+}
+
+
+namespace {
+
+/// The eight symmetries of the square.
+std::vector<Square_symmetry> all_symmetries() {
+  std::vector<Square_symmetry> out;
+  for (int k = 0; k < 4; ++k) {
+    out.push_back(Square_symmetry::rotation(k));
+    out.push_back(Square_symmetry::diagonal_reflection().after(Square_symmetry::rotation(k)));
+  }
+  return out;
+}
+
+/// How many of the eight positions of `leaf` the dispatcher sends to case
+/// `name`; every position must pass the exact check.
+int positions_reaching(const One_edge_leaf& leaf, const std::string& name) {
+  int reached = 0;
+  for (const Square_symmetry& s : all_symmetries()) {
+    const One_edge_leaf l = s(leaf);
+    INFO("chord " << to_string(l.e1) << " -> " << to_string(l.e2));
+    const Case_result r = triangulate_one_edge(l);
+    reached += r.name == name;
+    const auto t = check_case(l, r);
+    INFO(t.why);
+    CHECK(t.ok);
+  }
+  return reached;
+}
+
+/// An adjacent-sides example with the chord's coordinates exchanged
+/// ((0, y) -> (x, 0) becomes (0, x) -> (y, 0)) and the same midpoints: the
+/// same case on the other side of the diagonal.
+One_edge_leaf exchanged(const One_edge_leaf& l) {
+  return One_edge_leaf{pt(l.e2.y, l.e2.x), pt(l.e1.y, l.e1.x), l.midpoint};
+}
+
+/// Every entry of a one-edge table is selected by its family's entry
+/// function on its example, and reached by the dispatcher under its own name
+/// in the four rotations (eight for a case symmetric in the diagonal) of its
+/// example. The dispatcher's reflection makes |c1 e1| <= |c1 e2|, so an
+/// example the family takes with |c1 e1| > |c1 e2| (AR-1.1, AR'-1.1,
+/// AR'-1.2) reaches the case with its coordinates exchanged.
+template <class Table>
+void require_every_entry_reached(const Table& table, Case_result (*family)(const One_edge_leaf&),
+                                 std::set<std::string>& all) {
+  for (const auto& e : table) {
+    INFO("case " << e.name);
+    CHECK(all.insert(e.name).second);  // names are unique over all families
+    CHECK(std::string(e.lemma).size() > 0);
+    CHECK(family(e.example()).name == e.name);
+    int reached = positions_reaching(e.example(), e.name);
+    if (reached == 0) reached = positions_reaching(exchanged(e.example()), e.name);
+    CHECK((reached == 4 || reached == 8));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("registry: every case of every table is reached by its example, in every position, under its own name",
+          "[cases][dispatch][registry]") {
+  std::set<std::string> all;
+  for (const auto& e : interior_cases()) {
+    INFO("case " << e.name);
+    CHECK(all.insert(e.name).second);
+    for (const Square_symmetry& s : all_symmetries()) {  // names up to symmetry: all eight
+      const std::array<bool, 4> m = s(e.example());
+      const Case_result r = triangulate_interior(m);
+      CHECK(r.name == e.name);
+      CHECK(check_interior_piece(m, r).empty());
+    }
+  }
+  require_every_entry_reached(BL_cases(), triangulate_BL, all);
+  require_every_entry_reached(BR_cases(), triangulate_BR, all);
+  require_every_entry_reached(AR_cases(), triangulate_AR, all);
+  require_every_entry_reached(opposite_cases(), triangulate_opposite, all);
+  // Two edges: the wedge at each corner of the square, through the frame map.
+  for (const auto& e : two_edge_cases()) {
+    INFO("case " << e.name);
+    CHECK(all.insert(e.name).second);
+    const Two_edge_leaf l = e.example();
+    for (int k = 0; k < 4; ++k) {
+      const Square_symmetry s = Square_symmetry::rotation(k);
+      std::vector<Point> border;
+      for (const Point& p : l.side_points) border.push_back(s(p));
+      const Case_result r = triangulate_two_edge_frame(s(c2()), s(l.e1), s(l.e2), border);
+      CHECK(r.name == e.name);
+    }
+    CHECK(check_case(l, triangulate_two_edge(l)).ok);
+  }
+  CHECK(all.size() == 73);  // 6 + 28 + 12 + 8 + 15 + 4: the count doc/cases.md gives
+}
+
+TEST_CASE("registry: a midpoint key no entry takes is an internal error, not a wrong case", "[cases][registry]") {
+  // The two-edge table has no entry for the other-side key.
+  CHECK_THROWS_AS(select_case(two_edge_cases(), other_side, two_edge_cases()[0].example(), "two-edge"), nonobtuse::Error);
+  CHECK(key_text(key_m1 | key_m4) == "{m1, m4}");
+  CHECK(key_text(other_side | key_m4) == "' {m4}");
 }
 
 }  // namespace case_tests

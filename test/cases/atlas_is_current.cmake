@@ -2,6 +2,8 @@
 # writes with the committed copy in DOC (doc/cases/). A difference means the
 # case code changed and the pictures were not regenerated:
 #   build/bin/case-atlas doc/cases
+# Then the case table printed from the case registry (case-atlas
+# --case-table) must appear verbatim in DOC/../cases.md.
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
 execute_process(COMMAND ${ATLAS} ${OUT} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -28,3 +30,15 @@ if(stale)
   message(FATAL_ERROR "doc/cases is not what case-atlas draws now; regenerate with `build/bin/case-atlas doc/cases`:\n  ${lines}")
 endif()
 message(STATUS "doc/cases: all ${n} files current")
+execute_process(COMMAND ${ATLAS} --case-table RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "case-atlas --case-table failed (exit status ${rc}): ${err}")
+endif()
+file(READ ${DOC}/../cases.md cases_md)
+string(FIND "${cases_md}" "${table}" at)
+if(at EQUAL -1)
+  file(WRITE ${OUT}/case_table.md "${table}")
+  message(FATAL_ERROR "doc/cases.md does not hold the case table the registry prints now (${OUT}/case_table.md); "
+                      "replace the table under \"Every case\" with the output of `build/bin/case-atlas --case-table`")
+endif()
+message(STATUS "doc/cases.md: the case table is current")

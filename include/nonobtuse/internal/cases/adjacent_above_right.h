@@ -22,6 +22,7 @@
 #include <nonobtuse/Errors.h>
 #include <nonobtuse/internal/cases/adjacent_below_right.h>
 #include <nonobtuse/internal/cases/canonical_leaf.h>
+#include <nonobtuse/internal/cases/case_registry.h>
 #include <nonobtuse/internal/cases/constructions.h>
 #include <nonobtuse/internal/cases/square_symmetry.h>
 
@@ -141,6 +142,38 @@ inline Case_result triangulate_AR_prime_2(const Point& L, const Point& B) {
 // ---------------------------------------------------------------------------
 // Entry point.
 
+/// Every case of section 5.2.3 (case_registry.h): key = the midpoint set,
+/// other_side for the corner side; no parameter split.
+inline const std::array<Case_entry<Adjacent_chord, One_edge_leaf>, 8>& AR_cases() {
+  static const std::array<Case_entry<Adjacent_chord, One_edge_leaf>, 8> table{{
+      {"AR-0", "Def. 8: c3 in acute position to e1 e2", "", 0, nullptr,
+       [](const Adjacent_chord& f) { return triangulate_AR_0(f.L, f.B); },
+       [] { return adjacent_example(3, 2, 5, 4, {{false, false, false, false}}); }},
+      {"AR-1.1", "Def. 8, Note 1 (at m2 if x + 2y > 5)", "", key_m2, nullptr,
+       [](const Adjacent_chord& f) { return triangulate_AR_1_1(f.L, f.B); },
+       [] { return adjacent_example(15, 8, 7, 4, {{false, true, false, false}}); }},
+      {"AR-1.2", "AR-1.1 reflected in y = x (Note 1 if 2x + y > 5)", "", key_m3, nullptr,
+       [](const Adjacent_chord& f) { return triangulate_AR_1_2(f.L, f.B); },
+       [] { return adjacent_example(3, 2, 15, 8, {{false, false, true, false}}); }},
+      {"AR-2", "Note 1 (feet of m2, m3); the diagonal splits the obtuse angle", "", key_m2 | key_m3, nullptr,
+       [](const Adjacent_chord& f) { return triangulate_AR_2(f.L, f.B); },
+       [] { return adjacent_example(7, 4, 5, 4, {{false, true, true, false}}); }},
+      {"AR'-0", "right angle at c1", "", other_side, nullptr,
+       [](const Adjacent_chord& f) { return triangulate_AR_prime_0(f.L, f.B); },
+       [] { return adjacent_example(3, 2, 3, 2, {{false, false, false, false}}, true); }},
+      {"AR'-1.1", "Note 1", "", other_side | key_m1, nullptr,
+       [](const Adjacent_chord& f) { return triangulate_AR_prime_1_1(f.L, f.B); },
+       [] { return adjacent_example(3, 2, 5, 4, {{true, false, false, false}}, true); }},
+      {"AR'-1.2", "AR'-1.1 reflected in y = x", "", other_side | key_m4, nullptr,
+       [](const Adjacent_chord& f) { return triangulate_AR_prime_1_2(f.L, f.B); },
+       [] { return adjacent_example(3, 2, 5, 4, {{false, false, false, true}}, true); }},
+      {"AR'-2", "Def. 8 (0 < p.y < 1), Note 1", "", other_side | key_m1 | key_m4, nullptr,
+       [](const Adjacent_chord& f) { return triangulate_AR_prime_2(f.L, f.B); },
+       [] { return adjacent_example(3, 2, 5, 4, {{true, false, false, true}}, true); }},
+  }};
+  return table;
+}
+
 /// Section 5.2.3 entry: a canonical above-right leaf, either chord direction.
 /// Throws nonobtuse::Error("internal: ...") outside the contract
 /// 1 < y < 2, 1 < x < 2 or with a midpoint flag outside the region.
@@ -152,37 +185,10 @@ inline Case_result triangulate_AR(const One_edge_leaf& leaf) {
   const auto& m = leaf.midpoint;
   if ((!big && !corner) || !(1 < L.y && L.y < 2 && 1 < B.x && B.x < 2))
     throw Error("internal: not an above-right chord " + to_string(leaf.e1) + " -> " + to_string(leaf.e2));
-  if (corner) {
-    if (m[1] || m[2]) throw Error("internal: AR' leaf with a midpoint outside its region");
-    if (m[0] && m[3]) return triangulate_AR_prime_2(L, B);
-    if (m[0]) return triangulate_AR_prime_1_1(L, B);
-    if (m[3]) return triangulate_AR_prime_1_2(L, B);
-    return triangulate_AR_prime_0(L, B);
-  }
-  if (m[0] || m[3]) throw Error("internal: AR leaf with a midpoint outside its region");
-  if (m[1] && m[2]) return triangulate_AR_2(L, B);
-  if (m[1]) return triangulate_AR_1_1(L, B);
-  if (m[2]) return triangulate_AR_1_2(L, B);
-  return triangulate_AR_0(L, B);
-}
-
-/// One representative leaf per AR case name (for the case atlas), in the
-/// order AR-0, AR-1.1, AR-1.2, AR-2, AR'-0, AR'-1.1, AR'-1.2, AR'-2.
-inline std::vector<One_edge_leaf> atlas_examples_AR() {
-  auto big = [](long yn, long yd, long xn, long xd, bool a, bool b) {
-    return One_edge_leaf{pt(Rational(0), ratio(yn, yd)), pt(ratio(xn, xd), Rational(0)), {{false, a, b, false}}};
-  };
-  auto corner = [](long yn, long yd, long xn, long xd, bool a, bool b) {
-    return One_edge_leaf{pt(ratio(xn, xd), Rational(0)), pt(Rational(0), ratio(yn, yd)), {{a, false, false, b}}};
-  };
-  return {big(3, 2, 5, 4, false, false),     // AR-0
-          big(15, 8, 7, 4, true, false),     // AR-1.1 (with note 1: x + 2y > 5)
-          big(3, 2, 15, 8, false, true),     // AR-1.2
-          big(7, 4, 5, 4, true, true),       // AR-2 (y > x: diagonal m2 p)
-          corner(3, 2, 3, 2, false, false),  // AR'-0
-          corner(3, 2, 5, 4, true, false),   // AR'-1.1
-          corner(3, 2, 5, 4, false, true),   // AR'-1.2
-          corner(3, 2, 5, 4, true, true)};   // AR'-2
+  if (corner && (m[1] || m[2])) throw Error("internal: AR' leaf with a midpoint outside its region");
+  if (big && (m[0] || m[3])) throw Error("internal: AR leaf with a midpoint outside its region");
+  return triangulate_by_table(AR_cases(), midpoint_key(m) | (corner ? unsigned(other_side) : 0u), Adjacent_chord{L, B},
+                              "above-right");
 }
 
 }  // namespace cases

@@ -29,6 +29,7 @@
 
 #include <nonobtuse/Errors.h>
 #include <nonobtuse/internal/cases/canonical_leaf.h>
+#include <nonobtuse/internal/cases/case_registry.h>
 #include <nonobtuse/internal/cases/constructions.h>
 
 #include <array>
@@ -44,6 +45,7 @@ struct BL_frame {
   Rational xb, yl;                  ///< B = (xb, 0), L = (0, yl)
   Point L, B, b;                    ///< e1, e2 and b = (xb, yl)
   std::array<bool, 4> mid{{false, false, false, false}};  ///< m1..m4 present
+  bool obtuse = false;  ///< Corollary 1: angle a e2 e1 obtuse (set by triangulate_BL for the selectors)
 };
 
 namespace bl {
@@ -374,16 +376,6 @@ inline Case_result triangulate_BL_2_3d(const BL_frame& f) {
   return named("BL-2.3d*", std::move(t));
 }
 
-/// BL-2.3 dispatch: a (not obtuse), else b* (b outside Disk(m4, a)), else c*
-/// (its exact test), else d* (which holds on the whole obtuse region; the
-/// former open gap of doc/cases_BL.md is exactly where d* is used).
-inline Case_result triangulate_BL_2_3(const BL_frame& f) {
-  if (!bl::angle_a_e2_e1_obtuse(f)) return triangulate_BL_fan_a(f, "BL-2.3a");
-  if (BL_2_3_b_outside_disk_m4_a(f)) return triangulate_BL_2_3b(f);
-  if (BL_2_3c_q_p_c3_not_obtuse(f)) return triangulate_BL_2_3c(f);
-  return triangulate_BL_2_3d(f);
-}
-
 /// BL-2.4 {m2, m3}: b lies in the lower-left quadrant, hence in acute position
 /// to m3 c4, m2 m3 and c2 m2 (the text's "m3 m4 ... c2 m3" names edges of a
 /// configuration with m4, which cannot be this one: see doc/cases_BL.md).
@@ -538,6 +530,128 @@ inline Case_result triangulate_BL_prime_0(const Point& L, const Point& B) {
   return named("BL'-0", {corner_triangle_c1(L, B)});
 }
 
+// ---------------------------------------------------------------- the registry
+
+/// Every case of section 5.2.1 (case_registry.h): key = the midpoint set, or
+/// other_side for the corner side; f.obtuse is Corollary 1's split, the
+/// angle a e2 e1 obtuse (yl < xb (1 - xb)).
+inline const std::array<Case_entry<BL_frame, One_edge_leaf>, 28>& BL_cases() {
+  static const std::array<Case_entry<BL_frame, One_edge_leaf>, 28> table{{
+      {"BL-0", "Def. 8: b in the lower-left quarter", "", 0,
+       nullptr,
+       [](const BL_frame& f) { return triangulate_BL_0(f); },
+       [] { return adjacent_example(1, 8, 1, 2, {{false, false, false, false}}); }},
+      {"BL-1.1", "Cor. 1", "", key_m1,
+       nullptr,
+       [](const BL_frame& f) { return triangulate_BL_1_1(f); },
+       [] { return adjacent_example(1, 8, 1, 2, {{true, false, false, false}}); }},
+      {"BL-1.2a", "Cor. 1", "angle a e2 e1 not obtuse: yl >= xb(1 - xb)", key_m2,
+       [](const BL_frame& f) { return !f.obtuse; },
+       [](const BL_frame& f) { return triangulate_BL_fan_a(f, "BL-1.2a"); },
+       [] { return adjacent_example(3, 8, 1, 2, {{false, true, false, false}}); }},
+      {"BL-1.2b", "Cor. 1: angle at e1 = xb - 2yl + yl^2 > xb(2xb - 1) >= 0", "obtuse, 2yl > xb(1 - xb), xb >= 1/2", key_m2,
+       [](const BL_frame& f) { return f.obtuse && 2 * f.yl > f.xb * (1 - f.xb) && f.xb >= ratio(1, 2); },
+       [](const BL_frame& f) { return triangulate_BL_1_2b(f); },
+       [] { return adjacent_example(3, 16, 1, 2, {{false, true, false, false}}); }},
+      {"BL-1.2c", "b outside Disk(m2, c4): (1 - xb)(2 - xb) + yl^2 - 2yl > 0", "otherwise", key_m2,
+       nullptr,
+       [](const BL_frame& f) { return triangulate_BL_1_2c(f); },
+       [] { return adjacent_example(1, 16, 1, 2, {{false, true, false, false}}); }},
+      {"BL-1.3a", "Cor. 1", "not obtuse", key_m3,
+       [](const BL_frame& f) { return !f.obtuse; },
+       [](const BL_frame& f) { return triangulate_BL_fan_a(f, "BL-1.3a"); },
+       [] { return adjacent_example(3, 8, 1, 2, {{false, false, true, false}}); }},
+      {"BL-1.3b", "Lemma 2: (1 + sqrt 5)/2 < 7/4", "obtuse", key_m3,
+       nullptr,
+       [](const BL_frame& f) { return triangulate_BL_1_3b(f); },
+       [] { return adjacent_example(1, 8, 1, 2, {{false, false, true, false}}); }},
+      {"BL-1.4a", "Cor. 1", "not obtuse", key_m4,
+       [](const BL_frame& f) { return !f.obtuse; },
+       [](const BL_frame& f) { return triangulate_BL_fan_a(f, "BL-1.4a"); },
+       [] { return adjacent_example(3, 8, 1, 2, {{false, false, false, true}}); }},
+      {"BL-1.4b", "Cor. 1 (z < 1)", "obtuse", key_m4,
+       nullptr,
+       [](const BL_frame& f) { return triangulate_BL_1_4b(f); },
+       [] { return adjacent_example(1, 8, 1, 2, {{false, false, false, true}}); }},
+      {"BL-2.1a", "Cor. 1", "not obtuse", key_m1 | key_m2,
+       [](const BL_frame& f) { return !f.obtuse; },
+       [](const BL_frame& f) { return triangulate_BL_fan_a(f, "BL-2.1a"); },
+       [] { return adjacent_example(3, 8, 1, 2, {{true, true, false, false}}); }},
+      {"BL-2.1b", "Cor. 1: b outside Disk(a, c4) iff (1 - xb)(2 - xb) >= yl(1 - yl)", "obtuse", key_m1 | key_m2,
+       nullptr,
+       [](const BL_frame& f) { return triangulate_BL_2_1b(f); },
+       [] { return adjacent_example(1, 8, 1, 2, {{true, true, false, false}}); }},
+      {"BL-2.2", "Cor. 1", "", key_m1 | key_m3,
+       nullptr,
+       [](const BL_frame& f) { return triangulate_BL_2_2(f); },
+       [] { return adjacent_example(1, 8, 1, 2, {{true, false, true, false}}); }},
+      {"BL-2.3a", "Cor. 1", "not obtuse", key_m1 | key_m4,
+       [](const BL_frame& f) { return !f.obtuse; },
+       [](const BL_frame& f) { return triangulate_BL_fan_a(f, "BL-2.3a"); },
+       [] { return adjacent_example(3, 8, 1, 2, {{true, false, false, true}}); }},
+      {"BL-2.3b*", "Def. 8 (b outside Disk(m4, a))", "obtuse, b outside Disk(m4, a): (1 - xb)^2 >= yl(1 - yl)", key_m1 | key_m4,
+       [](const BL_frame& f) { return BL_2_3_b_outside_disk_m4_a(f); },
+       [](const BL_frame& f) { return triangulate_BL_2_3b(f); },
+       [] { return adjacent_example(1, 8, 1, 2, {{true, false, false, true}}); }},
+      {"BL-2.3c*", "right angles at b, m1, m4; the exact test", "obtuse, (q, p, c3) not obtuse (exact test)", key_m1 | key_m4,
+       [](const BL_frame& f) { return BL_2_3c_q_p_c3_not_obtuse(f); },
+       [](const BL_frame& f) { return triangulate_BL_2_3c(f); },
+       [] { return adjacent_example(7, 32, 5, 8, {{true, false, false, true}}); }},
+      {"BL-2.3d*", "acute fan from P = (xb - s, yl), s = yl(1 - yl)/(1 - xb) (doc/cases_BL.md)", "otherwise (valid on the whole obtuse region)", key_m1 | key_m4,
+       nullptr,
+       [](const BL_frame& f) { return triangulate_BL_2_3d(f); },
+       [] { return adjacent_example(1, 32, 7, 8, {{true, false, false, true}}); }},
+      {"BL-2.4", "b in the lower-left quadrant", "", key_m2 | key_m3,
+       nullptr,
+       [](const BL_frame& f) { return triangulate_BL_2_4(f); },
+       [] { return adjacent_example(1, 8, 1, 2, {{false, true, true, false}}); }},
+      {"BL-2.5a", "Cor. 1", "not obtuse", key_m2 | key_m4,
+       [](const BL_frame& f) { return !f.obtuse; },
+       [](const BL_frame& f) { return triangulate_BL_fan_a(f, "BL-2.5a"); },
+       [] { return adjacent_example(3, 8, 1, 2, {{false, true, false, true}}); }},
+      {"BL-2.5b", "Cor. 1", "obtuse", key_m2 | key_m4,
+       nullptr,
+       [](const BL_frame& f) { return triangulate_BL_2_5b(f); },
+       [] { return adjacent_example(1, 8, 1, 2, {{false, true, false, true}}); }},
+      {"BL-2.6a", "Cor. 1", "not obtuse", key_m3 | key_m4,
+       [](const BL_frame& f) { return !f.obtuse; },
+       [](const BL_frame& f) { return triangulate_BL_fan_a(f, "BL-2.6a"); },
+       [] { return adjacent_example(3, 8, 1, 2, {{false, false, true, true}}); }},
+      {"BL-2.6c", "Def. 8 (p outside Disk(c2, m3))", "obtuse, p = (1, z) outside Disk(c2, m3): z^2 - 3z + 1 >= 0", key_m3 | key_m4,
+       [](const BL_frame& f) { return BL_2_6c_p_outside_disk_c2_m3(f); },
+       [](const BL_frame& f) { return triangulate_BL_2_6c(f); },
+       [] { return adjacent_example(1, 8, 1, 2, {{false, false, true, true}}); }},
+      {"BL-2.6b", "p outside Disk(c2, e1) iff px^2 >= 1 - yl", "otherwise", key_m3 | key_m4,
+       nullptr,
+       [](const BL_frame& f) { return triangulate_BL_2_6b(f); },
+       [] { return adjacent_example(31, 128, 1, 2, {{false, false, true, true}}); }},
+      {"BL-3.1", "b, p = (xb, 1) right angles", "", key_m1 | key_m2 | key_m3,
+       nullptr,
+       [](const BL_frame& f) { return triangulate_BL_3_1(f); },
+       [] { return adjacent_example(1, 8, 1, 2, {{true, true, true, false}}); }},
+      {"BL-3.2", "Cor. 1", "", key_m1 | key_m2 | key_m4,
+       nullptr,
+       [](const BL_frame& f) { return triangulate_BL_3_2(f); },
+       [] { return adjacent_example(1, 8, 1, 2, {{true, true, false, true}}); }},
+      {"BL-3.3", "Cor. 1", "", key_m1 | key_m3 | key_m4,
+       nullptr,
+       [](const BL_frame& f) { return triangulate_BL_3_3(f); },
+       [] { return adjacent_example(1, 8, 1, 2, {{true, false, true, true}}); }},
+      {"BL-3.4", "b, p = (1, yl) right angles", "", key_m2 | key_m3 | key_m4,
+       nullptr,
+       [](const BL_frame& f) { return triangulate_BL_3_4(f); },
+       [] { return adjacent_example(1, 8, 1, 2, {{false, true, true, true}}); }},
+      {"BL-4", "grid b, (1, yl), (xb, 1), a: right angles", "", key_m1 | key_m2 | key_m3 | key_m4,
+       nullptr,
+       [](const BL_frame& f) { return triangulate_BL_4(f); },
+       [] { return adjacent_example(1, 8, 1, 2, {{true, true, true, true}}); }},
+      {"BL'-0", "right angle at c1", "", other_side, nullptr,
+       [](const BL_frame& f) { return triangulate_BL_prime_0(f.L, f.B); },
+       [] { return adjacent_example(1, 8, 1, 2, {{false, false, false, false}}, true); }},
+  }};
+  return table;
+}
+
 // ---------------------------------------------------------------- entry point
 
 /// Section 5.2.1 entry point. Contract: the chord joins L = (0, yl) and
@@ -551,85 +665,12 @@ inline Case_result triangulate_BL(const One_edge_leaf& leaf) {
   if (!(big || corner) || !(L.y > 0 && L.y <= B.x && B.x <= 1))
     throw Error("internal: not a below-left chord " + to_string(leaf.e1) + " -> " + to_string(leaf.e2));
   const auto& m = leaf.midpoint;
-  if (corner) {
-    if (m[0] || m[1] || m[2] || m[3]) throw Error("internal: BL' leaf with a midpoint outside its region");
-    return triangulate_BL_prime_0(L, B);
-  }
-  if ((m[0] && L.y == 1) || (m[3] && B.x == 1))
+  if (corner && (m[0] || m[1] || m[2] || m[3])) throw Error("internal: BL' leaf with a midpoint outside its region");
+  if (big && ((m[0] && L.y == 1) || (m[3] && B.x == 1)))
     throw Error("internal: BL leaf with a midpoint at a chord endpoint");
   BL_frame f{B.x, L.y, L, B, pt(B.x, L.y), m};
-  const bool obtuse = bl::angle_a_e2_e1_obtuse(f);
-  const int set = (m[0] ? 1 : 0) | (m[1] ? 2 : 0) | (m[2] ? 4 : 0) | (m[3] ? 8 : 0);
-  switch (set) {
-    case 0: return triangulate_BL_0(f);
-    case 1: return triangulate_BL_1_1(f);
-    case 2: {
-      if (!obtuse) return triangulate_BL_fan_a(f, "BL-1.2a");
-      const Rational two_yl = 2 * f.yl;
-      const Rational t = f.xb * (1 - f.xb);
-      const bool m2_e2_e1_acute = two_yl > t;
-      return (m2_e2_e1_acute && f.xb >= ratio(1, 2)) ? triangulate_BL_1_2b(f) : triangulate_BL_1_2c(f);
-    }
-    case 4: return obtuse ? triangulate_BL_1_3b(f) : triangulate_BL_fan_a(f, "BL-1.3a");
-    case 8: return obtuse ? triangulate_BL_1_4b(f) : triangulate_BL_fan_a(f, "BL-1.4a");
-    case 3: return obtuse ? triangulate_BL_2_1b(f) : triangulate_BL_fan_a(f, "BL-2.1a");
-    case 5: return triangulate_BL_2_2(f);
-    case 9: return triangulate_BL_2_3(f);
-    case 6: return triangulate_BL_2_4(f);
-    case 10: return obtuse ? triangulate_BL_2_5b(f) : triangulate_BL_fan_a(f, "BL-2.5a");
-    case 12:
-      if (!obtuse) return triangulate_BL_fan_a(f, "BL-2.6a");
-      return BL_2_6c_p_outside_disk_c2_m3(f) ? triangulate_BL_2_6c(f) : triangulate_BL_2_6b(f);
-    case 7: return triangulate_BL_3_1(f);
-    case 11: return triangulate_BL_3_2(f);
-    case 13: return triangulate_BL_3_3(f);
-    case 14: return triangulate_BL_3_4(f);
-    default: return triangulate_BL_4(f);
-  }
-}
-
-/// Every case name triangulate_BL can return.
-inline std::vector<std::string> case_names_BL() {
-  return {"BL-0",    "BL-1.1",  "BL-1.2a", "BL-1.2b", "BL-1.2c", "BL-1.3a", "BL-1.3b", "BL-1.4a",
-          "BL-1.4b", "BL-2.1a", "BL-2.1b", "BL-2.2",  "BL-2.3a", "BL-2.3b*", "BL-2.3c*", "BL-2.3d*", "BL-2.4",  "BL-2.5a", "BL-2.5b",
-          "BL-2.6a", "BL-2.6b", "BL-2.6c", "BL-3.1",  "BL-3.2",  "BL-3.3",  "BL-3.4",  "BL-4",
-          "BL'-0"};
-}
-
-/// One representative leaf per BL case name (for the case atlas), in the order
-/// of case_names_BL().
-inline std::vector<One_edge_leaf> atlas_examples_BL() {
-  auto big = [](long yn, long yd, long xn, long xd, bool a, bool b, bool c, bool d) {
-    return One_edge_leaf{pt(Rational(0), ratio(yn, yd)), pt(ratio(xn, xd), Rational(0)), {{a, b, c, d}}};
-  };
-  return {big(1, 8, 1, 2, false, false, false, false),  // BL-0
-          big(1, 8, 1, 2, true, false, false, false),   // BL-1.1
-          big(3, 8, 1, 2, false, true, false, false),   // BL-1.2a
-          big(3, 16, 1, 2, false, true, false, false),  // BL-1.2b
-          big(1, 16, 1, 2, false, true, false, false),  // BL-1.2c
-          big(3, 8, 1, 2, false, false, true, false),   // BL-1.3a
-          big(1, 8, 1, 2, false, false, true, false),   // BL-1.3b
-          big(3, 8, 1, 2, false, false, false, true),   // BL-1.4a
-          big(1, 8, 1, 2, false, false, false, true),   // BL-1.4b
-          big(3, 8, 1, 2, true, true, false, false),    // BL-2.1a
-          big(1, 8, 1, 2, true, true, false, false),    // BL-2.1b
-          big(1, 8, 1, 2, true, false, true, false),    // BL-2.2
-          big(3, 8, 1, 2, true, false, false, true),    // BL-2.3a
-          big(1, 8, 1, 2, true, false, false, true),    // BL-2.3b*
-          big(7, 32, 5, 8, true, false, false, true),   // BL-2.3c*
-          big(1, 32, 7, 8, true, false, false, true),   // BL-2.3d*
-          big(1, 8, 1, 2, false, true, true, false),    // BL-2.4
-          big(3, 8, 1, 2, false, true, false, true),    // BL-2.5a
-          big(1, 8, 1, 2, false, true, false, true),    // BL-2.5b
-          big(3, 8, 1, 2, false, false, true, true),    // BL-2.6a
-          big(31, 128, 1, 2, false, false, true, true), // BL-2.6b
-          big(1, 8, 1, 2, false, false, true, true),    // BL-2.6c
-          big(1, 8, 1, 2, true, true, true, false),     // BL-3.1
-          big(1, 8, 1, 2, true, true, false, true),     // BL-3.2
-          big(1, 8, 1, 2, true, false, true, true),     // BL-3.3
-          big(1, 8, 1, 2, false, true, true, true),     // BL-3.4
-          big(1, 8, 1, 2, true, true, true, true),      // BL-4
-          One_edge_leaf{pt(ratio(1, 2), Rational(0)), pt(Rational(0), ratio(1, 8)), {{false, false, false, false}}}};
+  if (big) f.obtuse = bl::angle_a_e2_e1_obtuse(f);  // the corner side has no split
+  return triangulate_by_table(BL_cases(), big ? midpoint_key(m) : unsigned(other_side), f, "below-left");
 }
 
 }  // namespace cases

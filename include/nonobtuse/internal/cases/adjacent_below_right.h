@@ -24,6 +24,7 @@
 
 #include <nonobtuse/Errors.h>
 #include <nonobtuse/internal/cases/canonical_leaf.h>
+#include <nonobtuse/internal/cases/case_registry.h>
 #include <nonobtuse/internal/cases/constructions.h>
 
 #include <string>
@@ -234,6 +235,62 @@ inline Case_result triangulate_BR_prime_1(const Point& L, const Point& B) {
 // ---------------------------------------------------------------------------
 // Entry point.
 
+/// Every case of section 5.2.2 (case_registry.h): key = the midpoint set,
+/// other_side for the corner side.
+inline const std::array<Case_entry<Adjacent_chord, One_edge_leaf>, 12>& BR_cases() {
+  static const std::array<Case_entry<Adjacent_chord, One_edge_leaf>, 12> table{{
+      {"BR-0a", "Def. 8: e1 outside Disk(e2, c3)", "angle c3 e2 e1 not obtuse: 2y >= x(2 - x)", 0,
+       [](const Adjacent_chord& f) { return BR_0_angle_c3_e2_e1_not_obtuse(f.L.y, f.B.x); },
+       [](const Adjacent_chord& f) { return triangulate_BR_0a(f.L, f.B); },
+       [] { return adjacent_example(3, 4, 3, 2, {{false, false, false, false}}); }},
+      {"BR-0b", "Def. 8 (b below the horizontal bisector), Note 1", "otherwise", 0,
+       nullptr,
+       [](const Adjacent_chord& f) { return triangulate_BR_0b(f.L, f.B); },
+       [] { return adjacent_example(1, 4, 3, 2, {{false, false, false, false}}); }},
+      {"BR-1.1", "Lemma 1: b.x <= 1/(4x) < 1/4", "", key_m1,
+       nullptr,
+       [](const Adjacent_chord& f) { return triangulate_BR_1_1(f.L, f.B); },
+       [] { return adjacent_example(1, 2, 3, 2, {{true, false, false, false}}); }},
+      {"BR-1.2", "Def. 8; the angle at m2 has dot 5 - x - 2y > 1", "", key_m2,
+       nullptr,
+       [](const Adjacent_chord& f) { return triangulate_BR_1_2(f.L, f.B); },
+       [] { return adjacent_example(1, 2, 3, 2, {{false, true, false, false}}); }},
+      {"BR-1.3", "Def. 8 (b on the horizontal bisector, right of the centre)", "", key_m3,
+       nullptr,
+       [](const Adjacent_chord& f) { return triangulate_BR_1_3(f.L, f.B); },
+       [] { return adjacent_example(1, 2, 3, 2, {{false, false, true, false}}); }},
+      {"BR-2.1a", "Def. 8: b on or outside Disk(c3, c4)", "b = (x, y) on or outside Disk(c3, c4)", key_m1 | key_m2,
+       [](const Adjacent_chord& f) { return BR_2_1_b_outside_disk_c3_c4(f.L.y, f.B.x); },
+       [](const Adjacent_chord& f) { return triangulate_BR_2_1a(f.L, f.B); },
+       [] { return adjacent_example(1, 4, 5, 4, {{true, true, false, false}}); }},
+      {"BR-2.1b", "Lemma 1, Def. 8, Note 1 (proved on a polar chart)", "otherwise", key_m1 | key_m2,
+       nullptr,
+       [](const Adjacent_chord& f) { return triangulate_BR_2_1b(f.L, f.B); },
+       [] { return adjacent_example(3, 4, 3, 2, {{true, true, false, false}}); }},
+      {"BR-2.2", "as BR-1.3", "", key_m1 | key_m3,
+       nullptr,
+       [](const Adjacent_chord& f) { return triangulate_BR_2_2(f.L, f.B); },
+       [] { return adjacent_example(1, 2, 3, 2, {{true, false, true, false}}); }},
+      {"BR-2.3", "Def. 8, Note 1 (at a if x + y > 2)", "", key_m2 | key_m3,
+       nullptr,
+       [](const Adjacent_chord& f) { return triangulate_BR_2_3(f.L, f.B); },
+       [] { return adjacent_example(3, 4, 7, 4, {{false, true, true, false}}); }},
+      {"BR-3", "as BR-2.3", "", key_m1 | key_m2 | key_m3,
+       nullptr,
+       [](const Adjacent_chord& f) { return triangulate_BR_3(f.L, f.B); },
+       [] { return adjacent_example(3, 4, 7, 4, {{true, true, true, false}}); }},
+      {"BR'-0", "right angle at c1", "", other_side,
+       nullptr,
+       [](const Adjacent_chord& f) { return triangulate_BR_prime_0(f.L, f.B); },
+       [] { return adjacent_example(1, 2, 3, 2, {{false, false, false, false}}, true); }},
+      {"BR'-1", "Lemma 1's parabola: q.y (y - q.y) <= y^2/4", "", other_side | key_m4,
+       nullptr,
+       [](const Adjacent_chord& f) { return triangulate_BR_prime_1(f.L, f.B); },
+       [] { return adjacent_example(1, 2, 3, 2, {{false, false, false, true}}, true); }},
+  }};
+  return table;
+}
+
 /// Section 5.2.2 entry: a canonical below-right leaf, either chord direction.
 /// Throws nonobtuse::Error("internal: ...") outside the contract
 /// 0 < y <= 1 < x < 2 or with a midpoint flag outside the region.
@@ -245,54 +302,10 @@ inline Case_result triangulate_BR(const One_edge_leaf& leaf) {
   const auto& m = leaf.midpoint;
   if ((!big && !corner) || !(0 < L.y && L.y <= 1 && 1 < B.x && B.x < 2))
     throw Error("internal: not a below-right chord " + to_string(leaf.e1) + " -> " + to_string(leaf.e2));
-  if (corner) {
-    if (m[0] || m[1] || m[2]) throw Error("internal: BR' leaf with a midpoint outside its region");
-    return m[3] ? triangulate_BR_prime_1(L, B) : triangulate_BR_prime_0(L, B);
-  }
-  if (m[3] || (m[0] && L.y == 1)) throw Error("internal: BR leaf with a midpoint outside its region");
-  const int set = (m[0] ? 1 : 0) | (m[1] ? 2 : 0) | (m[2] ? 4 : 0);
-  switch (set) {
-    case 0:
-      return BR_0_angle_c3_e2_e1_not_obtuse(L.y, B.x) ? triangulate_BR_0a(L, B) : triangulate_BR_0b(L, B);
-    case 1:
-      return triangulate_BR_1_1(L, B);
-    case 2:
-      return triangulate_BR_1_2(L, B);
-    case 4:
-      return triangulate_BR_1_3(L, B);
-    case 3:
-      return BR_2_1_b_outside_disk_c3_c4(L.y, B.x) ? triangulate_BR_2_1a(L, B) : triangulate_BR_2_1b(L, B);
-    case 5:
-      return triangulate_BR_2_2(L, B);
-    case 6:
-      return triangulate_BR_2_3(L, B);
-    default:
-      return triangulate_BR_3(L, B);
-  }
-}
-
-/// One representative leaf per BR case name (for the case atlas), in the
-/// order BR-0a, BR-0b, BR-1.1, BR-1.2, BR-1.3, BR-2.1a, BR-2.1b, BR-2.2,
-/// BR-2.3, BR-3, BR'-0, BR'-1.
-inline std::vector<One_edge_leaf> atlas_examples_BR() {
-  auto big = [](long yn, long yd, long xn, long xd, bool a, bool b, bool c) {
-    return One_edge_leaf{pt(Rational(0), ratio(yn, yd)), pt(ratio(xn, xd), Rational(0)), {{a, b, c, false}}};
-  };
-  auto corner = [](long yn, long yd, long xn, long xd, bool m4) {
-    return One_edge_leaf{pt(ratio(xn, xd), Rational(0)), pt(Rational(0), ratio(yn, yd)), {{false, false, false, m4}}};
-  };
-  return {big(3, 4, 3, 2, false, false, false),  // BR-0a
-          big(1, 4, 3, 2, false, false, false),  // BR-0b
-          big(1, 2, 3, 2, true, false, false),   // BR-1.1
-          big(1, 2, 3, 2, false, true, false),   // BR-1.2
-          big(1, 2, 3, 2, false, false, true),   // BR-1.3
-          big(1, 4, 5, 4, true, true, false),    // BR-2.1a
-          big(3, 4, 3, 2, true, true, false),    // BR-2.1b
-          big(1, 2, 3, 2, true, false, true),    // BR-2.2
-          big(3, 4, 7, 4, false, true, true),    // BR-2.3 (with note 1)
-          big(3, 4, 7, 4, true, true, true),     // BR-3 (with note 1)
-          corner(1, 2, 3, 2, false),             // BR'-0
-          corner(1, 2, 3, 2, true)};             // BR'-1
+  if (corner && (m[0] || m[1] || m[2])) throw Error("internal: BR' leaf with a midpoint outside its region");
+  if (big && (m[3] || (m[0] && L.y == 1))) throw Error("internal: BR leaf with a midpoint outside its region");
+  return triangulate_by_table(BR_cases(), midpoint_key(m) | (corner ? unsigned(other_side) : 0u), Adjacent_chord{L, B},
+                              "below-right");
 }
 
 }  // namespace cases

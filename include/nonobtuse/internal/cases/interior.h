@@ -13,6 +13,7 @@
 #define NONOBTUSE_INTERNAL_CASES_INTERIOR_H
 
 #include <nonobtuse/internal/cases/canonical_leaf.h>
+#include <nonobtuse/internal/cases/case_registry.h>
 
 #include <array>
 #include <string>
@@ -20,13 +21,6 @@
 namespace nonobtuse {
 namespace internal {
 namespace cases {
-
-/// Case name by the midpoint set (paper order m1..m4), counted up to symmetry.
-inline std::string interior_case_name(const std::array<bool, 4>& m) {
-  const int n = int(m[0]) + int(m[1]) + int(m[2]) + int(m[3]);
-  if (n == 2) return (m[0] == m[2]) ? "interior-2o" : "interior-2a";
-  return "interior-" + std::to_string(n);
-}
 
 /// Border points counter-clockwise from c1: c1, m4, c4, m3, c3, m2, c2, m1 (present ones).
 inline std::vector<Point> interior_border(const std::array<bool, 4>& m) {
@@ -40,6 +34,8 @@ inline std::vector<Point> interior_border(const std::array<bool, 4>& m) {
   if (m[0]) b.push_back(m1());
   return b;
 }
+
+inline std::string interior_case_name(const std::array<bool, 4>& m);
 
 /// Section 5.1, figure 4: the six interior configurations.
 inline Case_result triangulate_interior(const std::array<bool, 4>& midpoints) {
@@ -55,10 +51,38 @@ inline Case_result triangulate_interior(const std::array<bool, 4>& midpoints) {
   return r;
 }
 
-/// One representative per interior configuration, for the case atlas.
-inline std::vector<std::array<bool, 4>> atlas_examples_interior() {
-  return {{{false, false, false, false}}, {{true, false, false, false}}, {{true, true, false, false}},
-          {{true, false, true, false}},   {{true, true, true, false}},   {{true, true, true, true}}};
+/// The number of midpoints present.
+inline int midpoint_count(const std::array<bool, 4>& m) { return int(m[0]) + int(m[1]) + int(m[2]) + int(m[3]); }
+
+/// Every case of section 5.1 (case_registry.h): the midpoint set up to the
+/// square's symmetries, one construction (the fan) for all but interior-0.
+inline const std::array<Case_entry<std::array<bool, 4>, std::array<bool, 4>>, 6>& interior_cases() {
+  using M = std::array<bool, 4>;
+  static const std::array<Case_entry<M, M>, 6> table{{
+      {"interior-0", "right angles at c2, c4", "no midpoint", any_key,
+       [](const M& m) { return midpoint_count(m) == 0; }, triangulate_interior,
+       [] { return M{{false, false, false, false}}; }},
+      {"interior-1", "Def. 8 (a on the perpendicular at the midpoint)", "one midpoint", any_key,
+       [](const M& m) { return midpoint_count(m) == 1; }, triangulate_interior,
+       [] { return M{{true, false, false, false}}; }},
+      {"interior-2a", "Def. 8 (a on the perpendicular at each midpoint)", "two adjacent midpoints", any_key,
+       [](const M& m) { return midpoint_count(m) == 2 && m[0] != m[2]; }, triangulate_interior,
+       [] { return M{{true, true, false, false}}; }},
+      {"interior-2o", "Def. 8 (a on the perpendicular at each midpoint)", "two opposite midpoints", any_key,
+       [](const M& m) { return midpoint_count(m) == 2; }, triangulate_interior,
+       [] { return M{{true, false, true, false}}; }},
+      {"interior-3", "Def. 8 (a on the perpendicular at each midpoint)", "three midpoints", any_key,
+       [](const M& m) { return midpoint_count(m) == 3; }, triangulate_interior,
+       [] { return M{{true, true, true, false}}; }},
+      {"interior-4", "Def. 8 (a on the perpendicular at each midpoint)", "four midpoints", any_key, nullptr,
+       triangulate_interior, [] { return M{{true, true, true, true}}; }},
+  }};
+  return table;
+}
+
+/// Case name by the midpoint set (paper order m1..m4), counted up to symmetry.
+inline std::string interior_case_name(const std::array<bool, 4>& m) {
+  return select_case(interior_cases(), any_key, m, "interior").name;
 }
 
 }  // namespace cases

@@ -46,6 +46,7 @@
 #define NONOBTUSE_INTERNAL_CASES_OPPOSITE_H
 
 #include <nonobtuse/internal/cases/canonical_leaf.h>
+#include <nonobtuse/internal/cases/case_registry.h>
 #include <nonobtuse/internal/cases/constructions.h>
 #include <nonobtuse/internal/cases/square_symmetry.h>
 
@@ -300,21 +301,91 @@ inline std::pair<Opposite_normal_form, Square_symmetry> opposite_normal_form(con
   return {f, s};
 }
 
+/// An atlas example: the chord (0, yl/8) -> (2, yr/8) with the domain above
+/// it, or reversed (`other`: the domain below), midpoint flags m1..m4.
+inline One_edge_leaf opposite_example(long yl, long yr, std::array<bool, 4> m, bool other = false) {
+  const Point L = pt(Rational(0), ratio(yl, 8)), R = pt(Rational(2), ratio(yr, 8));
+  return other ? One_edge_leaf{R, L, m} : One_edge_leaf{L, R, m};
+}
+
+/// Every case of section 5.3 (case_registry.h), on the normal form: key =
+/// the midpoint set of the upper side, other_side | m4 for the lower side
+/// (BB'). The BB entries come first: BA is the rest of its key (yr > 1).
+inline const std::array<Case_entry<Opposite_normal_form, One_edge_leaf>, 15>& opposite_cases() {
+  static const std::array<Case_entry<Opposite_normal_form, One_edge_leaf>, 15> table{{
+      {"BB-0", "positive slope: R between the perpendiculars to L c2", "yr <= 1", 0,
+       [](const Opposite_normal_form& f) { return f.yr <= 1; },
+       triangulate_BB_0,
+       [] { return opposite_example(2, 6, {{false, false, false, false}}); }},
+      {"BB-1.1", "m1 acute to c3 R; R acute to m1 L", "yr <= 1", key_m1,
+       [](const Opposite_normal_form& f) { return f.yr <= 1; },
+       triangulate_BB_1_1,
+       [] { return opposite_example(2, 6, {{true, false, false, false}}); }},
+      {"BB-1.2", "m2 acute to L R: (2 - yl)(2 - yr) >= 1", "yr <= 1", key_m2,
+       [](const Opposite_normal_form& f) { return f.yr <= 1; },
+       triangulate_BB_1_2,
+       [] { return opposite_example(2, 6, {{false, true, false, false}}); }},
+      {"BB-1.3", "a acute to c2 L; Note 1 at a", "yr <= 1", key_m3,
+       [](const Opposite_normal_form& f) { return f.yr <= 1; },
+       triangulate_BB_1_3,
+       [] { return opposite_example(2, 6, {{false, false, true, false}}); }},
+      {"BB-2.1", "R acute to m1 m2: angle at m2 = 1 - yr >= 0", "yr <= 1", key_m1 | key_m2,
+       [](const Opposite_normal_form& f) { return f.yr <= 1; },
+       triangulate_BB_2_1,
+       [] { return opposite_example(2, 6, {{true, true, false, false}}); }},
+      {"BB-2.2", "R acute to L m1; right angles at m3, c2", "yr <= 1", key_m1 | key_m3,
+       [](const Opposite_normal_form& f) { return f.yr <= 1; },
+       triangulate_BB_2_2,
+       [] { return opposite_example(2, 6, {{true, false, true, false}}); }},
+      {"BB-2.3", "as BB-1.3", "yr <= 1", key_m2 | key_m3,
+       [](const Opposite_normal_form& f) { return f.yr <= 1; },
+       triangulate_BB_2_3,
+       [] { return opposite_example(2, 6, {{false, true, true, false}}); }},
+      {"BB-3", "as BB-2.2", "yr <= 1", key_m1 | key_m2 | key_m3,
+       [](const Opposite_normal_form& f) { return f.yr <= 1; },
+       triangulate_BB_3,
+       [] { return opposite_example(2, 6, {{true, true, true, false}}); }},
+      {"BA-0", "Def. 8: R between the perpendiculars to L c2, outside Disk(L, c2)", "yl < 1 < yr", 0,
+       nullptr,
+       triangulate_BA_0,
+       [] { return opposite_example(3, 13, {{false, false, false, false}}); }},
+      {"BA-1.1", "angle e1 m1 e2 obtuse: (yl - 1)(yr - 1) < 0; Note 1", "yl < 1 < yr", key_m1,
+       nullptr,
+       triangulate_BA_1_1,
+       [] { return opposite_example(3, 13, {{true, false, false, false}}); }},
+      {"BA-1.2", "angles at e1, e2 acute; Note 1 at m2 iff (2 - yl)(2 - yr) < 1", "yl < 1 < yr", key_m2,
+       nullptr,
+       triangulate_BA_1_2,
+       [] { return opposite_example(1, 14, {{false, true, false, false}}); }},
+      {"BA-2a", "R acute to a m2; Note 1 at a", "yl < 1 < yr, a strictly above the chord (yl + yr < 2)", key_m1 | key_m2,
+       [](const Opposite_normal_form& f) { return orientation(f.L(), f.R(), center()) > 0; },
+       triangulate_BA_2a,
+       [] { return opposite_example(2, 11, {{true, true, false, false}}); }},
+      {"BA-2b", "p acute to c2 m2; Note 1 at p iff p.x + 1 < yr", "otherwise (yl + yr >= 2)", key_m1 | key_m2,
+       nullptr,
+       triangulate_BA_2b,
+       [] { return opposite_example(6, 14, {{true, true, false, false}}); }},
+      {"BB'-0", "positive slope: L acute to R c4", "", other_side,
+       nullptr,
+       triangulate_BBp_0,
+       [] { return opposite_example(2, 6, {{false, false, false, false}}, true); }},
+      {"BB'-1", "angle e2 m4 e1: -1 + yl yr < 0; Note 1", "", other_side | key_m4,
+       nullptr,
+       triangulate_BBp_1,
+       [] { return opposite_example(2, 6, {{false, false, false, true}}, true); }},
+  }};
+  return table;
+}
+
+/// The normal form's key.
+inline unsigned opposite_key(const Opposite_normal_form& f) {
+  if (!f.upper) return other_side | (f.m4 ? key_m4 : 0u);
+  return (f.m1 ? key_m1 : 0u) | (f.m2 ? key_m2 : 0u) | (f.m3 ? key_m3 : 0u);
+}
+
 /// Triangulates a normal form (triangles in the normal-form frame).
 inline Case_result triangulate_opposite_normal_form(const Opposite_normal_form& f) {
-  if (!f.upper) return f.m4 ? triangulate_BBp_1(f) : triangulate_BBp_0(f);
-  if (f.yr <= 1) {  // BB
-    const int k = int(f.m1) + int(f.m2) + int(f.m3);
-    if (k == 0) return triangulate_BB_0(f);
-    if (k == 3) return triangulate_BB_3(f);
-    if (k == 1) return f.m1 ? triangulate_BB_1_1(f) : f.m2 ? triangulate_BB_1_2(f) : triangulate_BB_1_3(f);
-    return !f.m3 ? triangulate_BB_2_1(f) : f.m1 ? triangulate_BB_2_2(f) : triangulate_BB_2_3(f);
-  }
-  // BA: yl < 1 < yr
-  if (f.m1 && f.m2) return orientation(f.L(), f.R(), center()) > 0 ? triangulate_BA_2a(f) : triangulate_BA_2b(f);
-  if (f.m1) return triangulate_BA_1_1(f);
-  if (f.m2) return triangulate_BA_1_2(f);
-  return triangulate_BA_0(f);
+  return triangulate_by_table(opposite_cases(), opposite_key(f), f, "opposite-sides");
 }
 
 /// Section 5.3 entry: a one-edge leaf whose chord joins the left and right
@@ -324,34 +395,6 @@ inline Case_result triangulate_opposite(const One_edge_leaf& leaf) {
   Case_result r = triangulate_opposite_normal_form(f);
   s.inverse().apply(r);
   return r;
-}
-
-/// One representative leaf per case name, for the case atlas (in the order
-/// BA-0, BA-1.1, BA-1.2, BA-2a, BA-2b, BB-0, BB-1.1, BB-1.2, BB-1.3, BB-2.1,
-/// BB-2.2, BB-2.3, BB-3, BB'-0, BB'-1). Flags: m1, m2, m3, m4.
-inline std::vector<One_edge_leaf> atlas_examples_opposite() {
-  auto q = [](long n) -> Rational { return Rational(n) / 8; };
-  auto up = [&](long yl, long yr, bool a, bool b, bool c) {
-    return One_edge_leaf{pt(Rational(0), q(yl)), pt(Rational(2), q(yr)), {{a, b, c, false}}};
-  };
-  auto down = [&](long yl, long yr, bool d) {
-    return One_edge_leaf{pt(Rational(2), q(yr)), pt(Rational(0), q(yl)), {{false, false, false, d}}};
-  };
-  return {up(3, 13, false, false, false),  // BA-0
-          up(3, 13, true, false, false),   // BA-1.1
-          up(1, 14, false, true, false),   // BA-1.2 (split at m2)
-          up(2, 11, true, true, false),    // BA-2a
-          up(6, 14, true, true, false),    // BA-2b
-          up(2, 6, false, false, false),   // BB-0
-          up(2, 6, true, false, false),    // BB-1.1
-          up(2, 6, false, true, false),    // BB-1.2
-          up(2, 6, false, false, true),    // BB-1.3
-          up(2, 6, true, true, false),     // BB-2.1
-          up(2, 6, true, false, true),     // BB-2.2
-          up(2, 6, false, true, true),     // BB-2.3
-          up(2, 6, true, true, true),      // BB-3
-          down(2, 6, false),               // BB'-0
-          down(2, 6, true)};               // BB'-1
 }
 
 }  // namespace cases

@@ -32,6 +32,7 @@
 
 #include <nonobtuse/Errors.h>
 #include <nonobtuse/internal/cases/canonical_leaf.h>
+#include <nonobtuse/internal/cases/case_registry.h>
 
 #include <string>
 #include <utility>
@@ -319,28 +320,6 @@ inline Apex_triangle apex_triangle_5_5_2(const Two_edge_leaf& leaf) {
   return triangulate_5_5_2_lower(leaf, scratch);
 }
 
-/// Section 5.5.1: the text's construction where Corollary 1 holds in every
-/// band (two_edge_text_5_5_1_holds), 5.5.1* otherwise.
-inline Case_result triangulate_two_edge_5_5_1(const Two_edge_leaf& leaf) {
-  return two_edge_text_5_5_1_holds(apex_triangle_5_5_1(leaf)) ? triangulate_two_edge_text_5_5_1(leaf)
-                                                              : triangulate_two_edge_5_5_1_star(leaf);
-}
-
-/// Section 5.5.2: the text's construction where Corollary 1 holds in every
-/// band of the upper triangle, 5.5.2* otherwise.
-inline Case_result triangulate_two_edge_5_5_2(const Two_edge_leaf& leaf) {
-  Case_result r;
-  const Apex_triangle upper = triangulate_5_5_2_lower(leaf, r.triangles);
-  if (two_edge_text_5_5_1_holds(upper)) {
-    r.name = "5.5.2";
-    triangulate_apex_text(upper, r.triangles);
-  } else {
-    r.name = "5.5.2*";
-    triangulate_apex_grid(upper, r.triangles);
-  }
-  return r;
-}
-
 /// Throws nonobtuse::Error unless `leaf` is in the canonical position of
 /// canonical_leaf.h: 0 < x1 < 2; e2 = (x2, 0), x1 < x2 <= 2, or e2 = (2, y2),
 /// 0 <= y2 < 2; side points on the border strictly between e1 and e2 (c4 is
@@ -364,24 +343,51 @@ inline void check_two_edge_leaf(const Two_edge_leaf& leaf) {
   }
 }
 
+/// Every case of section 5.5 (case_registry.h): key 0 for e2 on the bottom
+/// side (5.5.1, e2 = c4 included), e2_on_right_side for 5.5.2. The text's
+/// construction where Corollary 1 holds in every band
+/// (two_edge_text_5_5_1_holds; for 5.5.2 on the upper triangle), the
+/// replacement otherwise.
+inline const std::array<Case_entry<Two_edge_leaf, Two_edge_leaf>, 4>& two_edge_cases() {
+  static const std::array<Case_entry<Two_edge_leaf, Two_edge_leaf>, 4> table{{
+      {"5.5.1", "Corollary 1 per band; Note 1 for the altitude", "Corollary 1 holds in every band", 0u,
+       [](const Two_edge_leaf& l) { return two_edge_text_5_5_1_holds(apex_triangle_5_5_1(l)); },
+       triangulate_two_edge_text_5_5_1,
+       [] { return Two_edge_leaf{pt(ratio(1, 2), Rational(0)), c4(), {pt(1, 0)}}; }},
+      {"5.5.1*", "rectangles cut by a diagonal: right triangles only", "otherwise", 0u, nullptr,
+       triangulate_two_edge_5_5_1_star,
+       [] {
+         return Two_edge_leaf{pt(ratio(1, 4), Rational(0)), pt(ratio(15, 8), Rational(0)),
+                              {pt(ratio(3, 2), Rational(0)), pt(ratio(97, 64), Rational(0))}};
+       }},
+      {"5.5.2", "lower grid: right angles; upper triangle: Corollary 1 per band",
+       "Corollary 1 holds in every band of the upper triangle", e2_on_right_side,
+       [](const Two_edge_leaf& l) { return two_edge_text_5_5_1_holds(apex_triangle_5_5_2(l)); },
+       triangulate_two_edge_text_5_5_2, [] { return Two_edge_leaf{pt(ratio(1, 4), Rational(0)), pt(2, 1), {}}; }},
+      {"5.5.2*", "as 5.5.1*", "otherwise", e2_on_right_side, nullptr, triangulate_two_edge_5_5_2_star,
+       [] {
+         return Two_edge_leaf{pt(ratio(1, 4), Rational(0)), pt(Rational(2), ratio(1, 2)),
+                              {pt(1, 0), pt(ratio(3, 2), Rational(0)), c4(), pt(Rational(2), ratio(1, 4))}};
+       }},
+  }};
+  return table;
+}
+
+/// Section 5.5.1 (e2 on the bottom side): the first case of the table that holds.
+inline Case_result triangulate_two_edge_5_5_1(const Two_edge_leaf& leaf) {
+  return triangulate_by_table(two_edge_cases(), 0u, leaf, "two-edge");
+}
+
+/// Section 5.5.2 (e2 on the right side): the first case of the table that holds.
+inline Case_result triangulate_two_edge_5_5_2(const Two_edge_leaf& leaf) {
+  return triangulate_by_table(two_edge_cases(), e2_on_right_side, leaf, "two-edge");
+}
+
 /// Section 5.5 entry: a two-edge leaf in canonical position.
 inline Case_result triangulate_two_edge(const Two_edge_leaf& leaf) {
   check_two_edge_leaf(leaf);
   if (leaf.e2.y == 0) return triangulate_two_edge_5_5_1(leaf);  // e2 = c4 counts as 5.5.1
   return triangulate_two_edge_5_5_2(leaf);
-}
-
-/// One representative input per case name ("5.5.1", "5.5.1*", "5.5.2", "5.5.2*"), for the case atlas.
-inline std::vector<Two_edge_leaf> atlas_examples_two_edge() {
-  const Rational q = Rational(1) / 4;
-  std::vector<Two_edge_leaf> v;
-  v.push_back({pt(Rational(1) / 2, Rational(0)), c4(), {pt(1, 0)}});  // one point left of the altitude's foot 5/4
-  v.push_back({pt(q, Rational(0)), pt(Rational(15) / 8, Rational(0)),
-               {pt(Rational(3) / 2, Rational(0)), pt(Rational(3) / 2 + Rational(1) / 64, Rational(0))}});
-  v.push_back({pt(q, Rational(0)), pt(2, 1), {}});  // base point (1/4, 1) left of the foot x = 1/2
-  v.push_back({pt(q, Rational(0)), pt(Rational(2), Rational(1) / 2),
-               {pt(1, 0), pt(Rational(3) / 2, Rational(0)), c4(), pt(Rational(2), q)}});
-  return v;
 }
 
 }  // namespace cases
