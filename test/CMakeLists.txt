@@ -29,7 +29,7 @@ set(NONOBTUSE_SLOW_TIMEOUT 3600 CACHE STRING "CTest TIMEOUT of each slow test (s
 # anonymous namespace), or names GMP's Rational where the others' using-directives
 # make it the case code's (test_small_rational): each is a unity group of its own.
 set(nonobtuse_unity_alone test_cases_BR_AR.cpp test_cases_opposite.cpp test_cases_two_edge.cpp
-    test_random_domains.cpp test_small_rational.cpp)
+    test_random_domains.cpp test_small_rational.cpp test_cases_safety_net.cpp)
 
 # nonobtuse_test(name [SLOW] sources...): SLOW if some test cases are tagged [slow].
 function(nonobtuse_test name)
@@ -100,7 +100,7 @@ nonobtuse_test(test_quadtree SLOW
   test_cells.cpp test_quadtree_conditions.cpp test_exterior.cpp test_quadtree_domains.cpp)
 nonobtuse_test(test_cases SLOW
   test_cases_interior.cpp test_cases_BL.cpp test_cases_BR_AR.cpp test_cases_opposite.cpp test_cases_two_edge.cpp
-  test_leaf_dispatch.cpp test_cases_separate.cpp test_small_rational.cpp)
+  test_leaf_dispatch.cpp test_cases_separate.cpp test_cases_safety_net.cpp test_small_rational.cpp)
 nonobtuse_test(test_mesh test_mesh_domains.cpp test_mesh_checker.cpp test_formats.cpp test_rounding.cpp
   test_mesh_vertices.cpp)
 nonobtuse_test(test_cgal SLOW test_cgal_triangulation.cpp test_make_mesh.cpp)

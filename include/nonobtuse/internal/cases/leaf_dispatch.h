@@ -318,6 +318,12 @@ inline std::vector<Frame_chord> frame_chords(const Quadtree_2& qt, std::int32_t 
   return out;
 }
 
+/// Test seam for the safety net (test/test_cases_safety_net.cpp): when set,
+/// called on every piece a boundary leaf's construction returns, before the
+/// leaf check, so that a test can inject a failing construction. Null in
+/// every program; set only while no mesher runs on another thread.
+inline void (*tamper_piece_for_tests)(Case_result&) = nullptr;
+
 /// The triangulation of leaf n in grid units in the cases' number type (no
 /// GMP where the values fit): what the mesher's leaf loop reads.
 inline Basic_leaf_triangulation<Point> triangulate_leaf_in_case_numbers(const Quadtree_2& qt, std::int32_t n,
@@ -358,6 +364,7 @@ inline Basic_leaf_triangulation<Point> triangulate_leaf_in_case_numbers(const Qu
     const Frame_chord& out = chords[0].edge == std::int32_t(sv.in) ? chords[1] : chords[0];
     const Point v = map.to_frame(sv.v);
     pieces.push_back(triangulate_two_edge_frame(v, out.exit, in.entry, border));
+    if (tamper_piece_for_tests) tamper_piece_for_tests(pieces[0]);
     if (verify) {
       // The wedge in the leaf's own frame: edges free, border stretch fixed.
       std::vector<Boundary_segment> b;
@@ -380,6 +387,7 @@ inline Basic_leaf_triangulation<Point> triangulate_leaf_in_case_numbers(const Qu
       leaf.midpoint = mids;
       restrict_midpoints(leaf);
       pieces.push_back(triangulate_one_edge(leaf));
+      if (tamper_piece_for_tests) tamper_piece_for_tests(pieces.back());
       if (verify) {
         const Tiling_result tr = check_case(leaf, pieces.back());
         if (!tr.ok) fail(pieces.back().name, tr.why);
