@@ -29,27 +29,6 @@ namespace cases {
 
 inline bool is_frame_corner(const Point& p) { return (p.x == 0 || p.x == 2) && (p.y == 0 || p.y == 2); }
 
-/// Square_symmetry applied to a case's triangles, with one rational
-/// operation a coordinate at most: each row of its matrix has a single
-/// entry +-1, so a coordinate maps to x, y, 2 - x or 2 - y (the same exact
-/// values as Square_symmetry::operator(), which multiplies and adds).
-inline void apply_fast(const Square_symmetry& s, Case_result& r) {
-  auto coordinate = [](int a, int b, const Point& p) -> Rational {
-    if (a == 1) return p.x;
-    if (a == -1) return 2 - p.x;
-    if (b == 1) return p.y;
-    return 2 - p.y;
-  };
-  const bool reverse = s.reverses_orientation();
-  for (Exact_triangle& t : r.triangles) {
-    for (Point& p : t.v) {
-      Point q{coordinate(s.a, s.b, p), coordinate(s.c, s.d, p)};
-      p = std::move(q);
-    }
-    if (reverse) std::swap(t.v[1], t.v[2]);
-  }
-}
-
 /// Any one-edge leaf in the 2x2 frame (flags already restricted to its region).
 inline Case_result triangulate_one_edge(const One_edge_leaf& leaf) {
   const bool corner = is_frame_corner(leaf.e1) || is_frame_corner(leaf.e2);
@@ -73,7 +52,7 @@ inline Case_result triangulate_one_edge(const One_edge_leaf& leaf) {
     s = Square_symmetry::rotation(turns);
   }
   Case_result r = opposite_family ? triangulate_opposite(s(leaf)) : triangulate_adjacent(s(leaf));
-  apply_fast(s.inverse(), r);
+  s.inverse().apply(r);
   return r;
 }
 
@@ -119,7 +98,7 @@ inline Case_result triangulate_two_edge_frame(const Point& v, const Point& q, co
   std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& x : pts) leaf.side_points.push_back(x.second);
   Case_result r = triangulate_two_edge(leaf);
-  apply_fast(s.inverse(), r);
+  s.inverse().apply(r);
   return r;
 }
 
@@ -339,6 +318,12 @@ inline std::vector<Frame_chord> frame_chords(const Quadtree_2& qt, std::int32_t 
   return out;
 }
 
+/// Test seam for the safety net (test/test_cases_safety_net.cpp): when set,
+/// called on every piece a boundary leaf's construction returns, before the
+/// leaf check, so that a test can inject a failing construction. Null in
+/// every program; set only while no mesher runs on another thread.
+inline void (*tamper_piece_for_tests)(Case_result&) = nullptr;
+
 /// The triangulation of leaf n in grid units in the cases' number type (no
 /// GMP where the values fit): what the mesher's leaf loop reads.
 inline Basic_leaf_triangulation<Point> triangulate_leaf_in_case_numbers(const Quadtree_2& qt, std::int32_t n,
@@ -379,6 +364,7 @@ inline Basic_leaf_triangulation<Point> triangulate_leaf_in_case_numbers(const Qu
     const Frame_chord& out = chords[0].edge == std::int32_t(sv.in) ? chords[1] : chords[0];
     const Point v = map.to_frame(sv.v);
     pieces.push_back(triangulate_two_edge_frame(v, out.exit, in.entry, border));
+    if (tamper_piece_for_tests) tamper_piece_for_tests(pieces[0]);
     if (verify) {
       // The wedge in the leaf's own frame: edges free, border stretch fixed.
       std::vector<Boundary_segment> b;
@@ -401,6 +387,7 @@ inline Basic_leaf_triangulation<Point> triangulate_leaf_in_case_numbers(const Qu
       leaf.midpoint = mids;
       restrict_midpoints(leaf);
       pieces.push_back(triangulate_one_edge(leaf));
+      if (tamper_piece_for_tests) tamper_piece_for_tests(pieces.back());
       if (verify) {
         const Tiling_result tr = check_case(leaf, pieces.back());
         if (!tr.ok) fail(pieces.back().name, tr.why);

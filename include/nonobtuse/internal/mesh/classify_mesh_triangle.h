@@ -12,9 +12,9 @@
 #ifndef NONOBTUSE_INTERNAL_MESH_CLASSIFY_MESH_TRIANGLE_H
 #define NONOBTUSE_INTERNAL_MESH_CLASSIFY_MESH_TRIANGLE_H
 
+#include <nonobtuse/internal/geometry/exact_triangle.h>
+#include <nonobtuse/internal/geometry/integer_triangle.h>
 #include <nonobtuse/internal/mesh/double_conversion.h>
-#include <nonobtuse/internal/mesh/exact_triangle.h>
-#include <nonobtuse/internal/mesh/integer_triangle.h>
 #include <nonobtuse/internal/mesh/mesh_vertex_predicates.h>
 #include <nonobtuse/internal/mesh/mesh_vertices.h>
 
