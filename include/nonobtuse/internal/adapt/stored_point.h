@@ -20,7 +20,7 @@
 
 #include <nonobtuse/Quadtree_2.h>
 #include <nonobtuse/internal/mesh/mesh_vertices.h>
-#include <nonobtuse/internal/mesh/small_point.h>
+#include <nonobtuse/internal/geometry/small_point.h>
 #include <nonobtuse/internal/mesh/vertex_origin_in_leaf.h>
 #include <nonobtuse/internal/quadtree/wide_product.h>
 
