@@ -224,6 +224,18 @@ inline void triangulate_apex_grid(const Apex_triangle& T, std::vector<Exact_tria
   }
 }
 
+/// Which fill 5.5.1* (and 5.5.2*'s upper triangle) uses: the graded one
+/// (two_edge_graded.h, included at the end of this file) by default; the
+/// full grid above stays as its reference.
+enum class Apex_fill { grid, graded };
+
+inline void triangulate_apex_graded(const Apex_triangle& T, std::vector<Exact_triangle>& out);
+
+inline void triangulate_apex_replacement(const Apex_triangle& T, std::vector<Exact_triangle>& out, Apex_fill fill) {
+  if (fill == Apex_fill::graded) triangulate_apex_graded(T, out);
+  else triangulate_apex_grid(T, out);
+}
+
 inline Apex_triangle apex_triangle_5_5_1(const Two_edge_leaf& leaf) { return {c2(), leaf.e1, leaf.e2, leaf.side_points}; }
 
 /// Section 5.5.1, the text's construction (see triangulate_apex_text).
@@ -234,11 +246,11 @@ inline Case_result triangulate_two_edge_text_5_5_1(const Two_edge_leaf& leaf) {
   return r;
 }
 
-/// 5.5.1* (replacement of 5.5.1, see triangulate_apex_grid).
-inline Case_result triangulate_two_edge_5_5_1_star(const Two_edge_leaf& leaf) {
+/// 5.5.1* (replacement of 5.5.1, see triangulate_apex_grid and triangulate_apex_graded).
+inline Case_result triangulate_two_edge_5_5_1_star(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::graded) {
   Case_result r;
   r.name = "5.5.1*";
-  triangulate_apex_grid(apex_triangle_5_5_1(leaf), r.triangles);
+  triangulate_apex_replacement(apex_triangle_5_5_1(leaf), r.triangles, fill);
   return r;
 }
 
@@ -306,10 +318,10 @@ inline Case_result triangulate_two_edge_text_5_5_2(const Two_edge_leaf& leaf) {
 }
 
 /// 5.5.2* (replacement of 5.5.2): the lower grid, then 5.5.1* on the upper triangle.
-inline Case_result triangulate_two_edge_5_5_2_star(const Two_edge_leaf& leaf) {
+inline Case_result triangulate_two_edge_5_5_2_star(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::graded) {
   Case_result r;
   r.name = "5.5.2*";
-  triangulate_apex_grid(triangulate_5_5_2_lower(leaf, r.triangles), r.triangles);
+  triangulate_apex_replacement(triangulate_5_5_2_lower(leaf, r.triangles), r.triangles, fill);
   return r;
 }
 
@@ -321,14 +333,14 @@ inline Apex_triangle apex_triangle_5_5_2(const Two_edge_leaf& leaf) {
 
 /// Section 5.5.1: the text's construction where Corollary 1 holds in every
 /// band (two_edge_text_5_5_1_holds), 5.5.1* otherwise.
-inline Case_result triangulate_two_edge_5_5_1(const Two_edge_leaf& leaf) {
+inline Case_result triangulate_two_edge_5_5_1(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::graded) {
   return two_edge_text_5_5_1_holds(apex_triangle_5_5_1(leaf)) ? triangulate_two_edge_text_5_5_1(leaf)
-                                                              : triangulate_two_edge_5_5_1_star(leaf);
+                                                              : triangulate_two_edge_5_5_1_star(leaf, fill);
 }
 
 /// Section 5.5.2: the text's construction where Corollary 1 holds in every
 /// band of the upper triangle, 5.5.2* otherwise.
-inline Case_result triangulate_two_edge_5_5_2(const Two_edge_leaf& leaf) {
+inline Case_result triangulate_two_edge_5_5_2(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::graded) {
   Case_result r;
   const Apex_triangle upper = triangulate_5_5_2_lower(leaf, r.triangles);
   if (two_edge_text_5_5_1_holds(upper)) {
@@ -336,7 +348,7 @@ inline Case_result triangulate_two_edge_5_5_2(const Two_edge_leaf& leaf) {
     triangulate_apex_text(upper, r.triangles);
   } else {
     r.name = "5.5.2*";
-    triangulate_apex_grid(upper, r.triangles);
+    triangulate_apex_replacement(upper, r.triangles, fill);
   }
   return r;
 }
@@ -365,10 +377,10 @@ inline void check_two_edge_leaf(const Two_edge_leaf& leaf) {
 }
 
 /// Section 5.5 entry: a two-edge leaf in canonical position.
-inline Case_result triangulate_two_edge(const Two_edge_leaf& leaf) {
+inline Case_result triangulate_two_edge(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::graded) {
   check_two_edge_leaf(leaf);
-  if (leaf.e2.y == 0) return triangulate_two_edge_5_5_1(leaf);  // e2 = c4 counts as 5.5.1
-  return triangulate_two_edge_5_5_2(leaf);
+  if (leaf.e2.y == 0) return triangulate_two_edge_5_5_1(leaf, fill);  // e2 = c4 counts as 5.5.1
+  return triangulate_two_edge_5_5_2(leaf, fill);
 }
 
 /// One representative input per case name ("5.5.1", "5.5.1*", "5.5.2", "5.5.2*"), for the case atlas.
@@ -387,5 +399,9 @@ inline std::vector<Two_edge_leaf> atlas_examples_two_edge() {
 }  // namespace cases
 }  // namespace internal
 }  // namespace nonobtuse
+
+// The graded fill defines triangulate_apex_graded, declared above; it builds
+// on this file's frame and grid, so it comes after them.
+#include <nonobtuse/internal/cases/two_edge_graded.h>
 
 #endif
