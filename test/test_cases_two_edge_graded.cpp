@@ -164,3 +164,4 @@ TEST_CASE("graded 5.5.1*: sweep n = 0..200, many positions", "[.][long][cases][t
 }
 
 }  // namespace case_tests
+

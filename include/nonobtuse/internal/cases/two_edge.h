@@ -225,8 +225,8 @@ inline void triangulate_apex_grid(const Apex_triangle& T, std::vector<Exact_tria
 }
 
 /// Which fill 5.5.1* (and 5.5.2*'s upper triangle) uses: the graded one
-/// (two_edge_graded.h, included at the end of this file) by default; the
-/// full grid above stays as its reference.
+/// (two_edge_graded.h, included at the end of this file; 5.5.1*'s default)
+/// or the full grid above (5.5.2*'s default, and the graded one's reference).
 enum class Apex_fill { grid, graded };
 
 inline void triangulate_apex_graded(const Apex_triangle& T, std::vector<Exact_triangle>& out);
@@ -318,7 +318,7 @@ inline Case_result triangulate_two_edge_text_5_5_2(const Two_edge_leaf& leaf) {
 }
 
 /// 5.5.2* (replacement of 5.5.2): the lower grid, then 5.5.1* on the upper triangle.
-inline Case_result triangulate_two_edge_5_5_2_star(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::graded) {
+inline Case_result triangulate_two_edge_5_5_2_star(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::grid) {
   Case_result r;
   r.name = "5.5.2*";
   triangulate_apex_replacement(triangulate_5_5_2_lower(leaf, r.triangles), r.triangles, fill);
@@ -339,8 +339,11 @@ inline Case_result triangulate_two_edge_5_5_1(const Two_edge_leaf& leaf, Apex_fi
 }
 
 /// Section 5.5.2: the text's construction where Corollary 1 holds in every
-/// band of the upper triangle, 5.5.2* otherwise.
-inline Case_result triangulate_two_edge_5_5_2(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::graded) {
+/// band of the upper triangle, 5.5.2* otherwise. Its upper triangle keeps the
+/// grid by default: the graded fill is correct there too (same proof), but
+/// its machine proof through this entry costs 95 s and more per family
+/// (doc/cases_two_edge.md).
+inline Case_result triangulate_two_edge_5_5_2(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::grid) {
   Case_result r;
   const Apex_triangle upper = triangulate_5_5_2_lower(leaf, r.triangles);
   if (two_edge_text_5_5_1_holds(upper)) {
@@ -376,11 +379,12 @@ inline void check_two_edge_leaf(const Two_edge_leaf& leaf) {
   }
 }
 
-/// Section 5.5 entry: a two-edge leaf in canonical position.
+/// Section 5.5 entry: a two-edge leaf in canonical position. `fill` is
+/// 5.5.1*'s; 5.5.2* keeps its default (triangulate_two_edge_5_5_2).
 inline Case_result triangulate_two_edge(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::graded) {
   check_two_edge_leaf(leaf);
   if (leaf.e2.y == 0) return triangulate_two_edge_5_5_1(leaf, fill);  // e2 = c4 counts as 5.5.1
-  return triangulate_two_edge_5_5_2(leaf, fill);
+  return triangulate_two_edge_5_5_2(leaf);
 }
 
 /// One representative input per case name ("5.5.1", "5.5.1*", "5.5.2", "5.5.2*"), for the case atlas.

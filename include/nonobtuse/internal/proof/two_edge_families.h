@@ -18,13 +18,19 @@ namespace nonobtuse {
 namespace internal {
 namespace proof {
 
+/// What a two-edge family runs: the entry (triangulate_two_edge, what the
+/// dispatcher selects) or the graded 5.5.1* fill alone on every 5.5.1 leaf
+/// (two_edge_graded.h), whether or not the text's construction holds there.
+enum class Two_edge_target { entry, graded_5_5_1_star };
+
 /// 5.5.1 (e2 = (x2, 0), x1 < x2 <= 2) with `nb` bottom points, or 5.5.2
 /// (e2 = (2, y2), 0 < y2 < 2) with `nb` bottom and `nr` right points.
 /// Parameters: x1, the bottom points' x, [5.5.2: the right points' y], x2 or y2.
-inline Checked_family two_edge_family(bool e2_on_bottom, int nb, int nr) {
+inline Checked_family two_edge_family(bool e2_on_bottom, int nb, int nr, Two_edge_target target = Two_edge_target::entry) {
   Checked_family c;
-  c.fam.name = std::string("5.5 two-edge ") + (e2_on_bottom ? "5.5.1" : "5.5.2") + " bottom points " +
-               std::to_string(nb) + (e2_on_bottom ? "" : " right points " + std::to_string(nr));
+  const bool graded = target == Two_edge_target::graded_5_5_1_star;
+  c.fam.name = std::string("5.5 two-edge ") + (graded ? "graded 5.5.1*" : e2_on_bottom ? "5.5.1" : "5.5.2") +
+               " bottom points " + std::to_string(nb) + (e2_on_bottom ? "" : " right points " + std::to_string(nr));
   c.fam.params.push_back("x1");
   for (int i = 0; i < nb; ++i) c.fam.params.push_back("b" + std::to_string(i + 1));
   for (int i = 0; i < nr; ++i) c.fam.params.push_back("r" + std::to_string(i + 1));
@@ -77,6 +83,7 @@ inline Checked_family two_edge_family(bool e2_on_bottom, int nb, int nr) {
         for (std::size_t j = i + 2; j < right.size(); ++j)
           if (!(right[j] > right[i])) return out.outside = true, out;
     }
+    if (graded) return sym_output(sc::triangulate_two_edge_5_5_1_star(leaf, sc::Apex_fill::graded), sc::region_boundary(leaf));
     return sym_output(sc::triangulate_two_edge(leaf), sc::region_boundary(leaf));
   };
   c.confirm = [=](const std::vector<Q>& x) {
@@ -88,7 +95,8 @@ inline Checked_family two_edge_family(bool e2_on_bottom, int nb, int nr) {
     leaf.e2 = e2_on_bottom ? Rational_point{to_rational(x[std::size_t(v)]), Rational(0)}
                            : Rational_point{Rational(2), to_rational(x[std::size_t(v)])};
     try {
-      const rc::Case_result r = rc::triangulate_two_edge(leaf);
+      const rc::Case_result r =
+          graded ? rc::triangulate_two_edge_5_5_1_star(leaf, rc::Apex_fill::graded) : rc::triangulate_two_edge(leaf);
       const Tiling_result t = rc::check_case(leaf, r);
       return t.ok ? std::string() : t.why;
     } catch (const std::exception& e) {
@@ -99,13 +107,15 @@ inline Checked_family two_edge_family(bool e2_on_bottom, int nb, int nr) {
 }
 
 /// The two-edge families proved here: every n = nb + nr <= max_n
-/// (5.5.1: nb = n; 5.5.2: every split nb + nr = n).
-inline std::vector<Checked_family> two_edge_families(int max_n = 2) {
+/// (5.5.1: nb = n; 5.5.2: every split nb + nr = n), and the graded 5.5.1*
+/// fill alone with every n <= graded_max bottom points.
+inline std::vector<Checked_family> two_edge_families(int max_n = 2, int graded_max = 2) {
   std::vector<Checked_family> out;
   for (int n = 0; n <= max_n; ++n) {
     out.push_back(two_edge_family(true, n, 0));
     for (int nb = n; nb >= 0; --nb) out.push_back(two_edge_family(false, nb, n - nb));
   }
+  for (int n = 0; n <= graded_max; ++n) out.push_back(two_edge_family(true, n, 0, Two_edge_target::graded_5_5_1_star));
   return out;
 }
 
