@@ -52,15 +52,6 @@ Two_edge_leaf random_leaf(std::mt19937_64& rng, std::size_t n, int bits) {
   return leaf;
 }
 
-bool right_flags_true(const Case_result& r) {
-  for (const auto& t : r.triangles) {
-    if (!t.right_by_construction) continue;
-    int rights = 0;
-    if (check_triangle(t, &rights) != Triangle_verdict::ok || rights == 0) return false;
-  }
-  return true;
-}
-
 std::string describe(const Two_edge_leaf& leaf) {
   std::string s = "e1 " + to_string(leaf.e1) + " e2 " + to_string(leaf.e2) + " points";
   for (const Point& p : leaf.side_points) s += " " + to_string(p);
@@ -84,22 +75,18 @@ std::size_t check_graded(const Two_edge_leaf& leaf, bool against_grid) {
   return g.triangles.size();
 }
 
-/// n points whose gaps grow geometrically towards e2 by `ratio_num`/`ratio_den`
-/// from a first gap next to e1: the lemma holds in every strip (below).
+/// n points x2 - (x2 - x1) / 2^i, i = 1 .. n: towards e1 every gap is at least
+/// the distance to e2, so every strip takes the Thales end and keeps nothing
+/// (doc/cases_two_edge.md, "Triangle count").
 Two_edge_leaf graded_leaf(std::size_t n, const Rational& x1, const Rational& x2) {
   Two_edge_leaf leaf;
   leaf.e1 = B(x1);
   leaf.e2 = B(x2);
-  // gaps from e2 back to e1: g, g/2, g/4, ..., the last one what remains.
-  Rational x = x2, gap = (x2 - x1) / 2;
-  std::vector<Rational> xs;
+  Rational gap = x2 - x1;
   for (std::size_t i = 0; i < n; ++i) {
-    x -= gap;
-    xs.push_back(x);
     gap /= 2;
+    leaf.side_points.push_back(B(x2 - gap));
   }
-  std::sort(xs.begin(), xs.end());
-  for (const Rational& p : xs) leaf.side_points.push_back(B(p));
   return leaf;
 }
 
@@ -137,7 +124,7 @@ TEST_CASE("graded 5.5.1*: O(n) where the lemma holds (geometric spacing), n = 10
     const Two_edge_leaf leaf = graded_leaf(n, ratio(1, 4), Rational(2));
     const std::size_t count = check_graded(leaf, n <= 50);
     INFO("n = " << n << ": " << count << " triangles");
-    CHECK(count <= 8 * (n + 1));
+    CHECK(count == 2 * (n + 1));
   }
 }
 

@@ -37,6 +37,17 @@ inline nonobtuse::internal::cases::One_edge_leaf one_edge_leaf(const Point& e1, 
   return leaf;
 }
 
+/// Every triangle a case flags right_by_construction really has a right angle.
+inline bool right_flags_true(const nonobtuse::internal::cases::Case_result& r) {
+  using nonobtuse::internal::Triangle_verdict;
+  for (const auto& t : r.triangles) {
+    if (!t.right_by_construction) continue;
+    int rights = 0;
+    if (nonobtuse::internal::check_triangle(t, &rights) != Triangle_verdict::ok || rights == 0) return false;
+  }
+  return true;
+}
+
 }  // namespace case_tests
 
 #endif

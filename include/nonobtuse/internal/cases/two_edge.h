@@ -27,6 +27,8 @@
 //    b, e2) "like 5.5.1" inherits the 5.5.1 failure and gets 5.5.1* there.
 // The entry point uses the text's construction whenever its exact test holds
 // (names "5.5.1", "5.5.2") and the replacement otherwise ("5.5.1*", "5.5.2*").
+// 5.5.1* fills with the graded construction of two_edge_graded.h by default
+// (Apex_fill; the grid stays as its reference and as 5.5.2*'s default).
 #ifndef NONOBTUSE_INTERNAL_CASES_TWO_EDGE_H
 #define NONOBTUSE_INTERNAL_CASES_TWO_EDGE_H
 
