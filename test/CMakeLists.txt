@@ -225,7 +225,7 @@ foreach(dir ${CMAKE_SOURCE_DIR}/benchmark ${CMAKE_SOURCE_DIR}/examples)
 endforeach()
 
 # 5.5.1* graded against its reference grid (doc/cases_two_edge.md). The sweep
-# of n = 0..200 is hidden from the default run ([.][long]) and has the label "long".
+# of n = 0..200 is tagged [.][long][slow] (out of the default run) and runs here, label "long".
 nonobtuse_test(test_cases_two_edge_graded test_cases_two_edge_graded.cpp)
 add_test(NAME cases_two_edge_graded_long COMMAND test_cases_two_edge_graded "[long]")
 set_tests_properties(cases_two_edge_graded_long PROPERTIES LABELS "long" TIMEOUT 3600)

@@ -144,7 +144,7 @@ TEST_CASE("graded 5.5.1*: the text's counterexamples and the 5.5.2* upper triang
   }
 }
 
-TEST_CASE("graded 5.5.1*: sweep n = 0..200, many positions", "[.][long][cases][two-edge][graded]") {
+TEST_CASE("graded 5.5.1*: sweep n = 0..200, many positions", "[.][long][slow][cases][two-edge][graded]") {
   std::mt19937_64 rng(7);
   for (std::size_t n = 0; n <= 200; ++n)
     for (int rep = 0; rep < 6; ++rep) check_graded(random_leaf(rng, n, 6 + 8 * rep), n <= 60 || n % 50 == 0);
