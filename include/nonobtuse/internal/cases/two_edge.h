@@ -27,6 +27,8 @@
 //    b, e2) "like 5.5.1" inherits the 5.5.1 failure and gets 5.5.1* there.
 // The entry point uses the text's construction whenever its exact test holds
 // (names "5.5.1", "5.5.2") and the replacement otherwise ("5.5.1*", "5.5.2*").
+// 5.5.1* fills with the graded construction of two_edge_graded.h by default
+// (Apex_fill; the grid stays as its reference and as 5.5.2*'s default).
 #ifndef NONOBTUSE_INTERNAL_CASES_TWO_EDGE_H
 #define NONOBTUSE_INTERNAL_CASES_TWO_EDGE_H
 
@@ -225,6 +227,18 @@ inline void triangulate_apex_grid(const Apex_triangle& T, std::vector<Exact_tria
   }
 }
 
+/// Which fill 5.5.1* (and 5.5.2*'s upper triangle) uses: the graded one
+/// (two_edge_graded.h, included at the end of this file; 5.5.1*'s default)
+/// or the full grid above (5.5.2*'s default, and the graded one's reference).
+enum class Apex_fill { grid, graded };
+
+inline void triangulate_apex_graded(const Apex_triangle& T, std::vector<Exact_triangle>& out);
+
+inline void triangulate_apex_replacement(const Apex_triangle& T, std::vector<Exact_triangle>& out, Apex_fill fill) {
+  if (fill == Apex_fill::graded) triangulate_apex_graded(T, out);
+  else triangulate_apex_grid(T, out);
+}
+
 inline Apex_triangle apex_triangle_5_5_1(const Two_edge_leaf& leaf) { return {c2(), leaf.e1, leaf.e2, leaf.side_points}; }
 
 /// Section 5.5.1, the text's construction (see triangulate_apex_text).
@@ -235,11 +249,11 @@ inline Case_result triangulate_two_edge_text_5_5_1(const Two_edge_leaf& leaf) {
   return r;
 }
 
-/// 5.5.1* (replacement of 5.5.1, see triangulate_apex_grid).
-inline Case_result triangulate_two_edge_5_5_1_star(const Two_edge_leaf& leaf) {
+/// 5.5.1* (replacement of 5.5.1, see triangulate_apex_grid and triangulate_apex_graded).
+inline Case_result triangulate_two_edge_5_5_1_star(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::graded) {
   Case_result r;
   r.name = "5.5.1*";
-  triangulate_apex_grid(apex_triangle_5_5_1(leaf), r.triangles);
+  triangulate_apex_replacement(apex_triangle_5_5_1(leaf), r.triangles, fill);
   return r;
 }
 
@@ -307,10 +321,10 @@ inline Case_result triangulate_two_edge_text_5_5_2(const Two_edge_leaf& leaf) {
 }
 
 /// 5.5.2* (replacement of 5.5.2): the lower grid, then 5.5.1* on the upper triangle.
-inline Case_result triangulate_two_edge_5_5_2_star(const Two_edge_leaf& leaf) {
+inline Case_result triangulate_two_edge_5_5_2_star(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::grid) {
   Case_result r;
   r.name = "5.5.2*";
-  triangulate_apex_grid(triangulate_5_5_2_lower(leaf, r.triangles), r.triangles);
+  triangulate_apex_replacement(triangulate_5_5_2_lower(leaf, r.triangles), r.triangles, fill);
   return r;
 }
 
@@ -354,8 +368,8 @@ inline const std::array<Case_entry<Two_edge_leaf, Two_edge_leaf>, 4>& two_edge_c
        [](const Two_edge_leaf& l) { return two_edge_text_5_5_1_holds(apex_triangle_5_5_1(l)); },
        triangulate_two_edge_text_5_5_1,
        [] { return Two_edge_leaf{pt(ratio(1, 2), Rational(0)), c4(), {pt(1, 0)}}; }},
-      {"5.5.1*", "rectangles cut by a diagonal: right triangles only", "otherwise", 0u, nullptr,
-       triangulate_two_edge_5_5_1_star,
+      {"5.5.1*", "graded strips: right triangles, and vertices absorbed where w^2 >= (b - a)(c - b) (Thales)",
+       "otherwise", 0u, nullptr, [](const Two_edge_leaf& l) { return triangulate_two_edge_5_5_1_star(l); },
        [] {
          return Two_edge_leaf{pt(ratio(1, 4), Rational(0)), pt(ratio(15, 8), Rational(0)),
                               {pt(ratio(3, 2), Rational(0)), pt(ratio(97, 64), Rational(0))}};
@@ -364,7 +378,8 @@ inline const std::array<Case_entry<Two_edge_leaf, Two_edge_leaf>, 4>& two_edge_c
        "Corollary 1 holds in every band of the upper triangle", e2_on_right_side,
        [](const Two_edge_leaf& l) { return two_edge_text_5_5_1_holds(apex_triangle_5_5_2(l)); },
        triangulate_two_edge_text_5_5_2, [] { return Two_edge_leaf{pt(ratio(1, 4), Rational(0)), pt(2, 1), {}}; }},
-      {"5.5.2*", "as 5.5.1*", "otherwise", e2_on_right_side, nullptr, triangulate_two_edge_5_5_2_star,
+      {"5.5.2*", "lower grid and upper grid: rectangles cut by a diagonal, right triangles only", "otherwise",
+       e2_on_right_side, nullptr, [](const Two_edge_leaf& l) { return triangulate_two_edge_5_5_2_star(l); },
        [] {
          return Two_edge_leaf{pt(ratio(1, 4), Rational(0)), pt(Rational(2), ratio(1, 2)),
                               {pt(1, 0), pt(ratio(3, 2), Rational(0)), c4(), pt(Rational(2), ratio(1, 4))}};
@@ -383,15 +398,24 @@ inline Case_result triangulate_two_edge_5_5_2(const Two_edge_leaf& leaf) {
   return triangulate_by_table(two_edge_cases(), e2_on_right_side, leaf, "two-edge");
 }
 
-/// Section 5.5 entry: a two-edge leaf in canonical position.
-inline Case_result triangulate_two_edge(const Two_edge_leaf& leaf) {
+/// Section 5.5 entry: a two-edge leaf in canonical position. `fill` is
+/// 5.5.1*'s (the graded fill unless the reference grid is asked for); 5.5.2*
+/// keeps its default (triangulate_two_edge_5_5_2_star).
+inline Case_result triangulate_two_edge(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::graded) {
   check_two_edge_leaf(leaf);
-  if (leaf.e2.y == 0) return triangulate_two_edge_5_5_1(leaf);  // e2 = c4 counts as 5.5.1
-  return triangulate_two_edge_5_5_2(leaf);
+  if (leaf.e2.y != 0) return triangulate_two_edge_5_5_2(leaf);
+  Case_result r = triangulate_two_edge_5_5_1(leaf);  // e2 = c4 counts as 5.5.1
+  // The table's 5.5.1* is the graded fill; the grid is built again on request (tests compare the two).
+  if (fill == Apex_fill::grid && r.name == "5.5.1*") r = triangulate_two_edge_5_5_1_star(leaf, Apex_fill::grid);
+  return r;
 }
 
 }  // namespace cases
 }  // namespace internal
 }  // namespace nonobtuse
+
+// The graded fill defines triangulate_apex_graded, declared above; it builds
+// on this file's frame and grid, so it comes after them.
+#include <nonobtuse/internal/cases/two_edge_graded.h>
 
 #endif
