@@ -331,7 +331,7 @@ int main(int argc, char** argv) {
   a.one_edge(opposite_cases(), triangulate_opposite);
   for (const auto& e : two_edge_cases()) {
     const Two_edge_leaf l = e.example();
-    const Case_result r = a.reached(e, l, triangulate_two_edge);
+    const Case_result r = a.reached(e, l, +[](const Two_edge_leaf& x) { return triangulate_two_edge(x); });
     std::vector<Point> dots = l.side_points;
     dots.push_back(l.e1);
     dots.push_back(l.e2);
