@@ -152,7 +152,7 @@ int main(int argc, char** argv) {
     std::vector<double> touched, removed, added;
     std::vector<std::int32_t> leaves;
     for (std::int32_t n : mesh.quadtree().leaves())
-      if (mesh.quadtree().node(n).in_domain() && mesh.quadtree().node(n).cell.level < domain.options().max_depth)
+      if (mesh.quadtree().node(n).in_domain() && mesh.quadtree().node(n).cell().level < domain.options().max_depth)
         leaves.push_back(n);
     perf_control("enable");
     for (int k = 0; k < operations; ++k) {

@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
         for (int split = 0; split < 300; ++split) {
           const std::vector<std::int32_t> leaves = qt.leaves();
           const std::int32_t n = leaves[rng() % leaves.size()];
-          if (qt.node(n).cell.level < 12) qt.refine_leaf(n);
+          if (qt.node(n).cell().level < 12) qt.refine_leaf(n);
         }
       }
       std::size_t tried = 0, two_edge = 0, restored = 0, worst_total = 0, worst_level = 0, worst_merges = 0;
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
       std::int64_t worst_gap = 0;
       for (std::int32_t n : qt.leaves()) {
         const Quad_node& q = qt.node(n);
-        if (!q.in_domain() || q.cell.level >= qt.max_depth_limit()) continue;
+        if (!q.in_domain() || q.cell().level >= qt.max_depth_limit()) continue;
         if (q.kind == Boundary_kind::two_edge_case) {
           ++two_edge;
           continue;

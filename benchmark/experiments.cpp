@@ -597,13 +597,13 @@ int run_chords(const std::string& shared, bool slow) {
                                                                             : "two separate edges";
       if (q.cls == nonobtuse::Quad_class::interior) continue;  // interior patterns: no angle below 45 degrees
       const auto lt = nonobtuse::internal::cases::triangulate_leaf(qt, n, false);
-      const double side = double(q.cell.size());
+      const double side = double(q.cell().size());
       Rational area = 0;
       for (const auto& t : lt.triangles) {
         const auto &A = t.v[0], &B = t.v[1], &C = t.v[2];
         area += ((B.x - A.x) * (C.y - A.y) - (B.y - A.y) * (C.x - A.x)) / 2;
       }
-      const double share = Rational(area / (Rational(q.cell.size()) * Rational(q.cell.size()))).get_d();
+      const double share = Rational(area / (Rational(q.cell().size()) * Rational(q.cell().size()))).get_d();
       int bin = 0;
       while (bin < 4 && share >= edges[bin]) ++bin;
       for (const auto& t : lt.triangles) {

@@ -63,14 +63,14 @@ double exterior_ms(const Quadtree_2& qt, std::size_t& checksum, std::size_t& wal
     const Quad_node& p = qt.node(q.parent);
     if (p.cls != Quad_class::boundary || q.cls == Quad_class::boundary) continue;
     Quad_class c;
-    const int k = q.cell.child_index();
-    if (!q.edges.empty()) c = internal::touched_quad_class(qt.domain(), q.edges[0], q.cell);
+    const int k = q.cell().child_index();
+    if (!q.edges.empty()) c = internal::touched_quad_class(qt.domain(), q.edges[0], q.cell());
     else if ((k & 1) && qt.node(p.first_child + (k ^ 1)).cls != Quad_class::boundary)
       c = qt.node(p.first_child + (k ^ 1)).cls;
     else if ((k & 2) && qt.node(p.first_child + (k ^ 2)).cls != Quad_class::boundary)
       c = qt.node(p.first_child + (k ^ 2)).cls;
     else {
-      c = internal::non_boundary_child_class(p.cell, p.border_class, qt.domain(), p.edges, q.cell);
+      c = internal::non_boundary_child_class(p.cell(), p.border_class, qt.domain(), p.edges, q.cell());
       ++walks;
     }
     checksum += std::size_t(c);

@@ -85,18 +85,18 @@ bool random_operation(Mesh& m, std::mt19937_64& rng, Mesh_changes& ch) {
   const std::int32_t n = leaves[rng() % leaves.size()];
   const int kind = int(rng() % 8);
   if (kind < 3) {
-    if (m.quadtree().node(n).cell.level + 1 > m.base_level(n) + 4) return false;  // stay near the base level
+    if (m.quadtree().node(n).cell().level + 1 > m.base_level(n) + 4) return false;  // stay near the base level
     ch = m.refine_leaf(n);
     CHECK(ch.leaves_refined >= 1);
   } else if (kind < 6) {
     ch = m.coarsen_leaves({n});
   } else if (kind == 6) {
-    const Cell& cell = m.quadtree().node(n).cell;
+    const Cell& cell = m.quadtree().node(n).cell();
     const Rational_point p = m.frame().world(cell.center());
     const Rational r = m.frame().side() / Rational(std::int64_t(1) << std::min(cell.level + 1, 62));
     ch = m.refine(Cell_selection::disk(p.x, p.y, r), std::min(cell.level + 1, m.base_level(n) + 3));
   } else {
-    const Cell& cell = m.quadtree().node(n).cell;
+    const Cell& cell = m.quadtree().node(n).cell();
     const Rational_point p = m.frame().world(cell.center());
     const Rational r = m.frame().side() / Rational(std::int64_t(1) << std::max(cell.level - 2, 0));
     ch = m.coarsen(Cell_selection::box(p.x - r, p.y - r, p.x + r, p.y + r));
@@ -138,7 +138,7 @@ void require_same_as_static_rebuild(const Mesh& m) {
       const auto& f = m.triangle(t);
       live.push_back({m.grid_point(f[0]), m.grid_point(f[1]), m.grid_point(f[2])});
     }
-    INFO(qt.describe_cell(qt.node(n).cell));
+    INFO(qt.describe_cell(qt.node(n).cell()));
     REQUIRE(live == rebuilt);
     triangles += rebuilt.size();
     for (const Triple& t : rebuilt) points.insert(t.begin(), t.end());
@@ -267,7 +267,7 @@ TEST_CASE("section 6: an operation that cannot complete changes nothing", "[adap
   Mesh m(d);
   const Exact_mesh_2 before = m.exact_mesh();
   const std::size_t nodes = m.quadtree().number_of_nodes(), leaves = m.quadtree().statistics().leaves;
-  const Rational_point c = m.frame().world(m.quadtree().node(in_domain_leaves(m)[0]).cell.center());
+  const Rational_point c = m.frame().world(m.quadtree().node(in_domain_leaves(m)[0]).cell().center());
   // Down to level 13 near a point: some leaf must go below the limit 12.
   bool threw = false;
   try {
@@ -358,8 +358,8 @@ TEST_CASE("Lemma 3 and Theorem 2 on every leaf (deepening and undeepening)", "[a
     const std::size_t nodes = qt.number_of_nodes(), leaves = qt.statistics().leaves;
     for (std::int32_t n : qt.leaves()) {
       const Quad_node& q = qt.node(n);
-      if (!q.in_domain() || q.kind == Boundary_kind::two_edge_case || q.cell.level >= qt.max_depth_limit()) continue;
-      const Cell cell = q.cell;  // copied: the measurement's splits may move the node array
+      if (!q.in_domain() || q.kind == Boundary_kind::two_edge_case || q.cell().level >= qt.max_depth_limit()) continue;
+      const Cell cell = q.cell();  // copied: the measurement's splits may move the node array
       const internal::Propagation p = internal::measure_propagation(qt, n);
       ++tried;
       INFO("leaf " << qt.describe_cell(cell));

@@ -47,7 +47,7 @@ TEST_CASE("section 6: a CGAL triangulation follows every change set", "[adaptivi
         if (m.quadtree().node(n).in_domain()) leaves.push_back(n);
       const std::int32_t n = leaves[rng() % leaves.size()];
       Mesh_changes c;
-      if (rng() % 2 == 0 && m.quadtree().node(n).cell.level < m.base_level(n) + 3) c = m.refine_leaf(n);
+      if (rng() % 2 == 0 && m.quadtree().node(n).cell().level < m.base_level(n) + 3) c = m.refine_leaf(n);
       else c = m.coarsen_leaves({n});
       const Triangulation_update_report r = link.update(m, c);
       (r.in_place ? in_place : rebuilt) += 1;

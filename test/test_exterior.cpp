@@ -112,23 +112,23 @@ TEST_CASE("section 4: the integer border walk agrees with the rational one on ev
       for (int k = 0; k < 4; ++k) {
         const Quad_node& q = qt.node(p.first_child + k);
         if (q.proper_edges == 0) {
-          INFO(qt.describe_cell(q.cell));
-          const Quad_class want = internal::non_boundary_child_class_rational(p.cell, p.border_class, g, edges, q.cell);
-          REQUIRE(internal::non_boundary_child_class(p.cell, p.border_class, g, edges, q.cell) == want);
+          INFO(qt.describe_cell(q.cell()));
+          const Quad_class want = internal::non_boundary_child_class_rational(p.cell(), p.border_class, g, edges, q.cell());
+          REQUIRE(internal::non_boundary_child_class(p.cell(), p.border_class, g, edges, q.cell()) == want);
           ++children;
           // Every edge touching the child decides alone (touched_quad_class), vertex or not.
           for (std::int32_t e : q.edges) {
-            REQUIRE(internal::touched_quad_class(g, e, q.cell) == want);
+            REQUIRE(internal::touched_quad_class(g, e, q.cell()) == want);
             ++touched;
           }
         }
         bool on_curve = false;
         for (std::int32_t e : edges)
-          on_curve |= on_segment(g.edges[std::size_t(e)].source, g.edges[std::size_t(e)].target, p.cell.corner(k));
+          on_curve |= on_segment(g.edges[std::size_t(e)].source, g.edges[std::size_t(e)].target, p.cell().corner(k));
         if (on_curve) continue;
-        INFO(qt.describe_cell(p.cell) << " corner " << k);
-        REQUIRE(internal::border_point_class(p.cell, p.border_class, g, edges, k) ==
-                internal::border_point_class_rational(p.cell, p.border_class, g, edges, k));
+        INFO(qt.describe_cell(p.cell()) << " corner " << k);
+        REQUIRE(internal::border_point_class(p.cell(), p.border_class, g, edges, k) ==
+                internal::border_point_class_rational(p.cell(), p.border_class, g, edges, k));
         ++corners;
       }
     }

@@ -43,16 +43,16 @@ TEST_CASE("section 3 open sets: a reflex vertex at a corner with both edges in o
   // enter it: its level is above the vertices' depth 3.
   const std::int32_t n = leaf_at(qt, {g8(4) + 1, g8(4) + 1});
   const Quad_node& q = qt.node(n);
-  CHECK(q.cell.level <= 3);
-  CHECK(q.cell.corner(lower_left) == Grid_point{g8(4), g8(4)});
+  CHECK(q.cell().level <= 3);
+  CHECK(q.cell().corner(lower_left) == Grid_point{g8(4), g8(4)});
   CHECK(q.kind == Boundary_kind::separate_edges);
   REQUIRE(q.proper_edges == 2);
   // With closed half-planes the corner (4,4) would be a common point and the
   // quad would split at every level; the open test says no.
   const Grid_edge& e = domain.grid().edges[std::size_t(q.edges[0])];
   const Grid_edge& f = domain.grid().edges[std::size_t(q.edges[1])];
-  CHECK_FALSE(internal::half_planes_meet_in(q.cell, e, f));
-  CHECK_FALSE(internal::half_planes_meet_in(q.cell.child(0), e, f));
+  CHECK_FALSE(internal::half_planes_meet_in(q.cell(), e, f));
+  CHECK_FALSE(internal::half_planes_meet_in(q.cell().child(0), e, f));
   CHECK(qt.statistics().max_depth == 3);
 }
 
@@ -73,11 +73,11 @@ TEST_CASE(
   for (std::int32_t n : qt.leaves()) {
     const Quad_node& q = qt.node(n);
     if (q.kind != Boundary_kind::two_edge_case) continue;
-    CHECK(internal::is_two_edge_case(q.cell, domain.grid(), std::size_t(q.edges[0]), std::size_t(q.edges[1])));
+    CHECK(internal::is_two_edge_case(q.cell(), domain.grid(), std::size_t(q.edges[0]), std::size_t(q.edges[1])));
     for (int s = 0; s < 4; ++s) {
       std::vector<std::int32_t> across;
       qt.leaves_across(n, s, across);
-      for (std::int32_t m : across) deep_neighbour |= qt.node(m).cell.level >= q.cell.level + 2;
+      for (std::int32_t m : across) deep_neighbour |= qt.node(m).cell().level >= q.cell().level + 2;
       many_side_points |= qt.side_points(n, s).size() >= 2;
     }
   }
@@ -101,8 +101,8 @@ TEST_CASE("section 3 balance: deeper exterior neighbours force balance, exterior
         if (m < 0 || !qt.node(m).is_leaf()) continue;
         // An exterior leaf two levels deeper than an in-domain, non-two-edge neighbour would be a violation.
         if (qt.node(m).in_domain() && qt.node(m).kind != Boundary_kind::two_edge_case)
-          REQUIRE(q.cell.level <= qt.node(m).cell.level + 1);
-        if (qt.node(m).in_domain() && q.cell.level == qt.node(m).cell.level + 1) ++exterior_forcing;
+          REQUIRE(q.cell().level <= qt.node(m).cell().level + 1);
+        if (qt.node(m).in_domain() && q.cell().level == qt.node(m).cell().level + 1) ++exterior_forcing;
       }
     }
   }
@@ -143,10 +143,10 @@ TEST_CASE("section 6: deepening a leaf restores balance locally", "[quadtree][ad
     // Deepen an in-domain leaf chosen by a fixed stride through the leaves.
     std::vector<std::int32_t> candidates;
     for (std::int32_t n : qt.leaves())
-      if (qt.node(n).in_domain() && qt.node(n).cell.level < 20) candidates.push_back(n);
+      if (qt.node(n).in_domain() && qt.node(n).cell().level < 20) candidates.push_back(n);
     REQUIRE(!candidates.empty());
     const std::int32_t n = candidates[std::size_t(round * 7919) % candidates.size()];
-    const int d = qt.node(n).cell.level;
+    const int d = qt.node(n).cell().level;
     const std::size_t created = qt.refine_leaf(n).size();
     ++refined;
     // Lemma 3: O(d) deepenings; each creates 4 leaves. A generous constant.

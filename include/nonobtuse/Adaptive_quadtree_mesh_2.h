@@ -219,7 +219,7 @@ class Adaptive_quadtree_mesh_2 {
       const auto& f = store_.triangle(t);
       m.triangles.push_back({compact[f[0]], compact[f[1]], compact[f[2]]});
       m.triangle_case.push_back(store_.triangle_case(t));
-      m.triangle_level.push_back(std::uint8_t(qt_.node(store_.triangle_leaf(t)).cell.level));
+      m.triangle_level.push_back(std::uint8_t(qt_.node(store_.triangle_leaf(t)).cell().level));
       if (triangle_ids) triangle_ids->push_back(t);
     }
     return m;
@@ -233,7 +233,7 @@ class Adaptive_quadtree_mesh_2 {
   /// nearest base ancestor's for a leaf made by adaptation.
   int base_level(std::int32_t n) const {
     while (qt_.node(n).adapted) n = qt_.node(n).parent;
-    return qt_.node(n).cell.level;
+    return qt_.node(n).cell().level;
   }
 
   // ---- refine ----------------------------------------------------------------
@@ -249,13 +249,13 @@ class Adaptive_quadtree_mesh_2 {
   /// `level` or deeper. Throws Depth_limit_error (and changes nothing) if
   /// that needs a leaf below the depth limit.
   Mesh_changes refine(const Cell_selection& sel, int level) {
-    return refine_until(sel, [level](std::int32_t, const Quad_node& q) { return q.cell.level < level; });
+    return refine_until(sel, [level](std::int32_t, const Quad_node& q) { return q.cell().level < level; });
   }
 
   /// Every selected in-domain leaf refined to `levels` below its base level.
   Mesh_changes refine_below_base(const Cell_selection& sel, int levels) {
     return refine_until(
-        sel, [this, levels](std::int32_t n, const Quad_node& q) { return q.cell.level < base_level(n) + levels; });
+        sel, [this, levels](std::int32_t n, const Quad_node& q) { return q.cell().level < base_level(n) + levels; });
   }
 
   /// Sizing field: refine until every in-domain leaf's side is at most
@@ -264,8 +264,8 @@ class Adaptive_quadtree_mesh_2 {
   template <class H>
   Mesh_changes refine_to_size(H h) {
     return refine_until(Cell_selection::all(), [this, &h](std::int32_t, const Quad_node& q) {
-      const Grid_point c = q.cell.center();
-      const Rational side = frame_.side() / Rational(std::int64_t(1) << std::min(q.cell.level, 62));
+      const Grid_point c = q.cell().center();
+      const Rational side = frame_.side() / Rational(std::int64_t(1) << std::min(q.cell().level, 62));
       return side > Rational(h(frame_.world(c)));
     });
   }
@@ -313,7 +313,7 @@ class Adaptive_quadtree_mesh_2 {
     // on a leaf's border may be covered only by the leaf across).
     std::int32_t n = Quadtree_2::root();
     while (!qt_.node(n).is_leaf()) {
-      const Grid_point c = qt_.node(n).cell.center();
+      const Grid_point c = qt_.node(n).cell().center();
       n = qt_.node(n).first_child + (gx >= Rational(c.x) ? 1 : 0) + (gy >= Rational(c.y) ? 2 : 0);
     }
     loc.leaf = n;
@@ -322,7 +322,7 @@ class Adaptive_quadtree_mesh_2 {
     while (!stack.empty()) {
       const std::int32_t a = stack.back();
       stack.pop_back();
-      const Cell& c = qt_.node(a).cell;
+      const Cell& c = qt_.node(a).cell();
       if (gx < Rational(c.xmin()) || gx > Rational(c.xmax()) || gy < Rational(c.ymin()) || gy > Rational(c.ymax()))
         continue;
       if (qt_.node(a).is_leaf()) {
@@ -372,7 +372,7 @@ class Adaptive_quadtree_mesh_2 {
   /// one byte a leaf where the list took a vector; any other point sets bit
   /// 7, and a leaf with bit 7 is always re-staged.
   std::uint8_t midpoint_mask(std::int32_t n, const std::vector<Grid_point>& points) const {
-    const Cell& c = qt_.node(n).cell;
+    const Cell& c = qt_.node(n).cell();
     const Grid_point m = c.center();
     const Grid_point mid[4] = {{m.x, c.ymin()}, {c.xmax(), m.y}, {m.x, c.ymax()}, {c.xmin(), m.y}};
     std::uint8_t mask = 0;
@@ -535,9 +535,9 @@ class Adaptive_quadtree_mesh_2 {
       const std::int32_t a = stack.back();
       stack.pop_back();
       const Quad_node& q = qt_.node(a);
-      if (!sel.descend(q.cell, frame_)) continue;
+      if (!sel.descend(q.cell(), frame_)) continue;
       if (q.is_leaf()) {
-        if (sel.select(q.cell, frame_)) f(a);
+        if (sel.select(q.cell(), frame_)) f(a);
         continue;
       }
       for (int i = 3; i >= 0; --i) stack.push_back(q.first_child + i);
@@ -551,11 +551,11 @@ class Adaptive_quadtree_mesh_2 {
       const std::int32_t a = stack.back();
       stack.pop_back();
       const Quad_node& q = qt_.node(a);
-      if (q.is_leaf() || !sel.descend(q.cell, frame_)) continue;
+      if (q.is_leaf() || !sel.descend(q.cell(), frame_)) continue;
       bool group = true;
       for (int i = 0; i < 4 && group; ++i) {
         const Quad_node& c = qt_.node(q.first_child + i);
-        group = c.is_leaf() && c.adapted && sel.select(c.cell, frame_);
+        group = c.is_leaf() && c.adapted && sel.select(c.cell(), frame_);
       }
       if (group) out.push_back(a);
       else

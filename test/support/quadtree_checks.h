@@ -85,26 +85,26 @@ inline Quadtree_check_result check_quadtree(const Quadtree_2& qt, bool check_edg
   const Edge_index index(d);
   const std::vector<std::int32_t> leaves = qt.leaves();
   r.leaves = leaves.size();
-  auto where = [&](std::int32_t n) { return qt.describe_cell(qt.node(n).cell) + " (" + to_string(qt.node(n).cls) + ")"; };
+  auto where = [&](std::int32_t n) { return qt.describe_cell(qt.node(n).cell()) + " (" + to_string(qt.node(n).cls) + ")"; };
 
   // Leaves tile the root: areas add up (the tree structure makes them disjoint).
   {
     unsigned __int128 area = 0;
     const int L = qt.statistics().max_depth;
-    for (std::int32_t n : leaves) area += (unsigned __int128)1 << (2 * (L - qt.node(n).cell.level));
+    for (std::int32_t n : leaves) area += (unsigned __int128)1 << (2 * (L - qt.node(n).cell().level));
     if (area != (unsigned __int128)1 << (2 * L)) r.fail("leaf areas do not add up to the root square");
     for (std::size_t i = 1; i < qt.number_of_nodes(); ++i) {
       const Quad_node& q = qt.node(std::int32_t(i));
       if (q.freed) continue;  // a slot on the free list after a merge (section 6.2)
       const Quad_node& p = qt.node(q.parent);
-      if (!(p.cell.child(q.cell.child_index()) == q.cell) || p.first_child + q.cell.child_index() != std::int32_t(i))
+      if (!(p.cell().child(q.cell().child_index()) == q.cell()) || p.first_child + q.cell().child_index() != std::int32_t(i))
         r.fail("node " + std::to_string(i) + " is not its parent's child");
     }
   }
 
   for (std::int32_t n : leaves) {
     const Quad_node& q = qt.node(n);
-    const Cell& c = q.cell;
+    const Cell& c = q.cell();
     // Edge lists: exactly the edges meeting the closed cell, proper ones first.
     const std::vector<std::int32_t> truth = index.edges_meeting_closed(c);
     if (check_edge_lists) {
@@ -154,7 +154,7 @@ inline Quadtree_check_result check_quadtree(const Quadtree_2& qt, bool check_edg
           }
           if (p.x < 0 || p.y < 0 || p.x > grid_size || p.y > grid_size) continue;
           const std::int32_t m = qt.locate(p);
-          if (qt.node(m).cell.level > c.level + 1) r.fail(where(n) + " is unbalanced against " + where(m));
+          if (qt.node(m).cell().level > c.level + 1) r.fail(where(n) + " is unbalanced against " + where(m));
         }
         // Balanced leaves get at most the midpoint on a side.
         const std::vector<Grid_point> sp = qt.side_points(n, s);
@@ -174,7 +174,7 @@ inline Quadtree_check_result check_quadtree(const Quadtree_2& qt, bool check_edg
           const Grid_point p{v.x + dx, v.y + dy};
           if (p.x < 0 || p.y < 0 || p.x > grid_size || p.y > grid_size) continue;
           const std::int32_t m = qt.locate(p);
-          if (qt.node(m).in_domain() && !qt.node(m).cell.is_corner(v))
+          if (qt.node(m).in_domain() && !qt.node(m).cell().is_corner(v))
             r.fail("input vertex " + ring.labels[std::size_t(&v - ring.points.data())] + " is not a corner of " + where(m));
         }
     }
@@ -188,9 +188,9 @@ inline Quadtree_check_result check_quadtree(const Quadtree_2& qt, bool check_edg
       const std::int32_t e = q.edges[k];
       const Grid_edge& g = d.edges[std::size_t(e)];
       Rational t0, t1;
-      if (!internal::clip_parameters(q.cell, g.source, g.target, t0, t1) || t0 == t1) continue;
+      if (!internal::clip_parameters(q.cell(), g.source, g.target, t0, t1) || t0 == t1) continue;
       const bool crossing = std::int32_t(k) < q.proper_edges;
-      const bool along_left = !crossing && orientation(g.source, g.target, q.cell.center()) > 0;
+      const bool along_left = !crossing && orientation(g.source, g.target, q.cell().center()) > 0;
       if (crossing || along_left) pieces[std::size_t(e)].push_back({t0, t1});
     }
   }

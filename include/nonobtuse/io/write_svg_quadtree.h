@@ -46,7 +46,7 @@ inline void write_svg(std::ostream& os, const Quadtree_2& qt, const Svg_quadtree
   for (std::int32_t n : qt.leaves()) {
     const Quad_node& q = qt.node(n);
     if (!opt.draw_exterior && q.cls == Quad_class::exterior) continue;
-    const Cell& c = q.cell;
+    const Cell& c = q.cell();
     os << "<rect x=\"" << X(double(c.xmin())) << "\" y=\"" << Y(double(c.ymax())) << "\" width=\""
        << double(c.size()) * scale << "\" height=\"" << double(c.size()) * scale << "\" fill=\"" << svg_fill(q)
        << "\"/>\n";

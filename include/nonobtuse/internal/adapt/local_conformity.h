@@ -158,7 +158,7 @@ std::string check_local_conformity(const Quadtree_2& qt, const Mesh_store& store
     return std::binary_search(edges.begin(), edges.end(), key(a, b));
   };
   auto fail = [&](std::uint32_t a, std::uint32_t b, std::int32_t leaf, const char* what) {
-    return std::string(what) + " " + edge_text(key(a, b)) + " of " + qt.describe_cell(qt.node(leaf).cell) +
+    return std::string(what) + " " + edge_text(key(a, b)) + " of " + qt.describe_cell(qt.node(leaf).cell()) +
            " has no neighbour triangle";
   };
   for (const Staged_leaf& s : staged)
@@ -179,7 +179,7 @@ std::string check_local_conformity(const Quadtree_2& qt, const Mesh_store& store
         if (has(b, a)) continue;
         bool faces_change = false;
         for (std::size_t k = first; k < last && !faces_change; ++k)
-          faces_change = on_cell_border(qt.node(touching[k].second).cell, store, a, b);
+          faces_change = on_cell_border(qt.node(touching[k].second).cell(), store, a, b);
         if (faces_change && !on_input_edge(qt, store, qt.node(m), a, b)) return fail(a, b, m, "neighbour edge");
       }
     }

@@ -48,7 +48,7 @@ inline std::int64_t gap_in_sides(const Cell& a, const Cell& b) {
 /// back with the undeepening ripple, records that, and rolls everything back.
 inline Propagation measure_propagation(Quadtree_2& qt, std::int32_t n) {
   Propagation p;
-  const Cell cell = qt.node(n).cell;
+  const Cell cell = qt.node(n).cell();
   p.depth = cell.level;
   p.two_edge = qt.node(n).kind == Boundary_kind::two_edge_case;
   qt.begin_adaptation();
@@ -57,7 +57,7 @@ inline Propagation measure_propagation(Quadtree_2& qt, std::int32_t n) {
     const auto& j = qt.adaptation_journal();
     const std::size_t splits = j.size();
     for (std::size_t k = 1; k < splits; ++k) {
-      const Cell& c = qt.node(j[k].node).cell;
+      const Cell& c = qt.node(j[k].node).cell();
       ++p.further;
       ++p.further_by_level[c.level];
       p.chain_by_level[c.level] = std::max(p.chain_by_level[c.level], j[k].chain);
@@ -67,7 +67,7 @@ inline Propagation measure_propagation(Quadtree_2& qt, std::int32_t n) {
     const auto& after = qt.adaptation_journal();
     for (std::size_t k = splits; k < after.size(); ++k) {
       ++p.merges;
-      if (after[k].node != n) ++p.merges_by_level[qt.node(after[k].node).cell.level];
+      if (after[k].node != n) ++p.merges_by_level[qt.node(after[k].node).cell().level];
     }
     p.restored = p.merges == splits;
   } catch (...) {

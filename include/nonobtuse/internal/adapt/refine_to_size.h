@@ -43,7 +43,7 @@ inline std::size_t refine_tree_to_level(Quadtree_2& qt, int level) {
   for (;;) {
     std::vector<std::int32_t> marks;
     for (std::int32_t n : qt.leaves())
-      if (qt.node(n).in_domain() && qt.node(n).cell.level < level) marks.push_back(n);
+      if (qt.node(n).in_domain() && qt.node(n).cell().level < level) marks.push_back(n);
     if (marks.empty()) return splits;
     splits += marks.size();
     qt.refine_leaves(marks);

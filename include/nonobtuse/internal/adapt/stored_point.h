@@ -125,7 +125,7 @@ inline Vertex_origin::Kind origin_in_leaf(const Quadtree_2& qt, const Grid_point
                                           const Quad_node& q, const Stored_point& p) {
   if (p.kind == Stored_point::grid) return origin_in_leaf(qt, input_vertices, q, p.g);
   if (p.kind == Stored_point::gmp) return origin_in_leaf(qt, input_vertices, q, p.rational());
-  const Cell& c = q.cell;
+  const Cell& c = q.cell();
   const bool on_border = (p.x_integer && (p.g.x == c.xmin() || p.g.x == c.xmax())) ||
                          (p.y_integer && (p.g.y == c.ymin() || p.g.y == c.ymax()));
   if (!on_border) return Vertex_origin::steiner;

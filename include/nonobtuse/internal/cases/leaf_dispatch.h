@@ -175,7 +175,7 @@ inline bool interior_side_has_midpoint(const Quadtree_2& qt, std::int32_t n, int
 
 /// The midpoint set of interior leaf n from its side points (grid units).
 inline unsigned interior_midpoint_mask(const Quadtree_2& qt, std::int32_t n) {
-  const Cell& c = qt.node(n).cell;
+  const Cell& c = qt.node(n).cell();
   const std::int64_t h = c.size() / 2, x0 = c.xmin(), y0 = c.ymin();
   // Side s (0 bottom, 1 right, 2 top, 3 left) holds midpoint m4, m3, m2, m1.
   static constexpr unsigned bit_of_side[4] = {8u, 4u, 2u, 1u};
@@ -201,7 +201,7 @@ inline unsigned interior_midpoint_mask(const Quadtree_2& qt, std::int32_t n) {
 /// points, counter-clockwise) to `out` and returns the pattern.
 inline const Interior_pattern& triangulate_interior_leaf_on_grid(const Quadtree_2& qt, std::int32_t n, unsigned mask,
                                                                   std::vector<std::array<Grid_point, 3>>& out) {
-  const Cell& c = qt.node(n).cell;
+  const Cell& c = qt.node(n).cell();
   const std::int64_t h = c.size() / 2, x0 = c.xmin(), y0 = c.ymin();
   const Interior_pattern& pat = interior_pattern(mask);
   for (const auto& f : pat.triangles) {
@@ -329,7 +329,7 @@ inline void (*tamper_piece_for_tests)(Case_result&) = nullptr;
 inline Basic_leaf_triangulation<Point> triangulate_leaf_in_case_numbers(const Quadtree_2& qt, std::int32_t n,
                                                                         bool verify) {
   const Quad_node& q = qt.node(n);
-  const Leaf_mapper map(q.cell);
+  const Leaf_mapper map(q.cell());
   std::vector<Point> border;  // side points in the frame
   for (int s = 0; s < 4; ++s)
     for (Grid_point p : qt.side_points(n, s)) border.push_back(map.to_frame(p));
@@ -340,13 +340,13 @@ inline Basic_leaf_triangulation<Point> triangulate_leaf_in_case_numbers(const Qu
       for (int i = 0; i < 4; ++i)
         if (p == midpoint(i)) m[std::size_t(i)] = found = true;
       if (!found)
-        throw Error("internal: balanced " + qt.describe_cell(q.cell) + " has a side point " + to_string(p) +
+        throw Error("internal: balanced " + qt.describe_cell(q.cell()) + " has a side point " + to_string(p) +
                     " (2x2 frame) that is not a midpoint");
     }
     return m;
   };
   auto fail = [&](const std::string& name, const std::string& why) {
-    throw Error("leaf triangulation failed at " + qt.describe_cell(q.cell) + ", case " + name + ": " + why);
+    throw Error("leaf triangulation failed at " + qt.describe_cell(q.cell()) + ", case " + name + ": " + why);
   };
   std::vector<Case_result> pieces;
   if (q.cls == Quad_class::interior) {

@@ -142,7 +142,7 @@ bool Quadtree_mesher_2<Traits>::fill_chunk(internal::Leaf_chunk& c, const std::v
         for (const auto& t : grid_triangles) {
           std::array<std::uint32_t, 3> f{};
           for (std::size_t i = 0; i < 3; ++i) f[i] = out.vertex(t[i], origin_in_leaf(q, t[i]), ci);
-          out.triangle(f, ci, q.cell.level);
+          out.triangle(f, ci, q.cell().level);
         }
         continue;
       }
@@ -151,7 +151,7 @@ bool Quadtree_mesher_2<Traits>::fill_chunk(internal::Leaf_chunk& c, const std::v
       for (const auto& t : lt.triangles) {
         std::array<std::uint32_t, 3> f{};
         for (std::size_t i = 0; i < 3; ++i) f[i] = out.vertex(t.v[i], origin_in_leaf(q, t.v[i]), ci);
-        out.triangle(f, ci, q.cell.level);
+        out.triangle(f, ci, q.cell().level);
       }
     } catch (const Error& err) {
       c.failed = true;

@@ -21,7 +21,7 @@ using Grid_point_set = std::unordered_set<Grid_point, Grid_point_hash>;
 inline Vertex_origin::Kind origin_in_leaf(const Quadtree_2& qt, const Grid_point_set& input_vertices,
                                           const Quad_node& q, Grid_point p) {
   if (input_vertices.count(p)) return Vertex_origin::input_vertex;
-  const Cell& c = q.cell;
+  const Cell& c = q.cell();
   if (c.is_corner(p)) return Vertex_origin::quad_corner;
   if (p.x != c.xmin() && p.x != c.xmax() && p.y != c.ymin() && p.y != c.ymax()) return Vertex_origin::steiner;
   for (std::int32_t k = 0; k < q.proper_edges; ++k) {
@@ -35,7 +35,7 @@ inline Vertex_origin::Kind origin_in_leaf(const Quadtree_2& qt, const Grid_point
                                           const Quad_node& q, const Rational_point& g) {
   if (g.x.get_den() == 1 && g.y.get_den() == 1)
     return origin_in_leaf(qt, input_vertices, q, Grid_point{g.x.get_num().get_si(), g.y.get_num().get_si()});
-  const Cell& c = q.cell;
+  const Cell& c = q.cell();
   // Cell bounds are below 2^62: they fit a long, and mpq_cmp_si builds no temporary.
   auto is = [](const Rational& r, std::int64_t v) { return mpq_cmp_si(r.get_mpq_t(), long(v), 1) == 0; };
   const bool on_border = is(g.x, c.xmin()) || is(g.x, c.xmax()) || is(g.y, c.ymin()) || is(g.y, c.ymax());

@@ -24,13 +24,13 @@ inline void Quadtree_2::rebalance(std::vector<std::vector<std::int32_t>>& bucket
       const std::int32_t n = buckets[std::size_t(level)][k];
       if (!node(n).is_leaf()) continue;
       for (int s = 0; s < 4; ++s) {
-        if (across_is_sibling(node(n).cell, s)) continue;  // a node of n's own level: never too shallow
+        if (across_is_sibling(node(n).cell(), s)) continue;  // a node of n's own level: never too shallow
         for (;;) {
           const std::int32_t m = neighbour(n, s);
-          if (m < 0 || !node(m).is_leaf() || node(m).cell.level >= level - 1 || !balanceable(node(m))) break;
+          if (m < 0 || !node(m).is_leaf() || node(m).cell().level >= level - 1 || !balanceable(node(m))) break;
           split(m, Split_origin::balance, open_ > 0 ? chain_of(n) + 1 : 0);
           ++stats_.balance_splits;
-          for (int i = 0; i < 4; ++i) buckets[std::size_t(node(m).cell.level + 1)].push_back(node(m).first_child + i);
+          for (int i = 0; i < 4; ++i) buckets[std::size_t(node(m).cell().level + 1)].push_back(node(m).first_child + i);
         }
       }
     }
@@ -66,19 +66,19 @@ inline bool Quadtree_2::across_is_sibling(const Cell& c, int s) {
 inline void Quadtree_2::balance_base() {
   std::vector<std::vector<std::int32_t>> buckets(std::size_t(max_supported_depth) + 2);
   for (std::size_t i = 0; i < nodes_.size(); ++i)
-    if (!nodes_[i].is_leaf()) buckets[std::size_t(nodes_[i].cell.level)].push_back(std::int32_t(i));
+    if (!nodes_[i].is_leaf()) buckets[std::size_t(nodes_[i].cell().level)].push_back(std::int32_t(i));
   for (int level = int(buckets.size()) - 1; level >= 1; --level) {
     std::vector<std::int32_t>& bucket = buckets[std::size_t(level)];
     for (std::size_t k = 0; k < bucket.size(); ++k) {
       const std::int32_t p = bucket[k];
       for (int s = 0; s < 4; ++s) {
-        if (across_is_sibling(node(p).cell, s)) continue;  // a node of p's own level
+        if (across_is_sibling(node(p).cell(), s)) continue;  // a node of p's own level
         for (;;) {
           const std::int32_t m = neighbour(p, s);
-          if (m < 0 || !node(m).is_leaf() || node(m).cell.level >= level || !balanceable(node(m))) break;
+          if (m < 0 || !node(m).is_leaf() || node(m).cell().level >= level || !balanceable(node(m))) break;
           split(m, Split_origin::balance, 0);
           ++stats_.balance_splits;
-          buckets[std::size_t(node(m).cell.level)].push_back(m);
+          buckets[std::size_t(node(m).cell().level)].push_back(m);
         }
       }
     }

@@ -54,7 +54,7 @@ inline void Quadtree_2::depth_limit(const Quad_node& q, const internal::Split_re
       else what = "two edges whose domain sides meet cross it: " + describe_edge(r.a) + "; " + describe_edge(r.b);
     }
   }
-  throw Depth_limit_error("depth limit " + std::to_string(max_depth_) + " reached at " + describe_cell(q.cell) + ": " +
+  throw Depth_limit_error("depth limit " + std::to_string(max_depth_) + " reached at " + describe_cell(q.cell()) + ": " +
                           what + " (raise --max-depth, at most " + std::to_string(max_supported_depth) + ")");
 }
 
@@ -66,7 +66,7 @@ inline void Quadtree_2::check_leaf_limit(std::int32_t n, Split_origin why) const
                                                       : "a refinement";
   throw Leaf_limit_error("leaf limit reached: the quadtree has " + std::to_string(stats_.leaves) +
                          " leaves (max depth so far " + std::to_string(deepest_level()) + ") and splitting " +
-                         describe_cell(node(n).cell) + " for " + what + " would pass the " + limits_.describe());
+                         describe_cell(node(n).cell()) + " for " + what + " would pass the " + limits_.describe());
 }
 
 inline int Quadtree_2::deepest_level() const {
@@ -90,7 +90,7 @@ inline void Quadtree_2::split(std::int32_t n, Split_origin why, std::int32_t cha
   count_leaf(nodes_[std::size_t(n)], -1);
   for (int i = 0; i < 4; ++i) {
     Quad_node c;
-    c.cell = nodes_[std::size_t(n)].cell.child(i);
+    c.set_cell(nodes_[std::size_t(n)].cell().child(i));
     c.parent = n;
     c.adapted = open_ > 0;
     nodes_[std::size_t(first + i)] = std::move(c);
@@ -125,7 +125,7 @@ inline void Quadtree_2::enforce_conditions(std::vector<std::int32_t> current) {
     for (std::int32_t n : current) {
       const internal::Split_reason why = split_reason(node(n));
       if (why.kind == internal::Split_reason::none) continue;
-      if (node(n).cell.level >= max_depth_) depth_limit(node(n), why);
+      if (node(n).cell().level >= max_depth_) depth_limit(node(n), why);
       (why.kind == internal::Split_reason::vertex ? stats_.vertex_splits : stats_.edge_splits) += 1;
       split(n, Split_origin::condition, open_ > 0 ? chain_of(n) : 0);
       for (int i = 0; i < 4; ++i) next.push_back(node(n).first_child + i);
@@ -138,11 +138,11 @@ inline void Quadtree_2::build() {
   const auto t0 = std::chrono::steady_clock::now();
   nodes_.clear();
   Quad_node r;
-  r.cell = Cell{0, 0, 0};
+  r.set_cell(Cell{0, 0, 0});
   std::vector<std::int32_t> proper, touching;
   for (std::size_t e = 0; e < domain_->edges.size(); ++e) {
     const Grid_edge& g = domain_->edges[e];
-    (internal::meets_open_box(r.cell, g.source, g.target) ? proper : touching).push_back(std::int32_t(e));
+    (internal::meets_open_box(r.cell(), g.source, g.target) ? proper : touching).push_back(std::int32_t(e));
   }
   r.proper_edges = std::int32_t(proper.size());
   r.edges.assign(proper.data(), proper.data() + proper.size(), touching.data(), touching.data() + touching.size());

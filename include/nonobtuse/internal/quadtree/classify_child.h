@@ -23,7 +23,7 @@ inline Boundary_kind boundary_kind(const Grid_domain& d, const Quad_node& q) {
   if (q.cls != Quad_class::boundary) return Boundary_kind::none;
   if (q.proper_edges == 1) return Boundary_kind::one_edge;
   if (q.proper_edges == 2)
-    return is_two_edge_case(q.cell, d, std::size_t(q.edges[0]), std::size_t(q.edges[1]))
+    return is_two_edge_case(q.cell(), d, std::size_t(q.edges[0]), std::size_t(q.edges[1]))
                ? Boundary_kind::two_edge_case
                : Boundary_kind::separate_edges;
   return Boundary_kind::none;
@@ -33,13 +33,13 @@ inline Boundary_kind boundary_kind(const Grid_domain& d, const Quad_node& q) {
 inline Split_reason split_reason(const Grid_domain& d, const Quad_node& q) {
   Split_reason r;
   if (q.cls == Quad_class::exterior) return r;
-  const long v = vertex_condition(q.cell, d, q.edges);
+  const long v = vertex_condition(q.cell(), d, q.edges);
   if (v >= 0) return {Split_reason::vertex, v};
   if (q.proper_edges >= 3) return {Split_reason::too_many_edges, q.edges[0], q.edges[1], q.edges[2]};
   if (q.proper_edges == 2 && q.kind != Boundary_kind::two_edge_case) {
     const Grid_edge& e = d.edges[std::size_t(q.edges[0])];
     const Grid_edge& f = d.edges[std::size_t(q.edges[1])];
-    if (half_planes_meet_in(q.cell, e, f)) return {Split_reason::edge_pair, q.edges[0], q.edges[1]};
+    if (half_planes_meet_in(q.cell(), e, f)) return {Split_reason::edge_pair, q.edges[0], q.edges[1]};
   }
   return r;
 }
@@ -52,7 +52,7 @@ inline void child_contacts(const Grid_domain& d, const Quad_node& p, std::vector
   std::uint8_t* out = contacts.data();
   for (std::int32_t e : p.edges) {
     const Grid_edge& g = d.edges[std::size_t(e)];
-    child_box_contacts(p.cell, g.source, g.target, out);
+    child_box_contacts(p.cell(), g.source, g.target, out);
     out += 4;
   }
 }
@@ -67,7 +67,7 @@ inline void classify_child(const Grid_domain& d, const Quad_node& p, const Quad_
                            std::vector<std::int32_t>& touching) {
   proper.clear();
   touching.clear();
-  const std::uint8_t* contact = contacts.data() + q.cell.child_index();
+  const std::uint8_t* contact = contacts.data() + q.cell().child_index();
   for (std::int32_t e : p.edges) {
     if (*contact == 2) proper.push_back(e);
     else if (*contact == 1) touching.push_back(e);
@@ -85,20 +85,20 @@ inline void classify_child(const Grid_domain& d, const Quad_node& p, const Quad_
     // has the class of a non-boundary sibling across a side (the closed side
     // misses the curve, so the two open squares connect through it).
     // Otherwise Theorem 1's walk on the parent's border.
-    const int i = q.cell.child_index();
+    const int i = q.cell().child_index();
     const Quad_node* sibling = nullptr;
     for (int j : {i ^ 1, i ^ 2})
       if (j < i && siblings[j]->cls != Quad_class::boundary) sibling = siblings[j];
-    q.cls = !touching.empty()    ? touched_quad_class(d, touching[0], q.cell)
+    q.cls = !touching.empty()    ? touched_quad_class(d, touching[0], q.cell())
             : sibling != nullptr ? sibling->cls
-                                 : non_boundary_child_class(p.cell, p.border_class, d, p.edges, q.cell);
+                                 : non_boundary_child_class(p.cell(), p.border_class, d, p.edges, q.cell());
   }
   if (p.cls == Quad_class::boundary) {
     // The child's border class matters only if no edge meets its border.
     bool border_free = true;
     for (std::int32_t e : q.edges) {
       const Grid_edge& g = d.edges[std::size_t(e)];
-      if (!(q.cell.contains_open(g.source) && q.cell.contains_open(g.target))) {
+      if (!(q.cell().contains_open(g.source) && q.cell().contains_open(g.target))) {
         border_free = false;
         break;
       }
@@ -106,7 +106,7 @@ inline void classify_child(const Grid_domain& d, const Quad_node& p, const Quad_
     q.border_class = !border_free ? Quad_class::boundary
                      : q.cls != Quad_class::boundary
                          ? q.cls
-                         : border_point_class(p.cell, p.border_class, d, p.edges, q.cell.anchor_corner());
+                         : border_point_class(p.cell(), p.border_class, d, p.edges, q.cell().anchor_corner());
   }
   q.kind = boundary_kind(d, q);
 }

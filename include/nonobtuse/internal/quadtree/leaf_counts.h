@@ -18,7 +18,7 @@ inline void Quadtree_2::count_leaf(const Quad_node& q, int sign) {
   if (level_count_.size() < std::size_t(max_supported_depth) + 2)
     level_count_.resize(std::size_t(max_supported_depth) + 2, 0);
   add(s.leaves);
-  add(level_count_[std::size_t(q.cell.level)]);
+  add(level_count_[std::size_t(q.cell().level)]);
   switch (q.cls) {
     case Quad_class::interior:
       add(s.interior);

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace nonobtuse {
@@ -48,14 +49,19 @@ inline const char* to_string(Boundary_kind k) {
 }
 
 /// The input edges of a quad: up to two held inline (nearly every leaf), more
-/// in one heap block. Read like a const std::vector<std::int32_t>.
+/// in one heap block. Read like a const std::vector<std::int32_t>. 12 bytes,
+/// 4-byte aligned (the heap pointer is kept in the two inline words), so a
+/// Quad_node packs it without padding.
 class Edge_list {
  public:
   static constexpr std::size_t inline_capacity = 2;
 
   Edge_list() = default;
   Edge_list(const Edge_list& o) { assign(o.begin(), o.end()); }
-  Edge_list(Edge_list&& o) noexcept : size_(o.size_), data_(o.data_) { o.size_ = 0; }
+  Edge_list(Edge_list&& o) noexcept : size_(o.size_) {
+    std::copy(o.words_, o.words_ + inline_capacity, words_);
+    o.size_ = 0;
+  }
   Edge_list& operator=(const Edge_list& o) {
     if (this != &o) assign(o.begin(), o.end());
     return *this;
@@ -64,7 +70,7 @@ class Edge_list {
     if (this != &o) {
       release();
       size_ = o.size_;
-      data_ = o.data_;
+      std::copy(o.words_, o.words_ + inline_capacity, words_);
       o.size_ = 0;
     }
     return *this;
@@ -77,15 +83,18 @@ class Edge_list {
     release();
     const std::size_t n = std::size_t(last - first), m = std::size_t(last2 - first2);
     size_ = std::uint32_t(n + m);
-    if (size_ > inline_capacity) data_.heap = new std::int32_t[size_];
-    std::int32_t* out = size_ > inline_capacity ? data_.heap : data_.local;
+    std::int32_t* out = words_;
+    if (size_ > inline_capacity) {
+      out = new std::int32_t[size_];
+      set_heap(out);
+    }
     std::copy(first, last, out);
     if (m > 0) std::copy(first2, last2, out + n);
   }
 
   std::size_t size() const { return size_; }
   bool empty() const { return size_ == 0; }
-  const std::int32_t* begin() const { return size_ > inline_capacity ? data_.heap : data_.local; }
+  const std::int32_t* begin() const { return size_ > inline_capacity ? heap() : words_; }
   const std::int32_t* end() const { return begin() + size_; }
   std::int32_t operator[](std::size_t i) const { return begin()[i]; }
   /// Bytes on the heap (0 when inline), as glibc's malloc rounds a block.
@@ -94,15 +103,19 @@ class Edge_list {
   }
 
  private:
+  static_assert(sizeof(std::int32_t*) <= inline_capacity * sizeof(std::int32_t), "the heap pointer fits the words");
+  std::int32_t* heap() const {
+    std::int32_t* p;
+    std::memcpy(&p, words_, sizeof p);
+    return p;
+  }
+  void set_heap(std::int32_t* p) { std::memcpy(words_, &p, sizeof p); }
   void release() {
-    if (size_ > inline_capacity) delete[] data_.heap;
+    if (size_ > inline_capacity) delete[] heap();
     size_ = 0;
   }
   std::uint32_t size_ = 0;
-  union Data {
-    std::int32_t local[inline_capacity];
-    std::int32_t* heap;
-  } data_{};
+  std::int32_t words_[inline_capacity] = {};  ///< the edges, or (more than two) the heap block's address
 };
 
 /// Why an internal node was split (section 6 needs it to undo splits): the
@@ -110,13 +123,21 @@ class Edge_list {
 /// after the base level.
 enum class Split_origin : std::uint8_t { none, condition, balance, refinement };
 
-/// 64 bytes: the cell, links, class bytes, and the edge list (inline for up to two edges).
+/// 48 bytes: the cell (coordinates and a level byte, not a padded Cell),
+/// links, class bytes, and the edge list (inline for up to two edges). Four
+/// nodes fill three cache lines; the node array is a third of the mesher's
+/// peak memory, and the balance's neighbour walks touch a node per level.
 struct Quad_node {
-  Cell cell;
+ private:
+  std::int64_t ix_ = 0, iy_ = 0;
+
+ public:
   std::int32_t parent = -1;
   std::int32_t first_child = -1;  ///< children are first_child + child index (0..3); -1 for a leaf
   /// The first `proper_edges` entries of `edges` meet the open square.
   std::int32_t proper_edges = 0;
+  /// Input edges meeting the closed square; the first `proper_edges` of them meet the open square.
+  Edge_list edges;
   Quad_class cls = Quad_class::boundary;
   Boundary_kind kind = Boundary_kind::none;
   /// Class of every point of the border when no edge meets the border; boundary otherwise.
@@ -127,14 +148,25 @@ struct Quad_node {
   bool adapted = false;
   /// A slot on the free list (its sibling group was merged away); not in the tree.
   bool freed = false;
-  /// Input edges meeting the closed square; the first `proper_edges` of them meet the open square.
-  Edge_list edges;
+
+ private:
+  std::uint8_t level_ = 0;
+
+ public:
+  Cell cell() const { return Cell{level_, ix_, iy_}; }
+  void set_cell(const Cell& c) {
+    ix_ = c.ix;
+    iy_ = c.iy;
+    level_ = std::uint8_t(c.level);
+  }
+  int level() const { return level_; }
 
   bool is_leaf() const { return first_child < 0; }
   bool in_domain() const { return cls != Quad_class::exterior; }
 };
 
-static_assert(sizeof(void*) != 8 || sizeof(Quad_node) == 64, "Quad_node should fill one 64-byte cache line");
+static_assert(max_supported_depth <= 255, "a level fits Quad_node's level byte");
+static_assert(sizeof(void*) != 8 || sizeof(Quad_node) == 48, "Quad_node packs into 48 bytes");
 
 }  // namespace nonobtuse
 

@@ -28,11 +28,11 @@ inline void Quadtree_2::refine_leaves(const std::vector<std::int32_t>& leaves) {
       bool listed_twice = false;  // a batch may name a leaf twice; split it once
       for (std::size_t k = first_step; k < journal_.size(); ++k) listed_twice |= journal_[k].node == n;
       if (listed_twice) continue;
-      throw Error("refine: " + describe_cell(node(n).cell) + " is not a leaf");
+      throw Error("refine: " + describe_cell(node(n).cell()) + " is not a leaf");
     }
-    if (!node(n).in_domain()) throw Error("refine: " + describe_cell(node(n).cell) + " is exterior to the domain");
-    if (node(n).cell.level >= max_depth_)
-      throw Depth_limit_error("refine: " + describe_cell(node(n).cell) + " is at the depth limit " +
+    if (!node(n).in_domain()) throw Error("refine: " + describe_cell(node(n).cell()) + " is exterior to the domain");
+    if (node(n).cell().level >= max_depth_)
+      throw Depth_limit_error("refine: " + describe_cell(node(n).cell()) + " is at the depth limit " +
                               std::to_string(max_depth_) + " (raise --max-depth, at most " +
                               std::to_string(max_supported_depth) + ")");
     split(n, Split_origin::refinement, 0);
@@ -43,7 +43,7 @@ inline void Quadtree_2::refine_leaves(const std::vector<std::int32_t>& leaves) {
   for (std::size_t k = first_step; k < journal_.size(); ++k)
     for (int i = 0; i < 4; ++i) {
       const std::int32_t c = journal_[k].block + i;
-      if (node(c).is_leaf()) buckets[std::size_t(node(c).cell.level)].push_back(c);
+      if (node(c).is_leaf()) buckets[std::size_t(node(c).cell().level)].push_back(c);
     }
   rebalance(buckets);
   t.commit();
@@ -75,7 +75,7 @@ inline bool Quadtree_2::can_merge(std::int32_t p) const {
   for (int s = 0; s < 4; ++s) {
     leaves_across(p, s, across);
     for (std::int32_t m : across)
-      if (node(m).cell.level > q.cell.level + 1) return false;
+      if (node(m).cell().level > q.cell().level + 1) return false;
   }
   return true;
 }
@@ -83,7 +83,7 @@ inline bool Quadtree_2::can_merge(std::int32_t p) const {
 inline std::size_t Quadtree_2::coarsen_nodes(std::vector<std::int32_t> parents) {
   Scoped_adaptation t(*this);
   std::sort(parents.begin(), parents.end(), [&](std::int32_t a, std::int32_t b) {
-    return node(a).cell.level > node(b).cell.level || (node(a).cell.level == node(b).cell.level && a < b);
+    return node(a).cell().level > node(b).cell().level || (node(a).cell().level == node(b).cell().level && a < b);
   });
   std::size_t merges = 0;
   std::vector<std::int32_t> work, across;

@@ -24,9 +24,9 @@ inline std::uint64_t tree_fingerprint(const Quadtree_2& qt) {
   while (!stack.empty()) {
     const Quad_node& q = qt.node(stack.back());
     stack.pop_back();
-    mix(std::uint64_t(q.cell.level));
-    mix(std::uint64_t(q.cell.ix));
-    mix(std::uint64_t(q.cell.iy));
+    mix(std::uint64_t(q.cell().level));
+    mix(std::uint64_t(q.cell().ix));
+    mix(std::uint64_t(q.cell().iy));
     mix(std::uint64_t(q.cls) | std::uint64_t(q.kind) << 8 | std::uint64_t(q.border_class) << 16 |
         std::uint64_t(q.split_origin) << 24 | std::uint64_t(q.is_leaf()) << 32);
     mix(std::uint64_t(q.proper_edges));

@@ -31,19 +31,19 @@ inline std::vector<std::int32_t> Quadtree_2::leaves() const {
 inline std::int32_t Quadtree_2::locate(Grid_point p) const {
   std::int32_t n = root();
   while (!node(n).is_leaf()) {
-    const Grid_point c = node(n).cell.center();
+    const Grid_point c = node(n).cell().center();
     n = node(n).first_child + (p.x >= c.x ? 1 : 0) + (p.y >= c.y ? 2 : 0);
   }
   return n;
 }
 
 inline std::int32_t Quadtree_2::neighbour(std::int32_t n, int s) const {
-  const Cell target = node(n).cell.across(s);
+  const Cell target = node(n).cell().across(s);
   if (!target.inside_root()) return -1;
   std::int32_t a = n;
-  while (!node(a).cell.contains(target)) a = node(a).parent;
-  while (!node(a).is_leaf() && node(a).cell.level < target.level) {
-    const int d = target.level - node(a).cell.level - 1;
+  while (!node(a).cell().contains(target)) a = node(a).parent;
+  while (!node(a).is_leaf() && node(a).cell().level < target.level) {
+    const int d = target.level - node(a).cell().level - 1;
     const int i = int((target.ix >> d) & 1) | (int((target.iy >> d) & 1) << 1);
     a = node(a).first_child + i;
   }
@@ -88,12 +88,12 @@ inline std::vector<Grid_point> Quadtree_2::side_points(std::int32_t n, int s) co
 inline void Quadtree_2::append_side_points(std::int32_t n, int s, std::vector<Grid_point>& out,
                                            std::vector<std::int32_t>& across) const {
   leaves_across(n, s, across);
-  const Cell& c = node(n).cell;
+  const Cell& c = node(n).cell();
   // Deeper leaves tile the side; their breakpoints are the candidate points.
   for (std::size_t i = 0; i + 1 < across.size(); ++i) {
     const Quad_node& m = node(across[i]);
     if (!m.in_domain() && !node(across[i + 1]).in_domain()) continue;
-    const Cell& mc = m.cell;
+    const Cell& mc = m.cell();
     Grid_point p;
     switch (s) {
       case bottom:
@@ -137,7 +137,7 @@ inline std::vector<Clipped_edge> Quadtree_2::clipped_edges(std::int32_t n) const
   for (std::int32_t k = 0; k < q.proper_edges; ++k) {
     const Grid_edge& g = domain_->edges[std::size_t(q.edges[std::size_t(k)])];
     Rational t0, t1;
-    internal::clip_parameters(q.cell, g.source, g.target, t0, t1);
+    internal::clip_parameters(q.cell(), g.source, g.target, t0, t1);
     out.push_back({q.edges[std::size_t(k)], internal::point_at(g.source, g.target, t0),
                    internal::point_at(g.source, g.target, t1)});
   }
