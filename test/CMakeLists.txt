@@ -98,7 +98,7 @@ nonobtuse_test(test_validation SLOW test_validation.cpp test_messages.cpp)
 nonobtuse_test(test_domain test_domain.cpp test_random_domains.cpp)
 nonobtuse_test(test_quadtree SLOW
   test_cells.cpp test_quadtree_conditions.cpp test_exterior.cpp test_quadtree_domains.cpp
-  test_quadtree_fingerprint.cpp)
+  test_quadtree_fingerprint.cpp test_quad_node.cpp)
 nonobtuse_test(test_cases SLOW
   test_cases_interior.cpp test_cases_BL.cpp test_cases_BR_AR.cpp test_cases_opposite.cpp test_cases_two_edge.cpp
   test_leaf_dispatch.cpp test_cases_separate.cpp test_cases_safety_net.cpp test_small_rational.cpp)
