@@ -126,7 +126,9 @@ enum class Split_origin : std::uint8_t { none, condition, balance, refinement };
 /// 48 bytes: the cell (coordinates and a level byte, not a padded Cell),
 /// links, class bytes, and the edge list (inline for up to two edges). Four
 /// nodes fill three cache lines; the node array is a third of the mesher's
-/// peak memory, and the balance's neighbour walks touch a node per level.
+/// peak memory. What the balance's neighbour walks read (coordinates, level,
+/// links, class) is in the first 32 bytes, so a node that straddles two
+/// lines at byte 32 still gives it from one.
 struct Quad_node {
  private:
   std::int64_t ix_ = 0, iy_ = 0;
@@ -134,10 +136,11 @@ struct Quad_node {
  public:
   std::int32_t parent = -1;
   std::int32_t first_child = -1;  ///< children are first_child + child index (0..3); -1 for a leaf
-  /// The first `proper_edges` entries of `edges` meet the open square.
-  std::int32_t proper_edges = 0;
-  /// Input edges meeting the closed square; the first `proper_edges` of them meet the open square.
-  Edge_list edges;
+
+ private:
+  std::uint8_t level_ = 0;
+
+ public:
   Quad_class cls = Quad_class::boundary;
   Boundary_kind kind = Boundary_kind::none;
   /// Class of every point of the border when no edge meets the border; boundary otherwise.
@@ -148,11 +151,11 @@ struct Quad_node {
   bool adapted = false;
   /// A slot on the free list (its sibling group was merged away); not in the tree.
   bool freed = false;
+  /// The first `proper_edges` entries of `edges` meet the open square.
+  std::int32_t proper_edges = 0;
+  /// Input edges meeting the closed square; the first `proper_edges` of them meet the open square.
+  Edge_list edges;
 
- private:
-  std::uint8_t level_ = 0;
-
- public:
   Cell cell() const { return Cell{level_, ix_, iy_}; }
   void set_cell(const Cell& c) {
     ix_ = c.ix;

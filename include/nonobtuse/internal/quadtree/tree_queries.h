@@ -38,12 +38,21 @@ inline std::int32_t Quadtree_2::locate(Grid_point p) const {
 }
 
 inline std::int32_t Quadtree_2::neighbour(std::int32_t n, int s) const {
-  const Cell target = node(n).cell().across(s);
+  const Cell c = node(n).cell();
+  const Cell target = c.across(s);
   if (!target.inside_root()) return -1;
+  // The nearest common ancestor is as many levels up as the coordinates'
+  // differing bits reach (its cell is the first that holds both), and the
+  // level on the way down is counted: the walk reads only the nodes' links,
+  // not their cells (most of the balance's cache misses).
   std::int32_t a = n;
-  while (!node(a).cell().contains(target)) a = node(a).parent;
-  while (!node(a).is_leaf() && node(a).cell().level < target.level) {
-    const int d = target.level - node(a).cell().level - 1;
+  int level = c.level;
+  for (std::uint64_t diff = std::uint64_t(c.ix ^ target.ix) | std::uint64_t(c.iy ^ target.iy); diff != 0; diff >>= 1) {
+    a = node(a).parent;
+    --level;
+  }
+  for (; level < target.level && !node(a).is_leaf(); ++level) {
+    const int d = target.level - level - 1;
     const int i = int((target.ix >> d) & 1) | (int((target.iy >> d) & 1) << 1);
     a = node(a).first_child + i;
   }
