@@ -100,3 +100,48 @@ TEST_CASE("Mesh_vertices: a mesher's vertices are mostly grid points and equal t
     CHECK(again.number_of_compact_points() == v.number_of_compact_points());
   }
 }
+
+TEST_CASE("Mesh_vertices: one stored form per point, with one grid coordinate or none", "[mesh][vertices]") {
+  // Points in grid units: x an int64 and y not (an input edge crossing a
+  // vertical grid line), the mirror case, both fractions, and an integer x
+  // beyond int64 (so not the one-integer form) with a fractional y.
+  const Rational third = Rational(1) / 3;
+  const std::vector<std::pair<Rational, Rational>> points = {
+      {Rational(7), third}, {third, Rational(7)}, {-(big(124) + 1) / 5, Rational(12)},
+      {third, Rational(2) / 3}, {big(70), third}, {Rational(7), Rational(2) / 3}};
+  Mesh_vertices v(origin_x, origin_y, unit);
+  for (const auto& [gx, gy] : points) {
+    v.push_back(world(gx, gy));  // from world coordinates
+    v.push_grid_units({gx, gy});  // from grid units: the same form
+  }
+  REQUIRE(v.size() == 2 * points.size());
+  CHECK(v.number_of_compact_points() == v.size());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const std::size_t a = 2 * k, b = 2 * k + 1;
+    CHECK(v[a] == world(points[k].first, points[k].second));
+    CHECK(v[b] == v[a]);
+    CHECK(v.same_point(a, b));
+    CHECK(v.stored_hash(a) == v.stored_hash(b));
+    // The fixed-width reading is the coordinate in lowest terms.
+    for (int c = 0; c < 2; ++c) {
+      Int128 n;
+      std::uint64_t d;
+      REQUIRE(v.fixed_coordinate(a, c, n, d));
+      const Rational expected = c == 0 ? points[k].first : points[k].second;
+      CHECK(Mesh_vertices::from_fixed_width(n, d) == expected);
+      CHECK(d == expected.get_den().get_ui());
+    }
+    for (std::size_t j = 0; j < points.size(); ++j)
+      if (j != k) CHECK_FALSE(v.same_point(a, 2 * j));
+  }
+  // Popping takes the last point off its own store: what is left reads back.
+  Mesh_vertices w(origin_x, origin_y, unit);
+  for (const auto& [gx, gy] : points) w.push_grid_units({gx, gy});
+  w.pop_back();
+  w.pop_back();
+  w.push_grid_units({Rational(9), Rational(1) / 5});
+  REQUIRE(w.size() == points.size() - 1);
+  for (std::size_t k = 0; k + 2 < points.size(); ++k) CHECK(w[k] == world(points[k].first, points[k].second));
+  CHECK(w[points.size() - 2] == world(Rational(9), Rational(1) / 5));
+  CHECK(w.number_of_compact_points() == w.size());
+}

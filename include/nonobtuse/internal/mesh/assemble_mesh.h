@@ -129,6 +129,7 @@ bool Quadtree_mesher_2<Traits>::fill_chunk(internal::Leaf_chunk& c, const std::v
     const std::int32_t n = leaf_list[k];
     const Quad_node& q = qt_->node(n);
     if (!q.in_domain()) continue;
+    const auto origin_of = [&](const auto& p) { return origin_in_leaf(q, p); };
     try {
       if (q.cls == Quad_class::interior) {
         // Integer path (leaf_dispatch.h): the pattern was checked once in its frame.
@@ -141,7 +142,7 @@ bool Quadtree_mesher_2<Traits>::fill_chunk(internal::Leaf_chunk& c, const std::v
         const std::uint16_t ci = pattern_case[mask];
         for (const auto& t : grid_triangles) {
           std::array<std::uint32_t, 3> f{};
-          for (std::size_t i = 0; i < 3; ++i) f[i] = out.vertex(t[i], origin_in_leaf(q, t[i]), ci);
+          for (std::size_t i = 0; i < 3; ++i) f[i] = out.vertex(t[i], origin_of, ci);
           out.triangle(f, ci, q.cell.level);
         }
         continue;
@@ -150,7 +151,7 @@ bool Quadtree_mesher_2<Traits>::fill_chunk(internal::Leaf_chunk& c, const std::v
       const std::uint16_t ci = out.case_of_leaf(lt.case_name);
       for (const auto& t : lt.triangles) {
         std::array<std::uint32_t, 3> f{};
-        for (std::size_t i = 0; i < 3; ++i) f[i] = out.vertex(t.v[i], origin_in_leaf(q, t.v[i]), ci);
+        for (std::size_t i = 0; i < 3; ++i) f[i] = out.vertex(t.v[i], origin_of, ci);
         out.triangle(f, ci, q.cell.level);
       }
     } catch (const Error& err) {

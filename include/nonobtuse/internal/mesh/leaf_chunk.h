@@ -68,29 +68,35 @@ class Leaf_chunk_builder {
     c_.vertices.reserve(expected_vertices);
   }
 
-  std::uint32_t vertex(Grid_point g, Vertex_origin::Kind kind, std::uint16_t ci) {
+  /// The local index of point g, which the leaf being filled emits.
+  /// origin_of(p) (p the point as a Grid_point, Small_point or Rational_point) is that
+  /// leaf's Vertex_origin kind for it (origin_in_leaf); it is asked only when
+  /// it can change what is kept. A point seen before with kind input_vertex
+  /// or quad_corner keeps it: whether a point is an input vertex does not
+  /// depend on the leaf, so every leaf said input_vertex for it already or
+  /// none will, and the others say quad_corner or less specific. Most calls
+  /// are corners shared by four leaves, and this skips their origin.
+  template <class Origin>
+  std::uint32_t vertex(Grid_point g, const Origin& origin_of, std::uint16_t ci) {
     const auto [v, fresh] = grid_.insert(g, std::uint32_t(c_.vertices.size()));
-    if (fresh) c_.vertices.push_back({g, Leaf_chunk::grid_key, {kind, ci}});
-    else refine(v, kind);
+    if (fresh) c_.vertices.push_back({g, Leaf_chunk::grid_key, {origin_of(g), ci}});
+    else if (can_refine(v)) refine(v, origin_of(g));
     return v;
   }
   /// A point in the leaf cases' number type: grid points without GMP.
-  std::uint32_t vertex(const Small_point& g, Vertex_origin::Kind kind, std::uint16_t ci) {
+  template <class Origin>
+  std::uint32_t vertex(const Small_point& g, const Origin& origin_of, std::uint16_t ci) {
     if (g.x.is_small() && g.y.is_small() && g.x.small_den() == 1 && g.y.small_den() == 1)
-      return vertex(Grid_point{g.x.small_num(), g.y.small_num()}, kind, ci);
-    return vertex(to_rational_point(g), kind, ci);
+      return vertex(Grid_point{g.x.small_num(), g.y.small_num()}, origin_of, ci);
+    const Rational_point r = to_rational_point(g);
+    if (r.x.get_den() == 1 && r.y.get_den() == 1) return vertex(r, origin_of, ci);
+    return rational_vertex(r, [&] { return origin_of(g); }, ci);
   }
-  std::uint32_t vertex(const Rational_point& g, Vertex_origin::Kind kind, std::uint16_t ci) {
+  template <class Origin>
+  std::uint32_t vertex(const Rational_point& g, const Origin& origin_of, std::uint16_t ci) {
     if (g.x.get_den() == 1 && g.y.get_den() == 1)  // grid points fit in int64 (62-bit grid)
-      return vertex(Grid_point{g.x.get_num().get_si(), g.y.get_num().get_si()}, kind, ci);
-    const auto [it, fresh] = rational_.try_emplace(g, std::uint32_t(c_.vertices.size()));
-    if (fresh) {
-      c_.vertices.push_back({{}, std::uint32_t(c_.rational_keys.size()), {kind, ci}});
-      c_.rational_keys.push_back(g);
-    } else {
-      refine(it->second, kind);
-    }
-    return it->second;
+      return vertex(Grid_point{g.x.get_num().get_si(), g.y.get_num().get_si()}, origin_of, ci);
+    return rational_vertex(g, [&] { return origin_of(g); }, ci);
   }
   /// Local index of a case name, counting one more leaf of it.
   std::uint16_t case_of_leaf(const std::string& name) {
@@ -109,6 +115,19 @@ class Leaf_chunk_builder {
   }
 
  private:
+  /// A point that is not a grid point; origin() is its kind in the leaf.
+  template <class Origin>
+  std::uint32_t rational_vertex(const Rational_point& g, const Origin& origin, std::uint16_t ci) {
+    const auto [it, fresh] = rational_.try_emplace(g, std::uint32_t(c_.vertices.size()));
+    if (fresh) {
+      c_.vertices.push_back({{}, std::uint32_t(c_.rational_keys.size()), {origin(), ci}});
+      c_.rational_keys.push_back(g);
+    } else if (can_refine(it->second)) {
+      refine(it->second, origin());
+    }
+    return it->second;
+  }
+  bool can_refine(std::uint32_t v) const { return c_.vertices[v].origin.kind > Vertex_origin::quad_corner; }
   void refine(std::uint32_t v, Vertex_origin::Kind kind) {
     Vertex_origin& o = c_.vertices[v].origin;
     if (kind < o.kind) o.kind = kind;  // the most specific origin wins
@@ -187,6 +206,15 @@ class Chunk_merger {
       // vertex already in the mesh is popped again.
       if (v.rational == Leaf_chunk::grid_key) mesh_.vertices.push_grid(v.g);
       else mesh_.vertices.push_grid_units(c.rational_keys[v.rational]);
+      // A Steiner point (every leaf that emitted it has it strictly inside)
+      // lies in one leaf only, as leaves have disjoint interiors: it is new,
+      // and no later chunk can meet it, so the index neither looks it up
+      // nor keeps it (the centres of interior leaves, most of all).
+      if (v.origin.kind == Vertex_origin::steiner) {
+        mesh_.vertex_origin.push_back({v.origin.kind, case_map[v.origin.case_index]});
+        to_mesh[i] = next;
+        continue;
+      }
       const std::pair<std::uint32_t, bool> r = index_.insert(next);
       if (r.second) {
         mesh_.vertex_origin.push_back({v.origin.kind, case_map[v.origin.case_index]});

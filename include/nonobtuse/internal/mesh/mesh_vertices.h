@@ -7,8 +7,9 @@
 // others (edge crossings, Steiner points) are rationals in grid units; those
 // whose numerators fit 126 bits and denominators 64 bits (on the shared
 // domains, all of them: crossings of an input edge with a grid line have
-// the edge's small grid direction as denominator) are stored in 48 bytes
-// without a heap block, the rest as GMP rationals in world coordinates. Two
+// the edge's small grid direction as denominator) are stored without a heap
+// block, in 32 bytes when one coordinate is an integer (such a crossing) and
+// 48 otherwise, the rest as GMP rationals in world coordinates. Two
 // GMP rationals with their four limb blocks take about 190 bytes in glibc's
 // malloc, and they scatter small blocks over the heap.
 //
@@ -64,6 +65,7 @@ class Mesh_vertices {
   void clear() {
     grid_.clear();
     compact_.clear();
+    crossing_.clear();
     rational_.clear();
   }
   /// New vertices are the grid point (0, 0) (for filling in afterwards).
@@ -77,8 +79,11 @@ class Mesh_vertices {
     const Grid_point g = grid_[i];
     if (g.x != rational_tag) return {world(g.x, x0_), world(g.y, y0_)};
     if (g.y < 0) return rational_[std::size_t(-1 - g.y)];
-    const Compact& c = compact_[std::size_t(g.y)];
-    return {world(c.nx, c.dx, x0_), world(c.ny, c.dy, y0_)};
+    Int128 nx, ny;
+    std::uint64_t dx, dy;
+    fixed_coordinate(i, 0, nx, dx);
+    fixed_coordinate(i, 1, ny, dy);
+    return {world(nx, dx, x0_), world(ny, dy, y0_)};
   }
   Rational_point at(std::size_t i) const {
     if (i >= size()) throw std::out_of_range("Mesh_vertices::at");
@@ -91,7 +96,7 @@ class Mesh_vertices {
   bool is_grid(std::size_t i) const { return grid_[i].x != rational_tag; }
   Grid_point grid_point(std::size_t i) const { return grid_[i]; }
   /// Vertices that are not grid points: in the fixed-width form, as GMP rationals.
-  std::size_t number_of_compact_points() const { return compact_.size(); }
+  std::size_t number_of_compact_points() const { return compact_.size() + crossing_.size(); }
   std::size_t number_of_gmp_points() const { return rational_.size(); }
 
   /// Coordinate k of vertex i in grid units as n / d (lowest terms, |n| <
@@ -105,8 +110,16 @@ class Mesh_vertices {
       return true;
     }
     if (g.y < 0) return false;
-    const Compact& c = compact_[std::size_t(g.y)];
-    n = k == 0 ? c.nx : c.ny, d = k == 0 ? c.dx : c.dy;
+    const std::size_t j = std::size_t(g.y >> 2);
+    const std::int64_t form = g.y & 3;
+    if (form == compact_form) {
+      const Compact& c = compact_[j];
+      n = k == 0 ? c.nx : c.ny, d = k == 0 ? c.dx : c.dy;
+    } else {
+      const Crossing& c = crossing_[j];
+      if (k == (form == crossing_x_form ? 0 : 1)) n = c.g, d = 1;
+      else n = c.n, d = c.d;
+    }
     return true;
   }
   /// The origin's coordinate k in grid units (world = (o + g) * 2^e), when
@@ -184,8 +197,12 @@ class Mesh_vertices {
     if (a.x != rational_tag || b.x != rational_tag) return a == b;
     if ((a.y < 0) != (b.y < 0)) return false;
     if (a.y < 0) return rational_[std::size_t(-1 - a.y)] == rational_[std::size_t(-1 - b.y)];
-    const Compact &p = compact_[std::size_t(a.y)], &q = compact_[std::size_t(b.y)];
-    return p.nx == q.nx && p.ny == q.ny && p.dx == q.dx && p.dy == q.dy;
+    if ((a.y & 3) != (b.y & 3)) return false;  // the form is a function of the point
+    Int128 n[4];
+    std::uint64_t d[4];
+    fixed_coordinate(i, 0, n[0], d[0]), fixed_coordinate(i, 1, n[1], d[1]);
+    fixed_coordinate(j, 0, n[2], d[2]), fixed_coordinate(j, 1, n[3], d[3]);
+    return n[0] == n[2] && n[1] == n[3] && d[0] == d[2] && d[1] == d[3];
   }
   std::uint64_t stored_hash(std::size_t i) const {
     const Grid_point g = grid_[i];
@@ -195,14 +212,21 @@ class Mesh_vertices {
       return mix(mpz_get_ui(mpq_numref(r.x.get_mpq_t())) ^ mix(mpz_get_ui(mpq_denref(r.x.get_mpq_t())) ^
                  mix(mpz_get_ui(mpq_numref(r.y.get_mpq_t())) ^ mix(mpz_get_ui(mpq_denref(r.y.get_mpq_t()))))));
     }
-    const Compact& c = compact_[std::size_t(g.y)];
-    const auto ux = static_cast<unsigned __int128>(c.nx), uy = static_cast<unsigned __int128>(c.ny);
+    Int128 nx, ny;
+    std::uint64_t dx, dy;
+    fixed_coordinate(i, 0, nx, dx);
+    fixed_coordinate(i, 1, ny, dy);
+    const auto ux = static_cast<unsigned __int128>(nx), uy = static_cast<unsigned __int128>(ny);
     return mix(std::uint64_t(ux) ^ mix(std::uint64_t(ux >> 64) ^ mix(std::uint64_t(uy) ^
-               mix(std::uint64_t(uy >> 64) ^ mix(c.dx ^ mix(c.dy))))));
+               mix(std::uint64_t(uy >> 64) ^ mix(dx ^ mix(dy))))));
   }
   void pop_back() {
     const Grid_point g = grid_.back();
-    if (g.x == rational_tag && g.y >= 0 && std::size_t(g.y) + 1 == compact_.size()) compact_.pop_back();
+    if (g.x == rational_tag && g.y >= 0) {
+      std::size_t j = std::size_t(g.y >> 2) + 1;
+      if ((g.y & 3) == compact_form && j == compact_.size()) compact_.pop_back();
+      if ((g.y & 3) != compact_form && j == crossing_.size()) crossing_.pop_back();
+    }
     if (g.x == rational_tag && g.y < 0 && std::size_t(-1 - g.y) + 1 == rational_.size()) rational_.pop_back();
     grid_.pop_back();
   }
@@ -272,9 +296,10 @@ class Mesh_vertices {
   Rational_point world_of(Grid_point g) const { return {world(g.x, x0_), world(g.y, y0_)}; }
 
  private:
-  /// Marks a vertex that is not a grid point; y is then its index in
-  /// compact_ (y >= 0) or -1 - its index in rational_. Grid coordinates of
-  /// the mesher lie in [0, 2^62], so the tag never collides.
+  /// Marks a vertex that is not a grid point; y is then 4 * its index in
+  /// compact_ or crossing_ plus its Fixed_form (y >= 0), or -1 - its index
+  /// in rational_. Grid coordinates of the mesher lie in [0, 2^62], so the
+  /// tag never collides.
   static constexpr std::int64_t rational_tag = std::numeric_limits<std::int64_t>::min();
 
   /// A point in grid units, each coordinate n / d in lowest terms, |n| < 2^126, 0 < d < 2^64.
@@ -282,6 +307,20 @@ class Mesh_vertices {
     Int128 nx, ny;
     std::uint64_t dx, dy;
   };
+
+  /// A fixed-width point with one coordinate an int64 (an input edge's
+  /// crossing with a grid line, the most common non-grid vertex): that
+  /// coordinate g and the other n / d, 32 bytes where a Compact takes 48.
+  /// A point has this form exactly when it qualifies, so the stored forms
+  /// stay one per point (same_point).
+  struct Crossing {
+    Int128 n;
+    std::uint64_t d;
+    std::int64_t g;
+  };
+  /// Which store a fixed-width point is in: compact_, or crossing_ with x
+  /// (crossing_x_form) or y the int64 coordinate.
+  static constexpr std::int64_t compact_form = 0, crossing_x_form = 1, crossing_y_form = 2;
 
   template <class It>
   void assign(It b, It e) {
@@ -296,8 +335,19 @@ class Mesh_vertices {
     if (integer_of(gx, g.x) && integer_of(gy, g.y)) return g;
     Compact c;
     if (fixed_width(gx, c.nx, c.dx) && fixed_width(gy, c.ny, c.dy)) {
+      auto int64 = [](Int128 n, std::uint64_t d) {
+        return d == 1 && n >= std::numeric_limits<std::int64_t>::min() && n <= std::numeric_limits<std::int64_t>::max();
+      };
+      if (int64(c.nx, c.dx)) {
+        crossing_.push_back({c.ny, c.dy, std::int64_t(c.nx)});
+        return {rational_tag, 4 * std::int64_t(crossing_.size() - 1) + crossing_x_form};
+      }
+      if (int64(c.ny, c.dy)) {
+        crossing_.push_back({c.nx, c.dx, std::int64_t(c.ny)});
+        return {rational_tag, 4 * std::int64_t(crossing_.size() - 1) + crossing_y_form};
+      }
       compact_.push_back(c);
-      return {rational_tag, std::int64_t(compact_.size() - 1)};
+      return {rational_tag, 4 * std::int64_t(compact_.size() - 1) + compact_form};
     }
     if (w) {
       rational_.push_back(*w);
@@ -376,6 +426,7 @@ class Mesh_vertices {
   // Deques: growing them never copies what is stored (for the fixed-width
   // form, no transient second copy; mpq_class's move is not noexcept).
   std::deque<Compact> compact_;
+  std::deque<Crossing> crossing_;
   std::deque<Rational_point> rational_;
   Rational x0_ = 0, y0_ = 0;
   long e_ = 0;

@@ -49,12 +49,25 @@ inline Vertex_origin::Kind origin_in_leaf(const Quadtree_2& qt, const Grid_point
   return Vertex_origin::side_point;
 }
 
-/// A point in the leaf cases' number type: grid points without GMP.
+/// A point in the leaf cases' number type: grid points without GMP, and
+/// the other small ones by the same rule in Small_rational (exact; GMP only
+/// where a product outgrows 128 bits), not in GMP rationals.
 inline Vertex_origin::Kind origin_in_leaf(const Quadtree_2& qt, const Grid_point_set& input_vertices,
                                           const Quad_node& q, const Small_point& g) {
-  if (g.x.is_small() && g.y.is_small() && g.x.small_den() == 1 && g.y.small_den() == 1)
+  if (!g.x.is_small() || !g.y.is_small()) return origin_in_leaf(qt, input_vertices, q, to_rational_point(g));
+  if (g.x.small_den() == 1 && g.y.small_den() == 1)
     return origin_in_leaf(qt, input_vertices, q, Grid_point{g.x.small_num(), g.y.small_num()});
-  return origin_in_leaf(qt, input_vertices, q, to_rational_point(g));
+  const Cell& c = q.cell;
+  auto is = [](const Small_rational& r, std::int64_t v) { return r.small_den() == 1 && r.small_num() == v; };
+  const bool on_border = is(g.x, c.xmin()) || is(g.x, c.xmax()) || is(g.y, c.ymin()) || is(g.y, c.ymax());
+  if (!on_border) return Vertex_origin::steiner;
+  for (std::int32_t k = 0; k < q.proper_edges; ++k) {
+    const Grid_edge& e = qt.domain().edges[std::size_t(q.edges[std::size_t(k)])];
+    const Small_rational cr = Small_rational(e.target.x - e.source.x) * (g.y - Small_rational(e.source.y)) -
+                              Small_rational(e.target.y - e.source.y) * (g.x - Small_rational(e.source.x));
+    if (cr.sign() == 0) return Vertex_origin::edge_crossing;
+  }
+  return Vertex_origin::side_point;
 }
 
 }  // namespace internal
