@@ -115,6 +115,23 @@ TEST_CASE("Mesh_vertices: one stored form per point, with one grid coordinate or
     v.push_grid_units({gx, gy});  // from grid units: the same form
   }
   REQUIRE(v.size() == 2 * points.size());
+  // Given in the fixed-width form (the mesher's chunks, without GMP): the same form again.
+  Mesh_vertices f(origin_x, origin_y, unit);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    Mesh_vertices::Fixed_width_point p;
+    REQUIRE(Mesh_vertices::to_fixed_width(points[k].first, p.nx, p.dx));
+    REQUIRE(Mesh_vertices::to_fixed_width(points[k].second, p.ny, p.dy));
+    f.push_fixed_width(p);
+    f.push_grid_units({points[k].first, points[k].second});
+    CHECK(f[2 * k] == v[2 * k]);
+    CHECK(f.same_point(2 * k, 2 * k + 1));
+    CHECK(f.stored_hash(2 * k) == v.stored_hash(2 * k));
+  }
+  CHECK(f == v);
+  Mesh_vertices::Fixed_width_point grid{Int128(5), Int128(-3), 1, 1};  // both integers: a grid point
+  f.push_fixed_width(grid);
+  CHECK(f.is_grid(f.size() - 1));
+  CHECK(f.grid_point(f.size() - 1) == Grid_point{5, -3});
   CHECK(v.number_of_compact_points() == v.size());
   for (std::size_t k = 0; k < points.size(); ++k) {
     const std::size_t a = 2 * k, b = 2 * k + 1;

@@ -23,6 +23,7 @@
 
 #include <gmpxx.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <deque>
@@ -38,13 +39,19 @@ namespace internal {
 /// What one chunk of leaves produced (see the top of this file).
 struct Leaf_chunk {
   static constexpr std::uint32_t grid_key = std::numeric_limits<std::uint32_t>::max();
+  /// Vertex::rational with this bit: an index into fixed_keys.
+  static constexpr std::uint32_t fixed_bit = 0x80000000u;
+  using Fixed_point = Mesh_vertices::Fixed_width_point;
   struct Vertex {
     Grid_point g;                      ///< the key when rational == grid_key
-    std::uint32_t rational = grid_key; ///< else index into rational_keys
+    std::uint32_t rational = grid_key; ///< else index into rational_keys, or fixed_bit | index into fixed_keys
     Vertex_origin origin;              ///< case_index is chunk-local
   };
   std::vector<Vertex> vertices;
-  /// The rational vertices in grid units, not integral (index Vertex::rational).
+  /// The rational vertices in grid units, not integral, in the mesh's
+  /// fixed-width form (n / d in lowest terms, |n| < 2^126, d < 2^64): no GMP.
+  std::vector<Fixed_point> fixed_keys;
+  /// Those too large for it (index Vertex::rational).
   /// A deque: growing it copies no rational (mpq_class's move is not noexcept).
   std::deque<Rational_point> rational_keys;
   std::vector<std::array<std::uint32_t, 3>> triangles;
@@ -60,8 +67,9 @@ struct Leaf_chunk {
 
 /// Fills a Leaf_chunk: local vertex sharing by exact identity, local case
 /// names. Grid points (every corner, midpoint, centre and most constructed
-/// points) are keyed by integers; only genuinely rational points go through
-/// an ordered map of rationals.
+/// points) are keyed by integers, the other points by their fixed-width form
+/// (a hash of four integers; a leaf case's Small_point gives it without
+/// GMP); only points too large for that go through an ordered map of rationals.
 class Leaf_chunk_builder {
  public:
   Leaf_chunk_builder(Leaf_chunk& out, std::size_t expected_vertices) : c_(out), grid_(expected_vertices) {
@@ -69,7 +77,7 @@ class Leaf_chunk_builder {
   }
 
   /// The local index of point g, which the leaf being filled emits.
-  /// origin_of(p) (p the point as a Grid_point, Small_point or Rational_point) is that
+  /// origin_of(p) (p the point as a Grid_point, Fixed_point or Rational_point) is that
   /// leaf's Vertex_origin kind for it (origin_in_leaf); it is asked only when
   /// it can change what is kept. A point seen before with kind input_vertex
   /// or quad_corner keeps it: whether a point is an input vertex does not
@@ -86,17 +94,22 @@ class Leaf_chunk_builder {
   /// A point in the leaf cases' number type: grid points without GMP.
   template <class Origin>
   std::uint32_t vertex(const Small_point& g, const Origin& origin_of, std::uint16_t ci) {
-    if (g.x.is_small() && g.y.is_small() && g.x.small_den() == 1 && g.y.small_den() == 1)
-      return vertex(Grid_point{g.x.small_num(), g.y.small_num()}, origin_of, ci);
+    if (g.x.is_small() && g.y.is_small()) {
+      if (g.x.small_den() == 1 && g.y.small_den() == 1)
+        return vertex(Grid_point{g.x.small_num(), g.y.small_num()}, origin_of, ci);
+      // Canonical int64 fractions: the fixed-width form as it is.
+      const Leaf_chunk::Fixed_point f{g.x.small_num(), g.y.small_num(), std::uint64_t(g.x.small_den()),
+                                      std::uint64_t(g.y.small_den())};
+      return fixed_vertex(f, [&] { return origin_of(f); }, ci);
+    }
     const Rational_point r = to_rational_point(g);
-    if (r.x.get_den() == 1 && r.y.get_den() == 1) return vertex(r, origin_of, ci);
-    return rational_vertex(r, [&] { return origin_of(g); }, ci);
+    return vertex(r, origin_of, ci);
   }
   template <class Origin>
   std::uint32_t vertex(const Rational_point& g, const Origin& origin_of, std::uint16_t ci) {
     if (g.x.get_den() == 1 && g.y.get_den() == 1)  // grid points fit in int64 (62-bit grid)
       return vertex(Grid_point{g.x.get_num().get_si(), g.y.get_num().get_si()}, origin_of, ci);
-    return rational_vertex(g, [&] { return origin_of(g); }, ci);
+    return rational_vertex(g, origin_of, ci);
   }
   /// Local index of a case name, counting one more leaf of it.
   std::uint16_t case_of_leaf(const std::string& name) {
@@ -115,17 +128,63 @@ class Leaf_chunk_builder {
   }
 
  private:
-  /// A point that is not a grid point; origin() is its kind in the leaf.
+  /// A point that is not a grid point: by its fixed-width form when it has one.
   template <class Origin>
-  std::uint32_t rational_vertex(const Rational_point& g, const Origin& origin, std::uint16_t ci) {
+  std::uint32_t rational_vertex(const Rational_point& g, const Origin& origin_of, std::uint16_t ci) {
+    Leaf_chunk::Fixed_point f;
+    if (Mesh_vertices::to_fixed_width(g.x, f.nx, f.dx) && Mesh_vertices::to_fixed_width(g.y, f.ny, f.dy))
+      return fixed_vertex(f, [&] { return origin_of(f); }, ci);
     const auto [it, fresh] = rational_.try_emplace(g, std::uint32_t(c_.vertices.size()));
     if (fresh) {
-      c_.vertices.push_back({{}, std::uint32_t(c_.rational_keys.size()), {origin(), ci}});
+      c_.vertices.push_back({{}, std::uint32_t(c_.rational_keys.size()), {origin_of(g), ci}});
       c_.rational_keys.push_back(g);
     } else if (can_refine(it->second)) {
-      refine(it->second, origin());
+      refine(it->second, origin_of(g));
     }
     return it->second;
+  }
+  /// A point in the fixed-width form, not a grid point: open addressing
+  /// over vertex ids, at most half full, compared by the four integers.
+  template <class Origin>
+  std::uint32_t fixed_vertex(const Leaf_chunk::Fixed_point& f, const Origin& origin, std::uint16_t ci) {
+    if (2 * (c_.fixed_keys.size() + 1) > fixed_slots_.size()) grow_fixed();
+    const std::size_t mask = fixed_slots_.size() - 1;
+    for (std::size_t i = fixed_home(f) & mask;; i = (i + 1) & mask) {
+      const std::uint32_t v = fixed_slots_[i];
+      if (v == Leaf_chunk::grid_key) {
+        const std::uint32_t id = std::uint32_t(c_.vertices.size());
+        fixed_slots_[i] = id;
+        c_.vertices.push_back({{}, Leaf_chunk::fixed_bit | std::uint32_t(c_.fixed_keys.size()), {origin(), ci}});
+        c_.fixed_keys.push_back(f);
+        return id;
+      }
+      const Leaf_chunk::Fixed_point& k = c_.fixed_keys[c_.vertices[v].rational & ~Leaf_chunk::fixed_bit];
+      if (k.nx == f.nx && k.ny == f.ny && k.dx == f.dx && k.dy == f.dy) {
+        if (can_refine(v)) refine(v, origin());
+        return v;
+      }
+    }
+  }
+  static std::size_t fixed_home(const Leaf_chunk::Fixed_point& f) {
+    auto mix = [](std::uint64_t z) {  // splitmix64's finaliser
+      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+      z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+      return z ^ (z >> 31);
+    };
+    const auto ux = static_cast<unsigned __int128>(f.nx), uy = static_cast<unsigned __int128>(f.ny);
+    return std::size_t(mix(std::uint64_t(ux) ^ mix(std::uint64_t(ux >> 64) ^ mix(std::uint64_t(uy) ^
+                           mix(std::uint64_t(uy >> 64) ^ mix(f.dx ^ mix(f.dy)))))));
+  }
+  void grow_fixed() {
+    std::vector<std::uint32_t> slots(std::max<std::size_t>(64, 2 * fixed_slots_.size()), Leaf_chunk::grid_key);
+    const std::size_t mask = slots.size() - 1;
+    for (std::uint32_t v : fixed_slots_) {
+      if (v == Leaf_chunk::grid_key) continue;
+      std::size_t i = fixed_home(c_.fixed_keys[c_.vertices[v].rational & ~Leaf_chunk::fixed_bit]) & mask;
+      while (slots[i] != Leaf_chunk::grid_key) i = (i + 1) & mask;
+      slots[i] = v;
+    }
+    fixed_slots_.swap(slots);
   }
   bool can_refine(std::uint32_t v) const { return c_.vertices[v].origin.kind > Vertex_origin::quad_corner; }
   void refine(std::uint32_t v, Vertex_origin::Kind kind) {
@@ -134,6 +193,7 @@ class Leaf_chunk_builder {
   }
   Leaf_chunk& c_;
   Grid_point_index grid_;
+  std::vector<std::uint32_t> fixed_slots_;  ///< vertex ids of fixed_keys' points; grid_key: empty
   std::map<Rational_point, std::uint32_t, Point_less> rational_;
   std::map<std::string, std::uint16_t> case_index_;
 };
@@ -205,6 +265,7 @@ class Chunk_merger {
       // Pushed first, then looked up: the index compares stored forms, and a
       // vertex already in the mesh is popped again.
       if (v.rational == Leaf_chunk::grid_key) mesh_.vertices.push_grid(v.g);
+      else if (v.rational & Leaf_chunk::fixed_bit) mesh_.vertices.push_fixed_width(c.fixed_keys[v.rational & ~Leaf_chunk::fixed_bit]);
       else mesh_.vertices.push_grid_units(c.rational_keys[v.rational]);
       // A Steiner point (every leaf that emitted it has it strictly inside)
       // lies in one leaf only, as leaves have disjoint interiors: it is new,

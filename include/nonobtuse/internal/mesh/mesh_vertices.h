@@ -79,8 +79,8 @@ class Mesh_vertices {
     const Grid_point g = grid_[i];
     if (g.x != rational_tag) return {world(g.x, x0_), world(g.y, y0_)};
     if (g.y < 0) return rational_[std::size_t(-1 - g.y)];
-    Int128 nx, ny;
-    std::uint64_t dx, dy;
+    Int128 nx = 0, ny = 0;
+    std::uint64_t dx = 1, dy = 1;
     fixed_coordinate(i, 0, nx, dx);
     fixed_coordinate(i, 1, ny, dy);
     return {world(nx, dx, x0_), world(ny, dy, y0_)};
@@ -198,8 +198,8 @@ class Mesh_vertices {
     if ((a.y < 0) != (b.y < 0)) return false;
     if (a.y < 0) return rational_[std::size_t(-1 - a.y)] == rational_[std::size_t(-1 - b.y)];
     if ((a.y & 3) != (b.y & 3)) return false;  // the form is a function of the point
-    Int128 n[4];
-    std::uint64_t d[4];
+    Int128 n[4] = {0, 0, 0, 0};
+    std::uint64_t d[4] = {1, 1, 1, 1};
     fixed_coordinate(i, 0, n[0], d[0]), fixed_coordinate(i, 1, n[1], d[1]);
     fixed_coordinate(j, 0, n[2], d[2]), fixed_coordinate(j, 1, n[3], d[3]);
     return n[0] == n[2] && n[1] == n[3] && d[0] == d[2] && d[1] == d[3];
@@ -212,8 +212,8 @@ class Mesh_vertices {
       return mix(mpz_get_ui(mpq_numref(r.x.get_mpq_t())) ^ mix(mpz_get_ui(mpq_denref(r.x.get_mpq_t())) ^
                  mix(mpz_get_ui(mpq_numref(r.y.get_mpq_t())) ^ mix(mpz_get_ui(mpq_denref(r.y.get_mpq_t()))))));
     }
-    Int128 nx, ny;
-    std::uint64_t dx, dy;
+    Int128 nx = 0, ny = 0;
+    std::uint64_t dx = 1, dy = 1;
     fixed_coordinate(i, 0, nx, dx);
     fixed_coordinate(i, 1, ny, dy);
     const auto ux = static_cast<unsigned __int128>(nx), uy = static_cast<unsigned __int128>(ny);
@@ -334,21 +334,7 @@ class Mesh_vertices {
     Grid_point g;
     if (integer_of(gx, g.x) && integer_of(gy, g.y)) return g;
     Compact c;
-    if (fixed_width(gx, c.nx, c.dx) && fixed_width(gy, c.ny, c.dy)) {
-      auto int64 = [](Int128 n, std::uint64_t d) {
-        return d == 1 && n >= std::numeric_limits<std::int64_t>::min() && n <= std::numeric_limits<std::int64_t>::max();
-      };
-      if (int64(c.nx, c.dx)) {
-        crossing_.push_back({c.ny, c.dy, std::int64_t(c.nx)});
-        return {rational_tag, 4 * std::int64_t(crossing_.size() - 1) + crossing_x_form};
-      }
-      if (int64(c.ny, c.dy)) {
-        crossing_.push_back({c.nx, c.dx, std::int64_t(c.ny)});
-        return {rational_tag, 4 * std::int64_t(crossing_.size() - 1) + crossing_y_form};
-      }
-      compact_.push_back(c);
-      return {rational_tag, 4 * std::int64_t(compact_.size() - 1) + compact_form};
-    }
+    if (fixed_width(gx, c.nx, c.dx) && fixed_width(gy, c.ny, c.dy)) return slot_of_fixed(c);
     if (w) {
       rational_.push_back(*w);
     } else {
@@ -358,6 +344,23 @@ class Mesh_vertices {
       rational_.push_back({std::move(x), std::move(y)});
     }
     return {rational_tag, -std::int64_t(rational_.size())};
+  }
+  /// The slot of a fixed-width point that is not a grid point (or whose
+  /// integer coordinates do not both make one): a new crossing or compact entry.
+  Grid_point slot_of_fixed(const Compact& c) {
+    auto int64 = [](Int128 n, std::uint64_t d) {
+      return d == 1 && n >= std::numeric_limits<std::int64_t>::min() && n <= std::numeric_limits<std::int64_t>::max();
+    };
+    if (int64(c.nx, c.dx)) {
+      crossing_.push_back({c.ny, c.dy, std::int64_t(c.nx)});
+      return {rational_tag, 4 * std::int64_t(crossing_.size() - 1) + crossing_x_form};
+    }
+    if (int64(c.ny, c.dy)) {
+      crossing_.push_back({c.nx, c.dx, std::int64_t(c.ny)});
+      return {rational_tag, 4 * std::int64_t(crossing_.size() - 1) + crossing_y_form};
+    }
+    compact_.push_back(c);
+    return {rational_tag, 4 * std::int64_t(compact_.size() - 1) + compact_form};
   }
   static std::uint64_t mix(std::uint64_t h) {  // splitmix64's finaliser
     h ^= h >> 30;
@@ -439,6 +442,19 @@ class Mesh_vertices {
   using Fixed_width_point = Compact;
   static bool to_fixed_width(const Rational& v, Int128& n, std::uint64_t& d) { return fixed_width(v, n, d); }
   static Rational from_fixed_width(Int128 n, std::uint64_t d) { return fraction(n, d); }
+  /// A point in grid units given in the fixed-width form (each coordinate
+  /// n / d in lowest terms, |n| < 2^126, 0 < d < 2^64): stored as push_grid_units
+  /// would store it, without GMP.
+  void push_fixed_width(const Fixed_width_point& c) {
+    auto int64 = [](Int128 n) {
+      return n >= std::numeric_limits<std::int64_t>::min() && n <= std::numeric_limits<std::int64_t>::max();
+    };
+    if (c.dx == 1 && c.dy == 1 && int64(c.nx) && int64(c.ny) && std::int64_t(c.nx) != rational_tag &&
+        std::int64_t(c.ny) != rational_tag)
+      grid_.push_back({std::int64_t(c.nx), std::int64_t(c.ny)});
+    else
+      grid_.push_back(slot_of_fixed(c));
+  }
 };
 
 }  // namespace nonobtuse

@@ -10,6 +10,7 @@
 #include <nonobtuse/Exact_mesh_2.h>
 #include <nonobtuse/Quadtree_2.h>
 #include <nonobtuse/internal/geometry/small_point.h>
+#include <nonobtuse/internal/quadtree/wide_product.h>
 
 #include <unordered_set>
 
@@ -49,25 +50,37 @@ inline Vertex_origin::Kind origin_in_leaf(const Quadtree_2& qt, const Grid_point
   return Vertex_origin::side_point;
 }
 
-/// A point in the leaf cases' number type: grid points without GMP, and
-/// the other small ones by the same rule in Small_rational (exact; GMP only
-/// where a product outgrows 128 bits), not in GMP rationals.
-inline Vertex_origin::Kind origin_in_leaf(const Quadtree_2& qt, const Grid_point_set& input_vertices,
-                                          const Quad_node& q, const Small_point& g) {
-  if (!g.x.is_small() || !g.y.is_small()) return origin_in_leaf(qt, input_vertices, q, to_rational_point(g));
-  if (g.x.small_den() == 1 && g.y.small_den() == 1)
-    return origin_in_leaf(qt, input_vertices, q, Grid_point{g.x.small_num(), g.y.small_num()});
+/// A point that is not a grid point, in the mesh's fixed-width form (grid
+/// units, each coordinate n / d in lowest terms, |n| < 2^126, d < 2^64): the
+/// rule above in 128-bit integers and 256-bit products, no GMP. On the
+/// border one coordinate is a cell bound (an integer, d = 1), and the cross
+/// product with an edge, times the other coordinate's d, is a difference of
+/// two products of 128-bit integers.
+inline Vertex_origin::Kind origin_in_leaf(const Quadtree_2& qt, const Grid_point_set&, const Quad_node& q,
+                                          const Mesh_vertices::Fixed_width_point& f) {
   const Cell& c = q.cell;
-  auto is = [](const Small_rational& r, std::int64_t v) { return r.small_den() == 1 && r.small_num() == v; };
-  const bool on_border = is(g.x, c.xmin()) || is(g.x, c.xmax()) || is(g.y, c.ymin()) || is(g.y, c.ymax());
-  if (!on_border) return Vertex_origin::steiner;
+  auto is = [](Int128 n, std::uint64_t d, std::int64_t v) { return d == 1 && n == v; };
+  const bool on_x = is(f.nx, f.dx, c.xmin()) || is(f.nx, f.dx, c.xmax());
+  if (!on_x && !is(f.ny, f.dy, c.ymin()) && !is(f.ny, f.dy, c.ymax())) return Vertex_origin::steiner;
   for (std::int32_t k = 0; k < q.proper_edges; ++k) {
     const Grid_edge& e = qt.domain().edges[std::size_t(q.edges[std::size_t(k)])];
-    const Small_rational cr = Small_rational(e.target.x - e.source.x) * (g.y - Small_rational(e.source.y)) -
-                              Small_rational(e.target.y - e.source.y) * (g.x - Small_rational(e.source.x));
-    if (cr.sign() == 0) return Vertex_origin::edge_crossing;
+    const Int128 ex = Int128(e.target.x) - e.source.x, ey = Int128(e.target.y) - e.source.y;
+    // ex (y - sy) - ey (x - sx) = 0, the fractional coordinate's d multiplied out.
+    const int s = on_x ? internal::sign_of_product_difference(ex, f.ny - Int128(e.source.y) * Int128(f.dy), ey,
+                                                              (f.nx - e.source.x) * Int128(f.dy))
+                       : internal::sign_of_product_difference(ex, (f.ny - e.source.y) * Int128(f.dx), ey,
+                                                              f.nx - Int128(e.source.x) * Int128(f.dx));
+    if (s == 0) return Vertex_origin::edge_crossing;
   }
   return Vertex_origin::side_point;
+}
+
+/// A point in the leaf cases' number type: grid points without GMP.
+inline Vertex_origin::Kind origin_in_leaf(const Quadtree_2& qt, const Grid_point_set& input_vertices,
+                                          const Quad_node& q, const Small_point& g) {
+  if (g.x.is_small() && g.y.is_small() && g.x.small_den() == 1 && g.y.small_den() == 1)
+    return origin_in_leaf(qt, input_vertices, q, Grid_point{g.x.small_num(), g.y.small_num()});
+  return origin_in_leaf(qt, input_vertices, q, to_rational_point(g));
 }
 
 }  // namespace internal
