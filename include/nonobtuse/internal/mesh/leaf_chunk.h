@@ -91,19 +91,16 @@ class Leaf_chunk_builder {
     else if (can_refine(v)) refine(v, origin_of(g));
     return v;
   }
-  /// A point in the leaf cases' number type: grid points without GMP.
+  /// A point in the leaf cases' number type: grid points without GMP, the
+  /// others read into the fixed-width form without a GMP copy.
   template <class Origin>
   std::uint32_t vertex(const Small_point& g, const Origin& origin_of, std::uint16_t ci) {
-    if (g.x.is_small() && g.y.is_small()) {
-      if (g.x.small_den() == 1 && g.y.small_den() == 1)
-        return vertex(Grid_point{g.x.small_num(), g.y.small_num()}, origin_of, ci);
-      // Canonical int64 fractions: the fixed-width form as it is.
-      const Leaf_chunk::Fixed_point f{g.x.small_num(), g.y.small_num(), std::uint64_t(g.x.small_den()),
-                                      std::uint64_t(g.y.small_den())};
-      return fixed_vertex(f, [&] { return origin_of(f); }, ci);
-    }
-    const Rational_point r = to_rational_point(g);
-    return vertex(r, origin_of, ci);
+    if (g.x.is_small() && g.y.is_small() && g.x.small_den() == 1 && g.y.small_den() == 1)
+      return vertex(Grid_point{g.x.small_num(), g.y.small_num()}, origin_of, ci);
+    Leaf_chunk::Fixed_point f;
+    if (!fixed_of(g.x, f.nx, f.dx) || !fixed_of(g.y, f.ny, f.dy)) return vertex(to_rational_point(g), origin_of, ci);
+    if (f.dx == 1 && f.dy == 1) return vertex(to_rational_point(g), origin_of, ci);  // a grid point held as GMP
+    return fixed_vertex(f, [&] { return origin_of(f); }, ci);
   }
   template <class Origin>
   std::uint32_t vertex(const Rational_point& g, const Origin& origin_of, std::uint16_t ci) {
@@ -128,6 +125,12 @@ class Leaf_chunk_builder {
   }
 
  private:
+  /// r as n / d in the fixed-width form (canonical), if it fits.
+  static bool fixed_of(const Small_rational& r, Int128& n, std::uint64_t& d) {
+    if (!r.is_small()) return Mesh_vertices::to_fixed_width(r.big(), n, d);
+    n = r.small_num(), d = std::uint64_t(r.small_den());
+    return true;
+  }
   /// A point that is not a grid point: by its fixed-width form when it has one.
   template <class Origin>
   std::uint32_t rational_vertex(const Rational_point& g, const Origin& origin_of, std::uint16_t ci) {
