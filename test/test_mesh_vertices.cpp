@@ -162,3 +162,32 @@ TEST_CASE("Mesh_vertices: one stored form per point, with one grid coordinate or
   CHECK(w[points.size() - 2] == world(Rational(9), Rational(1) / 5));
   CHECK(w.number_of_compact_points() == w.size());
 }
+
+TEST_CASE("Mesh_vertices: a leaf's origin of a fixed-width point is the rational rule's", "[mesh][vertices]") {
+  // Every non-grid point the boundary leaves emit: origin_in_leaf on its
+  // fixed-width form (128-bit integers) against the GMP rationals.
+  std::size_t crossings = 0, others = 0;
+  const internal::Grid_point_set no_input_vertices;  // only grid points can be input vertices
+  for (std::uint64_t seed = 0; seed < 12; ++seed) {
+    const Polygonal_domain_2<> domain(test::random_domain(seed));
+    const Quadtree_mesher_2 mesher(domain);
+    const Quadtree_2& qt = mesher.quadtree();
+    for (std::int32_t n : qt.leaves()) {
+      const Quad_node& q = qt.node(n);
+      if (!q.in_domain() || q.cls == Quad_class::interior) continue;
+      for (const auto& t : internal::cases::triangulate_leaf_in_case_numbers(qt, n, false).triangles)
+        for (const auto& p : t.v) {
+          const Rational_point r = internal::to_rational_point(p);
+          if (r.x.get_den() == 1 && r.y.get_den() == 1) continue;
+          Mesh_vertices::Fixed_width_point f;
+          REQUIRE(Mesh_vertices::to_fixed_width(r.x, f.nx, f.dx));
+          REQUIRE(Mesh_vertices::to_fixed_width(r.y, f.ny, f.dy));
+          const Vertex_origin::Kind k = internal::origin_in_leaf(qt, no_input_vertices, q, r);
+          REQUIRE(internal::origin_in_leaf(qt, no_input_vertices, q, f) == k);
+          (k == Vertex_origin::edge_crossing ? crossings : others) += 1;
+        }
+    }
+  }
+  CHECK(crossings > 0);  // both answers were met
+  CHECK(others > 0);
+}
