@@ -3,8 +3,9 @@
 //
 // A chunk is a run of consecutive leaves (depth-first order). Its triangles
 // name chunk-local vertices, numbered in order of first use; each local
-// vertex keeps its key (a grid point, or for the few genuinely rational
-// points the exact rational in grid units) and its origin. The mesh keeps
+// vertex keeps its key (a grid point, or for the others the exact rational
+// in grid units, in the mesh's fixed-width form when it fits) and its
+// origin. The mesh keeps
 // them in the same grid units (Mesh_vertices): no world coordinate is built
 // here. Merging the
 // chunks in order and numbering a vertex when it is first met reproduces
