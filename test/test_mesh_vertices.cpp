@@ -100,3 +100,94 @@ TEST_CASE("Mesh_vertices: a mesher's vertices are mostly grid points and equal t
     CHECK(again.number_of_compact_points() == v.number_of_compact_points());
   }
 }
+
+TEST_CASE("Mesh_vertices: one stored form per point, with one grid coordinate or none", "[mesh][vertices]") {
+  // Points in grid units: x an int64 and y not (an input edge crossing a
+  // vertical grid line), the mirror case, both fractions, and an integer x
+  // beyond int64 (so not the one-integer form) with a fractional y.
+  const Rational third = Rational(1) / 3;
+  const std::vector<std::pair<Rational, Rational>> points = {
+      {Rational(7), third}, {third, Rational(7)}, {-(big(124) + 1) / 5, Rational(12)},
+      {third, Rational(2) / 3}, {big(70), third}, {Rational(7), Rational(2) / 3}};
+  Mesh_vertices v(origin_x, origin_y, unit);
+  for (const auto& [gx, gy] : points) {
+    v.push_back(world(gx, gy));  // from world coordinates
+    v.push_grid_units({gx, gy});  // from grid units: the same form
+  }
+  REQUIRE(v.size() == 2 * points.size());
+  // Given in the fixed-width form (the mesher's chunks, without GMP): the same form again.
+  Mesh_vertices f(origin_x, origin_y, unit);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    Mesh_vertices::Fixed_width_point p;
+    REQUIRE(Mesh_vertices::to_fixed_width(points[k].first, p.nx, p.dx));
+    REQUIRE(Mesh_vertices::to_fixed_width(points[k].second, p.ny, p.dy));
+    f.push_fixed_width(p);
+    f.push_grid_units({points[k].first, points[k].second});
+    CHECK(f[2 * k] == v[2 * k]);
+    CHECK(f.same_point(2 * k, 2 * k + 1));
+    CHECK(f.stored_hash(2 * k) == v.stored_hash(2 * k));
+  }
+  CHECK(f == v);
+  Mesh_vertices::Fixed_width_point grid{Int128(5), Int128(-3), 1, 1};  // both integers: a grid point
+  f.push_fixed_width(grid);
+  CHECK(f.is_grid(f.size() - 1));
+  CHECK(f.grid_point(f.size() - 1) == Grid_point{5, -3});
+  CHECK(v.number_of_compact_points() == v.size());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const std::size_t a = 2 * k, b = 2 * k + 1;
+    CHECK(v[a] == world(points[k].first, points[k].second));
+    CHECK(v[b] == v[a]);
+    CHECK(v.same_point(a, b));
+    CHECK(v.stored_hash(a) == v.stored_hash(b));
+    // The fixed-width reading is the coordinate in lowest terms.
+    for (int c = 0; c < 2; ++c) {
+      Int128 n;
+      std::uint64_t d;
+      REQUIRE(v.fixed_coordinate(a, c, n, d));
+      const Rational expected = c == 0 ? points[k].first : points[k].second;
+      CHECK(Mesh_vertices::from_fixed_width(n, d) == expected);
+      CHECK(d == expected.get_den().get_ui());
+    }
+    for (std::size_t j = 0; j < points.size(); ++j)
+      if (j != k) CHECK_FALSE(v.same_point(a, 2 * j));
+  }
+  // Popping takes the last point off its own store: what is left reads back.
+  Mesh_vertices w(origin_x, origin_y, unit);
+  for (const auto& [gx, gy] : points) w.push_grid_units({gx, gy});
+  w.pop_back();
+  w.pop_back();
+  w.push_grid_units({Rational(9), Rational(1) / 5});
+  REQUIRE(w.size() == points.size() - 1);
+  for (std::size_t k = 0; k + 2 < points.size(); ++k) CHECK(w[k] == world(points[k].first, points[k].second));
+  CHECK(w[points.size() - 2] == world(Rational(9), Rational(1) / 5));
+  CHECK(w.number_of_compact_points() == w.size());
+}
+
+TEST_CASE("Mesh_vertices: a leaf's origin of a fixed-width point is the rational rule's", "[mesh][vertices]") {
+  // Every non-grid point the boundary leaves emit: origin_in_leaf on its
+  // fixed-width form (128-bit integers) against the GMP rationals.
+  std::size_t crossings = 0, others = 0;
+  const internal::Grid_point_set no_input_vertices;  // only grid points can be input vertices
+  for (std::uint64_t seed = 0; seed < 12; ++seed) {
+    const Polygonal_domain_2<> domain(test::random_domain(seed));
+    const Quadtree_mesher_2 mesher(domain);
+    const Quadtree_2& qt = mesher.quadtree();
+    for (std::int32_t n : qt.leaves()) {
+      const Quad_node& q = qt.node(n);
+      if (!q.in_domain() || q.cls == Quad_class::interior) continue;
+      for (const auto& t : internal::cases::triangulate_leaf_in_case_numbers(qt, n, false).triangles)
+        for (const auto& p : t.v) {
+          const Rational_point r = internal::to_rational_point(p);
+          if (r.x.get_den() == 1 && r.y.get_den() == 1) continue;
+          Mesh_vertices::Fixed_width_point f;
+          REQUIRE(Mesh_vertices::to_fixed_width(r.x, f.nx, f.dx));
+          REQUIRE(Mesh_vertices::to_fixed_width(r.y, f.ny, f.dy));
+          const Vertex_origin::Kind k = internal::origin_in_leaf(qt, no_input_vertices, q, r);
+          REQUIRE(internal::origin_in_leaf(qt, no_input_vertices, q, f) == k);
+          (k == Vertex_origin::edge_crossing ? crossings : others) += 1;
+        }
+    }
+  }
+  CHECK(crossings > 0);  // both answers were met
+  CHECK(others > 0);
+}
