@@ -117,19 +117,19 @@ std::vector<Failure> text_failures() {
     const BL_frame f = bl(ratio(2, 5), ratio(4, 25));
     one_edge("BL-2.6b_below_one_fifth", "text BL-2.6b at (xb, yl) = (2/5, 4/25)",
              "the text uses BL-2.6b for every yl >= 0.2343 ... and proves it only for yl >= 1/5; below 1/5 it fails",
-             One_edge_leaf{f.L, f.B, f.mid}, triangulate_BL_2_6b(f));
+             One_edge_leaf{f.L, f.B, f.mid}, construct_named(BL_cases(), "BL-2.6b", f));
   }
   {
     const BL_frame f = bl(ratio(9, 16), ratio(31, 128));
     one_edge("BL-2.6c_split_0.2434", "text BL-2.6 split at 0.2434: BL-2.6c at (xb, yl) = (9/16, 31/128)",
              "y* = 0.23993 < yl < 0.2434: the text's other reading of its threshold sends this leaf to BL-2.6c",
-             One_edge_leaf{f.L, f.B, f.mid}, triangulate_BL_2_6c(f));
+             One_edge_leaf{f.L, f.B, f.mid}, construct_named(BL_cases(), "BL-2.6c", f));
   }
   {
     const Point L{Rational(0), ratio(3, 8)}, B{ratio(3, 2), Rational(0)};
     one_edge("BR-0b_acute_reading", "text BR-0 'a iff acute': BR-0b at e1 = (0, 3/8), e2 = (3/2, 0)",
              "the angle c3 e2 e1 is exactly right: the text sends it to BR-0b, whose b is e1 (zero-area triangles)",
-             One_edge_leaf{L, B, {{false, false, false, false}}}, triangulate_BR_0b(L, B));
+             One_edge_leaf{L, B, {{false, false, false, false}}}, construct_named(BR_cases(), "BR-0b", Adjacent_chord{L, B}));
   }
   auto two_edge = [&](const std::string& file, const std::string& title, const std::string& why,
                       const Two_edge_leaf& leaf, Case_result r) {
@@ -142,19 +142,19 @@ std::vector<Failure> text_failures() {
     const Two_edge_leaf leaf{pt(ratio(1, 4), 0), pt(ratio(15, 8), 0), {pt(ratio(3, 2), 0)}};
     two_edge("5.5.1_one_point", "text 5.5.1: e1 = (1/4, 0), e2 = (15/8, 0), side point (3/2, 0)",
              "a band of the text's trapezoids violates h^2 >= c(b - c): its diagonal's triangles are obtuse",
-             leaf, triangulate_two_edge_text_5_5_1(leaf));
+             leaf, two_edge_case("5.5.1", leaf));
   }
   {
     const Two_edge_leaf leaf{pt(ratio(1, 4), 0), pt(ratio(15, 8), 0), {pt(ratio(3, 2), 0), pt(ratio(97, 64), 0)}};
     two_edge("5.5.1_two_points", "text 5.5.1: e1 = (1/4, 0), e2 = (15/8, 0), side points 3/2, 3/2 + 1/64",
              "both diagonals of band 0 give an obtuse angle at (3/2 + 1/64, 0)", leaf,
-             triangulate_two_edge_text_5_5_1(leaf));
+             two_edge_case("5.5.1", leaf));
   }
   {
     const Two_edge_leaf leaf{m4(), m3(), {}};
     two_edge("5.5.2_no_points", "text 5.5.2: e1 = m4 = (1, 0), e2 = m3 = (2, 1), no side point",
              "the vertical from e1 ends at (1, 1), right of the foot 4/5 of b = (1/2, 1) on c2 e2: obtuse there",
-             leaf, triangulate_two_edge_text_5_5_2(leaf));
+             leaf, two_edge_case("5.5.2", leaf));
   }
   return out;
 }

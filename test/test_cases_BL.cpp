@@ -320,8 +320,8 @@ TEST_CASE("BL: BL-2.6 thresholds, exactly", "[cases][BL]") {
     BL_frame f{ratio(2, 5), ratio(4, 25), pt(Rational(0), ratio(4, 25)), pt(ratio(2, 5), Rational(0)),
                pt(ratio(2, 5), ratio(4, 25)), {{false, false, true, true}}};
     const One_edge_leaf leaf = big_leaf(f.xb, f.yl, 12);
-    REQUIRE_FALSE(check_case(leaf, triangulate_BL_2_6b(f)).ok);  // regression: the text's b below 1/5
-    REQUIRE(check_case(leaf, triangulate_BL_2_6c(f)).ok);
+    REQUIRE_FALSE(check_case(leaf, construct_named(BL_cases(), "BL-2.6b", f)).ok);  // regression: the text's b below 1/5
+    REQUIRE(check_case(leaf, construct_named(BL_cases(), "BL-2.6c", f)).ok);
     REQUIRE(triangulate_BL(leaf).name == "BL-2.6c");
   }
   // The paper's own split (c iff yl < 0.2343, exactly 2343/10000) holds too.
@@ -333,7 +333,7 @@ TEST_CASE("BL: BL-2.6 thresholds, exactly", "[cases][BL]") {
       if (!(yl < xb * (1 - xb))) continue;
       BL_frame f{xb, yl, pt(Rational(0), yl), pt(xb, Rational(0)), pt(xb, yl), {{false, false, true, true}}};
       const One_edge_leaf leaf = big_leaf(xb, yl, 12);
-      const Case_result r = yl < y0 ? triangulate_BL_2_6c(f) : triangulate_BL_2_6b(f);
+      const Case_result r = yl < y0 ? construct_named(BL_cases(), "BL-2.6c", f) : construct_named(BL_cases(), "BL-2.6b", f);
       const Tiling_result v = check_case(leaf, r);
       if (!v.ok) FAIL(describe(leaf) + " -> " + v.why);
       ++n;
@@ -390,8 +390,8 @@ TEST_CASE("BL: BL-2.3 former open gap, regression (7/8, 1/32)", "[cases][BL]") {
   REQUIRE(yl < xb * (1 - xb));
   REQUIRE_FALSE(BL_2_3_b_outside_disk_m4_a(f));
   REQUIRE_FALSE(BL_2_3c_q_p_c3_not_obtuse(f));
-  REQUIRE_FALSE(check_case(leaf, triangulate_BL_2_3b(f)).ok);
-  REQUIRE_FALSE(check_case(leaf, triangulate_BL_2_3c(f)).ok);
+  REQUIRE_FALSE(check_case(leaf, construct_named(BL_cases(), "BL-2.3b*", f)).ok);
+  REQUIRE_FALSE(check_case(leaf, construct_named(BL_cases(), "BL-2.3c*", f)).ok);
   const Case_result r = triangulate_BL(leaf);
   REQUIRE(r.name == "BL-2.3d*");
   const Tiling_result v = check_case(leaf, r);
@@ -421,7 +421,7 @@ void check_2_3(Harness& h, const Rational& xb, const Rational& yl, long& gap) {
   gap += in_gap;
   if ((triangulate_BL(leaf).name == "BL-2.3d*") != in_gap) FAIL(describe(leaf) + ": BL-2.3d* not used exactly on the former gap");
   if (bl::angle_a_e2_e1_obtuse(f)) {
-    const Tiling_result v = check_case(leaf, triangulate_BL_2_3d(f));
+    const Tiling_result v = check_case(leaf, construct_named(BL_cases(), "BL-2.3d*", f));
     if (!v.ok) FAIL(describe(leaf) + " -> BL-2.3d* on its own: " + v.why);
   }
 }
@@ -476,7 +476,7 @@ TEST_CASE("BL: BL-2.3d* holds on the whole obtuse region (1/1024 grid)", "[cases
       const Rational yl = ratio(yn, 1024);
       const BL_frame f = frame_2_3(xb, yl);
       if (!bl::angle_a_e2_e1_obtuse(f)) break;
-      const Tiling_result v = check_case(big_leaf(xb, yl, 9), triangulate_BL_2_3d(f));
+      const Tiling_result v = check_case(big_leaf(xb, yl, 9), construct_named(BL_cases(), "BL-2.3d*", f));
       if (!v.ok) FAIL(describe(big_leaf(xb, yl, 9)) + " -> " + v.why);
       ++n;
     }

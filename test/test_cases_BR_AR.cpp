@@ -558,7 +558,7 @@ TEST_CASE("BR-0: the exact split 2y = x(2 - x), and the text's literal rule fail
   // Regression: the text uses BR-0a only if the angle is ACUTE, so here it
   // builds BR-0b, whose b = (x - 2y/(2 - x), y) falls on e1: zero-area triangles.
   const One_edge_leaf leaf = leaf_of(y, x, true, 0);
-  const Case_result literal = triangulate_BR_0b(e1, e2);
+  const Case_result literal = construct_named(BR_cases(), "BR-0b", Adjacent_chord{e1, e2});
   CHECK(Point{x - 2 * y / (2 - x), y} == e1);
   const Tiling_result v = check_case(leaf, literal);
   CHECK_FALSE(v.ok);

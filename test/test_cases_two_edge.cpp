@@ -250,7 +250,7 @@ const Two_edge_leaf brief_counterexample = leaf(B(Q(1, 4)), B(Q(15, 8)), {B(Q(3,
 
 TEST_CASE("two-edge 5.5.1: the text's construction fails on the known counterexample", "[cases][two-edge]") {
   const Two_edge_leaf& l = brief_counterexample;
-  const Tiling_result text = check_case(l, triangulate_two_edge_text_5_5_1(l));
+  const Tiling_result text = check_case(l, two_edge_case("5.5.1", l));
   INFO(text.why);
   REQUIRE_FALSE(text.ok);
   CHECK(text.why.find("obtuse") != std::string::npos);
@@ -263,36 +263,36 @@ TEST_CASE("two-edge 5.5.1: the text's construction fails on the known counterexa
   CHECK(angle_kind(c, f, b) > 0);  // diagonal A'C': obtuse at C'
   CHECK(angle_kind(c, d, b) > 0);  // diagonal B'D': obtuse at C'
   // The replacement works, and the entry picks it.
-  const Case_result star = triangulate_two_edge_5_5_1_star(l);
+  const Case_result star = two_edge_case("5.5.1*", l);
   const Tiling_result ok = check_case(l, star);
   INFO(ok.why);
   REQUIRE(ok.ok);
   CHECK(triangulate_two_edge(l).name == "5.5.1*");
-  CHECK(triangulate_two_edge_5_5_1_star(l, Apex_fill::grid).triangles.size() == 2 * 3 * 3);  // the reference grid
+  CHECK(triangulate_two_edge_5_5_1_star(l, Apex_fill::grid).size() == 2 * 3 * 3);  // the reference grid
   // ONE side point right of the foot's abscissa already breaks the text.
   const Two_edge_leaf one = leaf(B(Q(1, 4)), B(Q(15, 8)), {B(Q(3, 2))});
   CHECK(f.x == Q(165, 148));
-  CHECK_FALSE(check_case(one, triangulate_two_edge_text_5_5_1(one)).ok);
+  CHECK_FALSE(check_case(one, two_edge_case("5.5.1", one)).ok);
   CHECK(check_case(one, triangulate_two_edge(one)).ok);
 }
 
 TEST_CASE("two-edge 5.5.2: the text's construction fails on its upper triangle", "[cases][two-edge]") {
   const Two_edge_leaf l = atlas_examples(two_edge_cases())[3];
-  const Tiling_result text = check_case(l, triangulate_two_edge_text_5_5_2(l));
+  const Tiling_result text = check_case(l, two_edge_case("5.5.2", l));
   INFO(text.why);
   REQUIRE_FALSE(text.ok);
   // Minimal: e1 = m4, e2 = m3, no side points: the vertical from e1 ends at
   // (1, 1), right of x = 4/5 (foot of b = (1/2, 1) on c2e2 is (4/5, 8/5)).
   const Two_edge_leaf mm = leaf(m4(), m3());
   CHECK(foot(pt(Q(1, 2), R(1)), c2(), m3()) == pt(Q(4, 5), Q(8, 5)));
-  CHECK_FALSE(check_case(mm, triangulate_two_edge_text_5_5_2(mm)).ok);
+  CHECK_FALSE(check_case(mm, two_edge_case("5.5.2", mm)).ok);
   const Case_result r = triangulate_two_edge(mm);
   CHECK(r.name == "5.5.2*");
   const Tiling_result v = check_case(mm, r);
   INFO(v.why);
   CHECK(v.ok);
   // The lower grid alone is always fine: check the star on the same leaf.
-  const Tiling_result s = check_case(l, triangulate_two_edge_5_5_2_star(l));
+  const Tiling_result s = check_case(l, two_edge_case("5.5.2*", l));
   INFO(s.why);
   CHECK(s.ok);
 }
@@ -374,7 +374,7 @@ TEST_CASE("two-edge 5.5.1: the one-point threshold is exact (x = foot of the alt
       const Rational x = fx + Rational(j) / 1024;
       if (x <= x1 || x >= 2) continue;
       const Two_edge_leaf l = leaf(B(x1), c4(), {B(x)});
-      const bool text_ok = check_case(l, triangulate_two_edge_text_5_5_1(l)).ok;
+      const bool text_ok = check_case(l, two_edge_case("5.5.1", l)).ok;
       REQUIRE(text_ok == (j <= 0));
       h.run(l);
       if (j == 0) {  // exactly at the threshold: a right angle at the side point, text used
@@ -394,7 +394,7 @@ TEST_CASE("two-edge 5.5.1: the one-point threshold is exact (x = foot of the alt
     // 2^-22 either side of the threshold.
     for (const Rational& eps : Rs{pow2(-22), -pow2(-22)}) {
       const Two_edge_leaf l = leaf(B(x1), c4(), {B(fx + eps)});
-      REQUIRE(check_case(l, triangulate_two_edge_text_5_5_1(l)).ok == (eps < 0));
+      REQUIRE(check_case(l, two_edge_case("5.5.1", l)).ok == (eps < 0));
       h.run(l);
     }
   }
@@ -412,7 +412,7 @@ TEST_CASE("two-edge: the text's exact test predicts the text's verdict in both d
     const Apex_triangle T = first ? apex_triangle_5_5_1(l) : apex_triangle_5_5_2(l);
     const bool pred = two_edge_text_5_5_1_holds(T);
     if (pred != text_holds_plane(T)) FAIL(describe(l) << ": band test and plane test disagree");
-    const Tiling_result v = check_case(l, first ? triangulate_two_edge_text_5_5_1(l) : triangulate_two_edge_text_5_5_2(l));
+    const Tiling_result v = check_case(l, first ? two_edge_case("5.5.1", l) : two_edge_case("5.5.2", l));
     if (v.ok != pred) FAIL(describe(l) << ": text verdict " << v.ok << " (" << v.why << "), prediction " << pred);
     (pred ? holds : fails) += 1;
   }
@@ -529,7 +529,7 @@ TEST_CASE("two-edge: 1/1024 grid around the band thresholds", "[cases][two-edge]
         const Rational p = a1.x + Rational(a) / 1024;
         if (p <= x1 || p >= q) continue;
         const Two_edge_leaf l = leaf(B(x1), c4(), {B(p), B(q)});
-        REQUIRE(check_case(l, triangulate_two_edge_text_5_5_1(l)).ok == (a <= 0));
+        REQUIRE(check_case(l, two_edge_case("5.5.1", l)).ok == (a <= 0));
         h.run(l);
       }
     }
@@ -541,7 +541,7 @@ TEST_CASE("two-edge: 1/1024 grid around the band thresholds", "[cases][two-edge]
     for (long k = 1; k < 64; ++k) {
       const Two_edge_leaf l = leaf(B(x1), Rt(Q(k, 32)), {});
       const Rational u = 2 - l.e2.y;
-      REQUIRE(check_case(l, triangulate_two_edge_text_5_5_2(l)).ok == (x1 * (u * u - 2 * u + 4) <= 2 * u * u));
+      REQUIRE(check_case(l, two_edge_case("5.5.2", l)).ok == (x1 * (u * u - 2 * u + 4) <= 2 * u * u));
       h.run(l);
     }
   {  // exactly on the threshold: x1 = 2/3, y2 = 1 (u = 1): a right angle, text used

@@ -39,8 +39,8 @@ namespace cases {
 /// AR-0 (paper: "the above right constraints on the input edge mean point c3
 /// must be in acute position to e1 e2"). Angle at c3: 2(2 - x) + 2(2 - y) > 0;
 /// at e1: 2x - y(2 - y) > 2 - 1; at e2: 2y - x(2 - x) > 2 - 1.
-inline Case_result triangulate_AR_0(const Point& e1, const Point& e2) {
-  return {"AR-0", {tri(e1, e2, c3()), tri(e2, c4(), c3(), true), tri(e1, c3(), c2(), true)}};
+inline Case_triangles triangulate_AR_0(const Point& e1, const Point& e2) {
+  return {tri(e1, e2, c3()), tri(e2, c4(), c3(), true), tri(e1, c3(), c2(), true)};
 }
 
 /// AR-1.1, midpoint m2 (paper: "e2 must be in acute position relative to
@@ -48,25 +48,24 @@ inline Case_result triangulate_AR_0(const Point& e1, const Point& e2) {
 /// acute, then point b is added according to note 1"). Exact: the angle at m2
 /// has dot(e1 - m2, e2 - m2) = 5 - x - 2y, obtuse iff x + 2y > 5; at e1 the dot
 /// is x - 1 + (y - 1)^2 > 0, at e2 x(x - 1) + 2y > 0.
-inline Case_result triangulate_AR_1_1(const Point& e1, const Point& e2) {
-  Case_result r{"AR-1.1", {}};
-  note1(r.triangles, e1, e2, m2());
-  r.triangles.push_back(tri(e2, c3(), m2()));
-  r.triangles.push_back(tri(e2, c4(), c3(), true));
-  r.triangles.push_back(tri(e1, m2(), c2(), true));
-  return r;
+inline Case_triangles triangulate_AR_1_1(const Point& e1, const Point& e2) {
+  Case_triangles t;
+  note1(t, e1, e2, m2());
+  t.push_back(tri(e2, c3(), m2()));
+  t.push_back(tri(e2, c4(), c3(), true));
+  t.push_back(tri(e1, m2(), c2(), true));
+  return t;
 }
 
 /// AR-1.2, midpoint m3 (paper: "a vertical reflection followed by a
 /// counter-clockwise rotation of pi/2 of case AR-1.1"): that composition is
 /// the reflection in the diagonal y = x; it maps m3 to m2 and reverses the
 /// chord. Note 1 applies when 2x + y > 5.
-inline Case_result triangulate_AR_1_2(const Point& e1, const Point& e2) {
+inline Case_triangles triangulate_AR_1_2(const Point& e1, const Point& e2) {
   const Square_symmetry s = Square_symmetry::diagonal_reflection();
-  Case_result r = triangulate_AR_1_1(s(e2), s(e1));
-  s.apply(r);  // s is its own inverse; apply() reverses the vertex order
-  r.name = "AR-1.2";
-  return r;
+  Case_triangles t = triangulate_AR_1_1(s(e2), s(e1));
+  s.apply(t);  // s is its own inverse; apply() reverses the vertex order
+  return t;
 }
 
 /// AR-2, midpoints m2, m3 (paper: "b and p ... the intersection of a line
@@ -81,49 +80,48 @@ inline Case_result triangulate_AR_1_2(const Point& e1, const Point& e2) {
 /// y > x; then the diagonal m2 p splits it, and the angle at m2 of
 /// (p, m3, m2) has dot 2 - h3 (y - x) / sqrt(x^2 + y^2) > 0 (h3 = dist(m3, chord)
 /// < sqrt 2, (y - x) / sqrt(x^2 + y^2) < 1 / sqrt 2); symmetrically for y < x.
-inline Case_result triangulate_AR_2(const Point& e1, const Point& e2) {
+inline Case_triangles triangulate_AR_2(const Point& e1, const Point& e2) {
   const Point b = foot(m2(), e1, e2);
   const Point p = foot(m3(), e1, e2);
-  Case_result r{"AR-2", {tri(e1, b, m2(), true), tri(e1, m2(), c2(), true)}};
+  Case_triangles t{tri(e1, b, m2(), true), tri(e1, m2(), c2(), true)};
   if (e1.y > e2.x) {  // angle at m2 of the quadrilateral is obtuse: split it
-    r.triangles.push_back(tri(b, p, m2(), true));
-    r.triangles.push_back(tri(p, m3(), m2()));
+    t.push_back(tri(b, p, m2(), true));
+    t.push_back(tri(p, m3(), m2()));
   } else {  // angle at m3 obtuse, or a rectangle (y == x)
-    r.triangles.push_back(tri(b, p, m3(), true));
-    r.triangles.push_back(tri(b, m3(), m2()));
+    t.push_back(tri(b, p, m3(), true));
+    t.push_back(tri(b, m3(), m2()));
   }
-  r.triangles.push_back(tri(p, e2, m3(), true));
-  r.triangles.push_back(tri(e2, c4(), m3(), true));
-  r.triangles.push_back(tri(m2(), m3(), c3(), true));
-  return r;
+  t.push_back(tri(p, e2, m3(), true));
+  t.push_back(tri(e2, c4(), m3(), true));
+  t.push_back(tri(m2(), m3(), c3(), true));
+  return t;
 }
 
 // ---------------------------------------------------------------------------
 // Corner side (domain left of B -> L: L, m1?, c1, m4?, B).
 
 /// AR'-0 (paper: "This case is trivial"): the corner triangle, right at c1.
-inline Case_result triangulate_AR_prime_0(const Point& L, const Point& B) {
-  return {"AR'-0", {corner_triangle_c1(L, B)}};
+inline Case_triangles triangulate_AR_prime_0(const Point& L, const Point& B) {
+  return {corner_triangle_c1(L, B)};
 }
 
 /// AR'-1.1, midpoint m1 (paper: "Point b is placed according to note 1"):
 /// (B, L, m1) is obtuse at m1 (dot(B - m1, L - m1) = -(y - 1) < 0), so b is
 /// the foot of m1 on the chord; (B, m1, c1) is right at c1.
-inline Case_result triangulate_AR_prime_1_1(const Point& L, const Point& B) {
-  Case_result r{"AR'-1.1", {}};
-  note1(r.triangles, B, L, m1());
-  r.triangles.push_back(tri(B, m1(), c1(), true));
-  return r;
+inline Case_triangles triangulate_AR_prime_1_1(const Point& L, const Point& B) {
+  Case_triangles t;
+  note1(t, B, L, m1());
+  t.push_back(tri(B, m1(), c1(), true));
+  return t;
 }
 
 /// AR'-1.2, midpoint m4 (paper: "a symmetric variant of AR'-1.1"): AR'-1.1
 /// reflected in the diagonal y = x.
-inline Case_result triangulate_AR_prime_1_2(const Point& L, const Point& B) {
+inline Case_triangles triangulate_AR_prime_1_2(const Point& L, const Point& B) {
   const Square_symmetry s = Square_symmetry::diagonal_reflection();
-  Case_result r = triangulate_AR_prime_1_1(s(B), s(L));
-  s.apply(r);
-  r.name = "AR'-1.2";
-  return r;
+  Case_triangles t = triangulate_AR_prime_1_1(s(B), s(L));
+  s.apply(t);
+  return t;
 }
 
 /// AR'-2, midpoints m1, m4 (paper: "p is located as the intersection of the
@@ -132,11 +130,11 @@ inline Case_result triangulate_AR_prime_1_2(const Point& L, const Point& B) {
 /// to m1 c1. Point b is then positioned as per note 1"). p = (1, y(x - 1)/x)
 /// with 0 < p.y < 1 (y < 2, (x - 1)/x < 1/2); (m4, B, p), (c1, m4, p) right at
 /// m4; (p, L, m1) is obtuse at m1 (dot (p.y - 1)(y - 1) < 0): b = foot of m1.
-inline Case_result triangulate_AR_prime_2(const Point& L, const Point& B) {
+inline Case_triangles triangulate_AR_prime_2(const Point& L, const Point& B) {
   const Point p = on_line_at_x(L, B, Rational(1));
-  Case_result r{"AR'-2", {tri(m4(), B, p, true), tri(c1(), m4(), p, true), tri(m1(), c1(), p)}};
-  note1(r.triangles, p, L, m1());
-  return r;
+  Case_triangles t{tri(m4(), B, p, true), tri(c1(), m4(), p, true), tri(m1(), c1(), p)};
+  note1(t, p, L, m1());
+  return t;
 }
 
 // ---------------------------------------------------------------------------

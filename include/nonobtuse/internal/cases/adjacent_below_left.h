@@ -151,13 +151,13 @@ inline Point p_perpendicular_c2b_at_b(const BL_frame& f) {
 /// BL-0: b = (xb, yl); (e1, e2, b), (e1, b, c2), (e2, c4, b) are right by
 /// construction; b lies in the lower-left quarter, hence (Definition 8) in
 /// acute position to c2 c3 and c3 c4.
-inline Case_result triangulate_BL_0(const BL_frame& f) {
+inline Case_triangles triangulate_BL_0(const BL_frame& f) {
   std::vector<Exact_triangle> t;
   bl::add_b_corner(t, f, c4());
   bl::add(t, f.b, c4(), c3());
   bl::add(t, f.b, c3(), c2());
   bl::add(t, f.L, f.b, c2(), true);
-  return named("BL-0", std::move(t));
+  return t;
 }
 
 /// BL-k.ja (k.j in 1.2, 1.3, 1.4, 2.1, 2.5, 2.6): "similar to BL-1.2a", the fan
@@ -165,8 +165,8 @@ inline Case_result triangulate_BL_0(const BL_frame& f) {
 /// yl >= xb (1 - xb); a is in acute position to every quad-side piece (all
 /// right angles at midpoints) and the angles at e1 and at a are acute because
 /// yl <= xb and e1, e2 lie in the lower-left quadrant.
-inline Case_result triangulate_BL_fan_a(const BL_frame& f, const char* name) {
-  return named(name, bl::fan(f, center()));
+inline Case_triangles triangulate_BL_fan_a(const BL_frame& f) {
+  return bl::fan(f, center());
 }
 
 // ---------------------------------------------------------------- one midpoint
@@ -175,9 +175,9 @@ inline Case_result triangulate_BL_fan_a(const BL_frame& f, const char* name) {
 /// e1 e2 p <= pi/2 (right when p != a). p is right of e2 and left of the
 /// centre, so it is in acute position to e2 c4, c3 c4 and c2 c3; the angles at
 /// m1 are right. (Uses |c1 e1| <= |c1 e2| for the angle at e1.)
-inline Case_result triangulate_BL_1_1(const BL_frame& f) {
+inline Case_triangles triangulate_BL_1_1(const BL_frame& f) {
   const Point p = bl::p_perpendicular_chord_at_e2(f);
-  return named("BL-1.1", bl::fan(f, p));
+  return bl::fan(f, p);
 }
 
 /// BL-1.2b {m2}: angle a e2 e1 obtuse, angle m2 e2 e1 acute (2 yl > xb (1 - xb))
@@ -185,26 +185,26 @@ inline Case_result triangulate_BL_1_1(const BL_frame& f) {
 /// by Corollary 1 xb (1-xb)/2 < yl < xb (1-xb), so the angle at e1 of
 /// (e1, e2, m2), xb - 2 yl + yl^2 > xb (2 xb - 1) >= 0, is acute; m2 is in
 /// acute position to e2 c4; (e1, m2, c2) and (m2, c4, c3) are right.
-inline Case_result triangulate_BL_1_2b(const BL_frame& f) {
+inline Case_triangles triangulate_BL_1_2b(const BL_frame& f) {
   std::vector<Exact_triangle> t;
   bl::add(t, f.L, f.B, m2());
   bl::add(t, f.B, c4(), m2());
   bl::add(t, m2(), c4(), c3(), true);
   bl::add(t, f.L, m2(), c2(), true);
-  return named("BL-1.2b", std::move(t));
+  return t;
 }
 
 /// BL-1.2c {m2}: otherwise add b; b is in acute position to m2 c4 (it lies in
 /// the lower-left quadrant below the curve y = x (1 - x) of Corollary 1, under
 /// the tangent to Disk(m2, c4) at m4) and to c2 m2.
-inline Case_result triangulate_BL_1_2c(const BL_frame& f) {
+inline Case_triangles triangulate_BL_1_2c(const BL_frame& f) {
   std::vector<Exact_triangle> t;
   bl::add_b_corner(t, f, c4());
   bl::add(t, f.b, c4(), m2());
   bl::add(t, m2(), c4(), c3(), true);
   bl::add(t, f.b, m2(), c2());
   bl::add(t, f.L, f.b, c2(), true);
-  return named("BL-1.2c", std::move(t));
+  return t;
 }
 
 /// BL-1.3b {m3}: angle a e2 e1 obtuse. p on the horizontal bisector right of
@@ -212,7 +212,7 @@ inline Case_result triangulate_BL_1_2c(const BL_frame& f) {
 /// x <= (1 + sqrt 5)/2 < 7/4) and inside the right angle at b: the dyadic
 /// p = (7/4, 1). b is below the diagonals (Corollary 1), so it lies between
 /// the perpendiculars to p c4 and outside Disk(p, c4).
-inline Case_result triangulate_BL_1_3b(const BL_frame& f) {
+inline Case_triangles triangulate_BL_1_3b(const BL_frame& f) {
   const Point p = pt(ratio(7, 4), Rational(1));
   std::vector<Exact_triangle> t;
   bl::add_b_corner(t, f, c4());
@@ -222,7 +222,7 @@ inline Case_result triangulate_BL_1_3b(const BL_frame& f) {
   bl::add(t, p, c3(), c2());
   bl::add(t, f.b, p, c2());
   bl::add(t, f.L, f.b, c2(), true);
-  return named("BL-1.3b", std::move(t));
+  return t;
 }
 
 /// BL-1.4b {m4} (and BL-2.5b with m2): angle a e2 e1 obtuse. p = the
@@ -230,7 +230,7 @@ inline Case_result triangulate_BL_1_3b(const BL_frame& f) {
 /// z = yl + xb (1 - xb)/(2 - yl) < 1 (Corollary 1: yl < 1/4), so p is in acute
 /// position to c3 c4 and c2 c3; b lies below p and above the bottom side, and
 /// angle m4 b p < pi/2 since angle m4 b c2 < pi and angle p b c2 = pi/2.
-inline Case_result triangulate_BL_1_4b_like(const BL_frame& f, const char* name) {
+inline Case_triangles triangulate_BL_1_4b_like(const BL_frame& f) {
   const Point p = bl::p_perpendicular_c2b_at_b(f);
   std::vector<Exact_triangle> t;
   bl::add_b_m4_p(t, f, p);
@@ -243,10 +243,10 @@ inline Case_result triangulate_BL_1_4b_like(const BL_frame& f, const char* name)
   }
   bl::add(t, f.b, p, c2(), true);
   bl::add(t, f.L, f.b, c2(), true);
-  return named(name, std::move(t));
+  return t;
 }
 
-inline Case_result triangulate_BL_1_4b(const BL_frame& f) { return triangulate_BL_1_4b_like(f, "BL-1.4b"); }
+inline Case_triangles triangulate_BL_1_4b(const BL_frame& f) { return triangulate_BL_1_4b_like(f); }
 
 // ---------------------------------------------------------------- two midpoints
 
@@ -254,7 +254,7 @@ inline Case_result triangulate_BL_1_4b(const BL_frame& f) { return triangulate_B
 /// horizontal bisector, left of the centre. All triangles right except
 /// (b, a, c4) and (p, m2, c2): b is constrained by Corollary 1, hence outside
 /// Disk(a, c4) ((1-xb)(2-xb) >= yl (1-yl)) and between its perpendiculars.
-inline Case_result triangulate_BL_2_1b(const BL_frame& f) {
+inline Case_triangles triangulate_BL_2_1b(const BL_frame& f) {
   const Point p = pt(f.xb, Rational(1));
   std::vector<Exact_triangle> t;
   bl::add_b_corner(t, f, c4());
@@ -267,13 +267,13 @@ inline Case_result triangulate_BL_2_1b(const BL_frame& f) {
   bl::add(t, f.L, f.b, p, true);
   bl::add(t, f.L, p, m1(), true);
   bl::add(t, m1(), p, c2(), true);
-  return named("BL-2.1b", std::move(t));
+  return t;
 }
 
 /// BL-2.2 {m1, m3}: "very similar to BL-1.1": the same p, with right angles at m3.
-inline Case_result triangulate_BL_2_2(const BL_frame& f) {
+inline Case_triangles triangulate_BL_2_2(const BL_frame& f) {
   const Point p = bl::p_perpendicular_chord_at_e2(f);
-  return named("BL-2.2", bl::fan(f, p));
+  return bl::fan(f, p);
 }
 
 /// BL-2.3 {m1, m4} ("trivially follows"; figure lost). Rebuilt, four routes
@@ -289,7 +289,7 @@ inline Case_result triangulate_BL_2_2(const BL_frame& f) {
 /// Disk(m4, a): (1 - xb)^2 >= yl (1 - yl).
 inline bool BL_2_3_b_outside_disk_m4_a(const BL_frame& f) { return dot(f.b, m4(), center()) >= 0; }
 
-inline Case_result triangulate_BL_2_3b(const BL_frame& f) {
+inline Case_triangles triangulate_BL_2_3b(const BL_frame& f) {
   std::vector<Exact_triangle> t;
   bl::add_b_corner(t, f, m4());
   bl::add(t, f.b, m4(), center());
@@ -299,7 +299,7 @@ inline Case_result triangulate_BL_2_3b(const BL_frame& f) {
   bl::add(t, m1(), center(), c2(), true);
   bl::add(t, m1(), f.b, center());
   bl::add(t, f.L, f.b, m1(), true);
-  return named("BL-2.3b*", std::move(t));
+  return t;
 }
 
 /// BL-2.3c* (new, angle a e2 e1 obtuse, b inside Disk(m4, a)): p = (1, z) of BL-1.4b (right angle c2 b p) and q = (xb/(2-yl), 1),
@@ -314,7 +314,7 @@ inline bool BL_2_3c_q_p_c3_not_obtuse(const BL_frame& f) {
   return check_triangle(Exact_triangle{{{q, p, c3()}}, false}) == Triangle_verdict::ok;
 }
 
-inline Case_result triangulate_BL_2_3c(const BL_frame& f) {
+inline Case_triangles triangulate_BL_2_3c(const BL_frame& f) {
   const Point p = bl::p_perpendicular_c2b_at_b(f);
   const Point q = pt(f.xb / (2 - f.yl), Rational(1));
   std::vector<Exact_triangle> t;
@@ -326,7 +326,7 @@ inline Case_result triangulate_BL_2_3c(const BL_frame& f) {
   bl::add(t, f.L, q, m1(), true);
   bl::add(t, m1(), q, c2(), true);
   bl::add(t, q, c3(), c2());
-  return named("BL-2.3c*", std::move(t));
+  return t;
 }
 
 /// BL-2.3d* (new, angle a e2 e1 obtuse; valid on the WHOLE obtuse region, used
@@ -358,7 +358,7 @@ inline Point BL_2_3d_P(const BL_frame& f) {
 /// harness names it BL_foot).
 inline Point BL_foot(const Point& p, const Point& u, const Point& v) { return foot(p, u, v); }
 
-inline Case_result triangulate_BL_2_3d(const BL_frame& f) {
+inline Case_triangles triangulate_BL_2_3d(const BL_frame& f) {
   const Point a = center();
   const Point P = BL_2_3d_P(f);
   const Point Q = BL_foot(P, f.L, f.B);
@@ -373,13 +373,13 @@ inline Case_result triangulate_BL_2_3d(const BL_frame& f) {
   bl::add(t, f.L, P, m1(), true);
   bl::add(t, f.L, Q, P, true);
   bl::add(t, Q, f.B, P, true);
-  return named("BL-2.3d*", std::move(t));
+  return t;
 }
 
 /// BL-2.4 {m2, m3}: b lies in the lower-left quadrant, hence in acute position
 /// to m3 c4, m2 m3 and c2 m2 (the text's "m3 m4 ... c2 m3" names edges of a
 /// configuration with m4, which cannot be this one: see doc/cases_BL.md).
-inline Case_result triangulate_BL_2_4(const BL_frame& f) {
+inline Case_triangles triangulate_BL_2_4(const BL_frame& f) {
   std::vector<Exact_triangle> t;
   bl::add_b_corner(t, f, c4());
   bl::add(t, f.b, c4(), m3());
@@ -387,10 +387,10 @@ inline Case_result triangulate_BL_2_4(const BL_frame& f) {
   bl::add(t, m2(), m3(), c3(), true);
   bl::add(t, f.b, m2(), c2());
   bl::add(t, f.L, f.b, c2(), true);
-  return named("BL-2.4", std::move(t));
+  return t;
 }
 
-inline Case_result triangulate_BL_2_5b(const BL_frame& f) { return triangulate_BL_1_4b_like(f, "BL-2.5b"); }
+inline Case_triangles triangulate_BL_2_5b(const BL_frame& f) { return triangulate_BL_1_4b_like(f); }
 
 /// BL-2.6b {m3, m4}: angle e1 e2 a obtuse, e1 high (see BL-2.6c). p = the
 /// perpendicular to e1 e2 at e2 on the horizontal bisector, p.x = xb + yl/xb < 1
@@ -398,20 +398,20 @@ inline Case_result triangulate_BL_2_5b(const BL_frame& f) { return triangulate_B
 /// p.x^2 >= 1 - yl; since p.x >= 2 sqrt(yl) this holds for every yl >= 1/5
 /// (the text's "v outside Disk(c2, e1)"). p is between e2 and the centre:
 /// acute position to c2 c3 and e2 m4; m4 is in acute position to p m3.
-inline Case_result triangulate_BL_2_6b(const BL_frame& f) {
+inline Case_triangles triangulate_BL_2_6b(const BL_frame& f) {
   const Point p = bl::p_perpendicular_chord_at_e2(f);
   std::vector<Exact_triangle> t;
   bl::add(t, f.L, f.B, p, true);
   bl::add_m4_m3_chain(t, f, p);
   bl::add(t, f.L, p, c2());
-  return named("BL-2.6b", std::move(t));
+  return t;
 }
 
 /// BL-2.6c {m3, m4}: p = (1, z) as in BL-1.4b; b is in acute position to p m4,
 /// p to m3 c4, and (p, m3, c2) is non-obtuse iff p is outside Disk(c2, m3), i.e.
 /// z <= (3 - sqrt 5)/2 ~ 0.382 (exact test: z^2 - 3z + 1 >= 0). Since z <=
 /// yl + 1/(4(2 - yl)) this holds for every yl <= 0.2399 (doc/cases_BL.md).
-inline Case_result triangulate_BL_2_6c(const BL_frame& f) {
+inline Case_triangles triangulate_BL_2_6c(const BL_frame& f) {
   const Point p = bl::p_perpendicular_c2b_at_b(f);
   std::vector<Exact_triangle> t;
   bl::add_b_m4_p(t, f, p);
@@ -420,7 +420,7 @@ inline Case_result triangulate_BL_2_6c(const BL_frame& f) {
   bl::add(t, m3(), c3(), c2(), true);
   bl::add(t, f.b, p, c2(), true);
   bl::add(t, f.L, f.b, c2(), true);
-  return named("BL-2.6c", std::move(t));
+  return t;
 }
 
 /// The BL-2.6c test: p = (1, z) outside Disk(c2, m3) (angle m3 p c2 <= pi/2).
@@ -434,7 +434,7 @@ inline bool BL_2_6c_p_outside_disk_c2_m3(const BL_frame& f) {
 /// BL-3.1 {m1, m2, m3}: p = vertical from e2 on the horizontal bisector, left
 /// of the centre: acute position to c2 m2; m2 is in acute position to p m3; b
 /// (left of the centre) to m3 c4; all the rest right.
-inline Case_result triangulate_BL_3_1(const BL_frame& f) {
+inline Case_triangles triangulate_BL_3_1(const BL_frame& f) {
   const Point p = pt(f.xb, Rational(1));
   std::vector<Exact_triangle> t;
   bl::add_b_corner(t, f, c4());
@@ -445,7 +445,7 @@ inline Case_result triangulate_BL_3_1(const BL_frame& f) {
   bl::add(t, p, m2(), c2());
   bl::add_m1_split(t, f, p);
   bl::add(t, f.L, f.b, p, true);
-  return named("BL-3.1", std::move(t));
+  return t;
 }
 
 /// BL-3.2 {m1, m2, m4} ("trivial"; figure lost, construction rebuilt): p as in
@@ -453,7 +453,7 @@ inline Case_result triangulate_BL_3_1(const BL_frame& f) {
 /// bisector); (p, a, m2) and (p, m4, a) are right at a, p is in acute position
 /// to e2 m4 and c2 m2. Degenerates to the fan from a (p = a) when the angle
 /// a e2 e1 is not obtuse (Corollary 1).
-inline Case_result triangulate_BL_3_2(const BL_frame& f) {
+inline Case_triangles triangulate_BL_3_2(const BL_frame& f) {
   const Point p = bl::p_perpendicular_chord_at_e2(f);
   std::vector<Exact_triangle> t;
   bl::add(t, f.L, f.B, p, p.x < 1);
@@ -465,25 +465,25 @@ inline Case_result triangulate_BL_3_2(const BL_frame& f) {
   bl::add(t, p, center(), m2(), true);
   bl::add(t, p, m2(), c2());
   bl::add_m1_split(t, f, p);
-  return named("BL-3.2", std::move(t));
+  return t;
 }
 
 /// BL-3.3 {m1, m3, m4} ("trivial"; rebuilt): p as in BL-1.1; m4 is in acute
 /// position to p m3 (as in BL-2.6b), p to e2 m4 and c2 c3, right angles at m1,
 /// m3 and c4.
-inline Case_result triangulate_BL_3_3(const BL_frame& f) {
+inline Case_triangles triangulate_BL_3_3(const BL_frame& f) {
   const Point p = bl::p_perpendicular_chord_at_e2(f);
   std::vector<Exact_triangle> t;
   bl::add(t, f.L, f.B, p, p.x < 1);
   bl::add_m4_m3_chain(t, f, p);
   bl::add_m1_split(t, f, p);
-  return named("BL-3.3", std::move(t));
+  return t;
 }
 
 /// BL-3.4 {m2, m3, m4}: p = horizontal from e1 on the vertical bisector,
 /// (1, yl): acute position to m3 c4; m3 is in acute position to m2 p; b (lower
 /// left quadrant) to c2 m2; the rest right.
-inline Case_result triangulate_BL_3_4(const BL_frame& f) {
+inline Case_triangles triangulate_BL_3_4(const BL_frame& f) {
   const Point p = pt(Rational(1), f.yl);
   std::vector<Exact_triangle> t;
   bl::add_b_corner(t, f, m4());
@@ -495,14 +495,14 @@ inline Case_result triangulate_BL_3_4(const BL_frame& f) {
   bl::add(t, f.b, p, m2(), true);
   bl::add(t, f.b, m2(), c2());
   bl::add(t, f.L, f.b, c2(), true);
-  return named("BL-3.4", std::move(t));
+  return t;
 }
 
 /// BL-4 (all midpoints; "trivial", rebuilt): the grid through b = (xb, yl),
 /// r = (1, yl), p = (xb, 1) and a. All triangles right except (r, c4, m3) and
 /// (p, m2, c2), whose obtuse-candidate angles are 1 - yl (1 - yl) > 0 and
 /// 1 - xb (1 - xb) > 0.
-inline Case_result triangulate_BL_4(const BL_frame& f) {
+inline Case_triangles triangulate_BL_4(const BL_frame& f) {
   const Point r = pt(Rational(1), f.yl);
   const Point p = pt(f.xb, Rational(1));
   const Point a = center();
@@ -520,14 +520,14 @@ inline Case_result triangulate_BL_4(const BL_frame& f) {
   bl::add(t, p, m2(), c2());
   bl::add_m1_split(t, f, p);
   bl::add(t, f.L, f.b, p, true);
-  return named("BL-4", std::move(t));
+  return t;
 }
 
 // ---------------------------------------------------------------- the other side
 
 /// BL'-0 (the paper's "BL-0'"): the corner triangle e2 e1 c1, right at c1.
-inline Case_result triangulate_BL_prime_0(const Point& L, const Point& B) {
-  return named("BL'-0", {corner_triangle_c1(L, B)});
+inline Case_triangles triangulate_BL_prime_0(const Point& L, const Point& B) {
+  return {corner_triangle_c1(L, B)};
 }
 
 // ---------------------------------------------------------------- the registry
@@ -547,7 +547,7 @@ inline const std::array<Case_entry<BL_frame, One_edge_leaf>, 28>& BL_cases() {
        [] { return adjacent_example(1, 8, 1, 2, {{true, false, false, false}}); }},
       {"BL-1.2a", "Cor. 1", "angle a e2 e1 not obtuse: yl >= xb(1 - xb)", key_m2,
        [](const BL_frame& f) { return !f.obtuse; },
-       [](const BL_frame& f) { return triangulate_BL_fan_a(f, "BL-1.2a"); },
+       [](const BL_frame& f) { return triangulate_BL_fan_a(f); },
        [] { return adjacent_example(3, 8, 1, 2, {{false, true, false, false}}); }},
       {"BL-1.2b", "Cor. 1: angle at e1 = xb - 2yl + yl^2 > xb(2xb - 1) >= 0", "obtuse, 2yl > xb(1 - xb), xb >= 1/2", key_m2,
        [](const BL_frame& f) { return f.obtuse && 2 * f.yl > f.xb * (1 - f.xb) && f.xb >= ratio(1, 2); },
@@ -559,7 +559,7 @@ inline const std::array<Case_entry<BL_frame, One_edge_leaf>, 28>& BL_cases() {
        [] { return adjacent_example(1, 16, 1, 2, {{false, true, false, false}}); }},
       {"BL-1.3a", "Cor. 1", "not obtuse", key_m3,
        [](const BL_frame& f) { return !f.obtuse; },
-       [](const BL_frame& f) { return triangulate_BL_fan_a(f, "BL-1.3a"); },
+       [](const BL_frame& f) { return triangulate_BL_fan_a(f); },
        [] { return adjacent_example(3, 8, 1, 2, {{false, false, true, false}}); }},
       {"BL-1.3b", "Lemma 2: (1 + sqrt 5)/2 < 7/4", "obtuse", key_m3,
        nullptr,
@@ -567,7 +567,7 @@ inline const std::array<Case_entry<BL_frame, One_edge_leaf>, 28>& BL_cases() {
        [] { return adjacent_example(1, 8, 1, 2, {{false, false, true, false}}); }},
       {"BL-1.4a", "Cor. 1", "not obtuse", key_m4,
        [](const BL_frame& f) { return !f.obtuse; },
-       [](const BL_frame& f) { return triangulate_BL_fan_a(f, "BL-1.4a"); },
+       [](const BL_frame& f) { return triangulate_BL_fan_a(f); },
        [] { return adjacent_example(3, 8, 1, 2, {{false, false, false, true}}); }},
       {"BL-1.4b", "Cor. 1 (z < 1)", "obtuse", key_m4,
        nullptr,
@@ -575,7 +575,7 @@ inline const std::array<Case_entry<BL_frame, One_edge_leaf>, 28>& BL_cases() {
        [] { return adjacent_example(1, 8, 1, 2, {{false, false, false, true}}); }},
       {"BL-2.1a", "Cor. 1", "not obtuse", key_m1 | key_m2,
        [](const BL_frame& f) { return !f.obtuse; },
-       [](const BL_frame& f) { return triangulate_BL_fan_a(f, "BL-2.1a"); },
+       [](const BL_frame& f) { return triangulate_BL_fan_a(f); },
        [] { return adjacent_example(3, 8, 1, 2, {{true, true, false, false}}); }},
       {"BL-2.1b", "Cor. 1: b outside Disk(a, c4) iff (1 - xb)(2 - xb) >= yl(1 - yl)", "obtuse", key_m1 | key_m2,
        nullptr,
@@ -587,7 +587,7 @@ inline const std::array<Case_entry<BL_frame, One_edge_leaf>, 28>& BL_cases() {
        [] { return adjacent_example(1, 8, 1, 2, {{true, false, true, false}}); }},
       {"BL-2.3a", "Cor. 1", "not obtuse", key_m1 | key_m4,
        [](const BL_frame& f) { return !f.obtuse; },
-       [](const BL_frame& f) { return triangulate_BL_fan_a(f, "BL-2.3a"); },
+       [](const BL_frame& f) { return triangulate_BL_fan_a(f); },
        [] { return adjacent_example(3, 8, 1, 2, {{true, false, false, true}}); }},
       {"BL-2.3b*", "Def. 8 (b outside Disk(m4, a))", "obtuse, b outside Disk(m4, a): (1 - xb)^2 >= yl(1 - yl)", key_m1 | key_m4,
        [](const BL_frame& f) { return BL_2_3_b_outside_disk_m4_a(f); },
@@ -607,7 +607,7 @@ inline const std::array<Case_entry<BL_frame, One_edge_leaf>, 28>& BL_cases() {
        [] { return adjacent_example(1, 8, 1, 2, {{false, true, true, false}}); }},
       {"BL-2.5a", "Cor. 1", "not obtuse", key_m2 | key_m4,
        [](const BL_frame& f) { return !f.obtuse; },
-       [](const BL_frame& f) { return triangulate_BL_fan_a(f, "BL-2.5a"); },
+       [](const BL_frame& f) { return triangulate_BL_fan_a(f); },
        [] { return adjacent_example(3, 8, 1, 2, {{false, true, false, true}}); }},
       {"BL-2.5b", "Cor. 1", "obtuse", key_m2 | key_m4,
        nullptr,
@@ -615,7 +615,7 @@ inline const std::array<Case_entry<BL_frame, One_edge_leaf>, 28>& BL_cases() {
        [] { return adjacent_example(1, 8, 1, 2, {{false, true, false, true}}); }},
       {"BL-2.6a", "Cor. 1", "not obtuse", key_m3 | key_m4,
        [](const BL_frame& f) { return !f.obtuse; },
-       [](const BL_frame& f) { return triangulate_BL_fan_a(f, "BL-2.6a"); },
+       [](const BL_frame& f) { return triangulate_BL_fan_a(f); },
        [] { return adjacent_example(3, 8, 1, 2, {{false, false, true, true}}); }},
       {"BL-2.6c", "Def. 8 (p outside Disk(c2, m3))", "obtuse, p = (1, z) outside Disk(c2, m3): z^2 - 3z + 1 >= 0", key_m3 | key_m4,
        [](const BL_frame& f) { return BL_2_6c_p_outside_disk_c2_m3(f); },

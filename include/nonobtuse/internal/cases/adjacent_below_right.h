@@ -52,8 +52,8 @@ inline bool BR_0_angle_c3_e2_e1_not_obtuse(const Rational& y, const Rational& x)
 /// is NOT OBTUSE (a right angle at e2 is allowed; with it the text's BR-0b
 /// would put b on e1 and emit zero-area triangles). Angle at c3:
 /// 2(2 - x) + 2(2 - y) > 0; at e1: 2x - y(2 - y) > 0.
-inline Case_result triangulate_BR_0a(const Point& e1, const Point& e2) {
-  return {"BR-0a", {tri(e1, e2, c3()), tri(e2, c4(), c3(), true), tri(e1, c3(), c2(), true)}};
+inline Case_triangles triangulate_BR_0a(const Point& e1, const Point& e2) {
+  return {tri(e1, e2, c3()), tri(e2, c4(), c3(), true), tri(e1, c3(), c2(), true)};
 }
 
 /// BR-0b (paper: "b is located as the intersection of a perpendicular to
@@ -63,17 +63,17 @@ inline Case_result triangulate_BR_0a(const Point& e1, const Point& e2) {
 /// obtuse, and y < x(2 - x) / 2 <= 1/2 keeps b below the horizontal bisector.
 /// The angle e1 b e2 is always obtuse (dot = -b.x * 2y / (2 - x) < 0), so p is
 /// the foot of b on the chord.
-inline Case_result triangulate_BR_0b(const Point& e1, const Point& e2) {
+inline Case_triangles triangulate_BR_0b(const Point& e1, const Point& e2) {
   const Rational& y = e1.y;
   const Rational& x = e2.x;
   const Point b{x - 2 * y / (2 - x), y};
-  Case_result r{"BR-0b", {}};
-  note1(r.triangles, e1, e2, b);
-  r.triangles.push_back(tri(e2, c4(), c3(), true));
-  r.triangles.push_back(tri(e2, c3(), b, true));  // right at e2 by construction
-  r.triangles.push_back(tri(b, c3(), c2()));
-  r.triangles.push_back(tri(e1, b, c2(), true));  // right at e1 (b on e1's horizontal)
-  return r;
+  Case_triangles t;
+  note1(t, e1, e2, b);
+  t.push_back(tri(e2, c4(), c3(), true));
+  t.push_back(tri(e2, c3(), b, true));  // right at e2 by construction
+  t.push_back(tri(b, c3(), c2()));
+  t.push_back(tri(e1, b, c2(), true));  // right at e1 (b on e1's horizontal)
+  return t;
 }
 
 /// BR-1.1, midpoint m1 (paper: "b is located as the intersection of a
@@ -81,34 +81,31 @@ inline Case_result triangulate_BR_0b(const Point& e1, const Point& e2) {
 /// ... By lemma 1, |m1 b| <= 1/(4x) ... <= 1/4"; Lemma 1 in the rectangle
 /// between e1's level and y = 1). b = ((1 - y) y / x, 1). Triangle
 /// (e2, b, c3): angle at b has dot (x - b.x)(2 - b.x) - 1 >= (3/4)(7/4) - 1 > 0.
-inline Case_result triangulate_BR_1_1(const Point& e1, const Point& e2) {
+inline Case_triangles triangulate_BR_1_1(const Point& e1, const Point& e2) {
   const Rational& y = e1.y;
   const Rational& x = e2.x;
   const Point b{(1 - y) * y / x, Rational(1)};
-  return {"BR-1.1",
-          {tri(e1, e2, b, true), tri(e2, c3(), b), tri(e2, c4(), c3(), true),
-           tri(b, c3(), c2()), tri(m1(), b, c2(), true), tri(e1, b, m1(), true)}};
+  return {tri(e1, e2, b, true), tri(e2, c3(), b), tri(e2, c4(), c3(), true),
+           tri(b, c3(), c2()), tri(m1(), b, c2(), true), tri(e1, b, m1(), true)};
 }
 
 /// BR-1.2, midpoint m2 (paper: "e2 is certainly in acute position to m2 c3,
 /// and by the constraints ... e1 is in acute position to m2 e2"). The angle at
 /// m2 of (e1, e2, m2) has dot 5 - x - 2y > 1, at e1 x - 1 + (1 - y)^2 > 0,
 /// at e2 x(x - 1) + 2y > 0.
-inline Case_result triangulate_BR_1_2(const Point& e1, const Point& e2) {
-  return {"BR-1.2",
-          {tri(e1, e2, m2()), tri(e2, c3(), m2()), tri(e2, c4(), c3(), true),
-           tri(e1, m2(), c2(), true)}};
+inline Case_triangles triangulate_BR_1_2(const Point& e1, const Point& e2) {
+  return {tri(e1, e2, m2()), tri(e2, c3(), m2()), tri(e2, c4(), c3(), true),
+           tri(e1, m2(), c2(), true)};
 }
 
 /// BR-1.3, midpoint m3 (paper: "b is located as the intersection of a
 /// vertical extended up from e2, and the horizontal bisector ... b must be in
 /// acute position relative to e1 c2 ... and c2 c3. e1 ... is in acute position
 /// to e2 b"). b = (x, 1). (e1, e2, b) is right at b when y = 1.
-inline Case_result triangulate_BR_1_3(const Point& e1, const Point& e2) {
+inline Case_triangles triangulate_BR_1_3(const Point& e1, const Point& e2) {
   const Point b{e2.x, Rational(1)};
-  return {"BR-1.3",
-          {tri(e1, e2, b), tri(e2, c4(), m3(), true), tri(e2, m3(), b, true),
-           tri(b, m3(), c3(), true), tri(b, c3(), c2()), tri(e1, b, c2())}};
+  return {tri(e1, e2, b), tri(e2, c4(), m3(), true), tri(e2, m3(), b, true),
+           tri(b, m3(), c3(), true), tri(b, c3(), c2()), tri(e1, b, c2())};
 }
 
 /// Exact BR-2.1 split: b = (x, y) is on or outside Disk(c3, c4) iff
@@ -121,12 +118,10 @@ inline bool BR_2_1_b_outside_disk_c3_c4(const Rational& y, const Rational& x) {
 /// extended from e2 and a horizontal extended from e1. If b lies outside
 /// Disk(c3, c4) ... b is in acute position relative to c3 c4 ... to m2 c3 ...
 /// to m1 m2"). b = (x, y); on the circle the angle at b is right.
-inline Case_result triangulate_BR_2_1a(const Point& e1, const Point& e2) {
+inline Case_triangles triangulate_BR_2_1a(const Point& e1, const Point& e2) {
   const Point b{e2.x, e1.y};
-  return {
-      "BR-2.1a",
-      {tri(e1, e2, b, true), tri(e2, c4(), b, true), tri(b, c4(), c3()), tri(b, c3(), m2()),
-       tri(b, m2(), m1()), tri(m1(), m2(), c2(), true), tri(e1, b, m1(), true)}};
+  return {tri(e1, e2, b, true), tri(e2, c4(), b, true), tri(b, c4(), c3()), tri(b, c3(), m2()),
+       tri(b, m2(), m1()), tri(m1(), m2(), c2(), true), tri(e1, b, m1(), true)};
 }
 
 /// Height of b in BR-2.1b: the paper puts b on the circle of Disk(c3, c4)
@@ -152,32 +147,31 @@ inline Rational BR_2_1b_height(const Rational& x) {
 /// (x - w)(1 - w) - (1 - yb) >= (x - 1/4)(3/4) - 1 + (2 - x)^2 / 2 >= 1/32
 /// (minimum at x = 5/4), so it is acute: this replaces the paper's
 /// "perpendicular to m2 p meets y = 0 at r" argument.
-inline Case_result triangulate_BR_2_1b(const Point& e1, const Point& e2) {
+inline Case_triangles triangulate_BR_2_1b(const Point& e1, const Point& e2) {
   const Rational& y = e1.y;
   const Rational& x = e2.x;
   const Point b{x, BR_2_1b_height(x)};
   const Point p{(1 - y) * (y - b.y) / x, Rational(1)};
-  Case_result r{"BR-2.1b", {}};
-  note1(r.triangles, e1, e2, b);  // angle e1 b e2 obtuse: b is below e1's level
-  r.triangles.push_back(tri(e2, c4(), b, true));
-  r.triangles.push_back(tri(b, c4(), c3()));
-  r.triangles.push_back(tri(b, c3(), m2()));
-  r.triangles.push_back(tri(b, m2(), p));
-  r.triangles.push_back(tri(e1, b, p, true));
-  r.triangles.push_back(tri(e1, p, m1(), true));
-  r.triangles.push_back(tri(m1(), p, c2(), true));
-  r.triangles.push_back(tri(p, m2(), c2()));
-  return r;
+  Case_triangles t;
+  note1(t, e1, e2, b);  // angle e1 b e2 obtuse: b is below e1's level
+  t.push_back(tri(e2, c4(), b, true));
+  t.push_back(tri(b, c4(), c3()));
+  t.push_back(tri(b, c3(), m2()));
+  t.push_back(tri(b, m2(), p));
+  t.push_back(tri(e1, b, p, true));
+  t.push_back(tri(e1, p, m1(), true));
+  t.push_back(tri(m1(), p, c2(), true));
+  t.push_back(tri(p, m2(), c2()));
+  return t;
 }
 
 /// BR-2.2, midpoints m1, m3 (paper: "a trivial modification of BR-1.3"):
 /// BR-1.3 with (e1, b, c2) split at m1 into two triangles right at m1.
-inline Case_result triangulate_BR_2_2(const Point& e1, const Point& e2) {
+inline Case_triangles triangulate_BR_2_2(const Point& e1, const Point& e2) {
   const Point b{e2.x, Rational(1)};
-  return {"BR-2.2",
-          {tri(e1, e2, b), tri(e2, c4(), m3(), true), tri(e2, m3(), b, true),
+  return {tri(e1, e2, b), tri(e2, c4(), m3(), true), tri(e2, m3(), b, true),
            tri(b, m3(), c3(), true), tri(b, c3(), c2()), tri(e1, b, m1(), true),
-           tri(m1(), b, c2(), true)}};
+           tri(m1(), b, c2(), true)};
 }
 
 /// Fan from the centre a over e2 m3 c3 m2 c2 (BR-2.3 and BR-3), with the
@@ -196,29 +190,29 @@ inline void BR_centre_fan(std::vector<Exact_triangle>& out, const Point& e1, con
 /// trivially in acute position to e2 m3 and e1 c2. Angle a e2 e1 cannot be
 /// obtuse ... e2 e1 a cannot be obtuse ... e1 a e2 may or may not be
 /// obtuse - if it is, then a point b is introduced as per note 1").
-inline Case_result triangulate_BR_2_3(const Point& e1, const Point& e2) {
-  Case_result r{"BR-2.3", {}};
-  BR_centre_fan(r.triangles, e1, e2);
-  r.triangles.push_back(tri(e1, center(), c2()));
-  return r;
+inline Case_triangles triangulate_BR_2_3(const Point& e1, const Point& e2) {
+  Case_triangles t;
+  BR_centre_fan(t, e1, e2);
+  t.push_back(tri(e1, center(), c2()));
+  return t;
 }
 
 /// BR-3, midpoints m1, m2, m3 (paper: "virtually identical to BR-2.3"):
 /// the triangle (e1, a, c2) split at m1 into two triangles right at m1.
-inline Case_result triangulate_BR_3(const Point& e1, const Point& e2) {
-  Case_result r{"BR-3", {}};
-  BR_centre_fan(r.triangles, e1, e2);
-  r.triangles.push_back(tri(e1, center(), m1(), true));
-  r.triangles.push_back(tri(m1(), center(), c2(), true));
-  return r;
+inline Case_triangles triangulate_BR_3(const Point& e1, const Point& e2) {
+  Case_triangles t;
+  BR_centre_fan(t, e1, e2);
+  t.push_back(tri(e1, center(), m1(), true));
+  t.push_back(tri(m1(), center(), c2(), true));
+  return t;
 }
 
 // ---------------------------------------------------------------------------
 // Corner side (domain left of B -> L: the triangle L c1 B).
 
 /// BR'-0 (paper: "This case is trivial"): the corner triangle, right at c1.
-inline Case_result triangulate_BR_prime_0(const Point& L, const Point& B) {
-  return {"BR'-0", {corner_triangle_c1(L, B)}};
+inline Case_triangles triangulate_BR_prime_0(const Point& L, const Point& B) {
+  return {corner_triangle_c1(L, B)};
 }
 
 /// BR'-1, midpoint m4 (paper: "This case is trivial"). The edge L m4 would
@@ -227,9 +221,9 @@ inline Case_result triangulate_BR_prime_0(const Point& L, const Point& B) {
 /// and (c1, m4, q) are right at m4; (c1, q, L) has at q the dot
 /// 1 - q.y (y - q.y) >= 1 - y^2 / 4 > 0 (q.y (y - q.y) <= y^2 / 4: Lemma 1's
 /// parabola), at L the dot y / x > 0, at c1 an angle inside the quadrant.
-inline Case_result triangulate_BR_prime_1(const Point& L, const Point& B) {
+inline Case_triangles triangulate_BR_prime_1(const Point& L, const Point& B) {
   const Point q = on_line_at_x(L, B, Rational(1));
-  return {"BR'-1", {tri(m4(), B, q, true), tri(c1(), m4(), q, true), tri(c1(), q, L)}};
+  return {tri(m4(), B, q, true), tri(c1(), m4(), q, true), tri(c1(), q, L)};
 }
 
 // ---------------------------------------------------------------------------

@@ -81,11 +81,15 @@ struct Two_edge_leaf {
   std::vector<Point> side_points;
 };
 
-/// What a case function returns: the paper's case name (e.g. "BL-2.6b") and
-/// the triangles, counter-clockwise.
+/// What a case's construction returns: its triangles, counter-clockwise. The
+/// case's name is its registry entry's (case_registry.h), written nowhere else.
+using Case_triangles = std::vector<Exact_triangle>;
+
+/// A selected case: its entry's paper name (e.g. "BL-2.6b") and the triangles
+/// of its construction, counter-clockwise.
 struct Case_result {
   std::string name;
-  std::vector<Exact_triangle> triangles;
+  Case_triangles triangles;
 };
 
 /// Counter-clockwise border parameter of a point of the border of [0,2]^2, in

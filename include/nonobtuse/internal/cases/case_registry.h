@@ -2,9 +2,11 @@
 // family's table, and that table is the only list of the family's cases.
 // The family's entry function selects by walking it, the case atlas draws
 // each entry's example, the case table of doc/cases.md is printed from it
-// (case-atlas --case-table) and the tests check that every entry is reached
-// and returns its name. Adding a case is adding an entry (doc/cases.md, "How
-// to add or change a case").
+// (case-atlas --case-table) and the tests check that every entry is reached.
+// An entry's name is the only place the case's name is written: a
+// construction returns triangles, and the selected entry names them.
+// Adding a case is adding an entry (doc/cases.md, "How to add or change a
+// case").
 //
 // Selection is a decision list: the first entry (in table order) whose key
 // equals the leaf's key and whose `holds` is true, or null ("the rest of
@@ -53,13 +55,13 @@ inline unsigned midpoint_key(const std::array<bool, 4>& m) {
 /// for the atlas and the tests.
 template <class Frame, class Example>
 struct Case_entry {
-  const char* name;                        ///< the paper's case name, as the construction returns it
-  const char* lemma;                       ///< what the construction's validity rests on
-  const char* region;                      ///< `holds` in words (the case table's selector column)
-  unsigned key;                            ///< midpoint set and side, or any_key
-  bool (*holds)(const Frame&);             ///< parameter region within the key; null: the rest of it
-  Case_result (*construct)(const Frame&);  ///< the construction
-  Example (*example)();                    ///< a representative input (the atlas draws it)
+  const char* name;                           ///< the paper's case name (the only place it is written)
+  const char* lemma;                          ///< what the construction's validity rests on
+  const char* region;                         ///< `holds` in words (the case table's selector column)
+  unsigned key;                               ///< midpoint set and side, or any_key
+  bool (*holds)(const Frame&);                ///< parameter region within the key; null: the rest of it
+  Case_triangles (*construct)(const Frame&);  ///< the construction
+  Example (*example)();                       ///< a representative input (the atlas draws it)
 };
 
 /// The chord of an adjacent-sides leaf in canonical position (section 5.2):
@@ -87,11 +89,36 @@ const Case_entry<Frame, Example>& select_case(const std::array<Case_entry<Frame,
   throw Error(std::string("internal: no ") + family + " case for midpoint key " + std::to_string(key));
 }
 
+/// An entry's construction on `frame`, under the entry's name.
+template <class Frame, class Example>
+Case_result construct_case(const Case_entry<Frame, Example>& entry, const Frame& frame) {
+  return Case_result{entry.name, entry.construct(frame)};
+}
+
 /// Selects and constructs.
 template <class Frame, class Example, std::size_t N>
 Case_result triangulate_by_table(const std::array<Case_entry<Frame, Example>, N>& table, unsigned key,
                                  const Frame& frame, const char* family) {
-  return select_case(table, key, frame, family).construct(frame);
+  return construct_case(select_case(table, key, frame, family), frame);
+}
+
+/// The entry named `name`, for what runs one construction whether or not
+/// the table selects it (the text's variants in the prover, the failure
+/// atlas, the tests). Throws nonobtuse::Error("internal: ...") if the table
+/// has no such entry, so a renamed case cannot be run under its old name.
+template <class Frame, class Example, std::size_t N>
+const Case_entry<Frame, Example>& case_entry(const std::array<Case_entry<Frame, Example>, N>& table,
+                                             const std::string& name) {
+  for (const auto& e : table)
+    if (name == e.name) return e;
+  throw Error("internal: no case named " + name);
+}
+
+/// The construction of the entry named `name` on `frame`, under that name.
+template <class Frame, class Example, std::size_t N>
+Case_result construct_named(const std::array<Case_entry<Frame, Example>, N>& table, const std::string& name,
+                            const Frame& frame) {
+  return construct_case(case_entry(table, name), frame);
 }
 
 /// The names of a table's cases, in table order.

@@ -23,10 +23,6 @@ inline Exact_triangle tri(const Point& a, const Point& b, const Point& c, bool r
   return Exact_triangle{{{a, b, c}}, right};
 }
 
-/// A case's result under the paper's case name. Exact: it moves the triangles,
-/// no arithmetic.
-inline Case_result named(const char* name, std::vector<Exact_triangle> t) { return Case_result{name, std::move(t)}; }
-
 /// Foot of the perpendicular from p on the line ab: a + t (b - a),
 /// t = dot(p - a, b - a) / |b - a|^2 (a != b). Exact: t is a quotient of
 /// rationals, so the foot is rational.

@@ -35,20 +35,17 @@ inline std::vector<Point> interior_border(const std::array<bool, 4>& m) {
   return b;
 }
 
-inline std::string interior_case_name(const std::array<bool, 4>& m);
-
-/// Section 5.1, figure 4: the six interior configurations.
-inline Case_result triangulate_interior(const std::array<bool, 4>& midpoints) {
-  Case_result r;
-  r.name = interior_case_name(midpoints);
+/// Section 5.1, figure 4: the construction of the six interior configurations.
+inline Case_triangles interior_triangles(const std::array<bool, 4>& midpoints) {
+  Case_triangles t;
   if (!midpoints[0] && !midpoints[1] && !midpoints[2] && !midpoints[3]) {
-    r.triangles.push_back({{c1(), c4(), c3()}, true});
-    r.triangles.push_back({{c1(), c3(), c2()}, true});
-    return r;
+    t.push_back({{c1(), c4(), c3()}, true});
+    t.push_back({{c1(), c3(), c2()}, true});
+    return t;
   }
   const std::vector<Point> b = interior_border(midpoints);
-  for (std::size_t i = 0; i < b.size(); ++i) r.triangles.push_back({{center(), b[i], b[(i + 1) % b.size()]}, true});
-  return r;
+  for (std::size_t i = 0; i < b.size(); ++i) t.push_back({{center(), b[i], b[(i + 1) % b.size()]}, true});
+  return t;
 }
 
 /// The number of midpoints present.
@@ -60,24 +57,29 @@ inline const std::array<Case_entry<std::array<bool, 4>, std::array<bool, 4>>, 6>
   using M = std::array<bool, 4>;
   static const std::array<Case_entry<M, M>, 6> table{{
       {"interior-0", "right angles at c2, c4", "no midpoint", any_key,
-       [](const M& m) { return midpoint_count(m) == 0; }, triangulate_interior,
+       [](const M& m) { return midpoint_count(m) == 0; }, interior_triangles,
        [] { return M{{false, false, false, false}}; }},
       {"interior-1", "Def. 8 (a on the perpendicular at the midpoint)", "one midpoint", any_key,
-       [](const M& m) { return midpoint_count(m) == 1; }, triangulate_interior,
+       [](const M& m) { return midpoint_count(m) == 1; }, interior_triangles,
        [] { return M{{true, false, false, false}}; }},
       {"interior-2a", "Def. 8 (a on the perpendicular at each midpoint)", "two adjacent midpoints", any_key,
-       [](const M& m) { return midpoint_count(m) == 2 && m[0] != m[2]; }, triangulate_interior,
+       [](const M& m) { return midpoint_count(m) == 2 && m[0] != m[2]; }, interior_triangles,
        [] { return M{{true, true, false, false}}; }},
       {"interior-2o", "Def. 8 (a on the perpendicular at each midpoint)", "two opposite midpoints", any_key,
-       [](const M& m) { return midpoint_count(m) == 2; }, triangulate_interior,
+       [](const M& m) { return midpoint_count(m) == 2; }, interior_triangles,
        [] { return M{{true, false, true, false}}; }},
       {"interior-3", "Def. 8 (a on the perpendicular at each midpoint)", "three midpoints", any_key,
-       [](const M& m) { return midpoint_count(m) == 3; }, triangulate_interior,
+       [](const M& m) { return midpoint_count(m) == 3; }, interior_triangles,
        [] { return M{{true, true, true, false}}; }},
       {"interior-4", "Def. 8 (a on the perpendicular at each midpoint)", "four midpoints", any_key, nullptr,
-       triangulate_interior, [] { return M{{true, true, true, true}}; }},
+       interior_triangles, [] { return M{{true, true, true, true}}; }},
   }};
   return table;
+}
+
+/// Section 5.1: the interior case of the midpoint set (paper order m1..m4).
+inline Case_result triangulate_interior(const std::array<bool, 4>& midpoints) {
+  return triangulate_by_table(interior_cases(), any_key, midpoints, "interior");
 }
 
 /// Case name by the midpoint set (paper order m1..m4), counted up to symmetry.

@@ -84,46 +84,46 @@ using cases::foot;
 /// e2 must be in acute position relative to c2e1": (L, R, c2) + (R, c3, c2).
 /// Rests on Definition 8: R is between the perpendiculars to the vertical
 /// segment L c2 (yl <= yr <= 2) and outside its disk (centre x = 0, radius <= 1).
-inline Case_result triangulate_BA_0(const Opposite_normal_form& f) {
+inline Case_triangles triangulate_BA_0(const Opposite_normal_form& f) {
   std::vector<Exact_triangle> t{tri(f.L(), f.R(), c2())};
   if (f.yr < 2) t.push_back(tri(f.R(), c3(), c2(), true));  // vanishes when R = c3
-  return named("BA-0", std::move(t));
+  return t;
 }
 
 /// BA-1.1 (5.3.1, midpoint m1): "e2 must be in acute position to c2m1. Point b
 /// is then located in accordance with note 1 ... angle e1 m1 e2 must be
 /// obtuse, since e2 is above m1" ((yl-1)(yr-1) < 0). Note 1 on (L, R, m1).
-inline Case_result triangulate_BA_1_1(const Opposite_normal_form& f) {
+inline Case_triangles triangulate_BA_1_1(const Opposite_normal_form& f) {
   std::vector<Exact_triangle> t;
   note1(t, f.L(), f.R(), m1());  // always split: the angle at m1 is obtuse
   t.push_back(tri(m1(), f.R(), c2()));
   if (f.yr < 2) t.push_back(tri(f.R(), c3(), c2(), true));
-  return named("BA-1.1", std::move(t));
+  return t;
 }
 
 /// BA-1.2 (5.3.1, midpoint m2): "both angle e2 e1 m2 and angle m2 e2 e1 [are]
 /// acute. The remaining angle, e1 m2 e2, may or may not be acute, but if it is
 /// not, point b is placed according to note 1." Obtuse iff (2-yl)(2-yr) < 1.
-inline Case_result triangulate_BA_1_2(const Opposite_normal_form& f) {
+inline Case_triangles triangulate_BA_1_2(const Opposite_normal_form& f) {
   std::vector<Exact_triangle> t;
   note1(t, f.L(), f.R(), m2());
   if (f.yr < 2) t.push_back(tri(f.R(), c3(), m2(), true));
   t.push_back(tri(m2(), c2(), f.L(), true));
-  return named("BA-1.2", std::move(t));
+  return t;
 }
 
 /// BA-2a (5.3.1, midpoints m1, m2, centre a strictly inside the domain):
 /// "Point e2 is in acute position to a m2, and point b is located to split the
 /// obtuse angle e1 a e2, as described in note 1" (a-e1 . a-e2 = -1 +
 /// (yl-1)(yr-1) < -1). Rectangle corners c2, a, m1 give right triangles.
-inline Case_result triangulate_BA_2a(const Opposite_normal_form& f) {
+inline Case_triangles triangulate_BA_2a(const Opposite_normal_form& f) {
   const Point a = center();
   std::vector<Exact_triangle> t{tri(c2(), m1(), m2(), true), tri(m1(), a, m2(), true), tri(m1(), f.L(), a, true)};
   note1(t, f.L(), f.R(), a);  // always split
   t.push_back(tri(a, f.R(), m2()));
   // R = c3 cannot occur here: a strictly above L c3 would need yl + 2 < 2.
   t.push_back(tri(f.R(), c3(), m2(), true));
-  return named("BA-2a", std::move(t));
+  return t;
 }
 
 /// BA-2b (5.3.1, midpoints m1, m2, centre a not strictly inside the domain, a
@@ -132,13 +132,13 @@ inline Case_result triangulate_BA_2a(const Opposite_normal_form& f) {
 /// angle e2 p m2 is certainly not [obtuse] ... if angle p m2 e2 is obtuse, point
 /// b is situated as in note 1." (The text's "angle m2 p m1 is certainly obtuse"
 /// is only "not acute": it is right when p = a; the conclusion still holds.)
-inline Case_result triangulate_BA_2b(const Opposite_normal_form& f) {
+inline Case_triangles triangulate_BA_2b(const Opposite_normal_form& f) {
   // p on L R at y = 1: x = 2 (1 - yl) / (yr - yl), in (0, 1].
   const Point p = pt(Rational(2 * (1 - f.yl) / (f.yr - f.yl)), Rational(1));
   std::vector<Exact_triangle> t{tri(f.L(), p, m1(), true), tri(m1(), p, c2()), tri(c2(), p, m2())};
   note1(t, p, f.R(), m2());  // split iff p.x + 1 < yr
   if (f.yr < 2) t.push_back(tri(f.R(), c3(), m2(), true));
-  return named("BA-2b", std::move(t));
+  return t;
 }
 
 // ---------------------------------------------------------------------------
@@ -148,21 +148,21 @@ inline Case_result triangulate_BA_2b(const Opposite_normal_form& f) {
 /// BB-0 (5.3.2): "since the slope of e1e2 is positive, e2 must be in acute
 /// position to c2e1" (Definition 8: yl <= yr keeps R between the
 /// perpendiculars to L c2). (L, R, c2) + (R, c3, c2).
-inline Case_result triangulate_BB_0(const Opposite_normal_form& f) {
-  return named("BB-0", {tri(f.L(), f.R(), c2()), tri(f.R(), c3(), c2(), true)});
+inline Case_triangles triangulate_BB_0(const Opposite_normal_form& f) {
+  return {tri(f.L(), f.R(), c2()), tri(f.R(), c3(), c2(), true)};
 }
 
 /// BB-1.1 (5.3.2, m1): "Since point e2 is bound to be below m1, m1 must be in
 /// acute position to c3e2, and for the same reason e2 is in acute position to
 /// m1e1." (L, R, m1) + (m1, R, c3) + (m1, c3, c2).
-inline Case_result triangulate_BB_1_1(const Opposite_normal_form& f) {
-  return named("BB-1.1", {tri(f.L(), f.R(), m1()), tri(m1(), f.R(), c3()), tri(m1(), c3(), c2(), true)});
+inline Case_triangles triangulate_BB_1_1(const Opposite_normal_form& f) {
+  return {tri(f.L(), f.R(), m1()), tri(m1(), f.R(), c3()), tri(m1(), c3(), c2(), true)};
 }
 
 /// BB-1.2 (5.3.2, m2): "e1 and e2 are below the horizontal bisector. Hence,
 /// m2 is in acute position to e1e2" (m2-L . m2-R = (2-yl)(2-yr) - 1 >= 0).
-inline Case_result triangulate_BB_1_2(const Opposite_normal_form& f) {
-  return named("BB-1.2", {tri(f.L(), f.R(), m2()), tri(f.R(), c3(), m2(), true), tri(m2(), c2(), f.L(), true)});
+inline Case_triangles triangulate_BB_1_2(const Opposite_normal_form& f) {
+  return {tri(f.L(), f.R(), m2()), tri(f.R(), c3(), m2(), true), tri(m2(), c2(), f.L(), true)};
 }
 
 /// The centre fan shared by BB-1.3 and BB-2.3: (c2, L, a), note 1 on (L, R, a)
@@ -179,44 +179,44 @@ inline void bb_centre_fan(std::vector<Exact_triangle>& t, const Opposite_normal_
 /// BB-1.3 (5.3.2, m3): "Point a, being the center, must be in acute position
 /// relative to c2e1 ... angle e1 a e2 is certain to be at least pi/2 ... By
 /// note 1, point b can be placed to split the obtuse angle." Plus (a, c3, c2).
-inline Case_result triangulate_BB_1_3(const Opposite_normal_form& f) {
+inline Case_triangles triangulate_BB_1_3(const Opposite_normal_form& f) {
   std::vector<Exact_triangle> t;
   bb_centre_fan(t, f);
   t.push_back(tri(center(), c3(), c2(), true));
-  return named("BB-1.3", std::move(t));
+  return t;
 }
 
 /// BB-2.1 (5.3.2, m1, m2): "e2 must lie below the center, angle m1 m2 e2
 /// cannot be larger than pi/2 ... putting e2 in acute position to m1m2. As with
 /// BB-1.1, e2 is also in acute position relative to e1m1."
-inline Case_result triangulate_BB_2_1(const Opposite_normal_form& f) {
-  return named("BB-2.1", {tri(f.L(), f.R(), m1()), tri(m1(), f.R(), m2()), tri(m2(), f.R(), c3(), true),
-                         tri(m2(), c2(), m1(), true)});
+inline Case_triangles triangulate_BB_2_1(const Opposite_normal_form& f) {
+  return {tri(f.L(), f.R(), m1()), tri(m1(), f.R(), m2()), tri(m2(), f.R(), c3(), true),
+                         tri(m2(), c2(), m1(), true)};
 }
 
 /// BB-2.2 (5.3.2, m1, m3): "as with BB-1.1, point e2 is in acute position to
 /// e1m1." (L, R, m1), then the right triangle (m1, R, m3) (right at m3) and the
 /// upper half split along m1 c3.
-inline Case_result triangulate_BB_2_2(const Opposite_normal_form& f) {
-  return named("BB-2.2", {tri(f.L(), f.R(), m1()), tri(m1(), f.R(), m3(), true), tri(m1(), m3(), c3(), true),
-                         tri(m1(), c3(), c2(), true)});
+inline Case_triangles triangulate_BB_2_2(const Opposite_normal_form& f) {
+  return {tri(f.L(), f.R(), m1()), tri(m1(), f.R(), m3(), true), tri(m1(), m3(), c3(), true),
+                         tri(m1(), c3(), c2(), true)};
 }
 
 /// BB-2.3 (5.3.2, m2, m3): "a trivial modification of BB-1.3": the centre fan,
 /// then (a, c3, m2) and (a, m2, c2), both right at m2.
-inline Case_result triangulate_BB_2_3(const Opposite_normal_form& f) {
+inline Case_triangles triangulate_BB_2_3(const Opposite_normal_form& f) {
   std::vector<Exact_triangle> t;
   bb_centre_fan(t, f);
   t.push_back(tri(center(), c3(), m2(), true));
   t.push_back(tri(center(), m2(), c2(), true));
-  return named("BB-2.3", std::move(t));
+  return t;
 }
 
 /// BB-3 (5.3.2, m1, m2, m3): "a trivial modification of BB-2.2": (L, R, m1),
 /// (m1, R, m3), and the upper half fanned from m2 (three right triangles).
-inline Case_result triangulate_BB_3(const Opposite_normal_form& f) {
-  return named("BB-3", {tri(f.L(), f.R(), m1()), tri(m1(), f.R(), m3(), true), tri(m1(), m3(), m2(), true),
-                       tri(m3(), c3(), m2(), true), tri(m2(), c2(), m1(), true)});
+inline Case_triangles triangulate_BB_3(const Opposite_normal_form& f) {
+  return {tri(f.L(), f.R(), m1()), tri(m1(), f.R(), m3(), true), tri(m1(), m3(), m2(), true),
+                       tri(m3(), c3(), m2(), true), tri(m2(), c2(), m1(), true)};
 }
 
 // ---------------------------------------------------------------------------
@@ -225,23 +225,23 @@ inline Case_result triangulate_BB_3(const Opposite_normal_form& f) {
 
 /// BB'-0 (5.3.2): "The slope of e1e2 is positive, and so e1 must be in acute
 /// position to e2c4." (L, c1, c4) + (L, c4, R).
-inline Case_result triangulate_BBp_0(const Opposite_normal_form& f) {
+inline Case_triangles triangulate_BBp_0(const Opposite_normal_form& f) {
   std::vector<Exact_triangle> t;
   if (f.yl > 0) t.push_back(tri(f.L(), c1(), c4(), true));  // vanishes when L = c1
   t.push_back(tri(f.L(), c4(), f.R(), f.yl == 0));
-  return named("BB'-0", std::move(t));
+  return t;
 }
 
 /// BB'-1 (5.3.2, m4): "Since e1 and e2 are both bound to be below the
 /// horizontal bisector, angle e2 m4 e1 is necessarily obtuse (-1 + yl yr < 0).
 /// Thus, both angle m4 e1 e2 and angle e1 e2 m4 must be acute, and point b can
 /// be located as per note 1."
-inline Case_result triangulate_BBp_1(const Opposite_normal_form& f) {
+inline Case_triangles triangulate_BBp_1(const Opposite_normal_form& f) {
   std::vector<Exact_triangle> t;
   if (f.yl > 0) t.push_back(tri(f.L(), c1(), m4(), true));
   t.push_back(tri(m4(), c4(), f.R(), true));
   note1(t, f.R(), f.L(), m4());  // always split
-  return named("BB'-1", std::move(t));
+  return t;
 }
 
 // ---------------------------------------------------------------------------

@@ -77,13 +77,14 @@ struct Square_symmetry {
   }
 
   /// Maps a case's triangles in place (counter-clockwise kept).
-  void apply(Case_result& r) const {
+  void apply(Case_triangles& triangles) const {
     const bool reverse = reverses_orientation();
-    for (Exact_triangle& t : r.triangles) {
+    for (Exact_triangle& t : triangles) {
       for (Point& p : t.v) p = (*this)(p);
       if (reverse) std::swap(t.v[1], t.v[2]);
     }
   }
+  void apply(Case_result& r) const { apply(r.triangles); }
 
  private:
   /// The coordinate of M p for the matrix row (u, v), in the square's frame.

@@ -242,19 +242,17 @@ inline void triangulate_apex_replacement(const Apex_triangle& T, std::vector<Exa
 inline Apex_triangle apex_triangle_5_5_1(const Two_edge_leaf& leaf) { return {c2(), leaf.e1, leaf.e2, leaf.side_points}; }
 
 /// Section 5.5.1, the text's construction (see triangulate_apex_text).
-inline Case_result triangulate_two_edge_text_5_5_1(const Two_edge_leaf& leaf) {
-  Case_result r;
-  r.name = "5.5.1";
-  triangulate_apex_text(apex_triangle_5_5_1(leaf), r.triangles);
-  return r;
+inline Case_triangles triangulate_two_edge_text_5_5_1(const Two_edge_leaf& leaf) {
+  Case_triangles t;
+  triangulate_apex_text(apex_triangle_5_5_1(leaf), t);
+  return t;
 }
 
 /// 5.5.1* (replacement of 5.5.1, see triangulate_apex_grid and triangulate_apex_graded).
-inline Case_result triangulate_two_edge_5_5_1_star(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::graded) {
-  Case_result r;
-  r.name = "5.5.1*";
-  triangulate_apex_replacement(apex_triangle_5_5_1(leaf), r.triangles, fill);
-  return r;
+inline Case_triangles triangulate_two_edge_5_5_1_star(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::graded) {
+  Case_triangles t;
+  triangulate_apex_replacement(apex_triangle_5_5_1(leaf), t, fill);
+  return t;
 }
 
 /// 5.5.2's split of the side points: bottom points (x1 < x < 2), right points
@@ -313,19 +311,17 @@ inline Apex_triangle triangulate_5_5_2_lower(const Two_edge_leaf& leaf, std::vec
 
 /// Section 5.5.2 as written: the lower grid, then the upper triangle "in
 /// the same manner" as 5.5.1 (the text's construction; fails like 5.5.1).
-inline Case_result triangulate_two_edge_text_5_5_2(const Two_edge_leaf& leaf) {
-  Case_result r;
-  r.name = "5.5.2";
-  triangulate_apex_text(triangulate_5_5_2_lower(leaf, r.triangles), r.triangles);
-  return r;
+inline Case_triangles triangulate_two_edge_text_5_5_2(const Two_edge_leaf& leaf) {
+  Case_triangles t;
+  triangulate_apex_text(triangulate_5_5_2_lower(leaf, t), t);
+  return t;
 }
 
 /// 5.5.2* (replacement of 5.5.2): the lower grid, then 5.5.1* on the upper triangle.
-inline Case_result triangulate_two_edge_5_5_2_star(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::grid) {
-  Case_result r;
-  r.name = "5.5.2*";
-  triangulate_apex_replacement(triangulate_5_5_2_lower(leaf, r.triangles), r.triangles, fill);
-  return r;
+inline Case_triangles triangulate_two_edge_5_5_2_star(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::grid) {
+  Case_triangles t;
+  triangulate_apex_replacement(triangulate_5_5_2_lower(leaf, t), t, fill);
+  return t;
 }
 
 /// The upper triangle of 5.5.2 alone (for the exact text test).
@@ -388,6 +384,13 @@ inline const std::array<Case_entry<Two_edge_leaf, Two_edge_leaf>, 4>& two_edge_c
   return table;
 }
 
+/// The two-edge case `name` of two_edge_cases() on `leaf`, selected or not:
+/// the tests, the failure atlas and the prover run the text's construction
+/// next to its replacement.
+inline Case_result two_edge_case(const std::string& name, const Two_edge_leaf& leaf) {
+  return construct_named(two_edge_cases(), name, leaf);
+}
+
 /// Section 5.5.1 (e2 on the bottom side): the first case of the table that holds.
 inline Case_result triangulate_two_edge_5_5_1(const Two_edge_leaf& leaf) {
   return triangulate_by_table(two_edge_cases(), 0u, leaf, "two-edge");
@@ -406,7 +409,7 @@ inline Case_result triangulate_two_edge(const Two_edge_leaf& leaf, Apex_fill fil
   if (leaf.e2.y != 0) return triangulate_two_edge_5_5_2(leaf);
   Case_result r = triangulate_two_edge_5_5_1(leaf);  // e2 = c4 counts as 5.5.1
   // The table's 5.5.1* is the graded fill; the grid is built again on request (tests compare the two).
-  if (fill == Apex_fill::grid && r.name == "5.5.1*") r = triangulate_two_edge_5_5_1_star(leaf, Apex_fill::grid);
+  if (fill == Apex_fill::grid && r.name == "5.5.1*") r.triangles = triangulate_two_edge_5_5_1_star(leaf, Apex_fill::grid);
   return r;
 }
 

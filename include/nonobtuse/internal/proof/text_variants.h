@@ -33,9 +33,11 @@ inline Checked_family text_BL_2_6(const std::string& label, long tn, long td) {
     const sym::Rational_point L{Sym(0), yl}, B{xb, Sym(0)};
     const sc::One_edge_leaf leaf{L, B, mids};
     const sc::BL_frame f{xb, yl, L, B, sym::Rational_point{xb, yl}, mids};
-    sc::Case_result r = !sc::bl::angle_a_e2_e1_obtuse(f) ? sc::triangulate_BL_fan_a(f, "BL-2.6a")
-                        : (yl >= Sym(q_ratio(tn, td))) ? sc::triangulate_BL_2_6b(f)
-                                                       : sc::triangulate_BL_2_6c(f);
+    sc::Case_result r = sc::construct_named(sc::BL_cases(),
+                                            !sc::bl::angle_a_e2_e1_obtuse(f)  ? "BL-2.6a"
+                                            : (yl >= Sym(q_ratio(tn, td))) ? "BL-2.6b"
+                                                                           : "BL-2.6c",
+                                            f);
     r.name += tag;
     return sym_output(r, sc::region_boundary(leaf));
   };
@@ -45,9 +47,11 @@ inline Checked_family text_BL_2_6(const std::string& label, long tn, long td) {
     const rc::One_edge_leaf leaf{L, B, mids};
     const rc::BL_frame f{xb, yl, L, B, Rational_point{xb, yl}, mids};
     return concrete_verdict(leaf, [&] {
-      return !rc::bl::angle_a_e2_e1_obtuse(f) ? rc::triangulate_BL_fan_a(f, "BL-2.6a")
-             : (yl >= Rational(q_ratio(tn, td))) ? rc::triangulate_BL_2_6b(f)
-                                                 : rc::triangulate_BL_2_6c(f);
+      return rc::construct_named(rc::BL_cases(),
+                                 !rc::bl::angle_a_e2_e1_obtuse(f)     ? "BL-2.6a"
+                                 : (yl >= Rational(q_ratio(tn, td))) ? "BL-2.6b"
+                                                                     : "BL-2.6c",
+                                 f);
     });
   };
   return c;
@@ -68,7 +72,8 @@ inline Checked_family text_BR_0_acute() {
     if (!(yl > 0 && yl <= 1 && xb > 1 && xb < 2)) return out.outside = true, out;
     const sym::Rational_point L{Sym(0), yl}, B{xb, Sym(0)};
     const sc::One_edge_leaf leaf{L, B, {{false, false, false, false}}};
-    sc::Case_result r = (2 * yl > xb * (2 - xb)) ? sc::triangulate_BR_0a(L, B) : sc::triangulate_BR_0b(L, B);
+    sc::Case_result r =
+        sc::construct_named(sc::BR_cases(), (2 * yl > xb * (2 - xb)) ? "BR-0a" : "BR-0b", sc::Adjacent_chord{L, B});
     r.name += tag;
     return sym_output(r, sc::region_boundary(leaf));
   };
@@ -77,7 +82,7 @@ inline Checked_family text_BR_0_acute() {
     const Rational_point L{Rational(0), yl}, B{xb, Rational(0)};
     const rc::One_edge_leaf leaf{L, B, {{false, false, false, false}}};
     return concrete_verdict(leaf, [&] {
-      return (2 * yl > xb * (2 - xb)) ? rc::triangulate_BR_0a(L, B) : rc::triangulate_BR_0b(L, B);
+      return rc::construct_named(rc::BR_cases(), (2 * yl > xb * (2 - xb)) ? "BR-0a" : "BR-0b", rc::Adjacent_chord{L, B});
     });
   };
   return c;
