@@ -268,7 +268,7 @@ TEST_CASE("two-edge 5.5.1: the text's construction fails on the known counterexa
   INFO(ok.why);
   REQUIRE(ok.ok);
   CHECK(triangulate_two_edge(l).name == "5.5.1*");
-  CHECK(triangulate_two_edge_5_5_1_star(l, Apex_fill::grid).size() == 2 * 3 * 3);  // the reference grid
+  CHECK(two_edge_case("5.5.1*", l, Apex_fill::grid).triangles.size() == 2 * 3 * 3);  // the reference grid
   // ONE side point right of the foot's abscissa already breaks the text.
   const Two_edge_leaf one = leaf(B(Q(1, 4)), B(Q(15, 8)), {B(Q(3, 2))});
   CHECK(f.x == Q(165, 148));

@@ -61,13 +61,13 @@ std::string describe(const Two_edge_leaf& leaf) {
 /// The graded 5.5.1* on `leaf`, checked exactly; with `against_grid` the grid
 /// too, and the graded count is at most the grid's. Returns the graded count.
 std::size_t check_graded(const Two_edge_leaf& leaf, bool against_grid) {
-  const Case_result g{"5.5.1*", triangulate_two_edge_5_5_1_star(leaf, Apex_fill::graded)};
+  const Case_result g = two_edge_case("5.5.1*", leaf, Apex_fill::graded);
   const Tiling_result v = check_case(leaf, g);
   INFO(describe(leaf));
   REQUIRE(v.ok);
   REQUIRE(right_flags_true(g));
   if (against_grid) {
-    const Case_result ref{"5.5.1*", triangulate_two_edge_5_5_1_star(leaf, Apex_fill::grid)};
+    const Case_result ref = two_edge_case("5.5.1*", leaf, Apex_fill::grid);
     REQUIRE(check_case(leaf, ref).ok);
     REQUIRE(ref.triangles.size() == 2 * (leaf.side_points.size() + 1) * (leaf.side_points.size() + 1));
     REQUIRE(g.triangles.size() <= ref.triangles.size());
@@ -138,7 +138,7 @@ TEST_CASE("graded 5.5.1*: the text's counterexamples and the 5.5.2* upper triang
   // 5.5.2*: the atlas leaf, graded and grid, both exact.
   Two_edge_leaf m{B(ratio(1, 4)), pt(Rational(2), ratio(1, 2)), {B(Rational(1)), B(ratio(3, 2)), c4(), pt(Rational(2), ratio(1, 4))}};
   for (Apex_fill fill : {Apex_fill::graded, Apex_fill::grid}) {
-    const Case_result s{"5.5.2*", triangulate_two_edge_5_5_2_star(m, fill)};
+    const Case_result s = two_edge_case("5.5.2*", m, fill);
     CHECK(check_case(m, s).ok);
     CHECK(right_flags_true(s));
   }

@@ -244,7 +244,12 @@ TEST_CASE("registry: every case of every table is reached by its example, in eve
 
 TEST_CASE("registry: a midpoint key no entry takes is an internal error, not a wrong case", "[cases][registry]") {
   // The two-edge table has no entry for the other-side key.
-  CHECK_THROWS_AS(select_case(two_edge_cases(), other_side, two_edge_cases()[0].example(), "two-edge"), nonobtuse::Error);
+  const Two_edge_leaf l = two_edge_cases()[0].example();
+  CHECK_THROWS_AS(select_case(two_edge_cases(), other_side, two_edge_frame(l, false, Apex_fill::graded), "two-edge"),
+                  nonobtuse::Error);
+  // Nor can a case run on a leaf of the other key, or under a name no entry has.
+  CHECK_THROWS_AS(two_edge_case("5.5.2*", l), nonobtuse::Error);
+  CHECK_THROWS_AS(construct_named(BR_cases(), "BR-9", Adjacent_chord{l.e1, l.e2}), nonobtuse::Error);
   CHECK(key_text(key_m1 | key_m4) == "{m1, m4}");
   CHECK(key_text(other_side | key_m4) == "' {m4}");
 }

@@ -28,7 +28,9 @@
 // The entry point uses the text's construction whenever its exact test holds
 // (names "5.5.1", "5.5.2") and the replacement otherwise ("5.5.1*", "5.5.2*").
 // 5.5.1* fills with the graded construction of two_edge_graded.h by default
-// (Apex_fill; the grid stays as its reference and as 5.5.2*'s default).
+// (Apex_fill; the grid stays as its reference and as 5.5.2*'s default). The
+// fill is a field of the frame the table's constructions read, so the
+// dispatcher and a test asking for the grid take the same path.
 #ifndef NONOBTUSE_INTERNAL_CASES_TWO_EDGE_H
 #define NONOBTUSE_INTERNAL_CASES_TWO_EDGE_H
 
@@ -241,20 +243,6 @@ inline void triangulate_apex_replacement(const Apex_triangle& T, std::vector<Exa
 
 inline Apex_triangle apex_triangle_5_5_1(const Two_edge_leaf& leaf) { return {c2(), leaf.e1, leaf.e2, leaf.side_points}; }
 
-/// Section 5.5.1, the text's construction (see triangulate_apex_text).
-inline Case_triangles triangulate_two_edge_text_5_5_1(const Two_edge_leaf& leaf) {
-  Case_triangles t;
-  triangulate_apex_text(apex_triangle_5_5_1(leaf), t);
-  return t;
-}
-
-/// 5.5.1* (replacement of 5.5.1, see triangulate_apex_grid and triangulate_apex_graded).
-inline Case_triangles triangulate_two_edge_5_5_1_star(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::graded) {
-  Case_triangles t;
-  triangulate_apex_replacement(apex_triangle_5_5_1(leaf), t, fill);
-  return t;
-}
-
 /// 5.5.2's split of the side points: bottom points (x1 < x < 2), right points
 /// (0 < y < y2); c4 is a corner and always a vertex.
 struct Two_edge_sides {
@@ -271,63 +259,127 @@ inline Two_edge_sides two_edge_sides(const Two_edge_leaf& leaf) {
   return s;
 }
 
+/// The lines of 5.5.2's lower part: levels eta_0 = 0 < right points < eta_m
+/// = y2, and the verticals' abscissae L(eta_m-1) .. L(eta_0) = x1, the bottom
+/// points, 2 (c2e1 is x = L(y) = x1 (2 - y)/2). What both the selector (the
+/// upper triangle's base) and the lower grid read, computed once per leaf.
+struct Lower_lines_5_5_2 {
+  std::vector<Rational> eta, cols;
+};
+
+/// c2e1 at height y: x = x1 (2 - y)/2.
+inline Rational c2e1_at(const Two_edge_leaf& leaf, const Rational& y) { return leaf.e1.x * (2 - y) / 2; }
+
+inline Lower_lines_5_5_2 lower_lines_5_5_2(const Two_edge_leaf& leaf) {
+  const Two_edge_sides sides = two_edge_sides(leaf);
+  Lower_lines_5_5_2 g;
+  g.eta.push_back(Rational(0));
+  for (const Rational& y : sides.right) g.eta.push_back(y);
+  g.eta.push_back(leaf.e2.y);
+  const std::size_t m = g.eta.size() - 1;
+  for (std::size_t j = m; j-- > 0;) g.cols.push_back(c2e1_at(leaf, g.eta[j]));
+  for (const Rational& x : sides.bottom) g.cols.push_back(x);
+  g.cols.push_back(Rational(2));
+  return g;
+}
+
 /// Section 5.5.2, lower part (figure 17 lost): "Horizontal lines are
 /// extended from each point along the right side until they intersect the
 /// leftmost edge, c2e1. At each such intersection point, and from each bottom
 /// point, a vertical line is extended up to the highest horizontal" (the one
-/// through e2; e1 gets a vertical too). Levels eta_0 = 0 < right points <
-/// eta_m = y2; c2e1 is x = L(y) = x1 (2 - y)/2, decreasing, so band k is
-/// crossed by the verticals from L(eta_k) .. L(eta_0) = x1 and from the bottom
-/// points: rectangles and one right triangle with hypotenuse on c2e1. Always
-/// right by construction. Returns the upper triangle (c2, b, e2), b =
-/// (L(y2), y2), whose base points are the tops of the verticals.
-inline Apex_triangle triangulate_5_5_2_lower(const Two_edge_leaf& leaf, std::vector<Exact_triangle>& out) {
-  const Two_edge_sides sides = two_edge_sides(leaf);
-  const Rational& x1 = leaf.e1.x;
-  const Rational& y2 = leaf.e2.y;
-  std::vector<Rational> eta{Rational(0)};
-  for (const Rational& y : sides.right) eta.push_back(y);
-  eta.push_back(y2);
+/// through e2; e1 gets a vertical too). c2e1 decreases, so band k (eta_k ..
+/// eta_k+1) is crossed by the verticals from L(eta_k) .. L(eta_0) = x1 and
+/// from the bottom points: rectangles and one right triangle with hypotenuse
+/// on c2e1. Always right by construction.
+inline void triangulate_5_5_2_lower(const Two_edge_leaf& leaf, const Lower_lines_5_5_2& g,
+                                    std::vector<Exact_triangle>& out) {
+  const std::vector<Rational>& eta = g.eta;
+  const std::vector<Rational>& cols = g.cols;
   const std::size_t m = eta.size() - 1;
-  auto L = [&](const Rational& y) -> Rational { return x1 * (2 - y) / 2; };
-  std::vector<Rational> cols;  // L(eta_m-1) .. L(eta_0) = x1, bottom points, 2
-  for (std::size_t j = m; j-- > 0;) cols.push_back(L(eta[j]));
-  for (const Rational& x : sides.bottom) cols.push_back(x);
-  cols.push_back(Rational(2));
   for (std::size_t k = 0; k < m; ++k) {
     const Rational &lo = eta[k], &hi = eta[k + 1];
     const std::size_t first = m - 1 - k;  // column L(eta_k)
-    two_edge_detail::emit(out, pt(cols[first], lo), pt(cols[first], hi), pt(L(hi), hi), true);
+    two_edge_detail::emit(out, pt(cols[first], lo), pt(cols[first], hi), pt(c2e1_at(leaf, hi), hi), true);
     for (std::size_t q = first; q + 1 < cols.size(); ++q) {
       const Point a = pt(cols[q], lo), b = pt(cols[q + 1], lo), c = pt(cols[q + 1], hi), d = pt(cols[q], hi);
       two_edge_detail::emit(out, a, b, c, true);
       two_edge_detail::emit(out, a, c, d, true);
     }
   }
-  Apex_triangle upper{c2(), pt(L(y2), y2), leaf.e2, {}};
-  for (std::size_t q = 0; q + 1 < cols.size(); ++q) upper.base.push_back(pt(cols[q], y2));
+}
+
+/// The upper triangle of 5.5.2: (c2, b, e2), b = (L(y2), y2), whose base
+/// points are the tops of the lower part's verticals.
+inline Apex_triangle upper_triangle_5_5_2(const Two_edge_leaf& leaf, const Lower_lines_5_5_2& g) {
+  const Rational& y2 = leaf.e2.y;
+  Apex_triangle upper{c2(), pt(c2e1_at(leaf, y2), y2), leaf.e2, {}};
+  for (std::size_t q = 0; q + 1 < g.cols.size(); ++q) upper.base.push_back(pt(g.cols[q], y2));
   return upper;
-}
-
-/// Section 5.5.2 as written: the lower grid, then the upper triangle "in
-/// the same manner" as 5.5.1 (the text's construction; fails like 5.5.1).
-inline Case_triangles triangulate_two_edge_text_5_5_2(const Two_edge_leaf& leaf) {
-  Case_triangles t;
-  triangulate_apex_text(triangulate_5_5_2_lower(leaf, t), t);
-  return t;
-}
-
-/// 5.5.2* (replacement of 5.5.2): the lower grid, then 5.5.1* on the upper triangle.
-inline Case_triangles triangulate_two_edge_5_5_2_star(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::grid) {
-  Case_triangles t;
-  triangulate_apex_replacement(triangulate_5_5_2_lower(leaf, t), t, fill);
-  return t;
 }
 
 /// The upper triangle of 5.5.2 alone (for the exact text test).
 inline Apex_triangle apex_triangle_5_5_2(const Two_edge_leaf& leaf) {
-  std::vector<Exact_triangle> scratch;
-  return triangulate_5_5_2_lower(leaf, scratch);
+  return upper_triangle_5_5_2(leaf, lower_lines_5_5_2(leaf));
+}
+
+/// What the two-edge cases read, built once per leaf (two_edge_frame) so that
+/// selecting and constructing share it: the leaf; the apex triangle that the
+/// text's test and both fills work on (5.5.1: c2 e1 e2 over the side points;
+/// 5.5.2: the upper triangle); 5.5.2's lower lines (empty for 5.5.1); and the
+/// replacement's fill. `leaf` is referenced, not copied: the frame lives
+/// while the leaf does.
+struct Two_edge_frame {
+  const Two_edge_leaf& leaf;
+  Apex_fill fill;
+  Lower_lines_5_5_2 lower;
+  Apex_triangle apex;
+};
+
+/// e2 on the right side (5.5.2); e2 = c4 counts as 5.5.1.
+inline bool two_edge_e2_on_right(const Two_edge_leaf& leaf) { return leaf.e2.y != 0; }
+
+/// The fill the dispatcher gives the replacement: graded for 5.5.1*, the
+/// grid for 5.5.2*'s upper triangle (doc/cases_two_edge.md).
+inline Apex_fill dispatcher_fill(bool e2_on_right) { return e2_on_right ? Apex_fill::grid : Apex_fill::graded; }
+
+/// The frame of `leaf` (two_edge_e2_on_right(leaf) is `e2_on_right`, asked
+/// once by the caller: the prover forks on every comparison).
+inline Two_edge_frame two_edge_frame(const Two_edge_leaf& leaf, bool e2_on_right, Apex_fill fill) {
+  if (!e2_on_right) return Two_edge_frame{leaf, fill, {}, apex_triangle_5_5_1(leaf)};
+  Lower_lines_5_5_2 lower = lower_lines_5_5_2(leaf);
+  Apex_triangle upper = upper_triangle_5_5_2(leaf, lower);
+  return Two_edge_frame{leaf, fill, std::move(lower), std::move(upper)};
+}
+
+/// Section 5.5.1, the text's construction (see triangulate_apex_text).
+inline Case_triangles triangulate_two_edge_text_5_5_1(const Two_edge_frame& f) {
+  Case_triangles t;
+  triangulate_apex_text(f.apex, t);
+  return t;
+}
+
+/// 5.5.1* (replacement of 5.5.1, see triangulate_apex_grid and triangulate_apex_graded).
+inline Case_triangles triangulate_two_edge_5_5_1_star(const Two_edge_frame& f) {
+  Case_triangles t;
+  triangulate_apex_replacement(f.apex, t, f.fill);
+  return t;
+}
+
+/// Section 5.5.2 as written: the lower grid, then the upper triangle "in
+/// the same manner" as 5.5.1 (the text's construction; fails like 5.5.1).
+inline Case_triangles triangulate_two_edge_text_5_5_2(const Two_edge_frame& f) {
+  Case_triangles t;
+  triangulate_5_5_2_lower(f.leaf, f.lower, t);
+  triangulate_apex_text(f.apex, t);
+  return t;
+}
+
+/// 5.5.2* (replacement of 5.5.2): the lower grid, then 5.5.1*'s fill on the upper triangle.
+inline Case_triangles triangulate_two_edge_5_5_2_star(const Two_edge_frame& f) {
+  Case_triangles t;
+  triangulate_5_5_2_lower(f.leaf, f.lower, t);
+  triangulate_apex_replacement(f.apex, t, f.fill);
+  return t;
 }
 
 /// Throws nonobtuse::Error unless `leaf` is in the canonical position of
@@ -358,24 +410,24 @@ inline void check_two_edge_leaf(const Two_edge_leaf& leaf) {
 /// construction where Corollary 1 holds in every band
 /// (two_edge_text_5_5_1_holds; for 5.5.2 on the upper triangle), the
 /// replacement otherwise.
-inline const std::array<Case_entry<Two_edge_leaf, Two_edge_leaf>, 4>& two_edge_cases() {
-  static const std::array<Case_entry<Two_edge_leaf, Two_edge_leaf>, 4> table{{
+inline const std::array<Case_entry<Two_edge_frame, Two_edge_leaf>, 4>& two_edge_cases() {
+  static const std::array<Case_entry<Two_edge_frame, Two_edge_leaf>, 4> table{{
       {"5.5.1", "Corollary 1 per band; Note 1 for the altitude", "Corollary 1 holds in every band", 0u,
-       [](const Two_edge_leaf& l) { return two_edge_text_5_5_1_holds(apex_triangle_5_5_1(l)); },
+       [](const Two_edge_frame& f) { return two_edge_text_5_5_1_holds(f.apex); },
        triangulate_two_edge_text_5_5_1,
        [] { return Two_edge_leaf{pt(ratio(1, 2), Rational(0)), c4(), {pt(1, 0)}}; }},
       {"5.5.1*", "graded strips: right triangles, and vertices absorbed where w^2 >= (b - a)(c - b) (Thales)",
-       "otherwise", 0u, nullptr, [](const Two_edge_leaf& l) { return triangulate_two_edge_5_5_1_star(l); },
+       "otherwise", 0u, nullptr, triangulate_two_edge_5_5_1_star,
        [] {
          return Two_edge_leaf{pt(ratio(1, 4), Rational(0)), pt(ratio(15, 8), Rational(0)),
                               {pt(ratio(3, 2), Rational(0)), pt(ratio(97, 64), Rational(0))}};
        }},
       {"5.5.2", "lower grid: right angles; upper triangle: Corollary 1 per band",
        "Corollary 1 holds in every band of the upper triangle", e2_on_right_side,
-       [](const Two_edge_leaf& l) { return two_edge_text_5_5_1_holds(apex_triangle_5_5_2(l)); },
+       [](const Two_edge_frame& f) { return two_edge_text_5_5_1_holds(f.apex); },
        triangulate_two_edge_text_5_5_2, [] { return Two_edge_leaf{pt(ratio(1, 4), Rational(0)), pt(2, 1), {}}; }},
       {"5.5.2*", "lower grid and upper grid: rectangles cut by a diagonal, right triangles only", "otherwise",
-       e2_on_right_side, nullptr, [](const Two_edge_leaf& l) { return triangulate_two_edge_5_5_2_star(l); },
+       e2_on_right_side, nullptr, triangulate_two_edge_5_5_2_star,
        [] {
          return Two_edge_leaf{pt(ratio(1, 4), Rational(0)), pt(Rational(2), ratio(1, 2)),
                               {pt(1, 0), pt(ratio(3, 2), Rational(0)), c4(), pt(Rational(2), ratio(1, 4))}};
@@ -384,33 +436,34 @@ inline const std::array<Case_entry<Two_edge_leaf, Two_edge_leaf>, 4>& two_edge_c
   return table;
 }
 
-/// The two-edge case `name` of two_edge_cases() on `leaf`, selected or not:
-/// the tests, the failure atlas and the prover run the text's construction
-/// next to its replacement.
+/// The key of a two-edge leaf in two_edge_cases().
+inline unsigned two_edge_key(bool e2_on_right) { return e2_on_right ? unsigned(e2_on_right_side) : 0u; }
+
+/// The two-edge case `name` of two_edge_cases() on `leaf`, selected or not,
+/// with the replacement's `fill`: the tests, the failure atlas and the
+/// prover run the text's construction next to its replacement, and the
+/// graded fill next to the grid. Throws nonobtuse::Error("internal: ...") if
+/// the case is not one of the leaf's key (a 5.5.2 case on a 5.5.1 leaf).
+inline Case_result two_edge_case(const std::string& name, const Two_edge_leaf& leaf, Apex_fill fill) {
+  const auto& e = case_entry(two_edge_cases(), name);
+  const bool right = two_edge_e2_on_right(leaf);
+  if (e.key != two_edge_key(right)) throw Error("internal: two-edge case " + name + " on a leaf of the other key");
+  return construct_case(e, two_edge_frame(leaf, right, fill));
+}
+
+/// The same with the dispatcher's fill.
 inline Case_result two_edge_case(const std::string& name, const Two_edge_leaf& leaf) {
-  return construct_named(two_edge_cases(), name, leaf);
+  return two_edge_case(name, leaf, dispatcher_fill(two_edge_e2_on_right(leaf)));
 }
 
-/// Section 5.5.1 (e2 on the bottom side): the first case of the table that holds.
-inline Case_result triangulate_two_edge_5_5_1(const Two_edge_leaf& leaf) {
-  return triangulate_by_table(two_edge_cases(), 0u, leaf, "two-edge");
-}
-
-/// Section 5.5.2 (e2 on the right side): the first case of the table that holds.
-inline Case_result triangulate_two_edge_5_5_2(const Two_edge_leaf& leaf) {
-  return triangulate_by_table(two_edge_cases(), e2_on_right_side, leaf, "two-edge");
-}
-
-/// Section 5.5 entry: a two-edge leaf in canonical position. `fill` is
-/// 5.5.1*'s (the graded fill unless the reference grid is asked for); 5.5.2*
-/// keeps its default (triangulate_two_edge_5_5_2_star).
+/// Section 5.5 entry: a two-edge leaf in canonical position, the first case
+/// of the table that holds. `fill` is 5.5.1*'s (the graded fill unless the
+/// reference grid is asked for); 5.5.2* keeps the grid (dispatcher_fill).
 inline Case_result triangulate_two_edge(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::graded) {
   check_two_edge_leaf(leaf);
-  if (leaf.e2.y != 0) return triangulate_two_edge_5_5_2(leaf);
-  Case_result r = triangulate_two_edge_5_5_1(leaf);  // e2 = c4 counts as 5.5.1
-  // The table's 5.5.1* is the graded fill; the grid is built again on request (tests compare the two).
-  if (fill == Apex_fill::grid && r.name == "5.5.1*") r.triangles = triangulate_two_edge_5_5_1_star(leaf, Apex_fill::grid);
-  return r;
+  const bool right = two_edge_e2_on_right(leaf);
+  return triangulate_by_table(two_edge_cases(), two_edge_key(right),
+                              two_edge_frame(leaf, right, right ? dispatcher_fill(right) : fill), "two-edge");
 }
 
 }  // namespace cases

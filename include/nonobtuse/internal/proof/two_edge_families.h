@@ -83,7 +83,7 @@ inline Checked_family two_edge_family(bool e2_on_bottom, int nb, int nr, Two_edg
         for (std::size_t j = i + 2; j < right.size(); ++j)
           if (!(right[j] > right[i])) return out.outside = true, out;
     }
-    if (graded) return sym_output(sc::Case_result{"5.5.1*", sc::triangulate_two_edge_5_5_1_star(leaf, sc::Apex_fill::graded)}, sc::region_boundary(leaf));
+    if (graded) return sym_output(sc::two_edge_case("5.5.1*", leaf, sc::Apex_fill::graded), sc::region_boundary(leaf));
     return sym_output(sc::triangulate_two_edge(leaf), sc::region_boundary(leaf));
   };
   c.confirm = [=](const std::vector<Q>& x) {
@@ -96,7 +96,7 @@ inline Checked_family two_edge_family(bool e2_on_bottom, int nb, int nr, Two_edg
                            : Rational_point{Rational(2), to_rational(x[std::size_t(v)])};
     try {
       const rc::Case_result r =
-          graded ? rc::Case_result{"5.5.1*", rc::triangulate_two_edge_5_5_1_star(leaf, rc::Apex_fill::graded)} : rc::triangulate_two_edge(leaf);
+          graded ? rc::two_edge_case("5.5.1*", leaf, rc::Apex_fill::graded) : rc::triangulate_two_edge(leaf);
       const Tiling_result t = rc::check_case(leaf, r);
       return t.ok ? std::string() : t.why;
     } catch (const std::exception& e) {
