@@ -164,9 +164,11 @@ if(TARGET prove-cases AND EXISTS ${CMAKE_SOURCE_DIR}/doc/proofs/certificates)
     COMMAND $<TARGET_FILE:prove-cases> --check ${CMAKE_SOURCE_DIR}/doc/proofs/certificates --skip "5.3 opposite")
   set_tests_properties(cases_certificates_recheck PROPERTIES LABELS "fast;cases;proof" TIMEOUT 300)
   # 5.3 (one box per family, each about 2.5 s of shears: about 85 s), all proved.
+  # In the default run too (label fast), so that CI re-checks every certificate.
   add_test(NAME cases_certificates_recheck_opposite
     COMMAND $<TARGET_FILE:prove-cases> --check ${CMAKE_SOURCE_DIR}/doc/proofs/certificates --family "5.3 opposite")
-  set_tests_properties(cases_certificates_recheck_opposite PROPERTIES LABELS "proof-heavy;cases;proof" TIMEOUT 600)
+  set_tests_properties(cases_certificates_recheck_opposite PROPERTIES LABELS "fast;proof-heavy;cases;proof"
+                       TIMEOUT ${NONOBTUSE_FAST_TIMEOUT})
 endif()
 
 # The case atlas, failure atlas and parameter maps in doc/cases/ are what
