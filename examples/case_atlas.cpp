@@ -129,7 +129,8 @@ std::vector<Failure> text_failures() {
     const Point L{Rational(0), ratio(3, 8)}, B{ratio(3, 2), Rational(0)};
     one_edge("BR-0b_acute_reading", "text BR-0 'a iff acute': BR-0b at e1 = (0, 3/8), e2 = (3/2, 0)",
              "the angle c3 e2 e1 is exactly right: the text sends it to BR-0b, whose b is e1 (zero-area triangles)",
-             One_edge_leaf{L, B, {{false, false, false, false}}}, construct_named(BR_cases(), "BR-0b", Adjacent_chord{L, B}));
+             One_edge_leaf{L, B, {{false, false, false, false}}},
+             construct_named(BR_cases(), "BR-0b", Adjacent_chord{L, B}));
   }
   auto two_edge = [&](const std::string& file, const std::string& title, const std::string& why,
                       const Two_edge_leaf& leaf, Case_result r) {
@@ -141,20 +142,19 @@ std::vector<Failure> text_failures() {
   {
     const Two_edge_leaf leaf{pt(ratio(1, 4), 0), pt(ratio(15, 8), 0), {pt(ratio(3, 2), 0)}};
     two_edge("5.5.1_one_point", "text 5.5.1: e1 = (1/4, 0), e2 = (15/8, 0), side point (3/2, 0)",
-             "a band of the text's trapezoids violates h^2 >= c(b - c): its diagonal's triangles are obtuse",
-             leaf, two_edge_case("5.5.1", leaf));
+             "a band of the text's trapezoids violates h^2 >= c(b - c): its diagonal's triangles are obtuse", leaf,
+             two_edge_case("5.5.1", leaf));
   }
   {
     const Two_edge_leaf leaf{pt(ratio(1, 4), 0), pt(ratio(15, 8), 0), {pt(ratio(3, 2), 0), pt(ratio(97, 64), 0)}};
     two_edge("5.5.1_two_points", "text 5.5.1: e1 = (1/4, 0), e2 = (15/8, 0), side points 3/2, 3/2 + 1/64",
-             "both diagonals of band 0 give an obtuse angle at (3/2 + 1/64, 0)", leaf,
-             two_edge_case("5.5.1", leaf));
+             "both diagonals of band 0 give an obtuse angle at (3/2 + 1/64, 0)", leaf, two_edge_case("5.5.1", leaf));
   }
   {
     const Two_edge_leaf leaf{m4(), m3(), {}};
     two_edge("5.5.2_no_points", "text 5.5.2: e1 = m4 = (1, 0), e2 = m3 = (2, 1), no side point",
-             "the vertical from e1 ends at (1, 1), right of the foot 4/5 of b = (1/2, 1) on c2 e2: obtuse there",
-             leaf, two_edge_case("5.5.2", leaf));
+             "the vertical from e1 ends at (1, 1), right of the foot 4/5 of b = (1/2, 1) on c2 e2: obtuse there", leaf,
+             two_edge_case("5.5.2", leaf));
   }
   return out;
 }

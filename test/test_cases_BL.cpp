@@ -320,7 +320,8 @@ TEST_CASE("BL: BL-2.6 thresholds, exactly", "[cases][BL]") {
     BL_frame f{ratio(2, 5), ratio(4, 25), pt(Rational(0), ratio(4, 25)), pt(ratio(2, 5), Rational(0)),
                pt(ratio(2, 5), ratio(4, 25)), {{false, false, true, true}}};
     const One_edge_leaf leaf = big_leaf(f.xb, f.yl, 12);
-    REQUIRE_FALSE(check_case(leaf, construct_named(BL_cases(), "BL-2.6b", f)).ok);  // regression: the text's b below 1/5
+    REQUIRE_FALSE(
+        check_case(leaf, construct_named(BL_cases(), "BL-2.6b", f)).ok);  // regression: the text's b below 1/5
     REQUIRE(check_case(leaf, construct_named(BL_cases(), "BL-2.6c", f)).ok);
     REQUIRE(triangulate_BL(leaf).name == "BL-2.6c");
   }
@@ -333,7 +334,8 @@ TEST_CASE("BL: BL-2.6 thresholds, exactly", "[cases][BL]") {
       if (!(yl < xb * (1 - xb))) continue;
       BL_frame f{xb, yl, pt(Rational(0), yl), pt(xb, Rational(0)), pt(xb, yl), {{false, false, true, true}}};
       const One_edge_leaf leaf = big_leaf(xb, yl, 12);
-      const Case_result r = yl < y0 ? construct_named(BL_cases(), "BL-2.6c", f) : construct_named(BL_cases(), "BL-2.6b", f);
+      const Case_result r =
+          yl < y0 ? construct_named(BL_cases(), "BL-2.6c", f) : construct_named(BL_cases(), "BL-2.6b", f);
       const Tiling_result v = check_case(leaf, r);
       if (!v.ok) FAIL(describe(leaf) + " -> " + v.why);
       ++n;

@@ -165,7 +165,8 @@ TEST_CASE("cases proof: BR-2.1b is proved on its polar chart, and the adjacent f
     if (!(y < 1 && (2 - x) * (2 - x) < y * (2 - y))) return out.outside = true, out;
     const nonobtuse::sym::Rational_point L{Sym(0), y}, B{x, Sym(0)};
     const sc::One_edge_leaf leaf{L, B, {{true, true, false, false}}};
-    return sym_output(sc::construct_named(sc::BR_cases(), "BR-2.1a", sc::Adjacent_chord{L, B}), sc::region_boundary(leaf));
+    return sym_output(sc::construct_named(sc::BR_cases(), "BR-2.1a", sc::Adjacent_chord{L, B}),
+                      sc::region_boundary(leaf));
   };
   Search_limits lim;
   lim.max_level = 4;

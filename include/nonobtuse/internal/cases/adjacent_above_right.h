@@ -101,9 +101,7 @@ inline Case_triangles triangulate_AR_2(const Point& e1, const Point& e2) {
 // Corner side (domain left of B -> L: L, m1?, c1, m4?, B).
 
 /// AR'-0 (paper: "This case is trivial"): the corner triangle, right at c1.
-inline Case_triangles triangulate_AR_prime_0(const Point& L, const Point& B) {
-  return {corner_triangle_c1(L, B)};
-}
+inline Case_triangles triangulate_AR_prime_0(const Point& L, const Point& B) { return {corner_triangle_c1(L, B)}; }
 
 /// AR'-1.1, midpoint m1 (paper: "Point b is placed according to note 1"):
 /// (B, L, m1) is obtuse at m1 (dot(B - m1, L - m1) = -(y - 1) < 0), so b is

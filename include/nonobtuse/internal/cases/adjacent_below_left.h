@@ -165,9 +165,7 @@ inline Case_triangles triangulate_BL_0(const BL_frame& f) {
 /// yl >= xb (1 - xb); a is in acute position to every quad-side piece (all
 /// right angles at midpoints) and the angles at e1 and at a are acute because
 /// yl <= xb and e1, e2 lie in the lower-left quadrant.
-inline Case_triangles triangulate_BL_fan_a(const BL_frame& f) {
-  return bl::fan(f, center());
-}
+inline Case_triangles triangulate_BL_fan_a(const BL_frame& f) { return bl::fan(f, center()); }
 
 // ---------------------------------------------------------------- one midpoint
 
@@ -526,9 +524,7 @@ inline Case_triangles triangulate_BL_4(const BL_frame& f) {
 // ---------------------------------------------------------------- the other side
 
 /// BL'-0 (the paper's "BL-0'"): the corner triangle e2 e1 c1, right at c1.
-inline Case_triangles triangulate_BL_prime_0(const Point& L, const Point& B) {
-  return {corner_triangle_c1(L, B)};
-}
+inline Case_triangles triangulate_BL_prime_0(const Point& L, const Point& B) { return {corner_triangle_c1(L, B)}; }
 
 // ---------------------------------------------------------------- the registry
 

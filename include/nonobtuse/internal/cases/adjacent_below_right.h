@@ -85,8 +85,8 @@ inline Case_triangles triangulate_BR_1_1(const Point& e1, const Point& e2) {
   const Rational& y = e1.y;
   const Rational& x = e2.x;
   const Point b{(1 - y) * y / x, Rational(1)};
-  return {tri(e1, e2, b, true), tri(e2, c3(), b), tri(e2, c4(), c3(), true),
-           tri(b, c3(), c2()), tri(m1(), b, c2(), true), tri(e1, b, m1(), true)};
+  return {tri(e1, e2, b, true), tri(e2, c3(), b),         tri(e2, c4(), c3(), true),
+          tri(b, c3(), c2()),   tri(m1(), b, c2(), true), tri(e1, b, m1(), true)};
 }
 
 /// BR-1.2, midpoint m2 (paper: "e2 is certainly in acute position to m2 c3,
@@ -94,8 +94,7 @@ inline Case_triangles triangulate_BR_1_1(const Point& e1, const Point& e2) {
 /// m2 of (e1, e2, m2) has dot 5 - x - 2y > 1, at e1 x - 1 + (1 - y)^2 > 0,
 /// at e2 x(x - 1) + 2y > 0.
 inline Case_triangles triangulate_BR_1_2(const Point& e1, const Point& e2) {
-  return {tri(e1, e2, m2()), tri(e2, c3(), m2()), tri(e2, c4(), c3(), true),
-           tri(e1, m2(), c2(), true)};
+  return {tri(e1, e2, m2()), tri(e2, c3(), m2()), tri(e2, c4(), c3(), true), tri(e1, m2(), c2(), true)};
 }
 
 /// BR-1.3, midpoint m3 (paper: "b is located as the intersection of a
@@ -104,8 +103,8 @@ inline Case_triangles triangulate_BR_1_2(const Point& e1, const Point& e2) {
 /// to e2 b"). b = (x, 1). (e1, e2, b) is right at b when y = 1.
 inline Case_triangles triangulate_BR_1_3(const Point& e1, const Point& e2) {
   const Point b{e2.x, Rational(1)};
-  return {tri(e1, e2, b), tri(e2, c4(), m3(), true), tri(e2, m3(), b, true),
-           tri(b, m3(), c3(), true), tri(b, c3(), c2()), tri(e1, b, c2())};
+  return {tri(e1, e2, b),           tri(e2, c4(), m3(), true), tri(e2, m3(), b, true),
+          tri(b, m3(), c3(), true), tri(b, c3(), c2()),        tri(e1, b, c2())};
 }
 
 /// Exact BR-2.1 split: b = (x, y) is on or outside Disk(c3, c4) iff
@@ -120,8 +119,8 @@ inline bool BR_2_1_b_outside_disk_c3_c4(const Rational& y, const Rational& x) {
 /// to m1 m2"). b = (x, y); on the circle the angle at b is right.
 inline Case_triangles triangulate_BR_2_1a(const Point& e1, const Point& e2) {
   const Point b{e2.x, e1.y};
-  return {tri(e1, e2, b, true), tri(e2, c4(), b, true), tri(b, c4(), c3()), tri(b, c3(), m2()),
-       tri(b, m2(), m1()), tri(m1(), m2(), c2(), true), tri(e1, b, m1(), true)};
+  return {tri(e1, e2, b, true), tri(e2, c4(), b, true),      tri(b, c4(), c3()),    tri(b, c3(), m2()),
+          tri(b, m2(), m1()),   tri(m1(), m2(), c2(), true), tri(e1, b, m1(), true)};
 }
 
 /// Height of b in BR-2.1b: the paper puts b on the circle of Disk(c3, c4)
@@ -169,9 +168,8 @@ inline Case_triangles triangulate_BR_2_1b(const Point& e1, const Point& e2) {
 /// BR-1.3 with (e1, b, c2) split at m1 into two triangles right at m1.
 inline Case_triangles triangulate_BR_2_2(const Point& e1, const Point& e2) {
   const Point b{e2.x, Rational(1)};
-  return {tri(e1, e2, b), tri(e2, c4(), m3(), true), tri(e2, m3(), b, true),
-           tri(b, m3(), c3(), true), tri(b, c3(), c2()), tri(e1, b, m1(), true),
-           tri(m1(), b, c2(), true)};
+  return {tri(e1, e2, b),     tri(e2, c4(), m3(), true), tri(e2, m3(), b, true),  tri(b, m3(), c3(), true),
+          tri(b, c3(), c2()), tri(e1, b, m1(), true),    tri(m1(), b, c2(), true)};
 }
 
 /// Fan from the centre a over e2 m3 c3 m2 c2 (BR-2.3 and BR-3), with the
@@ -211,9 +209,7 @@ inline Case_triangles triangulate_BR_3(const Point& e1, const Point& e2) {
 // Corner side (domain left of B -> L: the triangle L c1 B).
 
 /// BR'-0 (paper: "This case is trivial"): the corner triangle, right at c1.
-inline Case_triangles triangulate_BR_prime_0(const Point& L, const Point& B) {
-  return {corner_triangle_c1(L, B)};
-}
+inline Case_triangles triangulate_BR_prime_0(const Point& L, const Point& B) { return {corner_triangle_c1(L, B)}; }
 
 /// BR'-1, midpoint m4 (paper: "This case is trivial"). The edge L m4 would
 /// leave (L, m4, B) obtuse at m4, so m4 needs a point on the chord: q, where

@@ -190,8 +190,7 @@ inline Case_triangles triangulate_BB_1_3(const Opposite_normal_form& f) {
 /// cannot be larger than pi/2 ... putting e2 in acute position to m1m2. As with
 /// BB-1.1, e2 is also in acute position relative to e1m1."
 inline Case_triangles triangulate_BB_2_1(const Opposite_normal_form& f) {
-  return {tri(f.L(), f.R(), m1()), tri(m1(), f.R(), m2()), tri(m2(), f.R(), c3(), true),
-                         tri(m2(), c2(), m1(), true)};
+  return {tri(f.L(), f.R(), m1()), tri(m1(), f.R(), m2()), tri(m2(), f.R(), c3(), true), tri(m2(), c2(), m1(), true)};
 }
 
 /// BB-2.2 (5.3.2, m1, m3): "as with BB-1.1, point e2 is in acute position to
@@ -199,7 +198,7 @@ inline Case_triangles triangulate_BB_2_1(const Opposite_normal_form& f) {
 /// upper half split along m1 c3.
 inline Case_triangles triangulate_BB_2_2(const Opposite_normal_form& f) {
   return {tri(f.L(), f.R(), m1()), tri(m1(), f.R(), m3(), true), tri(m1(), m3(), c3(), true),
-                         tri(m1(), c3(), c2(), true)};
+          tri(m1(), c3(), c2(), true)};
 }
 
 /// BB-2.3 (5.3.2, m2, m3): "a trivial modification of BB-1.3": the centre fan,
@@ -216,7 +215,7 @@ inline Case_triangles triangulate_BB_2_3(const Opposite_normal_form& f) {
 /// (m1, R, m3), and the upper half fanned from m2 (three right triangles).
 inline Case_triangles triangulate_BB_3(const Opposite_normal_form& f) {
   return {tri(f.L(), f.R(), m1()), tri(m1(), f.R(), m3(), true), tri(m1(), m3(), m2(), true),
-                       tri(m3(), c3(), m2(), true), tri(m2(), c2(), m1(), true)};
+          tri(m3(), c3(), m2(), true), tri(m2(), c2(), m1(), true)};
 }
 
 // ---------------------------------------------------------------------------

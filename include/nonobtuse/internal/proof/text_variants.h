@@ -34,9 +34,9 @@ inline Checked_family text_BL_2_6(const std::string& label, long tn, long td) {
     const sc::One_edge_leaf leaf{L, B, mids};
     const sc::BL_frame f{xb, yl, L, B, sym::Rational_point{xb, yl}, mids};
     sc::Case_result r = sc::construct_named(sc::BL_cases(),
-                                            !sc::bl::angle_a_e2_e1_obtuse(f)  ? "BL-2.6a"
-                                            : (yl >= Sym(q_ratio(tn, td))) ? "BL-2.6b"
-                                                                           : "BL-2.6c",
+                                            !sc::bl::angle_a_e2_e1_obtuse(f) ? "BL-2.6a"
+                                            : (yl >= Sym(q_ratio(tn, td)))   ? "BL-2.6b"
+                                                                             : "BL-2.6c",
                                             f);
     r.name += tag;
     return sym_output(r, sc::region_boundary(leaf));
@@ -48,7 +48,7 @@ inline Checked_family text_BL_2_6(const std::string& label, long tn, long td) {
     const rc::BL_frame f{xb, yl, L, B, Rational_point{xb, yl}, mids};
     return concrete_verdict(leaf, [&] {
       return rc::construct_named(rc::BL_cases(),
-                                 !rc::bl::angle_a_e2_e1_obtuse(f)     ? "BL-2.6a"
+                                 !rc::bl::angle_a_e2_e1_obtuse(f)    ? "BL-2.6a"
                                  : (yl >= Rational(q_ratio(tn, td))) ? "BL-2.6b"
                                                                      : "BL-2.6c",
                                  f);
@@ -82,7 +82,8 @@ inline Checked_family text_BR_0_acute() {
     const Rational_point L{Rational(0), yl}, B{xb, Rational(0)};
     const rc::One_edge_leaf leaf{L, B, {{false, false, false, false}}};
     return concrete_verdict(leaf, [&] {
-      return rc::construct_named(rc::BR_cases(), (2 * yl > xb * (2 - xb)) ? "BR-0a" : "BR-0b", rc::Adjacent_chord{L, B});
+      return rc::construct_named(rc::BR_cases(), (2 * yl > xb * (2 - xb)) ? "BR-0a" : "BR-0b",
+                                 rc::Adjacent_chord{L, B});
     });
   };
   return c;
