@@ -13,6 +13,7 @@
 #include "support/case_tests.h"
 
 #include <algorithm>
+#include <iostream>
 #include <random>
 #include <string>
 #include <vector>
@@ -35,8 +36,11 @@ Rational dyadic_between(std::mt19937_64& rng, const Rational& lo, const Rational
   }
 }
 
-/// A 5.5.1 leaf with n distinct dyadic bottom points strictly between e1 and e2.
+/// A 5.5.1 leaf with n distinct dyadic bottom points strictly between e1 and
+/// e2, at multiples of (x2 - x1)/2^bits: there are only 2^bits - 1 of those,
+/// so n must be smaller than 2^bits (else the draw below never ends).
 Two_edge_leaf random_leaf(std::mt19937_64& rng, std::size_t n, int bits) {
+  REQUIRE(n < (std::size_t(1) << bits));
   Two_edge_leaf leaf;
   const Rational x1 = dyadic_between(rng, Rational(0), Rational(2), 12);
   const Rational x2 = rng() % 4 == 0 ? Rational(2) : dyadic_between(rng, x1, Rational(2), 12);
@@ -146,8 +150,12 @@ TEST_CASE("graded 5.5.1*: the text's counterexamples and the 5.5.2* upper triang
 
 TEST_CASE("graded 5.5.1*: sweep n = 0..200, many positions", "[.][long][slow][cases][two-edge][graded]") {
   std::mt19937_64 rng(7);
-  for (std::size_t n = 0; n <= 200; ++n)
-    for (int rep = 0; rep < 6; ++rep) check_graded(random_leaf(rng, n, 6 + 8 * rep), n <= 60 || n % 50 == 0);
+  for (std::size_t n = 0; n <= 200; ++n) {
+    if (n % 25 == 0) std::cerr << "graded sweep: n = " << n << "\n";  // a long run shows where it is
+    // The coarsest positions (denominator 2^6) hold at most 63 points: 2^8 from n = 64 on.
+    for (int rep = 0; rep < 6; ++rep)
+      check_graded(random_leaf(rng, n, std::max(6 + 8 * rep, n < 64 ? 6 : 8)), n <= 60 || n % 50 == 0);
+  }
 }
 
 }  // namespace case_tests
