@@ -124,7 +124,7 @@ class Quadtree_mesher_2 {
   // decided exactly, the angle range (internal/mesh/mesh_statistics.h).
   void compute_statistics() {
     stats_.max_depth = qt_->statistics().max_depth;
-    internal::compute_mesh_statistics(mesh_, stats_);
+    internal::compute_mesh_statistics(mesh_, stats_, internal::resolve_threads(opt_.threads));
   }
 
   /// Origin of a vertex emitted by leaf q, before priorities (internal/mesh/vertex_origin_in_leaf.h).

@@ -26,6 +26,7 @@
 #include <nonobtuse/internal/mesh/classify_mesh_triangle.h>
 #include <nonobtuse/internal/mesh/double_conversion.h>
 #include <nonobtuse/internal/mesh/mesh_vertex_predicates.h>
+#include <nonobtuse/internal/mesh/parallel_chunks.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -70,13 +71,6 @@ class Vertex_order {
     }
     return 0;
   }
-  bool operator()(std::uint32_t a, std::uint32_t b) const {
-    if (d_.xy.empty() && v_.is_grid(a) && v_.is_grid(b)) {  // the common case, inline: two int64 pairs
-      const Grid_point p = v_.grid_point(a), q = v_.grid_point(b);
-      return p.x < q.x || (p.x == q.x && p.y < q.y);
-    }
-    return compare(a, b) < 0;
-  }
 
  private:
   const Mesh_vertices& v_;
@@ -87,6 +81,58 @@ inline std::uint64_t key(std::uint32_t u, std::uint32_t v) { return (std::uint64
 inline std::uint32_t from(std::uint64_t k) { return std::uint32_t(k >> 32); }
 inline std::uint32_t to(std::uint64_t k) { return std::uint32_t(k & 0xffffffffu); }
 
+/// Triangles per task of the parallel triangle check.
+constexpr std::size_t triangles_per_task = std::size_t(1) << 14;
+
+/// Sorts [first, last) by `less` (a strict total order) on `threads`
+/// threads: one piece each, sorted side by side, then merged. A total order
+/// has one sorted result, so the threads do not show in it.
+template <class It, class Less>
+void sort_on_threads(It first, It last, Less less, unsigned threads) {
+  const std::size_t n = std::size_t(last - first);
+  const std::size_t pieces = n < (std::size_t(1) << 15) ? 1 : std::max(1u, threads);
+  std::vector<std::size_t> bound(pieces + 1);
+  for (std::size_t k = 0; k <= pieces; ++k) bound[k] = n * k / pieces;
+  run_tasks(
+      pieces, threads,
+      [&](std::size_t k) {
+        std::sort(first + std::ptrdiff_t(bound[k]), first + std::ptrdiff_t(bound[k + 1]), less);
+        return true;
+      },
+      [](std::size_t) {});
+  for (std::size_t k = 1; k < pieces; ++k)
+    std::inplace_merge(first, first + std::ptrdiff_t(bound[k]), first + std::ptrdiff_t(bound[k + 1]), less);
+}
+
+/// The vertices in Vertex_order, ties (coincident vertices) by index. With
+/// doubles, by Vertex_order itself; without them, the grid vertices by their
+/// int64 pairs (a few instructions a comparison) and the others by the
+/// exact order, then the two runs merged by the exact order.
+inline std::vector<std::uint32_t> sorted_vertices(const Mesh_vertices& v, const Vertex_order& order_of, bool by_doubles,
+                                                  unsigned threads) {
+  auto less = [&](std::uint32_t a, std::uint32_t b) {
+    const int c = order_of.compare(a, b);
+    return c != 0 ? c < 0 : a < b;
+  };
+  std::vector<std::uint32_t> order(v.size());
+  std::iota(order.begin(), order.end(), std::uint32_t(0));
+  if (by_doubles) {
+    sort_on_threads(order.begin(), order.end(), less, threads);
+    return order;
+  }
+  const auto grid_end = std::stable_partition(order.begin(), order.end(), [&](std::uint32_t i) { return v.is_grid(i); });
+  sort_on_threads(
+      order.begin(), grid_end,
+      [&](std::uint32_t a, std::uint32_t b) {
+        const Grid_point p = v.grid_point(a), q = v.grid_point(b);
+        return p.x != q.x ? p.x < q.x : p.y != q.y ? p.y < q.y : a < b;
+      },
+      threads);
+  sort_on_threads(grid_end, order.end(), less, threads);
+  std::inplace_merge(order.begin(), grid_end, order.end(), less);
+  return order;
+}
+
 }  // namespace check_mesh_detail
 }  // namespace internal
 
@@ -95,8 +141,10 @@ inline std::uint32_t to(std::uint64_t k) { return std::uint32_t(k & 0xffffffffu)
 /// (internal::vertex_doubles(mesh.vertices)), or empty: then the vertices'
 /// exact integer forms decide the order and grid triangles (Mesh_vertices),
 /// rationals the rest, and the check holds no per-vertex doubles.
+/// `threads`: threads of the per-triangle and per-edge work (parallel_chunks.h);
+/// the verdict and its message are the same for any number.
 inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<std::vector<Rational_point>>& rings,
-                                    const internal::Vertex_doubles& d) {
+                                    const internal::Vertex_doubles& d, unsigned threads = 1) {
   using namespace internal::check_mesh_detail;
   Mesh_check_result r;
   auto fail = [&](std::string why) {
@@ -113,28 +161,53 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
 
   // 1. Pairwise distinct vertices.
   const Vertex_order order_of(V, d);
-  std::vector<std::uint32_t> order(nv);
-  std::iota(order.begin(), order.end(), std::uint32_t(0));
-  std::sort(order.begin(), order.end(), order_of);
+  std::vector<std::uint32_t> order = sorted_vertices(V, order_of, !d.xy.empty(), threads);
   for (std::size_t i = 1; i < nv; ++i)
     if (order_of.compare(order[i - 1], order[i]) == 0)
       return fail("vertices " + std::to_string(order[i - 1]) + " and " + std::to_string(order[i]) + " coincide at " +
                   to_string(V[order[i]]));
 
-  // 2. Every triangle counter-clockwise, no obtuse angle.
-  for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
-    const auto& f = mesh.triangles[k];
-    for (std::uint32_t i : f)
-      if (i >= nv)
-        return fail("triangle " + std::to_string(k) + " names vertex " + std::to_string(i) + " that does not exist");
-    int rights = 0;
-    const internal::Triangle_verdict v = internal::classify_mesh_triangle(V, d, f).verdict(&rights);
-    if (v != internal::Triangle_verdict::ok)
+  // 2. Every triangle counter-clockwise, no obtuse angle: in chunks on
+  // `threads` threads, each with its own count of right angles; the defect
+  // reported is the first in triangle order (the lowest stopping chunk's
+  // first), whatever the threads.
+  {
+    const std::size_t nt = mesh.triangles.size(), tasks = (nt + triangles_per_task - 1) / triangles_per_task;
+    std::vector<std::size_t> rights_of(tasks, 0), defect_of(tasks, nt);
+    auto defect = [&](std::size_t k, std::size_t& rights_out) -> bool {
+      const auto& f = mesh.triangles[k];
+      for (std::uint32_t i : f)
+        if (i >= nv) return true;
+      int rights = 0;
+      if (internal::classify_mesh_triangle(V, d, f).verdict(&rights) != internal::Triangle_verdict::ok) return true;
+      rights_out += std::size_t(rights);
+      return false;
+    };
+    const std::size_t stop = internal::run_tasks(
+        tasks, threads,
+        [&](std::size_t task) {
+          const std::size_t end = std::min(nt, (task + 1) * triangles_per_task);
+          for (std::size_t k = task * triangles_per_task; k < end; ++k)
+            if (defect(k, rights_of[task])) {
+              defect_of[task] = k;
+              return false;
+            }
+          return true;
+        },
+        [](std::size_t) {});
+    if (stop < tasks) {
+      const std::size_t k = defect_of[stop];
+      const auto& f = mesh.triangles[k];
+      for (std::uint32_t i : f)
+        if (i >= nv)
+          return fail("triangle " + std::to_string(k) + " names vertex " + std::to_string(i) + " that does not exist");
+      const internal::Triangle_verdict v = internal::classify_mesh_triangle(V, d, f).verdict();
       return fail("triangle " + std::to_string(k) + " (" + to_decimal_string(V[f[0]]) + ", " +
                   to_decimal_string(V[f[1]]) + ", " + to_decimal_string(V[f[2]]) + ") " +
                   (v == internal::Triangle_verdict::obtuse ? "has an obtuse angle"
                                                            : "is not counter-clockwise with positive area"));
-    r.right_angles += std::size_t(rights);
+    }
+    for (std::size_t c : rights_of) r.right_angles += c;
   }
   r.triangles = mesh.triangles.size();
 
@@ -161,12 +234,17 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
     for (const Rational_point& p : rings[k]) ring_vertex[k].push_back(vertex_at(p));
   std::vector<std::uint32_t>().swap(order);
 
-  // 3. Tiling. Directed edges, sorted; a repeated one is an overlap. An
-  // edge and its reverse have the same smaller end, so the edges are
-  // handled in a few passes, each over the edges whose smaller end lies in a
-  // range of vertices: the passes hold an eighth of the 3 x 8 bytes a
-  // triangle that all edges at once would (they were the peak of a run),
-  // for a few more reads of the triangle array.
+  // 3. Tiling. Directed edges, grouped by their smaller end; a repeated one
+  // is an overlap. An edge and its reverse have the same smaller end, so the
+  // edges are handled in a few passes, each over the edges whose smaller end
+  // lies in a range of vertices: the passes hold an eighth of the 3 x 8
+  // bytes a triangle that all edges at once would (they were the peak of a
+  // run), for a few more reads of the triangle array. In a pass the edges
+  // are placed by smaller end (counting sort: the counts are known), and
+  // each vertex's few edges sorted by their other end, so that an edge and
+  // its reverse, or a repeated edge, lie side by side. Passes run on
+  // `threads` threads; the overlap reported is the smallest repeated edge
+  // of the first pass that has one, as one sorted pass after another found.
   const std::string not_tiled = "the triangles do not tile the domain: ";
   std::vector<std::uint64_t> rest;  // the triangles' boundary: edges whose reverse is absent
   {
@@ -175,35 +253,68 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
     // per_pass edges (or a single vertex), and their edge counts.
     const std::size_t per_pass = std::max<std::size_t>(std::size_t(1) << 16, 3 * mesh.triangles.size() / 8 + 1);
     std::vector<std::size_t> bounds{0}, counts;
-    {
-      std::vector<std::uint32_t> start(nv + 1, 0);  // edges per smaller end
-      for (const auto& f : mesh.triangles)
-        for (std::size_t i = 0; i < 3; ++i) ++start[low(f[i], f[(i + 1) % 3]) + 1];
-      for (std::size_t lo = 0; lo < nv;) {
-        std::size_t hi = lo, count = 0;
-        while (hi < nv && (hi == lo || count + start[hi + 1] <= per_pass)) count += start[++hi];
-        bounds.push_back(hi);
-        counts.push_back(count);
-        lo = hi;
-      }
+    // Edges per smaller end, then (in each pass's range) the end of its
+    // edges in the pass's array.
+    std::vector<std::uint32_t> slot(nv + 1, 0);
+    for (const auto& f : mesh.triangles)
+      for (std::size_t i = 0; i < 3; ++i) ++slot[low(f[i], f[(i + 1) % 3]) + 1];
+    for (std::size_t lo = 0; lo < nv;) {
+      std::size_t hi = lo, count = 0;
+      while (hi < nv && (hi == lo || count + slot[hi + 1] <= per_pass)) count += slot[++hi];
+      bounds.push_back(hi);
+      counts.push_back(count);
+      lo = hi;
     }
-    std::vector<std::uint64_t> edges;
-    for (std::size_t pass = 0; pass < counts.size(); ++pass) {
-      const std::size_t lo = bounds[pass], hi = bounds[pass + 1], count = counts[pass];
-      edges.clear();
-      edges.reserve(count);
-      for (const auto& f : mesh.triangles)
-        for (std::size_t i = 0; i < 3; ++i) {
-          const std::uint32_t u = f[i], v = f[(i + 1) % 3], m = low(u, v);
-          if (m >= lo && m < hi) edges.push_back(key(u, v));
-        }
-      std::sort(edges.begin(), edges.end());
-      for (std::size_t i = 1; i < edges.size(); ++i)
-        if (edges[i] == edges[i - 1])
-          return fail(not_tiled + "edge " + internal::show(V[from(edges[i])]) + " -> " +
-                      internal::show(V[to(edges[i])]) + " is used twice in the same direction (overlapping triangles)");
-      for (std::uint64_t e : edges)
-        if (!std::binary_search(edges.begin(), edges.end(), key(to(e), from(e)))) rest.push_back(e);
+    const std::size_t passes = counts.size();
+    std::vector<std::vector<std::uint64_t>> rest_of(passes);
+    std::vector<std::uint64_t> overlap_of(passes, std::numeric_limits<std::uint64_t>::max());
+    const std::size_t stop = internal::run_tasks(
+        passes, threads,
+        [&](std::size_t pass) {
+          const std::size_t lo = bounds[pass], hi = bounds[pass + 1];
+          // slot[m + 1] (m in [lo, hi)): first the start of m's edges, after placing them their end.
+          std::uint32_t start = 0;
+          for (std::size_t m = lo; m < hi; ++m) {
+            const std::uint32_t c = slot[m + 1];
+            slot[m + 1] = start;
+            start += c;
+          }
+          std::vector<std::uint64_t> edges(counts[pass]);
+          for (const auto& f : mesh.triangles)
+            for (std::size_t i = 0; i < 3; ++i) {
+              const std::uint32_t u = f[i], v = f[(i + 1) % 3], m = low(u, v);
+              if (m >= lo && m < hi) edges[slot[m + 1]++] = key(u, v);
+            }
+          // Within one smaller end m: by the other end, then m -> other first.
+          auto other_first = [](std::uint32_t m, std::uint64_t e) {
+            return from(e) == m ? std::uint64_t(to(e)) << 1 : (std::uint64_t(from(e)) << 1) | 1;
+          };
+          std::vector<std::uint64_t>& boundary = rest_of[pass];
+          std::uint64_t& overlap = overlap_of[pass];
+          for (std::size_t m = lo, b = 0; m < hi; b = slot[++m]) {
+            const std::size_t e = slot[m + 1];
+            auto by_other = [&](std::uint64_t x, std::uint64_t y) { return other_first(std::uint32_t(m), x) < other_first(std::uint32_t(m), y); };
+            std::sort(edges.begin() + std::ptrdiff_t(b), edges.begin() + std::ptrdiff_t(e), by_other);
+            for (std::size_t i = b; i < e;) {
+              std::size_t j = i + 1;  // [i, j): the edges between m and one other end
+              while (j < e && other_first(std::uint32_t(m), edges[j]) >> 1 == other_first(std::uint32_t(m), edges[i]) >> 1) ++j;
+              for (std::size_t k = i + 1; k < j; ++k)
+                if (edges[k] == edges[k - 1]) overlap = std::min(overlap, edges[k]);
+              if (j - i == 1) boundary.push_back(edges[i]);
+              i = j;
+            }
+          }
+          return overlap == std::numeric_limits<std::uint64_t>::max();
+        },
+        [](std::size_t) {});
+    if (stop < passes) {
+      const std::uint64_t e = overlap_of[stop];
+      return fail(not_tiled + "edge " + internal::show(V[from(e)]) + " -> " + internal::show(V[to(e)]) +
+                  " is used twice in the same direction (overlapping triangles)");
+    }
+    for (auto& b : rest_of) {
+      rest.insert(rest.end(), b.begin(), b.end());
+      std::vector<std::uint64_t>().swap(b);
     }
   }
   std::sort(rest.begin(), rest.end());  // by start vertex
@@ -257,7 +368,8 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
   return r;
 }
 
-inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<std::vector<Rational_point>>& rings) {
+inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<std::vector<Rational_point>>& rings,
+                                    unsigned threads = 1) {
   if (mesh.vertices.size() >= std::numeric_limits<std::uint32_t>::max()) {
     Mesh_check_result r;
     r.ok = false;
@@ -268,8 +380,9 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
   // from a file under the default frame); a mesher's mesh is mostly grid
   // points, decided in integers without them.
   const std::size_t non_grid = mesh.vertices.number_of_compact_points() + mesh.vertices.number_of_gmp_points();
-  if (2 * non_grid > mesh.vertices.size()) return check_mesh(mesh, rings, internal::vertex_doubles(mesh.vertices));
-  return check_mesh(mesh, rings, internal::Vertex_doubles());
+  if (2 * non_grid > mesh.vertices.size())
+    return check_mesh(mesh, rings, internal::vertex_doubles(mesh.vertices), threads);
+  return check_mesh(mesh, rings, internal::Vertex_doubles(), threads);
 }
 
 }  // namespace nonobtuse

@@ -47,8 +47,11 @@ inline double scaled(double x, int k, double power) { return power != 0 ? x * po
 
 /// Fills vertices, triangles, right_triangles, min_angle, max_angle,
 /// non_double_vertices and the two rounding counts of `s`, and
-/// mesh.rounded_vertices (the writers' doubles).
-inline void compute_mesh_statistics(Exact_mesh_2& mesh, Mesh_statistics& s) {
+/// mesh.rounded_vertices (the writers' doubles). On `threads` threads, in
+/// chunks of triangles with their own counts and angle range, combined in
+/// chunk order: a count is a sum and the range a minimum and a maximum of
+/// the same doubles, so every number is the one a single thread gives.
+inline void compute_mesh_statistics(Exact_mesh_2& mesh, Mesh_statistics& s, unsigned threads = 1) {
   using namespace mesh_statistics_detail;
   s.vertices = mesh.vertices.size();
   s.triangles = mesh.triangles.size();
@@ -60,6 +63,7 @@ inline void compute_mesh_statistics(Exact_mesh_2& mesh, Mesh_statistics& s) {
   // few vertices the rounding moved (16 bytes a vertex less at this stage).
   Rounding_options ro;
   ro.keep_nearest = false;
+  ro.threads = threads;
   Double_rounding dr = round_to_doubles(mesh, ro);
   s.non_double_vertices = dr.non_double_vertices;
   s.obtuse_after_rounding = dr.bad;
@@ -77,35 +81,50 @@ inline void compute_mesh_statistics(Exact_mesh_2& mesh, Mesh_statistics& s) {
   // Angle classes exactly (classify_mesh_triangle.h, on the stored forms);
   // angle values from the nearest doubles, for reporting only.
   const Vertex_doubles no_doubles;
-  for (const auto& f : mesh.triangles) {
-    const Triangle_classes c = classify_mesh_triangle(mesh.vertices, no_doubles, f);
-    int rights = 0;
-    c.verdict(&rights);
-    s.right_triangles += rights > 0;
-    const std::array<const std::array<double, 2>*, 3> p = {&nearest(f[0]), &nearest(f[1]), &nearest(f[2])};
-    for (std::size_t i = 0; i < 3; ++i) {
-      const auto& o = *p[i];
-      const auto& a = *p[(i + 1) % 3];
-      const auto& b = *p[(i + 2) % 3];
-      double ux = a[0] - o[0], uy = a[1] - o[1], vx = b[0] - o[0], vy = b[1] - o[1];
-      // Scaled by a power of two to unit size: coordinates of 1e300 or
-      // 1e-300 would overflow or underflow the products below.
-      int e = 0;
-      std::frexp(std::max({std::abs(ux), std::abs(uy), std::abs(vx), std::abs(vy)}), &e);
-      const double power = e >= -1021 && e <= 1021 ? std::ldexp(1.0, -e) : 0.0;
-      ux = scaled(ux, -e, power), uy = scaled(uy, -e, power), vx = scaled(vx, -e, power), vy = scaled(vy, -e, power);
-      // Every triangle has positive area (checked exactly); flat in doubles
-      // means vertices closer than the doubles near them resolve (precision
-      // 61 at 1e300): the differences from the exact coordinates instead.
-      if (ux * vy - uy * vx == 0)
-        exact_unit_differences(mesh.vertices, f[i], f[(i + 1) % 3], f[(i + 2) % 3], ux, uy, vx, vy);
-      double ang = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / M_PI;
-      if (c.angle[i] == 0) ang = 90;
-      else if (c.angle[i] < 0 && ang >= 90) ang = std::nextafter(90.0, 0.0);  // acute, decided exactly
-      else if (c.angle[i] > 0 && ang <= 90) ang = std::nextafter(90.0, 180.0);  // obtuse, decided exactly
-      s.min_angle = std::min(s.min_angle, ang);
-      s.max_angle = std::max(s.max_angle, ang);
+  struct Chunk_result {
+    std::size_t right_triangles = 0;
+    double min_angle = 180, max_angle = 0;
+  };
+  const std::size_t nt = mesh.triangles.size();
+  std::vector<Chunk_result> results((nt + round_to_doubles_detail::chunk_items - 1) / round_to_doubles_detail::chunk_items);
+  round_to_doubles_detail::for_chunks(nt, threads, [&](std::size_t begin, std::size_t end, std::size_t task) {
+    Chunk_result& r = results[task];
+    for (std::size_t t = begin; t < end; ++t) {
+      const auto& f = mesh.triangles[t];
+      const Triangle_classes c = classify_mesh_triangle(mesh.vertices, no_doubles, f);
+      int rights = 0;
+      c.verdict(&rights);
+      r.right_triangles += rights > 0;
+      const std::array<const std::array<double, 2>*, 3> p = {&nearest(f[0]), &nearest(f[1]), &nearest(f[2])};
+      for (std::size_t i = 0; i < 3; ++i) {
+        const auto& o = *p[i];
+        const auto& a = *p[(i + 1) % 3];
+        const auto& b = *p[(i + 2) % 3];
+        double ux = a[0] - o[0], uy = a[1] - o[1], vx = b[0] - o[0], vy = b[1] - o[1];
+        // Scaled by a power of two to unit size: coordinates of 1e300 or
+        // 1e-300 would overflow or underflow the products below.
+        int e = 0;
+        std::frexp(std::max({std::abs(ux), std::abs(uy), std::abs(vx), std::abs(vy)}), &e);
+        const double power = e >= -1021 && e <= 1021 ? std::ldexp(1.0, -e) : 0.0;
+        ux = scaled(ux, -e, power), uy = scaled(uy, -e, power), vx = scaled(vx, -e, power), vy = scaled(vy, -e, power);
+        // Every triangle has positive area (checked exactly); flat in doubles
+        // means vertices closer than the doubles near them resolve (precision
+        // 61 at 1e300): the differences from the exact coordinates instead.
+        if (ux * vy - uy * vx == 0)
+          exact_unit_differences(mesh.vertices, f[i], f[(i + 1) % 3], f[(i + 2) % 3], ux, uy, vx, vy);
+        double ang = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / M_PI;
+        if (c.angle[i] == 0) ang = 90;
+        else if (c.angle[i] < 0 && ang >= 90) ang = std::nextafter(90.0, 0.0);  // acute, decided exactly
+        else if (c.angle[i] > 0 && ang <= 90) ang = std::nextafter(90.0, 180.0);  // obtuse, decided exactly
+        r.min_angle = std::min(r.min_angle, ang);
+        r.max_angle = std::max(r.max_angle, ang);
+      }
     }
+  });
+  for (const Chunk_result& r : results) {
+    s.right_triangles += r.right_triangles;
+    s.min_angle = std::min(s.min_angle, r.min_angle);
+    s.max_angle = std::max(s.max_angle, r.max_angle);
   }
   if (s.triangles == 0) s.min_angle = 0;
 }

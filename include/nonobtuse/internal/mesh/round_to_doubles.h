@@ -54,6 +54,7 @@
 #include <nonobtuse/internal/input/rational.h>
 #include <nonobtuse/internal/mesh/classify_mesh_triangle.h>
 #include <nonobtuse/internal/mesh/double_conversion.h>
+#include <nonobtuse/internal/mesh/parallel_chunks.h>
 #include <nonobtuse/internal/geometry/integer_triangle.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -77,6 +78,9 @@ struct Rounding_options {
   /// Fill Double_rounding::nearest (16 bytes a vertex more). Without it the
   /// nearest pairs are xy except at the vertices in moved_nearest.
   bool keep_nearest = true;
+  /// Threads for the per-vertex conversions and the per-triangle counts
+  /// (parallel_chunks.h); the result is the same for any number.
+  unsigned threads = 1;
 };
 
 struct Double_rounding {
@@ -94,6 +98,23 @@ struct Double_rounding {
 namespace round_to_doubles_detail {
 
 using Point = CGAL::Epick::Point_2;
+
+/// Items per task of the parallel loops: a task's bookkeeping is noise
+/// beside 2^14 triangles or vertices.
+constexpr std::size_t chunk_items = std::size_t(1) << 14;
+
+/// Calls work(begin, end, task) over [0, n) in chunks on `threads` threads.
+template <class Work>
+void for_chunks(std::size_t n, unsigned threads, Work&& work) {
+  const std::size_t tasks = (n + chunk_items - 1) / chunk_items;
+  run_tasks(
+      tasks, threads,
+      [&](std::size_t t) {
+        work(t * chunk_items, std::min(n, (t + 1) * chunk_items), t);
+        return true;
+      },
+      [](std::size_t) {});
+}
 
 /// Counter-clockwise, positive area, no angle above 90 degrees: exact on
 /// doubles. First in 128-bit integers (integer_triangle.h), which decides the
@@ -150,15 +171,19 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   if (opt.keep_nearest) out.nearest.exact.resize(nv);
   std::vector<std::uint8_t> free_mask(nv, 0);  // bit k: coordinate k is not a double
   {
-    Double_converter conv;  // (one MPFR variable reused for every coordinate)
-    for (std::size_t i = 0; i < nv; ++i) {
-      // From the stored form, in integers (double_conversion.h).
-      const auto [cx, cy] = vertex_double_coordinates(m.vertices, i, conv);
-      out.xy[i] = {cx.nearest, cy.nearest};
-      free_mask[i] = std::uint8_t((cx.exact ? 0 : 1) | (cy.exact ? 0 : 2));
-      out.non_double_vertices += free_mask[i] != 0;
-      if (opt.keep_nearest) out.nearest.exact[i] = free_mask[i] == 0;
-    }
+    std::vector<std::size_t> non_double((nv + chunk_items - 1) / chunk_items, 0);  // per task
+    for_chunks(nv, opt.threads, [&](std::size_t b, std::size_t e, std::size_t task) {
+      Double_converter conv;  // (one MPFR variable reused for every coordinate of the chunk)
+      for (std::size_t i = b; i < e; ++i) {
+        // From the stored form, in integers (double_conversion.h).
+        const auto [cx, cy] = vertex_double_coordinates(m.vertices, i, conv);
+        out.xy[i] = {cx.nearest, cy.nearest};
+        free_mask[i] = std::uint8_t((cx.exact ? 0 : 1) | (cy.exact ? 0 : 2));
+        non_double[task] += free_mask[i] != 0;
+        if (opt.keep_nearest) out.nearest.exact[i] = free_mask[i] == 0;
+      }
+    });
+    for (std::size_t c : non_double) out.non_double_vertices += c;
   }
   // out.xy starts as the nearest pairs; the nearest pairs themselves are
   // copied out only at the end (a second array of 16 bytes a vertex during
@@ -198,12 +223,21 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   std::vector<std::uint8_t> queued(nv, 0);  // bit 0: queued; bit 1: moved at some time (in `touched`)
   std::vector<std::uint32_t> queue, next, touched;
   std::vector<bool> bad_at_nearest(nt, false);  // for the final count: 1 bit a triangle
-  for (std::size_t t = 0; t < nt; ++t) {
-    if (triangle_good(t)) continue;
-    ++out.bad_nearest;
-    bad_at_nearest[t] = true;
-    for (std::uint32_t v : m.triangles[t])
-      if (free_mask[v] && !queued[v]) queued[v] = 1, queue.push_back(v);
+  {
+    // The bad triangles of each chunk found in parallel, then taken in
+    // triangle order, as one loop would.
+    std::vector<std::vector<std::uint32_t>> bad_of_chunk((nt + chunk_items - 1) / chunk_items);
+    for_chunks(nt, opt.threads, [&](std::size_t b, std::size_t e, std::size_t task) {
+      for (std::size_t t = b; t < e; ++t)
+        if (!triangle_good(t)) bad_of_chunk[task].push_back(std::uint32_t(t));
+    });
+    for (const auto& bad : bad_of_chunk)
+      for (std::uint32_t t : bad) {
+        ++out.bad_nearest;
+        bad_at_nearest[t] = true;
+        for (std::uint32_t v : m.triangles[t])
+          if (free_mask[v] && !queued[v]) queued[v] = 1, queue.push_back(v);
+      }
   }
 
   // Bad triangles around v with v at p, stopping once `limit` is reached.
@@ -256,9 +290,15 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   }
 
   // Only a triangle with a vertex that ever moved (bit 1 of queued) can have changed.
-  for (std::size_t t = 0; t < nt; ++t) {
-    const auto& f = m.triangles[t];
-    out.bad += ((queued[f[0]] | queued[f[1]] | queued[f[2]]) & 2) ? !triangle_good(t) : bool(bad_at_nearest[t]);
+  {
+    std::vector<std::size_t> bad((nt + chunk_items - 1) / chunk_items, 0);  // per task
+    for_chunks(nt, opt.threads, [&](std::size_t b, std::size_t e, std::size_t task) {
+      for (std::size_t t = b; t < e; ++t) {
+        const auto& f = m.triangles[t];
+        bad[task] += ((queued[f[0]] | queued[f[1]] | queued[f[2]]) & 2) ? !triangle_good(t) : bool(bad_at_nearest[t]);
+      }
+    });
+    for (std::size_t c : bad) out.bad += c;
   }
   std::vector<std::uint32_t>().swap(incident);
   std::vector<std::uint32_t>().swap(first);

@@ -44,7 +44,7 @@ void Quadtree_mesher_2<Traits>::run() {
     const auto t = std::chrono::steady_clock::now();
     // Without per-vertex doubles: grid triangles are decided in integers,
     // and the check's peak is a few bytes a triangle above the mesh.
-    const Mesh_check_result r = check_mesh(mesh_, rings_, internal::Vertex_doubles());
+    const Mesh_check_result r = check_mesh(mesh_, rings_, internal::Vertex_doubles(), internal::resolve_threads(opt_.threads));
     stats_.verify_ms += ms_since(t);
     visitor_->stage_end(Mesher_stage::verify, stats_.verify_ms, "mesh checked exactly");
     if (!r.ok) throw Error("mesh check failed: " + r.why);
