@@ -174,12 +174,13 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
   {
     const std::size_t nt = mesh.triangles.size(), tasks = (nt + triangles_per_task - 1) / triangles_per_task;
     std::vector<std::size_t> rights_of(tasks, 0), defect_of(tasks, nt);
-    auto defect = [&](std::size_t k, std::size_t& rights_out) -> bool {
+    auto defect = [&](std::size_t k, std::size_t& rights_out, internal::Grid_classes_memo& memo) -> bool {
       const auto& f = mesh.triangles[k];
       for (std::uint32_t i : f)
         if (i >= nv) return true;
       int rights = 0;
-      if (internal::classify_mesh_triangle(V, d, f).verdict(&rights) != internal::Triangle_verdict::ok) return true;
+      if (internal::classify_mesh_triangle(V, d, f, &memo).verdict(&rights) != internal::Triangle_verdict::ok)
+        return true;
       rights_out += std::size_t(rights);
       return false;
     };
@@ -187,8 +188,9 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
         tasks, threads,
         [&](std::size_t task) {
           const std::size_t end = std::min(nt, (task + 1) * triangles_per_task);
+          internal::Grid_classes_memo memo;  // (each task its own: no locks, no schedule in the result)
           for (std::size_t k = task * triangles_per_task; k < end; ++k)
-            if (defect(k, rights_of[task])) {
+            if (defect(k, rights_of[task], memo)) {
               defect_of[task] = k;
               return false;
             }

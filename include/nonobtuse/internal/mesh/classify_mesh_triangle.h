@@ -15,6 +15,7 @@
 #include <nonobtuse/internal/geometry/exact_triangle.h>
 #include <nonobtuse/internal/geometry/integer_triangle.h>
 #include <nonobtuse/internal/mesh/double_conversion.h>
+#include <nonobtuse/internal/mesh/grid_shape_memo.h>
 #include <nonobtuse/internal/mesh/mesh_vertex_predicates.h>
 #include <nonobtuse/internal/mesh/mesh_vertices.h>
 
@@ -77,11 +78,15 @@ inline bool fixed_width_classes(const std::vector<Rational_point>&, const std::a
   return false;
 }
 
+/// Classes of grid triangles by shape (grid_shape_memo.h).
+using Grid_classes_memo = Grid_shape_memo<Integer_triangle_classes>;
+
 /// `Vertices`: std::vector<Rational_point> or Mesh_vertices (operator[]
-/// gives the exact point).
+/// gives the exact point). `memo`, if given: grid triangles' classes by
+/// shape (one memo per thread).
 template <class Vertices>
 Triangle_classes classify_mesh_triangle(const Vertices& v, const Vertex_doubles& d,
-                                        const std::array<std::uint32_t, 3>& f) {
+                                        const std::array<std::uint32_t, 3>& f, Grid_classes_memo* memo = nullptr) {
   Triangle_classes c;
   // First in 128-bit integers (integer_triangle.h): exact, and it decides the
   // right angles that make Epick's filter fail and fall back to rationals.
@@ -93,7 +98,13 @@ Triangle_classes classify_mesh_triangle(const Vertices& v, const Vertex_doubles&
     c.angle = k.angle;
     return c;
   };
-  if (grid_integer_triangle(v, f, it)) return from_integers();
+  if (grid_integer_triangle(v, f, it)) {
+    if (!memo) return from_integers();
+    const Integer_triangle_classes& k = memo->get(it, [](const Integer_triangle& t) { return classes_of(t); });
+    c.orientation = k.orientation;
+    c.angle = k.angle;
+    return c;
+  }
   if (!d.exact.empty() && d.exact[f[0]] && d.exact[f[1]] && d.exact[f[2]]) {
     if (to_integer_triangle({d.xy[f[0]][0], d.xy[f[0]][1], d.xy[f[1]][0], d.xy[f[1]][1], d.xy[f[2]][0],
                              d.xy[f[2]][1]},

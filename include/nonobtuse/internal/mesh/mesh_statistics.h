@@ -13,12 +13,14 @@
 
 #include <nonobtuse/Exact_mesh_2.h>
 #include <nonobtuse/internal/mesh/classify_mesh_triangle.h>
+#include <nonobtuse/internal/mesh/grid_shape_memo.h>
 #include <nonobtuse/internal/mesh/round_to_doubles.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace nonobtuse {
@@ -42,6 +44,90 @@ inline void exact_unit_differences(const Mesh_vertices& v, std::uint32_t o, std:
 /// x 2^k, correctly rounded: a product by the power of two when that is a
 /// normal double (the same correctly rounded value, without a libm call).
 inline double scaled(double x, int k, double power) { return power != 0 ? x * power : std::ldexp(x, k); }
+
+/// The exponent std::frexp gives (x = m 2^e, 1/2 <= |m| < 1), read from
+/// the bits of a normal double; frexp itself for the others.
+inline int frexp_exponent(double x) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  const int field = int((b >> 52) & 0x7ff);
+  if (field != 0 && field != 0x7ff) return field - 1022;
+  int e = 0;
+  std::frexp(x, &e);
+  return e;
+}
+/// 2^k for -1022 <= k <= 1023 (a normal double), from its bits: std::ldexp(1.0, k).
+inline double power_of_two(int k) {
+  const std::uint64_t b = std::uint64_t(k + 1023) << 52;
+  double x;
+  std::memcpy(&x, &b, sizeof x);
+  return x;
+}
+
+/// What one triangle adds to the statistics.
+struct Triangle_report {
+  bool right = false;
+  double min_angle = 180, max_angle = 0;
+};
+
+/// The angles of triangle f (reporting only) from the doubles p of its
+/// vertices, on the side of 90 degrees its exact classes c say.
+inline Triangle_report report_triangle(const Mesh_vertices& v, const std::array<std::uint32_t, 3>& f,
+                                       const Triangle_classes& c,
+                                       const std::array<const std::array<double, 2>*, 3>& p) {
+  Triangle_report r;
+  int rights = 0;
+  c.verdict(&rights);
+  r.right = rights > 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    double ang = 90;
+    if (c.angle[i] != 0) {  // (a right angle is 90, decided exactly: no doubles needed)
+      const auto& o = *p[i];
+      const auto& a = *p[(i + 1) % 3];
+      const auto& b = *p[(i + 2) % 3];
+      double ux = a[0] - o[0], uy = a[1] - o[1], vx = b[0] - o[0], vy = b[1] - o[1];
+      // Scaled by a power of two to unit size: coordinates of 1e300 or
+      // 1e-300 would overflow or underflow the products below.
+      const int e = frexp_exponent(std::max({std::abs(ux), std::abs(uy), std::abs(vx), std::abs(vy)}));
+      const double power = e >= -1021 && e <= 1021 ? power_of_two(-e) : 0.0;
+      ux = scaled(ux, -e, power), uy = scaled(uy, -e, power), vx = scaled(vx, -e, power), vy = scaled(vy, -e, power);
+      // Every triangle has positive area (checked exactly); flat in doubles
+      // means vertices closer than the doubles near them resolve (precision
+      // 61 at 1e300): the differences from the exact coordinates instead.
+      if (ux * vy - uy * vx == 0) exact_unit_differences(v, f[i], f[(i + 1) % 3], f[(i + 2) % 3], ux, uy, vx, vy);
+      ang = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / M_PI;
+      if (c.angle[i] < 0 && ang >= 90) ang = std::nextafter(90.0, 0.0);  // acute, decided exactly
+      else if (c.angle[i] > 0 && ang <= 90) ang = std::nextafter(90.0, 180.0);  // obtuse, decided exactly
+    }
+    r.min_angle = std::min(r.min_angle, ang);
+    r.max_angle = std::max(r.max_angle, ang);
+  }
+  return r;
+}
+
+/// Whether the integer x is exactly a double (at most 53 significant bits).
+inline bool exactly_double(Int128 x) {
+  if (x == 0) return true;
+  unsigned __int128 m = x < 0 ? -static_cast<unsigned __int128>(x) : static_cast<unsigned __int128>(x);
+  const std::uint64_t lo = std::uint64_t(m);
+  m >>= lo != 0 ? __builtin_ctzll(lo) : 64 + __builtin_ctzll(std::uint64_t(m >> 64));
+  return m < (static_cast<unsigned __int128>(1) << 53);
+}
+
+/// Whether the doubles of grid vertex i are its exact world coordinates
+/// (o + g) 2^e: o + g exactly a double, 2^e far from the ends of the double
+/// range. Then, for a triangle of such vertices whose coordinate
+/// differences are exactly doubles too, each double difference is the exact
+/// difference (correct rounding of an exact result), and the angle values,
+/// computed after scaling to unit size, are a function of its grid shape.
+inline bool exact_double_grid_vertex(const Mesh_vertices& v, std::size_t i) {
+  std::int64_t ox, oy;
+  if (!v.is_grid(i) || !v.integral_origin(0, ox) || !v.integral_origin(1, oy)) return false;
+  const long e = v.unit_exponent();
+  if (e < -900 || e > 900) return false;
+  const Grid_point g = v.grid_point(i);
+  return exactly_double(Int128(ox) + g.x) && exactly_double(Int128(oy) + g.y);
+}
 
 }  // namespace mesh_statistics_detail
 
@@ -81,6 +167,16 @@ inline void compute_mesh_statistics(Exact_mesh_2& mesh, Mesh_statistics& s, unsi
   // Angle classes exactly (classify_mesh_triangle.h, on the stored forms);
   // angle values from the nearest doubles, for reporting only.
   const Vertex_doubles no_doubles;
+  // Grid triangles whose doubles and edge differences are exact
+  // (exact_double_grid_vertex): their report is a function of the shape,
+  // kept in a memo by shape (grid_shape_memo.h).
+  auto shape_decides = [&](const std::array<std::uint32_t, 3>& f, Integer_triangle& t) {
+    for (std::uint32_t v : f)
+      if (is_moved[v] || !exact_double_grid_vertex(mesh.vertices, v)) return false;
+    if (!grid_integer_triangle(mesh.vertices, f, t)) return false;
+    return exactly_double(t[2]) && exactly_double(t[3]) && exactly_double(t[4]) && exactly_double(t[5]) &&
+           exactly_double(Int128(t[4]) - t[2]) && exactly_double(Int128(t[5]) - t[3]);
+  };
   struct Chunk_result {
     std::size_t right_triangles = 0;
     double min_angle = 180, max_angle = 0;
@@ -89,36 +185,17 @@ inline void compute_mesh_statistics(Exact_mesh_2& mesh, Mesh_statistics& s, unsi
   std::vector<Chunk_result> results((nt + round_to_doubles_detail::chunk_items - 1) / round_to_doubles_detail::chunk_items);
   round_to_doubles_detail::for_chunks(nt, threads, [&](std::size_t begin, std::size_t end, std::size_t task) {
     Chunk_result& r = results[task];
+    Grid_shape_memo<Triangle_report> memo;  // (each task its own)
     for (std::size_t t = begin; t < end; ++t) {
       const auto& f = mesh.triangles[t];
-      const Triangle_classes c = classify_mesh_triangle(mesh.vertices, no_doubles, f);
-      int rights = 0;
-      c.verdict(&rights);
-      r.right_triangles += rights > 0;
       const std::array<const std::array<double, 2>*, 3> p = {&nearest(f[0]), &nearest(f[1]), &nearest(f[2])};
-      for (std::size_t i = 0; i < 3; ++i) {
-        const auto& o = *p[i];
-        const auto& a = *p[(i + 1) % 3];
-        const auto& b = *p[(i + 2) % 3];
-        double ux = a[0] - o[0], uy = a[1] - o[1], vx = b[0] - o[0], vy = b[1] - o[1];
-        // Scaled by a power of two to unit size: coordinates of 1e300 or
-        // 1e-300 would overflow or underflow the products below.
-        int e = 0;
-        std::frexp(std::max({std::abs(ux), std::abs(uy), std::abs(vx), std::abs(vy)}), &e);
-        const double power = e >= -1021 && e <= 1021 ? std::ldexp(1.0, -e) : 0.0;
-        ux = scaled(ux, -e, power), uy = scaled(uy, -e, power), vx = scaled(vx, -e, power), vy = scaled(vy, -e, power);
-        // Every triangle has positive area (checked exactly); flat in doubles
-        // means vertices closer than the doubles near them resolve (precision
-        // 61 at 1e300): the differences from the exact coordinates instead.
-        if (ux * vy - uy * vx == 0)
-          exact_unit_differences(mesh.vertices, f[i], f[(i + 1) % 3], f[(i + 2) % 3], ux, uy, vx, vy);
-        double ang = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180.0 / M_PI;
-        if (c.angle[i] == 0) ang = 90;
-        else if (c.angle[i] < 0 && ang >= 90) ang = std::nextafter(90.0, 0.0);  // acute, decided exactly
-        else if (c.angle[i] > 0 && ang <= 90) ang = std::nextafter(90.0, 180.0);  // obtuse, decided exactly
-        r.min_angle = std::min(r.min_angle, ang);
-        r.max_angle = std::max(r.max_angle, ang);
-      }
+      auto report = [&] { return report_triangle(mesh.vertices, f, classify_mesh_triangle(mesh.vertices, no_doubles, f), p); };
+      Integer_triangle shape;
+      const Triangle_report& q = shape_decides(f, shape) ? memo.get(shape, [&](const Integer_triangle&) { return report(); })
+                                                         : report();
+      r.right_triangles += q.right;
+      r.min_angle = std::min(r.min_angle, q.min_angle);
+      r.max_angle = std::max(r.max_angle, q.max_angle);
     }
   });
   for (const Chunk_result& r : results) {

@@ -1,0 +1,60 @@
+// A memo of what is computed for a grid triangle from its shape alone: the
+// triangle's grid coordinates relative to its first vertex
+// (grid_integer_triangle), which a translation does not change. A quadtree
+// mesh repeats a few shapes per level thousands of times (the interior
+// leaves' patterns), so the exact classes (and the reported angles) of one
+// serve all its translates.
+//
+// Direct-mapped and small (a few thousand entries, each thread its own): a
+// collision only evicts. The memo holds values of a function of the key,
+// computed exactly on a miss, so whether a triangle hits or misses never
+// changes a result, and the result does not depend on the threads.
+#ifndef NONOBTUSE_INTERNAL_MESH_GRID_SHAPE_MEMO_H
+#define NONOBTUSE_INTERNAL_MESH_GRID_SHAPE_MEMO_H
+
+#include <nonobtuse/internal/geometry/integer_triangle.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace nonobtuse {
+namespace internal {
+
+template <class Value>
+class Grid_shape_memo {
+ public:
+  /// The value for the shape t (t[0] = t[1] = 0: relative to the first
+  /// vertex), compute(t) on a miss.
+  template <class Compute>
+  const Value& get(const Integer_triangle& t, Compute&& compute) {
+    const Key k = {t[2], t[3], t[4], t[5]};
+    Entry& e = table_[slot(k)];
+    if (!e.used || e.key != k) {
+      e.value = compute(t);
+      e.key = k;
+      e.used = true;
+    }
+    return e.value;
+  }
+
+ private:
+  using Key = std::array<std::int64_t, 4>;
+  struct Entry {
+    Key key{};
+    Value value{};
+    bool used = false;
+  };
+  static constexpr std::size_t size = 2048;  // a power of two
+  static std::size_t slot(const Key& k) {
+    std::uint64_t h = 0;
+    for (std::int64_t x : k) h = (h ^ std::uint64_t(x)) * 0x9e3779b97f4a7c15ull;
+    return std::size_t(h >> 52) & (size - 1);
+  }
+  std::vector<Entry> table_ = std::vector<Entry>(size);
+};
+
+}  // namespace internal
+}  // namespace nonobtuse
+
+#endif
