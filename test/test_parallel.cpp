@@ -88,8 +88,78 @@ TEST_CASE("issue 9: 1, 2 and 3 threads give the same mesh, checked exactly", "[p
       REQUIRE(mt.statistics().threads == unsigned(t));
       require_same(m1.mesh(), mt.mesh());
       REQUIRE(mt.statistics().cases == m1.statistics().cases);
-      REQUIRE(check_mesh(mt.mesh(), mt.rings()).ok);
+      // The statistics and the check ran on t threads: every number the same, doubles exactly.
+      const Mesh_statistics &s1 = m1.statistics(), &st = mt.statistics();
+      REQUIRE(st.right_triangles == s1.right_triangles);
+      REQUIRE(st.min_angle == s1.min_angle);
+      REQUIRE(st.max_angle == s1.max_angle);
+      REQUIRE(st.non_double_vertices == s1.non_double_vertices);
+      REQUIRE(st.obtuse_after_rounding == s1.obtuse_after_rounding);
+      REQUIRE(st.obtuse_after_nearest_rounding == s1.obtuse_after_nearest_rounding);
+      const Mesh_check_result rt = check_mesh(mt.mesh(), mt.rings(), unsigned(t));
+      REQUIRE(rt.ok);
+      REQUIRE(rt.triangles == r.triangles);
+      REQUIRE(rt.right_angles == r.right_angles);
     }
+  }
+}
+
+TEST_CASE("issue 9: the check reports the same first defect on 1, 2 and 3 threads", "[parallel][checker]") {
+  // Over three chunks of triangles and three edge passes, so that a later
+  // chunk or pass can find its defect first.
+  const Polygonal_domain_2<> d = shared("cgshop_simple_polygon_250.poly", 0);
+  Mesher_options o;
+  o.verify = false;
+  const Quadtree_mesher_2 mesher(d, o);
+  const Exact_mesh_2& good = mesher.mesh();
+  const std::size_t nt = good.triangles.size();
+  REQUIRE(nt > 2 * internal::check_mesh_detail::triangles_per_task);
+  REQUIRE(3 * nt > 2 * (std::size_t(1) << 16));  // edges: more than two passes of at most 2^16 (or 3 nt / 8)
+  auto same_on_threads = [&](const Exact_mesh_2& m) {
+    const Mesh_check_result r1 = check_mesh(m, mesher.rings(), internal::Vertex_doubles(), 1);
+    for (unsigned t : {2u, 3u}) {
+      const Mesh_check_result rt = check_mesh(m, mesher.rings(), internal::Vertex_doubles(), t);
+      REQUIRE(rt.ok == r1.ok);
+      REQUIRE(rt.why == r1.why);
+      REQUIRE(rt.right_angles == r1.right_angles);
+    }
+    return r1;
+  };
+  REQUIRE(same_on_threads(good).ok);
+  SECTION("two clockwise triangles: the lower is named") {
+    Exact_mesh_2 m = good;
+    const std::size_t late = nt - 10, early = nt / 2 - 3;
+    std::swap(m.triangles[late][1], m.triangles[late][2]);
+    std::swap(m.triangles[early][1], m.triangles[early][2]);
+    const Mesh_check_result r = same_on_threads(m);
+    REQUIRE_FALSE(r.ok);
+    CHECK_THAT(r.why, Catch::StartsWith("triangle " + std::to_string(early) + " ") &&
+                          Catch::Contains("counter-clockwise"));
+  }
+  SECTION("a triangle repeated: an overlap, the same edge named") {
+    Exact_mesh_2 m = good;
+    m.triangles.push_back(m.triangles[nt / 3]);
+    m.triangles.push_back(m.triangles[10]);
+    const Mesh_check_result r = same_on_threads(m);
+    REQUIRE_FALSE(r.ok);
+    CHECK_THAT(r.why, Catch::Contains("used twice in the same direction"));
+  }
+  SECTION("a triangle removed: a gap") {
+    Exact_mesh_2 m = good;
+    m.triangles.erase(m.triangles.begin() + std::ptrdiff_t(nt / 2));
+    const Mesh_check_result r = same_on_threads(m);
+    REQUIRE_FALSE(r.ok);
+    CHECK_THAT(r.why, Catch::Contains("do not tile"));
+  }
+  SECTION("a vertex doubled: coincident vertices") {
+    Exact_mesh_2 m = good;
+    const std::uint32_t v = m.triangles[nt / 2][0];
+    m.vertices.push_back(m.vertices[v]);
+    m.triangles[nt / 2][0] = std::uint32_t(m.vertices.size() - 1);
+    const Mesh_check_result r = same_on_threads(m);
+    REQUIRE_FALSE(r.ok);
+    CHECK_THAT(r.why, Catch::StartsWith("vertices " + std::to_string(v) + " and " +
+                                        std::to_string(m.vertices.size() - 1) + " coincide"));
   }
 }
 
