@@ -20,7 +20,8 @@
 
 namespace {
 
-const char* const usage = "usage: nonobtuse-check MESH.eoff DOMAIN.poly [--precision B] [--max-depth D]";
+const char* const usage =
+    "usage: nonobtuse-check MESH.eoff DOMAIN.poly [--precision B] [--max-depth D] [--threads N (0 = all, default)]";
 
 }  // namespace
 
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
   // No quadtree is built here: accept every domain a run could have meshed
   // (--max-depth up to 61), not only those within the mesher's default 48.
   opt.max_depth = max_supported_depth;
+  int threads = 0;  // the check's verdict and message are the same for any number
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
@@ -43,6 +45,8 @@ int main(int argc, char** argv) {
         opt.precision = nonobtuse_cli::parse_int(a, value());
       } else if (a == "--max-depth") {
         opt.max_depth = nonobtuse_cli::parse_int(a, value());
+      } else if (a == "--threads") {
+        threads = nonobtuse_cli::parse_int(a, value(), 0);
       } else if (!a.empty() && a[0] == '-') {
         throw Error("unknown option " + a + "\n" + usage);
       } else if (mesh_file.empty()) {
@@ -56,7 +60,7 @@ int main(int argc, char** argv) {
     if (domain_file.empty()) throw Error(usage);
     const Exact_mesh_2 mesh = read_eoff_file(mesh_file);
     const Polygonal_domain_2<> domain(read_domain_file(domain_file), opt);
-    const Mesh_check_result r = check_mesh(mesh, domain.rational_rings());
+    const Mesh_check_result r = check_mesh(mesh, domain.rational_rings(), internal::resolve_threads(threads));
     if (!r.ok) {
       std::cout << "FAIL " << mesh_file << ": " << r.why << "\n";
       return 1;
