@@ -5,7 +5,7 @@
 // - A grid point (both coordinates integers): two int64, as nearly every
 //   vertex is.
 // - Otherwise, when both coordinates fit, the fixed-width form
-//   (Mesh_vertices::Fixed_width_point: n / d in lowest terms, |n| < 2^126,
+//   (Fixed_width_point, mesh/fixed_width_point.h: n / d in lowest terms, |n| < 2^126,
 //   0 < d < 2^64). In grid units a chord point's numerator is its frame
 //   numerator shifted by the cell's level plus the cell corner times the
 //   denominator: mostly beyond the 64 bits of a small Small_rational (so the
@@ -30,8 +30,6 @@
 namespace nonobtuse {
 namespace internal {
 
-using Fixed_width_point = Mesh_vertices::Fixed_width_point;
-
 /// A point of the live mesh in grid units, in the store's form (see the top of this file).
 struct Stored_point {
   enum Kind : std::uint8_t { grid, fixed, gmp };
@@ -44,10 +42,6 @@ struct Stored_point {
   const Rational_point* rational_source = nullptr;
   Rational_point rational() const { return small_source ? to_rational_point(*small_source) : *rational_source; }
 };
-
-inline bool operator==(const Fixed_width_point& a, const Fixed_width_point& b) {
-  return a.nx == b.nx && a.ny == b.ny && a.dx == b.dx && a.dy == b.dy;
-}
 
 /// floor(n / d) for d > 0 (the coordinates lie in [0, 2^62]: fits int64).
 inline std::int64_t floor_of(Int128 n, std::uint64_t d) {
@@ -99,12 +93,6 @@ Stored_point stored_point(const P& p) {
 
 /// A grid point in the fixed-width form (denominators 1).
 inline Fixed_width_point fixed_width_point(Grid_point g) { return {g.x, g.y, 1, 1}; }
-
-/// Exact order of coordinate k (0: x, 1: y) of a and b: -1, 0 or +1.
-inline int compare_coordinate(const Fixed_width_point& a, const Fixed_width_point& b, int k) {
-  return k == 0 ? sign_of_product_difference(a.nx, Int128(b.dx), b.nx, Int128(a.dx))
-                : sign_of_product_difference(a.ny, Int128(b.dy), b.ny, Int128(a.dy));
-}
 
 /// Is p on the line through the grid points s and t? Exact: the cross
 /// product times dx dy, ex dx (ny - sy dy) - ey dy (nx - sx dx), with every

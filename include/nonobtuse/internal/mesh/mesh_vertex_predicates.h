@@ -1,5 +1,5 @@
 // Orientation and angle classes of mesh vertices named by index, decided
-// on their stored form (mesh_vertices.h) in fixed-width exact arithmetic:
+// on their stored form (mesh_vertices.h, fixed_width_point.h) in fixed-width exact arithmetic:
 // grid points as integers, fixed-width points as n / d per coordinate, in
 // grid units. The frame's map to world coordinates is a translation and a
 // scaling by a power of two, which change neither an orientation nor an
@@ -27,13 +27,9 @@
 namespace nonobtuse {
 namespace internal {
 
-/// A vertex's stored form: coordinate k is n[k] / d[k] in grid units.
-struct Fixed_point {
-  std::array<Int128, 2> n;
-  std::array<std::uint64_t, 2> d;
-};
-inline bool fixed_point(const Mesh_vertices& v, std::size_t i, Fixed_point& p) {
-  return v.fixed_coordinate(i, 0, p.n[0], p.d[0]) && v.fixed_coordinate(i, 1, p.n[1], p.d[1]);
+/// A vertex's stored form (fixed_width_point.h; d = 1 for a grid point), unless it is a GMP point.
+inline bool fixed_point(const Mesh_vertices& v, std::size_t i, Fixed_width_point& p) {
+  return v.fixed_coordinate(i, 0, p.nx, p.dx) && v.fixed_coordinate(i, 1, p.ny, p.dy);
 }
 
 /// Bits of |x| (0 for 0).
@@ -52,18 +48,18 @@ inline int magnitude_bits(Int128 x) {
 struct Narrow_vector {
   std::array<Int128, 2> n, d;
 };
-inline bool narrow_difference(const Fixed_point& from, const Fixed_point& to, Narrow_vector& out) {
+inline bool narrow_difference(const Fixed_width_point& from, const Fixed_width_point& to, Narrow_vector& out) {
   constexpr int limit = 124;  // |n| below 2^125: a difference of two such fits
-  for (std::size_t k = 0; k < 2; ++k) {
-    const Int128 df = Int128(from.d[k]), dt = Int128(to.d[k]);
+  for (int k = 0; k < 2; ++k) {
+    const Int128 df = Int128(from.d(k)), dt = Int128(to.d(k)), nf = from.n(k), nt = to.n(k);
     if (df == dt) {
-      if (magnitude_bits(to.n[k]) > limit || magnitude_bits(from.n[k]) > limit) return false;
-      out.n[k] = to.n[k] - from.n[k], out.d[k] = df;
+      if (magnitude_bits(nt) > limit || magnitude_bits(nf) > limit) return false;
+      out.n[std::size_t(k)] = nt - nf, out.d[std::size_t(k)] = df;
     } else {
-      if (magnitude_bits(to.n[k]) + magnitude_bits(df) > limit || magnitude_bits(from.n[k]) + magnitude_bits(dt) > limit ||
+      if (magnitude_bits(nt) + magnitude_bits(df) > limit || magnitude_bits(nf) + magnitude_bits(dt) > limit ||
           magnitude_bits(df) + magnitude_bits(dt) > limit)
         return false;
-      out.n[k] = to.n[k] * df - from.n[k] * dt, out.d[k] = df * dt;
+      out.n[std::size_t(k)] = nt * df - nf * dt, out.d[std::size_t(k)] = df * dt;
     }
   }
   return true;
@@ -101,10 +97,10 @@ inline void wide_coordinate_difference(Int128 nf, std::uint64_t df, Int128 nt, s
     den = Wide_integer::from_unsigned(static_cast<unsigned __int128>(df) * dt);
   }
 }
-inline Wide_vector wide_difference(const Fixed_point& from, const Fixed_point& to) {
+inline Wide_vector wide_difference(const Fixed_width_point& from, const Fixed_width_point& to) {
   Wide_vector w;
-  wide_coordinate_difference(from.n[0], from.d[0], to.n[0], to.d[0], w.x, w.dx);
-  wide_coordinate_difference(from.n[1], from.d[1], to.n[1], to.d[1], w.y, w.dy);
+  wide_coordinate_difference(from.nx, from.dx, to.nx, to.dx, w.x, w.dx);
+  wide_coordinate_difference(from.ny, from.dy, to.ny, to.dy, w.y, w.dy);
   return w;
 }
 inline int wide_sign(const Wide_vector& u, const Wide_vector& v, bool cross) {
@@ -116,7 +112,7 @@ inline int wide_sign(const Wide_vector& u, const Wide_vector& v, bool cross) {
 /// wide one formed on first use.
 class Vertex_difference {
  public:
-  Vertex_difference(const Fixed_point& from, const Fixed_point& to)
+  Vertex_difference(const Fixed_width_point& from, const Fixed_width_point& to)
       : from_(from), to_(to), narrow_fits_(narrow_difference(from, to, narrow_)) {}
   /// Sign of this x other (cross) or this . other.
   int sign_with(Vertex_difference& other, bool cross) {
@@ -130,7 +126,7 @@ class Vertex_difference {
     if (!wide_) wide_.emplace(wide_difference(from_, to_));
     return *wide_;
   }
-  const Fixed_point &from_, &to_;
+  const Fixed_width_point &from_, &to_;
   Narrow_vector narrow_;
   bool narrow_fits_;
   std::optional<Wide_vector> wide_;  // (not built, not even zeroed, while the narrow tier decides)
@@ -138,7 +134,7 @@ class Vertex_difference {
 
 /// Orientation of vertices (a, b, c): +1 counter-clockwise, 0 collinear.
 inline bool vertex_orientation(const Mesh_vertices& v, std::size_t a, std::size_t b, std::size_t c, int& out) {
-  Fixed_point p, q, r;
+  Fixed_width_point p, q, r;
   if (!fixed_point(v, a, p) || !fixed_point(v, b, q) || !fixed_point(v, c, r)) return false;
   Vertex_difference u(p, q), w(p, r);
   out = u.sign_with(w, true);
@@ -147,7 +143,7 @@ inline bool vertex_orientation(const Mesh_vertices& v, std::size_t a, std::size_
 
 /// Sign of (a - o) . (b - o).
 inline bool vertex_dot_sign(const Mesh_vertices& v, std::size_t o, std::size_t a, std::size_t b, int& out) {
-  Fixed_point p, q, r;
+  Fixed_width_point p, q, r;
   if (!fixed_point(v, o, p) || !fixed_point(v, a, q) || !fixed_point(v, b, r)) return false;
   Vertex_difference u(p, q), w(p, r);
   out = u.sign_with(w, false);
@@ -158,7 +154,7 @@ inline bool vertex_dot_sign(const Mesh_vertices& v, std::size_t o, std::size_t a
 /// (-1 acute, 0 right, +1 obtuse).
 inline bool vertex_triangle_classes(const Mesh_vertices& v, const std::array<std::uint32_t, 3>& f, int& orientation,
                                     std::array<int, 3>& angle) {
-  Fixed_point a, b, c;
+  Fixed_width_point a, b, c;
   if (!fixed_point(v, f[0], a) || !fixed_point(v, f[1], b) || !fixed_point(v, f[2], c)) return false;
   Vertex_difference e0(a, b), e1(b, c), e2(c, a);
   orientation = -e0.sign_with(e2, true);  // (b - a) x (c - a) = -(e0 x e2)

@@ -25,6 +25,7 @@
 
 #include <nonobtuse/internal/input/grid.h>
 #include <nonobtuse/internal/input/rational.h>
+#include <nonobtuse/internal/mesh/fixed_width_point.h>
 #include <nonobtuse/internal/quadtree/wide_product.h>
 
 #include <gmpxx.h>
@@ -141,19 +142,7 @@ class Mesh_vertices {
     }
     Int128 ni, nj;
     std::uint64_t di, dj;
-    if (fixed_coordinate(i, k, ni, di) && fixed_coordinate(j, k, nj, dj)) {
-      // Equal denominators, or an int64 over 1 (an int64 times a 64-bit
-      // denominator fits 127 bits): plain 128-bit; else 256-bit products.
-      auto int64_over_1 = [](Int128 n, std::uint64_t d) {
-        return d == 1 && n >= std::numeric_limits<std::int64_t>::min() && n <= std::numeric_limits<std::int64_t>::max();
-      };
-      if (di == dj) return (ni > nj) - (ni < nj);
-      if (int64_over_1(ni, di) || int64_over_1(nj, dj)) {
-        const Int128 a = ni * Int128(dj), b = nj * Int128(di);
-        return (a > b) - (a < b);
-      }
-      return internal::sign_of_product_difference(ni, Int128(dj), nj, Int128(di));
-    }
+    if (fixed_coordinate(i, k, ni, di) && fixed_coordinate(j, k, nj, dj)) return internal::compare_fractions(ni, di, nj, dj);
     const Rational_point a = (*this)[i], b = (*this)[j];
     const int c = cmp(k == 0 ? a.x : a.y, k == 0 ? b.x : b.y);
     return (c > 0) - (c < 0);
@@ -278,10 +267,7 @@ class Mesh_vertices {
   static constexpr std::int64_t rational_tag = std::numeric_limits<std::int64_t>::min();
 
   /// A point in grid units, each coordinate n / d in lowest terms, |n| < 2^126, 0 < d < 2^64.
-  struct Compact {
-    Int128 nx, ny;
-    std::uint64_t dx, dy;
-  };
+  using Compact = internal::Fixed_width_point;
 
   template <class It>
   void assign(It b, It e) {
