@@ -15,7 +15,6 @@
 #include <nonobtuse/internal/mesh/vertex_text.h>
 
 #include <array>
-#include <charconv>
 #include <cstdint>
 #include <cstdio>
 #include <ostream>
@@ -49,12 +48,11 @@ inline void write_eoff(std::ostream& os, const Exact_mesh_2& m) {
     block += " 0\n";
     flush_when_full();
   }
-  char buf[24];
   for (const auto& t : m.triangles) {
     block += '3';
     for (std::uint32_t j : t) {
       block += ' ';
-      block.append(buf, std::to_chars(buf, buf + sizeof buf, j).ptr);
+      internal::vertex_text_detail::append_digits(block, j);
     }
     block += '\n';
     flush_when_full();

@@ -10,11 +10,15 @@
 // It works on vertex indices, so that a mesh of tens of millions of
 // triangles is checked in a few bytes per edge: once the vertices are known
 // to be pairwise distinct, two edges are the same segment exactly when their
-// index pairs are equal. Directed edges are sorted as 64-bit keys; a directed
-// edge present twice is an overlap (two counter-clockwise triangles on the
-// same side of it); the edges whose reverse is absent are the triangles'
-// boundary, walked along each ring segment with exact predicates on the
-// vertices' stored forms (mesh_vertex_predicates.h; rationals for GMP points).
+// index pairs are equal. Directed edges are grouped by their smaller end
+// (a counting sort) and then by the other end, so that an edge meets its
+// reverse; a directed edge present twice is an overlap (two
+// counter-clockwise triangles on the same side of it); the edges whose
+// reverse is absent are the triangles' boundary, walked along each ring
+// segment with exact predicates on the vertices' stored forms
+// (mesh_vertex_predicates.h; rationals for GMP points). Triangles and edge
+// passes run on several threads with the same verdict and message for any
+// number (every result is combined in index order).
 // It uses nothing of the quadtree: only the vertices, the triangles and the
 // rings, so it checks any mesh (nonobtuse-check reads one from a file).
 #ifndef NONOBTUSE_INTERNAL_MESH_CHECK_MESH_H

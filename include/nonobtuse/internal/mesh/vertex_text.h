@@ -31,6 +31,14 @@ namespace vertex_text_detail {
 /// A non-negative integer as little-endian 64-bit limbs (no top zero limb).
 using Limbs = std::vector<std::uint64_t>;
 
+/// Appends the decimal digits of x, `pad` digits at least (leading zeros).
+inline void append_digits(std::string& s, std::uint64_t x, std::size_t pad = 0) {
+  char buf[24];
+  const std::size_t n = std::size_t(std::to_chars(buf, buf + sizeof buf, x).ptr - buf);
+  if (n < pad) s.append(pad - n, '0');
+  s.append(buf, n);
+}
+
 /// m 2^shift.
 inline void shifted(unsigned __int128 m, long shift, Limbs& out) {
   out.assign(std::size_t(shift / 64), 0);
@@ -51,9 +59,7 @@ inline void shifted(unsigned __int128 m, long shift, Limbs& out) {
 inline void append_decimal(Limbs& x, std::string& s) {
   constexpr std::uint64_t chunk = 10000000000000000000ull;  // 10^19
   if (x.size() <= 1) {
-    char buf[24];
-    const auto r = std::to_chars(buf, buf + sizeof buf, x.empty() ? 0 : x[0]);
-    s.append(buf, r.ptr);
+    append_digits(s, x.empty() ? 0 : x[0]);
     return;
   }
   std::vector<std::uint64_t> chunks;  // 19 digits each, lowest first
@@ -67,15 +73,10 @@ inline void append_decimal(Limbs& x, std::string& s) {
     chunks.push_back(std::uint64_t(rest));
     while (!x.empty() && x.back() == 0) x.pop_back();
   }
-  char buf[24];
-  auto r = std::to_chars(buf, buf + sizeof buf, x.empty() ? 0 : x[0]);
-  if (!x.empty() && x[0] != 0) s.append(buf, r.ptr);
-  for (std::size_t i = chunks.size(); i-- > 0;) {
-    r = std::to_chars(buf, buf + sizeof buf, chunks[i]);
-    const std::size_t digits = std::size_t(r.ptr - buf);
-    if (i + 1 < chunks.size() || (!x.empty() && x[0] != 0)) s.append(19 - digits, '0');  // (not the leading chunk)
-    s.append(buf, r.ptr);
-  }
+  const bool leading = !x.empty() && x[0] != 0;  // (the loop leaves a nonzero quotient: x was at least 2^64)
+  if (leading) append_digits(s, x[0]);
+  for (std::size_t i = chunks.size(); i-- > 0;)
+    append_digits(s, chunks[i], i + 1 < chunks.size() || leading ? 19 : 0);  // (the leading chunk unpadded)
 }
 
 inline int trailing_zeros(unsigned __int128 m) {
@@ -116,16 +117,14 @@ inline void append_coordinate_text(const Mesh_vertices& v, std::size_t i, int k,
     append_decimal(scratch, s);
     d >>= t;
     if (d != 1) {
-      char buf[24];
       s += '/';
-      s.append(buf, std::to_chars(buf, buf + sizeof buf, d).ptr);
+      append_digits(s, d);
     }
   } else {  // m / (d 2^-e): cancel the twos of m
     const long t = std::min<long>(trailing_zeros(m), -e);
     m >>= t;
     if (std::uint64_t(m >> 64) == 0) {
-      char buf[24];
-      s.append(buf, std::to_chars(buf, buf + sizeof buf, std::uint64_t(m)).ptr);
+      append_digits(s, std::uint64_t(m));
     } else {
       shifted(m, 0, scratch);
       append_decimal(scratch, s);
