@@ -1,12 +1,14 @@
 // 5.5.1* graded (include/nonobtuse/internal/cases/two_edge_graded.h) against
-// its reference, the full grid of triangulate_apex_grid: every fill is
+// its reference, the full grid of triangulate_apex_grid, and 5.5.1* banded
+// (two_edge_banded.h: bands that halve the base before the graded fill,
+// with the proven uniform bound of doc/cases_two_edge.md): every fill is
 // checked exactly (check_case: counter-clockwise, no obtuse angle by exact
 // dot-product signs, exact tiling with only the given side points on the quad
 // sides), every right_by_construction flag is checked to be a right angle,
 // and the graded fill never has more triangles than the grid. Default run: a
 // few seconds; the sweep of n = 0..200 with many positions is tagged [long]
 // (CTest label "long").
-#include <nonobtuse/internal/cases/two_edge.h>
+#include <nonobtuse/internal/cases/two_edge_banded.h>
 
 #include <catch2/catch.hpp>
 
@@ -90,6 +92,65 @@ Two_edge_leaf graded_leaf(std::size_t n, const Rational& x1, const Rational& x2)
   return leaf;
 }
 
+/// The placements of the banded tests, n points strictly between e1 and e2:
+/// uniform (x1 + (x2 - x1) i/(n+1), end gaps included), clustered at e1
+/// (f^2), clustered at e2 (1 - (1-f)^2), geometric towards e2 (gaps halving)
+/// and geometric towards e1 (gaps halving away from e2).
+enum class Placement { uniform, clustered_e1, clustered_e2, geometric_e2, geometric_e1 };
+
+Two_edge_leaf placed_leaf(Placement p, std::size_t n, const Rational& x1, const Rational& x2) {
+  if (p == Placement::geometric_e2) return graded_leaf(n, x1, x2);
+  Two_edge_leaf leaf;
+  leaf.e1 = B(x1);
+  leaf.e2 = B(x2);
+  Rational gap = x2 - x1;
+  for (std::size_t i = 1; i <= n; ++i) {
+    const Rational f = ratio(long(i), long(n + 1));
+    Rational x = x1 + (x2 - x1) * f;
+    if (p == Placement::clustered_e1) x = x1 + (x2 - x1) * f * f;
+    if (p == Placement::clustered_e2) x = x1 + (x2 - x1) * (1 - (1 - f) * (1 - f));
+    if (p == Placement::geometric_e1) {
+      gap /= 2;
+      x = x1 + gap;
+    }
+    leaf.side_points.push_back(B(x));
+  }
+  std::sort(leaf.side_points.begin(), leaf.side_points.end(), [](const Point& a, const Point& b) { return a.x < b.x; });
+  return leaf;
+}
+
+/// The banded 5.5.1* on `leaf`, checked exactly (and its right-angle flags).
+/// Returns its triangle count.
+std::size_t check_banded(const Two_edge_leaf& leaf) {
+  const Case_result r = triangulate_two_edge_5_5_1_banded(leaf);
+  const Tiling_result v = check_case(leaf, r);
+  INFO(describe(leaf));
+  INFO(v.why);
+  REQUIRE(r.name == "5.5.1*");
+  REQUIRE(v.ok);
+  REQUIRE(right_flags_true(r));
+  return r.triangles.size();
+}
+
+/// The proven bound for uniform points (doc/cases_two_edge.md, "The banded
+/// fill", uniform bound): 3n + 4 log2(n+1) + 60, and the linear 4n + 73.
+void check_uniform_bound(std::size_t n, std::size_t count) {
+  std::size_t log2 = 0;  // ceil(log2(n + 1))
+  while ((std::size_t(1) << log2) < n + 1) ++log2;
+  INFO("n = " << n << ": " << count << " triangles");
+  REQUIRE(count <= 3 * n + 4 * log2 + 60);
+  REQUIRE(count <= 4 * n + 73);
+}
+
+const std::vector<std::pair<Rational, Rational>>& banded_endpoints() {
+  static const std::vector<std::pair<Rational, Rational>> e{{ratio(1, 4), Rational(2)},
+                                                            {ratio(1, 4), ratio(15, 8)},
+                                                            {ratio(1, 64), ratio(129, 128)},
+                                                            {ratio(3, 2), Rational(2)},
+                                                            {ratio(63, 32), ratio(127, 64)}};
+  return e;
+}
+
 }  // namespace
 
 TEST_CASE("graded lemma: a rectangle absorbs one side vertex iff w^2 >= (b-a)(c-b)", "[cases][two-edge][graded]") {
@@ -142,6 +203,55 @@ TEST_CASE("graded 5.5.1*: the text's counterexamples and the 5.5.2* upper triang
     CHECK(check_case(m, s).ok);
     CHECK(right_flags_true(s));
   }
+}
+
+TEST_CASE("banded 5.5.1*: exact for n = 0..40, uniform, clustered, geometric and random dyadic", "[cases][two-edge][banded]") {
+  std::mt19937_64 rng(20261223);
+  for (std::size_t n = 0; n <= 40; ++n) {
+    for (const auto& e : banded_endpoints()) {
+      for (Placement p : {Placement::uniform, Placement::clustered_e1, Placement::clustered_e2, Placement::geometric_e2,
+                          Placement::geometric_e1}) {
+        const Two_edge_leaf leaf = placed_leaf(p, n, e.first, e.second);
+        const std::size_t count = check_banded(leaf);
+        if (p == Placement::uniform) check_uniform_bound(n, count);
+      }
+    }
+    for (int rep = 0; rep < 4; ++rep) check_banded(random_leaf(rng, n, rep % 2 == 0 ? 6 : 30));
+  }
+}
+
+TEST_CASE("banded 5.5.1*: the bands are the graded fill below three points, and a different fill above", "[cases][two-edge][banded]") {
+  // n <= 2: no band is cut, the banded fill is the graded one triangle for
+  // triangle (so the graded machine proofs for n <= 2 cover it).
+  std::mt19937_64 rng(11);
+  for (std::size_t n = 0; n <= 2; ++n)
+    for (int rep = 0; rep < 20; ++rep) {
+      const Two_edge_leaf leaf = random_leaf(rng, n, 12);
+      const Case_result a = triangulate_two_edge_5_5_1_banded(leaf);
+      const Case_result b = triangulate_two_edge_5_5_1_star(leaf, Apex_fill::graded);
+      REQUIRE(a.triangles.size() == b.triangles.size());
+      for (std::size_t i = 0; i < a.triangles.size(); ++i) REQUIRE(a.triangles[i].v == b.triangles[i].v);
+    }
+  // Uniform n = 10 / 50 / 200 (e1 = (1/4, 0), e2 = c4): far below the graded fill.
+  for (std::size_t n : {10u, 50u, 200u}) {
+    const Two_edge_leaf leaf = placed_leaf(Placement::uniform, n, ratio(1, 4), Rational(2));
+    const std::size_t banded = check_banded(leaf);
+    const std::size_t graded = triangulate_two_edge_5_5_1_star(leaf, Apex_fill::graded).triangles.size();
+    INFO("n = " << n << ": banded " << banded << ", graded " << graded);
+    check_uniform_bound(n, banded);
+    CHECK(2 * banded < graded);
+    if (n >= 50) CHECK(10 * banded < graded);
+  }
+}
+
+TEST_CASE("banded 5.5.1*: uniform bound up to n = 200, every placement exact", "[.][long][slow][cases][two-edge][banded]") {
+  for (std::size_t n = 41; n <= 200; ++n)
+    for (const auto& e : banded_endpoints()) {
+      check_uniform_bound(n, check_banded(placed_leaf(Placement::uniform, n, e.first, e.second)));
+      if (n % 10 == 0)
+        for (Placement p : {Placement::clustered_e1, Placement::clustered_e2, Placement::geometric_e2, Placement::geometric_e1})
+          check_banded(placed_leaf(p, n, e.first, e.second));
+    }
 }
 
 TEST_CASE("graded 5.5.1*: sweep n = 0..200, many positions", "[.][long][slow][cases][two-edge][graded]") {
