@@ -7,9 +7,9 @@
 #ifndef NONOBTUSE_INTERNAL_PROOF_TWO_EDGE_FAMILIES_H
 #define NONOBTUSE_INTERNAL_PROOF_TWO_EDGE_FAMILIES_H
 
-#include <nonobtuse/internal/cases/two_edge.h>
+#include <nonobtuse/internal/cases/two_edge_banded.h>
 #include <nonobtuse/internal/proof/families.h>
-#include "sym/cases/two_edge.h"
+#include "sym/cases/two_edge_banded.h"
 
 #include <string>
 #include <vector>
@@ -19,9 +19,10 @@ namespace internal {
 namespace proof {
 
 /// What a two-edge family runs: the entry (triangulate_two_edge, what the
-/// dispatcher selects) or the graded 5.5.1* fill alone on every 5.5.1 leaf
-/// (two_edge_graded.h), whether or not the text's construction holds there.
-enum class Two_edge_target { entry, graded_5_5_1_star };
+/// dispatcher selects) or the graded or the banded 5.5.1* fill alone on every
+/// 5.5.1 leaf (two_edge_graded.h, two_edge_banded.h), whether or not the
+/// text's construction holds there.
+enum class Two_edge_target { entry, graded_5_5_1_star, banded_5_5_1_star };
 
 /// 5.5.1 (e2 = (x2, 0), x1 < x2 <= 2) with `nb` bottom points, or 5.5.2
 /// (e2 = (2, y2), 0 < y2 < 2) with `nb` bottom and `nr` right points.
@@ -29,7 +30,9 @@ enum class Two_edge_target { entry, graded_5_5_1_star };
 inline Checked_family two_edge_family(bool e2_on_bottom, int nb, int nr, Two_edge_target target = Two_edge_target::entry) {
   Checked_family c;
   const bool graded = target == Two_edge_target::graded_5_5_1_star;
-  c.fam.name = std::string("5.5 two-edge ") + (graded ? "graded 5.5.1*" : e2_on_bottom ? "5.5.1" : "5.5.2") +
+  const bool banded = target == Two_edge_target::banded_5_5_1_star;
+  c.fam.name = std::string("5.5 two-edge ") +
+               (graded ? "graded 5.5.1*" : banded ? "banded 5.5.1*" : e2_on_bottom ? "5.5.1" : "5.5.2") +
                " bottom points " + std::to_string(nb) + (e2_on_bottom ? "" : " right points " + std::to_string(nr));
   c.fam.params.push_back("x1");
   for (int i = 0; i < nb; ++i) c.fam.params.push_back("b" + std::to_string(i + 1));
@@ -84,6 +87,7 @@ inline Checked_family two_edge_family(bool e2_on_bottom, int nb, int nr, Two_edg
           if (!(right[j] > right[i])) return out.outside = true, out;
     }
     if (graded) return sym_output(sc::triangulate_two_edge_5_5_1_star(leaf, sc::Apex_fill::graded), sc::region_boundary(leaf));
+    if (banded) return sym_output(sc::triangulate_two_edge_5_5_1_banded(leaf), sc::region_boundary(leaf));
     return sym_output(sc::triangulate_two_edge(leaf), sc::region_boundary(leaf));
   };
   c.confirm = [=](const std::vector<Q>& x) {
@@ -95,8 +99,9 @@ inline Checked_family two_edge_family(bool e2_on_bottom, int nb, int nr, Two_edg
     leaf.e2 = e2_on_bottom ? Rational_point{to_rational(x[std::size_t(v)]), Rational(0)}
                            : Rational_point{Rational(2), to_rational(x[std::size_t(v)])};
     try {
-      const rc::Case_result r =
-          graded ? rc::triangulate_two_edge_5_5_1_star(leaf, rc::Apex_fill::graded) : rc::triangulate_two_edge(leaf);
+      const rc::Case_result r = graded   ? rc::triangulate_two_edge_5_5_1_star(leaf, rc::Apex_fill::graded)
+                                : banded ? rc::triangulate_two_edge_5_5_1_banded(leaf)
+                                         : rc::triangulate_two_edge(leaf);
       const Tiling_result t = rc::check_case(leaf, r);
       return t.ok ? std::string() : t.why;
     } catch (const std::exception& e) {
@@ -117,6 +122,13 @@ inline std::vector<Checked_family> two_edge_families(int max_n = 2, int graded_m
   }
   for (int n = 0; n <= graded_max; ++n) out.push_back(two_edge_family(true, n, 0, Two_edge_target::graded_5_5_1_star));
   return out;
+}
+
+/// The banded 5.5.1* fill alone with n bottom points (n >= 3: below three it
+/// is the graded fill's text, proved by the graded families). Not in the
+/// default set (prove-cases --banded N).
+inline Checked_family banded_two_edge_family(int n) {
+  return two_edge_family(true, n, 0, Two_edge_target::banded_5_5_1_star);
 }
 
 }  // namespace proof
