@@ -244,6 +244,26 @@ TEST_CASE("banded 5.5.1*: the bands are the graded fill below three points, and 
   }
 }
 
+TEST_CASE("banded fill on 5.5.2's upper triangle (horizontal base, c2e2 flatter than 45 degrees): exact", "[cases][two-edge][banded]") {
+  // The lower grid of 5.5.2* and the banded fill on its upper triangle, whose
+  // base points are the tops of the lower verticals; checked as a 5.5.2 leaf.
+  std::mt19937_64 rng(52);
+  for (std::size_t nb = 0; nb <= 24; nb += 3)
+    for (std::size_t nr = 0; nr <= 6; nr += 2) {
+      Two_edge_leaf leaf = random_leaf(rng, nb, 14);
+      leaf.e2 = pt(Rational(2), ratio(long(1 + rng() % 255), 128));
+      for (std::size_t i = 1; i <= nr; ++i) leaf.side_points.push_back(pt(Rational(2), leaf.e2.y * ratio(long(i), long(nr + 1))));
+      Case_result r;
+      r.name = "5.5.2*";
+      triangulate_apex_banded(triangulate_5_5_2_lower(leaf, r.triangles), r.triangles);
+      INFO(describe(leaf));
+      const Tiling_result v = check_case(leaf, r);
+      INFO(v.why);
+      REQUIRE(v.ok);
+      REQUIRE(right_flags_true(r));
+    }
+}
+
 TEST_CASE("banded 5.5.1*: uniform bound up to n = 200, every placement exact", "[.][long][slow][cases][two-edge][banded]") {
   for (std::size_t n = 41; n <= 200; ++n)
     for (const auto& e : banded_endpoints()) {

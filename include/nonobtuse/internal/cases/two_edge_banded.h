@@ -7,7 +7,7 @@
 // Why bands: the graded fill's strips are perpendicular to apex-e2, one per
 // base point, so their widths are the base spacing and a strip can absorb a
 // vertex only where the gaps on its side are about its width (w^2 >= (b-a)(c-b));
-// uniform points keep Theta(n^2) vertices. A band parallel to the base has a
+// uniform points keep about n^2/4 vertices (measured). A band parallel to the base has a
 // height we choose: the same lemma, turned by 90 degrees, absorbs every
 // other base vertex once the height is at least the gaps. The band's height
 // is fixed by its right end: its top row ends on apex-e2 exactly above the
