@@ -232,7 +232,7 @@ TEST_CASE("banded 5.5.1*: the bands are the graded fill below three points, and 
     for (int rep = 0; rep < 20; ++rep) {
       const Two_edge_leaf leaf = random_leaf(rng, n, 12);
       const Case_result a = triangulate_two_edge_5_5_1_banded(leaf);
-      const Case_result b = triangulate_two_edge_5_5_1_star(leaf, Apex_fill::graded);
+      const Case_result b = two_edge_case("5.5.1*", leaf, Apex_fill::graded);
       REQUIRE(a.triangles.size() == b.triangles.size());
       for (std::size_t i = 0; i < a.triangles.size(); ++i) REQUIRE(a.triangles[i].v == b.triangles[i].v);
     }
@@ -240,7 +240,7 @@ TEST_CASE("banded 5.5.1*: the bands are the graded fill below three points, and 
   for (std::size_t n : {10u, 50u, 200u}) {
     const Two_edge_leaf leaf = placed_leaf(Placement::uniform, n, ratio(1, 4), Rational(2));
     const std::size_t banded = check_banded(leaf);
-    const std::size_t graded = triangulate_two_edge_5_5_1_star(leaf, Apex_fill::graded).triangles.size();
+    const std::size_t graded = two_edge_case("5.5.1*", leaf, Apex_fill::graded).triangles.size();
     INFO("n = " << n << ": banded " << banded << ", graded " << graded);
     check_uniform_bound(n, banded);
     CHECK(2 * banded < graded);
@@ -259,7 +259,9 @@ TEST_CASE("banded fill on 5.5.2's upper triangle (horizontal base, c2e2 flatter 
       for (std::size_t i = 1; i <= nr; ++i) leaf.side_points.push_back(pt(Rational(2), leaf.e2.y * ratio(long(i), long(nr + 1))));
       Case_result r;
       r.name = "5.5.2*";
-      triangulate_apex_banded(triangulate_5_5_2_lower(leaf, r.triangles), r.triangles);
+      const Lower_lines_5_5_2 lower = lower_lines_5_5_2(leaf);
+      triangulate_5_5_2_lower(leaf, lower, r.triangles);
+      triangulate_apex_banded(upper_triangle_5_5_2(leaf, lower), r.triangles);
       INFO(describe(leaf));
       const Tiling_result v = check_case(leaf, r);
       INFO(v.why);
