@@ -27,11 +27,6 @@
 namespace nonobtuse {
 namespace internal {
 
-/// A vertex's stored form (fixed_width_point.h; d = 1 for a grid point), unless it is a GMP point.
-inline bool fixed_point(const Mesh_vertices& v, std::size_t i, Fixed_width_point& p) {
-  return v.fixed_coordinate(i, 0, p.nx, p.dx) && v.fixed_coordinate(i, 1, p.ny, p.dy);
-}
-
 /// Bits of |x| (0 for 0).
 inline int magnitude_bits(Int128 x) {
   const unsigned __int128 m = x < 0 ? -static_cast<unsigned __int128>(x) : static_cast<unsigned __int128>(x);
@@ -135,7 +130,7 @@ class Vertex_difference {
 /// Orientation of vertices (a, b, c): +1 counter-clockwise, 0 collinear.
 inline bool vertex_orientation(const Mesh_vertices& v, std::size_t a, std::size_t b, std::size_t c, int& out) {
   Fixed_width_point p, q, r;
-  if (!fixed_point(v, a, p) || !fixed_point(v, b, q) || !fixed_point(v, c, r)) return false;
+  if (!v.fixed_point(a, p) || !v.fixed_point(b, q) || !v.fixed_point(c, r)) return false;
   Vertex_difference u(p, q), w(p, r);
   out = u.sign_with(w, true);
   return true;
@@ -144,7 +139,7 @@ inline bool vertex_orientation(const Mesh_vertices& v, std::size_t a, std::size_
 /// Sign of (a - o) . (b - o).
 inline bool vertex_dot_sign(const Mesh_vertices& v, std::size_t o, std::size_t a, std::size_t b, int& out) {
   Fixed_width_point p, q, r;
-  if (!fixed_point(v, o, p) || !fixed_point(v, a, q) || !fixed_point(v, b, r)) return false;
+  if (!v.fixed_point(o, p) || !v.fixed_point(a, q) || !v.fixed_point(b, r)) return false;
   Vertex_difference u(p, q), w(p, r);
   out = u.sign_with(w, false);
   return true;
@@ -155,7 +150,7 @@ inline bool vertex_dot_sign(const Mesh_vertices& v, std::size_t o, std::size_t a
 inline bool vertex_triangle_classes(const Mesh_vertices& v, const std::array<std::uint32_t, 3>& f, int& orientation,
                                     std::array<int, 3>& angle) {
   Fixed_width_point a, b, c;
-  if (!fixed_point(v, f[0], a) || !fixed_point(v, f[1], b) || !fixed_point(v, f[2], c)) return false;
+  if (!v.fixed_point(f[0], a) || !v.fixed_point(f[1], b) || !v.fixed_point(f[2], c)) return false;
   Vertex_difference e0(a, b), e1(b, c), e2(c, a);
   orientation = -e0.sign_with(e2, true);  // (b - a) x (c - a) = -(e0 x e2)
   angle[0] = e0.sign_with(e2, false);     // -((b - a) . (c - a))

@@ -80,11 +80,9 @@ class Mesh_vertices {
     const Grid_point g = grid_[i];
     if (g.x != rational_tag) return {world(g.x, x0_), world(g.y, y0_)};
     if (g.y < 0) return rational_[std::size_t(-1 - g.y)];
-    Int128 nx = 0, ny = 0;
-    std::uint64_t dx = 1, dy = 1;
-    fixed_coordinate(i, 0, nx, dx);
-    fixed_coordinate(i, 1, ny, dy);
-    return {world(nx, dx, x0_), world(ny, dy, y0_)};
+    Fixed_width_point f{0, 0, 1, 1};
+    fixed_point(i, f);
+    return {world(f.nx, f.dx, x0_), world(f.ny, f.dy, y0_)};
   }
   Rational_point at(std::size_t i) const {
     if (i >= size()) throw std::out_of_range("Mesh_vertices::at");
@@ -122,6 +120,10 @@ class Mesh_vertices {
       else n = c.n, d = c.d;
     }
     return true;
+  }
+  /// Both coordinates of vertex i in that form (Fixed_width_point), unless it is a GMP point.
+  bool fixed_point(std::size_t i, internal::Fixed_width_point& p) const {
+    return fixed_coordinate(i, 0, p.nx, p.dx) && fixed_coordinate(i, 1, p.ny, p.dy);
   }
   /// The origin's coordinate k in grid units (world = (o + g) * 2^e), when
   /// it is an int64: then every fixed-width vertex has exact world
@@ -187,11 +189,9 @@ class Mesh_vertices {
     if ((a.y < 0) != (b.y < 0)) return false;
     if (a.y < 0) return rational_[std::size_t(-1 - a.y)] == rational_[std::size_t(-1 - b.y)];
     if ((a.y & 3) != (b.y & 3)) return false;  // the form is a function of the point
-    Int128 n[4] = {0, 0, 0, 0};
-    std::uint64_t d[4] = {1, 1, 1, 1};
-    fixed_coordinate(i, 0, n[0], d[0]), fixed_coordinate(i, 1, n[1], d[1]);
-    fixed_coordinate(j, 0, n[2], d[2]), fixed_coordinate(j, 1, n[3], d[3]);
-    return n[0] == n[2] && n[1] == n[3] && d[0] == d[2] && d[1] == d[3];
+    Fixed_width_point p{0, 0, 1, 1}, q{0, 0, 1, 1};
+    fixed_point(i, p), fixed_point(j, q);
+    return p == q;
   }
   std::uint64_t stored_hash(std::size_t i) const {
     const Grid_point g = grid_[i];
@@ -201,13 +201,11 @@ class Mesh_vertices {
       return mix(mpz_get_ui(mpq_numref(r.x.get_mpq_t())) ^ mix(mpz_get_ui(mpq_denref(r.x.get_mpq_t())) ^
                  mix(mpz_get_ui(mpq_numref(r.y.get_mpq_t())) ^ mix(mpz_get_ui(mpq_denref(r.y.get_mpq_t()))))));
     }
-    Int128 nx = 0, ny = 0;
-    std::uint64_t dx = 1, dy = 1;
-    fixed_coordinate(i, 0, nx, dx);
-    fixed_coordinate(i, 1, ny, dy);
-    const auto ux = static_cast<unsigned __int128>(nx), uy = static_cast<unsigned __int128>(ny);
+    Fixed_width_point f{0, 0, 1, 1};
+    fixed_point(i, f);
+    const auto ux = static_cast<unsigned __int128>(f.nx), uy = static_cast<unsigned __int128>(f.ny);
     return mix(std::uint64_t(ux) ^ mix(std::uint64_t(ux >> 64) ^ mix(std::uint64_t(uy) ^
-               mix(std::uint64_t(uy >> 64) ^ mix(dx ^ mix(dy))))));
+               mix(std::uint64_t(uy >> 64) ^ mix(f.dx ^ mix(f.dy))))));
   }
   void pop_back() {
     const Grid_point g = grid_.back();
