@@ -9,8 +9,8 @@
 // vertex/edge conditions (with the exterior classification of every new
 // child), the balance ripple, and the exterior classification alone
 // (re-run as the build does it on every non-boundary child of a boundary
-// quad, timed apart; `walks` counts the children that needed Theorem 1's
-// border walk),
+// quad, timed apart; `walks` counts the children whose class the build
+// took from Theorem 1's border walk),
 // the constructor's CPU time (this thread's clock: the wall times count
 // other processes on a loaded machine), leaves per second of build plus
 // balance by wall and by CPU time, bytes per leaf (node array plus the
@@ -52,28 +52,21 @@ double thread_cpu_ms() {
 }
 
 /// Time of the exterior classification alone, as the build decides it for
-/// every child of a boundary quad that no edge enters: an edge touching it
-/// (O(1)), else a non-boundary sibling across a side, else Theorem 1's walk.
-/// Returns a checksum too, so the work is not optimised away.
+/// every child of a boundary quad that no edge enters
+/// (internal::untouched_child_class: an edge touching it, a non-boundary
+/// sibling across a side, its anchor's class read from the tree, Theorem 1's
+/// walk; on the finished tree, which may know more corners than the build
+/// did). Returns a checksum too, so the work is not optimised away.
 double exterior_ms(const Quadtree_2& qt, std::size_t& checksum, std::size_t& walks) {
   const Clock::time_point t = Clock::now();
+  const auto node_of = [&qt](std::int32_t id) -> const Quad_node& { return qt.node(id); };
   for (std::size_t i = 1; i < qt.number_of_nodes(); ++i) {
     const Quad_node& q = qt.node(std::int32_t(i));
     if (q.freed || q.parent < 0) continue;
     const Quad_node& p = qt.node(q.parent);
     if (p.cls != Quad_class::boundary || q.cls == Quad_class::boundary) continue;
-    Quad_class c;
-    const int k = q.cell().child_index();
-    if (!q.edges.empty()) c = internal::touched_quad_class(qt.domain(), q.edges[0], q.cell());
-    else if ((k & 1) && qt.node(p.first_child + (k ^ 1)).cls != Quad_class::boundary)
-      c = qt.node(p.first_child + (k ^ 1)).cls;
-    else if ((k & 2) && qt.node(p.first_child + (k ^ 2)).cls != Quad_class::boundary)
-      c = qt.node(p.first_child + (k ^ 2)).cls;
-    else {
-      c = internal::non_boundary_child_class(p.cell(), p.border_class, qt.domain(), p.edges, q.cell());
-      ++walks;
-    }
-    checksum += std::size_t(c);
+    const std::int32_t touching = q.edges.empty() ? -1 : q.edges[0];
+    checksum += std::size_t(internal::untouched_child_class(qt.domain(), node_of, q.parent, q.cell(), touching, walks));
   }
   return ms_since(t);
 }
@@ -122,8 +115,9 @@ int main(int argc, char** argv) {
         x.cpu_ms = thread_cpu_ms() - c0;
         x.build_ms = qt.statistics().build_ms;
         x.balance_ms = qt.statistics().balance_ms;
-        walks = 0;
-        x.exterior_ms = exterior_ms(qt, checksum, walks);
+        std::size_t rerun_walks = 0;
+        x.exterior_ms = exterior_ms(qt, checksum, rerun_walks);
+        walks = qt.statistics().border_walks;
         r.push_back(x);
         leaves = qt.statistics().leaves;
         nodes = qt.number_of_nodes();

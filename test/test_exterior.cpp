@@ -8,6 +8,7 @@
 
 #include <nonobtuse/Polygonal_domain_2.h>
 #include <nonobtuse/Quadtree_2.h>
+#include <nonobtuse/internal/quadtree/corner_class.h>
 
 #include <catch2/catch.hpp>
 
@@ -99,12 +100,14 @@ TEST_CASE("section 4: the anchor test at the deepest supported level (61)", "[ex
 TEST_CASE("section 4: the integer border walk agrees with the rational one on every child and corner", "[exterior]") {
   // border_walk.h decides Theorem 1's walk with 128-bit integers; the
   // rational reference (exterior_test.h) is the definition; the O(1) class of
-  // a touched child must agree too. Every child of
+  // a touched child and a corner's class read from the tree
+  // (corner_class_from_tree) must agree too. Every child of
   // every boundary quad, and every corner of it off the curve, of 200 random
   // domains with holes and of a snapped shared domain.
-  std::size_t children = 0, corners = 0, touched = 0;
+  std::size_t children = 0, corners = 0, touched = 0, known_corners = 0;
   auto compare = [&](const Quadtree_2& qt) {
     const Grid_domain& g = qt.domain();
+    const auto node_of = [&qt](std::int32_t id) -> const Quad_node& { return qt.node(id); };
     for (std::size_t i = 0; i < qt.number_of_nodes(); ++i) {
       const Quad_node& p = qt.node(std::int32_t(i));
       if (p.freed || p.is_leaf() || p.cls != Quad_class::boundary) continue;
@@ -127,9 +130,15 @@ TEST_CASE("section 4: the integer border walk agrees with the rational one on ev
           on_curve |= on_segment(g.edges[std::size_t(e)].source, g.edges[std::size_t(e)].target, p.cell().corner(k));
         if (on_curve) continue;
         INFO(qt.describe_cell(p.cell()) << " corner " << k);
-        REQUIRE(internal::border_point_class(p.cell(), p.border_class, g, edges, k) ==
-                internal::border_point_class_rational(p.cell(), p.border_class, g, edges, k));
+        const Quad_class want = internal::border_point_class_rational(p.cell(), p.border_class, g, edges, k);
+        REQUIRE(internal::border_point_class(p.cell(), p.border_class, g, edges, k) == want);
         ++corners;
+        // The corner's class read from the quads around it, when one of them is not a boundary quad.
+        const Quad_class known = internal::corner_class_from_tree(node_of, std::int32_t(i), k);
+        if (known != Quad_class::boundary) {
+          REQUIRE(known == want);
+          ++known_corners;
+        }
       }
     }
   };
@@ -146,4 +155,5 @@ TEST_CASE("section 4: the integer border walk agrees with the rational one on ev
   CHECK(children > 10000);
   CHECK(corners > 10000);
   CHECK(touched > 1000);
+  CHECK(known_corners > corners / 2);
 }

@@ -49,6 +49,7 @@ struct Quadtree_statistics {
   std::size_t leaves = 0, interior = 0, exterior = 0, boundary = 0;
   std::size_t one_edge = 0, separate_edges = 0, two_edge = 0;
   std::size_t vertex_splits = 0, edge_splits = 0, balance_splits = 0;
+  std::size_t border_walks = 0;  ///< children whose class took Theorem 1's border walk
   int max_depth = 0;
   double build_ms = 0, balance_ms = 0;
 };

@@ -23,11 +23,9 @@ namespace nonobtuse {
 /// Fills edges/proper_edges/cls/kind of a fresh child from its parent's closed edge list
 /// (scratch_contacts_ holds child_contacts of the parent).
 inline void Quadtree_2::classify_child(std::int32_t child, std::int32_t parent) {
-  const Quad_node& p = nodes_[std::size_t(parent)];
-  const Quad_node* siblings[4];
-  for (int i = 0; i < 4; ++i) siblings[i] = &nodes_[std::size_t(p.first_child + i)];
-  internal::classify_child(*domain_, p, siblings, nodes_[std::size_t(child)], scratch_contacts_, scratch_proper_,
-                           scratch_touching_);
+  const auto node_of = [this](std::int32_t id) -> const Quad_node& { return nodes_[std::size_t(id)]; };
+  internal::classify_child(*domain_, node_of, parent, nodes_[std::size_t(child)], scratch_contacts_, scratch_proper_,
+                           scratch_touching_, stats_.border_walks);
 }
 
 inline void Quadtree_2::set_kind(Quad_node& q) const { q.kind = internal::boundary_kind(*domain_, q); }

@@ -8,6 +8,7 @@
 #include <nonobtuse/internal/input/grid_domain.h>
 #include <nonobtuse/internal/quadtree/border_walk.h>
 #include <nonobtuse/internal/quadtree/conditions.h>
+#include <nonobtuse/internal/quadtree/corner_class.h>
 #include <nonobtuse/internal/quadtree/exterior_test.h>
 #include <nonobtuse/internal/quadtree/quad_node.h>
 #include <nonobtuse/internal/quadtree/segment_box.h>
@@ -57,14 +58,38 @@ inline void child_contacts(const Grid_domain& d, const Quad_node& p, std::vector
   }
 }
 
+/// Class of the child Q (index i) of the boundary quad `parent` when no edge
+/// enters Q, the build's order of rules: an edge touching Q (`touching`, or
+/// -1) decides in O(1); else a non-boundary sibling j < i (classified
+/// already) across a side (the closed side misses the curve, so the two open
+/// squares connect through it); else Q's anchor, a corner of the parent off
+/// the curve, read from the tree around it (corner_class_from_tree); else
+/// Theorem 1's walk on the parent's border, counted in `walks`.
+/// `node(id)` gives a node of the tree.
+template <class Node_of>
+Quad_class untouched_child_class(const Grid_domain& d, const Node_of& node, std::int32_t parent, const Cell& Q,
+                                 std::int32_t touching, std::size_t& walks) {
+  if (touching >= 0) return touched_quad_class(d, touching, Q);
+  const Quad_node& p = node(parent);
+  const int i = Q.child_index();
+  for (int j : {i ^ 1, i ^ 2})
+    if (j < i && node(p.first_child + j).cls != Quad_class::boundary) return node(p.first_child + j).cls;
+  const Quad_class known = corner_class_from_tree(node, parent, Q.anchor_corner());
+  if (known != Quad_class::boundary) return known;
+  ++walks;
+  return non_boundary_child_class(p.cell(), p.border_class, d, p.edges, Q);
+}
+
 /// Fills edges, proper_edges, cls, border_class and kind of the fresh child q
-/// of p from p's closed edge list. `siblings` are p's four children; those
+/// of node `parent` from the parent's closed edge list. The parent's children
 /// before q in child order are classified already. `contacts` are
 /// child_contacts(d, p); proper and touching are scratch buffers (kept by the
-/// caller so that no child allocates them).
-inline void classify_child(const Grid_domain& d, const Quad_node& p, const Quad_node* const siblings[4], Quad_node& q,
-                           const std::vector<std::uint8_t>& contacts, std::vector<std::int32_t>& proper,
-                           std::vector<std::int32_t>& touching) {
+/// caller so that no child allocates them). `node(id)` gives a node of the tree.
+template <class Node_of>
+void classify_child(const Grid_domain& d, const Node_of& node, std::int32_t parent, Quad_node& q,
+                    const std::vector<std::uint8_t>& contacts, std::vector<std::int32_t>& proper,
+                    std::vector<std::int32_t>& touching, std::size_t& walks) {
+  const Quad_node& p = node(parent);
   proper.clear();
   touching.clear();
   const std::uint8_t* contact = contacts.data() + q.cell().child_index();
@@ -81,17 +106,7 @@ inline void classify_child(const Grid_domain& d, const Quad_node& p, const Quad_
   } else if (q.proper_edges > 0) {
     q.cls = Quad_class::boundary;
   } else {
-    // An edge touching the child decides in O(1). A child no edge touches
-    // has the class of a non-boundary sibling across a side (the closed side
-    // misses the curve, so the two open squares connect through it).
-    // Otherwise Theorem 1's walk on the parent's border.
-    const int i = q.cell().child_index();
-    const Quad_node* sibling = nullptr;
-    for (int j : {i ^ 1, i ^ 2})
-      if (j < i && siblings[j]->cls != Quad_class::boundary) sibling = siblings[j];
-    q.cls = !touching.empty()    ? touched_quad_class(d, touching[0], q.cell())
-            : sibling != nullptr ? sibling->cls
-                                 : non_boundary_child_class(p.cell(), p.border_class, d, p.edges, q.cell());
+    q.cls = untouched_child_class(d, node, parent, q.cell(), touching.empty() ? -1 : touching[0], walks);
   }
   if (p.cls == Quad_class::boundary) {
     // The child's border class matters only if no edge meets its border.
