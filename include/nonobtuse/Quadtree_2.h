@@ -217,6 +217,7 @@ class Quadtree_2 {
   void rebalance(std::vector<std::vector<std::int32_t>>& buckets);
   bool balanceable(const Quad_node& q) const;
   static bool across_is_sibling(const Cell& c, int s);
+  std::int32_t descend_toward(std::int32_t a, int level, const Cell& target) const;
   // Leaf counts behind statistics() (internal/quadtree/leaf_counts.h).
   void count_leaf(const Quad_node& q, int sign);
   void finish_statistics();
@@ -243,6 +244,7 @@ class Quadtree_2 {
   std::array<std::size_t, 3> saved_splits_{};
   std::vector<std::int32_t> chain_of_block_;
   bool stats_dirty_ = false;
+  bool base_build_ = false;  // build() is running: splits count only leaves and levels (see split)
   std::vector<std::int32_t> scratch_proper_, scratch_touching_;  // classify_child's buffers
   std::vector<std::uint8_t> scratch_contacts_;                   // a split's child_contacts
 };

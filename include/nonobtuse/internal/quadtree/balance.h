@@ -8,6 +8,7 @@
 #ifndef NONOBTUSE_INTERNAL_QUADTREE_BALANCE_H
 #define NONOBTUSE_INTERNAL_QUADTREE_BALANCE_H
 
+#include <algorithm>
 #include <vector>
 
 namespace nonobtuse {
@@ -63,19 +64,38 @@ inline bool Quadtree_2::across_is_sibling(const Cell& c, int s) {
 /// exempt leaf), with a sixth of its neighbour searches (a third of the nodes,
 /// two of four sides: the others face siblings); node ids may differ.
 /// Adaptation keeps the leaf ripple (rebalance), which records chains.
+///
+/// A side of p that faces no sibling lies on the same side of p's parent, so
+/// the node across it is found by descending from the node across the
+/// parent's side: one neighbour search a parent and side, shared by the two
+/// children on that side (siblings are adjacent in a bucket), one level up
+/// less, and a step down; the neighbour walks' cache misses are most of the
+/// balance's time.
 inline void Quadtree_2::balance_base() {
   std::vector<std::vector<std::int32_t>> buckets(std::size_t(max_supported_depth) + 2);
   for (std::size_t i = 0; i < nodes_.size(); ++i)
     if (!nodes_[i].is_leaf()) buckets[std::size_t(nodes_[i].cell().level)].push_back(std::int32_t(i));
+  constexpr std::int32_t unknown = -2;
   for (int level = int(buckets.size()) - 1; level >= 1; --level) {
     std::vector<std::int32_t>& bucket = buckets[std::size_t(level)];
+    std::int32_t parent = -1;
+    std::int32_t across_parent[4] = {unknown, unknown, unknown, unknown};  // neighbour(parent, s), found when needed
     for (std::size_t k = 0; k < bucket.size(); ++k) {
       const std::int32_t p = bucket[k];
+      const Cell c = node(p).cell();
+      if (node(p).parent != parent) {
+        parent = node(p).parent;
+        std::fill(across_parent, across_parent + 4, unknown);
+      }
       for (int s = 0; s < 4; ++s) {
-        if (across_is_sibling(node(p).cell(), s)) continue;  // a node of p's own level
+        if (across_is_sibling(c, s)) continue;  // a node of p's own level
+        if (across_parent[s] == unknown) across_parent[s] = neighbour(parent, s);
+        if (across_parent[s] < 0) continue;  // p's side s is on the root's border
+        const Cell target = c.across(s);
         for (;;) {
-          const std::int32_t m = neighbour(p, s);
-          if (m < 0 || !node(m).is_leaf() || node(m).cell().level >= level || !balanceable(node(m))) break;
+          // Splits add nodes and remove none, so across_parent[s] still holds the target: descend from it.
+          const std::int32_t m = descend_toward(across_parent[s], node(across_parent[s]).level(), target);
+          if (!node(m).is_leaf() || node(m).cell().level >= level || !balanceable(node(m))) break;
           split(m, Split_origin::balance, 0);
           ++stats_.balance_splits;
           buckets[std::size_t(node(m).cell().level)].push_back(m);

@@ -85,7 +85,17 @@ inline void Quadtree_2::split(std::int32_t n, Split_origin why, std::int32_t cha
     nodes_.grow_by(4);
     appended = true;
   }
-  count_leaf(nodes_[std::size_t(n)], -1);
+  // The base build keeps only the counts it reads (the leaf limit, the
+  // depth-limit message's deepest level); compute_statistics() recounts the
+  // rest once at its end instead of five count_leaf calls a split.
+  const int level = nodes_[std::size_t(n)].level();
+  if (base_build_) {
+    stats_.leaves += 3;
+    --level_count_[std::size_t(level)];
+    level_count_[std::size_t(level) + 1] += 4;
+  } else {
+    count_leaf(nodes_[std::size_t(n)], -1);
+  }
   for (int i = 0; i < 4; ++i) {
     Quad_node c;
     c.set_cell(nodes_[std::size_t(n)].cell().child(i));
@@ -98,7 +108,7 @@ inline void Quadtree_2::split(std::int32_t n, Split_origin why, std::int32_t cha
   internal::child_contacts(*domain_, nodes_[std::size_t(n)], scratch_contacts_);
   for (int i = 0; i < 4; ++i) {
     classify_child(first + i, n);
-    count_leaf(nodes_[std::size_t(first + i)], +1);
+    if (!base_build_) count_leaf(nodes_[std::size_t(first + i)], +1);
   }
   if (open_ > 0) {
     Adaptation_step st;
@@ -153,10 +163,12 @@ inline void Quadtree_2::build() {
   nodes_[0] = std::move(r);
   count_leaf(nodes_[0], +1);  // the leaf count the limit checks; compute_statistics() recounts at the end
 
+  base_build_ = true;
   enforce_conditions({root()});
   const auto t1 = std::chrono::steady_clock::now();
 
   balance_base();
+  base_build_ = false;
   const auto t2 = std::chrono::steady_clock::now();
   stats_.build_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   stats_.balance_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();

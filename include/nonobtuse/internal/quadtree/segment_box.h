@@ -65,7 +65,11 @@ inline int box_contact(const Cell& c, Grid_point p, Grid_point q) {
 
 /// box_contact of pq with each of the four children of c (child index
 /// order), in one pass: the side value at the 3 x 3 grid of the children's
-/// corners is one determinant and two steps of it, so a split classifies its
+/// corners is one determinant and steps of it (no overflow: grid coordinates
+/// are in [0, 2^62], so every value is a determinant of differences below
+/// 2^62, under 2^125 in magnitude, and the one step past the grid that each
+/// loop takes lands at a coordinate below 2^63, under 2^126), and its nine signs, kept
+/// as two bit masks, serve the four children: a split classifies its
 /// parent's edges for all four children at the cost of about one.
 inline void child_box_contacts(const Cell& c, Grid_point p, Grid_point q, std::uint8_t contact[4]) {
   const std::int64_t xlo = std::min(p.x, q.x), xhi = std::max(p.x, q.x), ylo = std::min(p.y, q.y),
@@ -73,20 +77,28 @@ inline void child_box_contacts(const Cell& c, Grid_point p, Grid_point q, std::u
   const std::int64_t h = c.size() / 2, x0 = c.xmin(), y0 = c.ymin();
   const std::int64_t xs[3] = {x0, x0 + h, x0 + 2 * h}, ys[3] = {y0, y0 + h, y0 + 2 * h};
   const Int128 dx = Int128(q.x) - p.x, dy = Int128(q.y) - p.y;
-  const Int128 f00 = dx * (Int128(y0) - p.y) - dy * (Int128(x0) - p.x), step_x = -dy * h, step_y = dx * h;
+  const Int128 step_x = -dy * h, step_y = dx * h;
+  // Bit 3 * j + i of `positive` / `negative`: the side value at (xs[i], ys[j]) is > 0 / < 0.
+  unsigned positive = 0, negative = 0;
+  Int128 row = dx * (Int128(y0) - p.y) - dy * (Int128(x0) - p.x);
+  for (int j = 0; j < 3; ++j, row += step_y) {
+    Int128 v = row;
+    for (int i = 0; i < 3; ++i, v += step_x) {
+      positive |= unsigned(v > 0) << (3 * j + i);
+      negative |= unsigned(v < 0) << (3 * j + i);
+    }
+  }
   for (int k = 0; k < 4; ++k) {
     const int i = k & 1, j = k >> 1;
     if (xhi < xs[i] || xlo > xs[i + 1] || yhi < ys[j] || ylo > ys[j + 1]) {
       contact[k] = 0;
       continue;
     }
-    const Int128 v00 = f00 + step_x * i + step_y * j;
-    const Int128 v10 = v00 + step_x, v01 = v00 + step_y, v11 = v10 + step_y;
-    const int plus = (v00 > 0) + (v10 > 0) + (v01 > 0) + (v11 > 0);
-    const int minus = (v00 < 0) + (v10 < 0) + (v01 < 0) + (v11 < 0);
-    if (plus == 4 || minus == 4) contact[k] = 0;
+    const unsigned corners = 0x1bu << (3 * j + i);  // lattice points (i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)
+    const bool plus = (positive & corners) != 0, minus = (negative & corners) != 0;
+    if ((positive & corners) == corners || (negative & corners) == corners) contact[k] = 0;
     else if (xhi <= xs[i] || xlo >= xs[i + 1] || yhi <= ys[j] || ylo >= ys[j + 1]) contact[k] = 1;
-    else contact[k] = plus > 0 && minus > 0 ? 2 : 1;
+    else contact[k] = plus && minus ? 2 : 1;
   }
 }
 

@@ -51,6 +51,12 @@ inline std::int32_t Quadtree_2::neighbour(std::int32_t n, int s) const {
     a = node(a).parent;
     --level;
   }
+  return descend_toward(a, level, target);
+}
+
+/// The deepest node of level at most target.level on the way down from node
+/// a (of level `level`, containing target's cell) to target.
+inline std::int32_t Quadtree_2::descend_toward(std::int32_t a, int level, const Cell& target) const {
   for (; level < target.level && !node(a).is_leaf(); ++level) {
     const int d = target.level - level - 1;
     const int i = int((target.ix >> d) & 1) | (int((target.iy >> d) & 1) << 1);
