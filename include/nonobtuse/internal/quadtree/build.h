@@ -169,6 +169,7 @@ inline void Quadtree_2::build() {
 
   balance_base();
   base_build_ = false;
+  nodes_.release_unused();  // the last huge page's unused part (node_store.h)
   const auto t2 = std::chrono::steady_clock::now();
   stats_.build_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   stats_.balance_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();

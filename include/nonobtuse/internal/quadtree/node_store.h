@@ -9,7 +9,7 @@
 // afroeurasia at precision 24 (2.1 M nodes, 100 MB) took 25 k page faults and
 // its neighbour walks a TLB miss each, a third of the build's CPU time. A
 // slab holds a whole number of chunks, so only the last huge page touched is
-// partly unused.
+// partly unused, and release_unused() gives its unused pages back.
 #ifndef NONOBTUSE_INTERNAL_QUADTREE_NODE_STORE_H
 #define NONOBTUSE_INTERNAL_QUADTREE_NODE_STORE_H
 
@@ -44,6 +44,21 @@ inline void* allocate_slab(std::size_t bytes) {
   return reinterpret_cast<void*>(aligned);
 #else
   return ::operator new(bytes);
+#endif
+}
+
+/// Gives the pages of [begin, end) back (their contents are lost): the part
+/// of a slab that holds no chunk yet, so that a partly used huge page costs
+/// only the 4 KiB pages in use.
+inline void release_unused_pages(void* begin, void* end) {
+#if defined(__linux__)
+  constexpr std::uintptr_t page = 4096;
+  const std::uintptr_t b = (reinterpret_cast<std::uintptr_t>(begin) + page - 1) & ~(page - 1);
+  const std::uintptr_t e = reinterpret_cast<std::uintptr_t>(end);
+  if (b < e) madvise(reinterpret_cast<void*>(b), e - b, MADV_DONTNEED);
+#else
+  (void)begin;
+  (void)end;
 #endif
 }
 
@@ -95,6 +110,13 @@ class Chunked_array {
   void shrink_to(std::size_t n) {
     for (std::size_t i = n; i < size_; ++i) (*this)[i] = T();
     size_ = n;
+  }
+  /// Returns the pages of the last slab that no chunk uses yet (after a
+  /// build; a later chunk there is written afresh, so losing them is no harm).
+  void release_unused() {
+    if (slabs_.empty() || left_in_slab_ == 0) return;
+    char* slab = static_cast<char*>(slabs_.back());
+    release_unused_pages(slab + (chunks_per_slab - left_in_slab_) * chunk_bytes, slab + slab_bytes);
   }
   void clear() {
     for (T* c : chunks_)
