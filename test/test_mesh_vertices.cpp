@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <limits>
 #include <vector>
 
 using namespace nonobtuse;
@@ -190,4 +191,52 @@ TEST_CASE("Mesh_vertices: a leaf's origin of a fixed-width point is the rational
   }
   CHECK(crossings > 0);  // both answers were met
   CHECK(others > 0);
+}
+
+TEST_CASE("Mesh_vertices: int64 coordinates in the slots' tag range read back exactly, in one form", "[mesh][vertices]") {
+  // A slot whose x lies in [INT64_MIN, INT64_MIN + 2^40) names a non-grid
+  // entry, so integer points with a coordinate there are kept in the
+  // fixed-width form: pushed as a grid point, a world point or a
+  // fixed-width point, each is the same form and reads back exactly.
+  const std::int64_t low = std::numeric_limits<std::int64_t>::min();
+  const std::vector<Grid_point> points = {{low, 0},          {low + 5, low + 6}, {3, low},
+                                          {low + (std::int64_t(1) << 40) - 1, 7}};
+  Mesh_vertices v;  // unit 1 at the origin: every int64 pair is an integer point
+  for (const Grid_point& g : points) {
+    const Rational_point w{Rational(static_cast<long>(g.x)), Rational(static_cast<long>(g.y))};
+    v.push_grid(g);
+    v.push_back(w);
+    Mesh_vertices::Fixed_width_point f{Int128(g.x), Int128(g.y), 1, 1};
+    v.push_fixed_width(f);
+    const std::size_t a = v.size() - 3;
+    for (std::size_t i = a; i < a + 3; ++i) {
+      CHECK_FALSE(v.is_grid(i));
+      CHECK(v[i] == w);
+      CHECK(v.same_point(a, i));
+      CHECK(v.stored_hash(a) == v.stored_hash(i));
+      Int128 n = 0;
+      std::uint64_t d = 0;
+      REQUIRE(v.fixed_coordinate(i, 0, n, d));
+      CHECK((n == Int128(g.x) && d == 1));
+      REQUIRE(v.fixed_coordinate(i, 1, n, d));
+      CHECK((n == Int128(g.y) && d == 1));
+    }
+  }
+  // The first integer above the range is a grid point again.
+  v.push_grid(Grid_point{low + (std::int64_t(1) << 40), 1});
+  CHECK(v.is_grid(v.size() - 1));
+  // A crossing whose integer coordinate lies in the range, next to GMP and compact points.
+  const Rational third = Rational(1) / 3;
+  v.push_back({Rational(static_cast<long>(low + 3)), third});
+  v.push_back({third, Rational(2) / 7});
+  v.push_back({Rational(1) / (big(64) + 1), Rational(static_cast<long>(low))});
+  const std::size_t n = v.size();
+  CHECK(v[n - 3] == Rational_point{Rational(static_cast<long>(low + 3)), third});
+  CHECK(v[n - 2] == Rational_point{third, Rational(2) / 7});
+  CHECK(v[n - 1] == Rational_point{Rational(1) / (big(64) + 1), Rational(static_cast<long>(low))});
+  CHECK(v.number_of_gmp_points() == 1);
+  CHECK_FALSE(v.same_point(n - 3, n - 2));
+  CHECK_FALSE(v.same_point(n - 1, n - 2));
+  CHECK(v.compare_coordinate(n - 3, n - 2, 0) == -1);
+  CHECK(v.compare_coordinate(n - 1, n - 2, 1) == -1);
 }

@@ -8,8 +8,11 @@
 // whose numerators fit 126 bits and denominators 64 bits (on the shared
 // domains, all of them: crossings of an input edge with a grid line have
 // the edge's small grid direction as denominator) are stored without a heap
-// block, in 32 bytes when one coordinate is an integer (such a crossing) and
-// 48 otherwise, the rest as GMP rationals in world coordinates. Two
+// block: the 16-byte slot of such a vertex holds a tag with the index of its
+// entry and one more number (the integer coordinate of a crossing, a
+// denominator otherwise), and the entry the rest, 24 bytes for a point with
+// one integer coordinate (such a crossing, most of them) and 40 otherwise;
+// the rest are GMP rationals in world coordinates. Two
 // GMP rationals with their four limb blocks take about 190 bytes in glibc's
 // malloc, and they scatter small blocks over the heap.
 //
@@ -78,8 +81,8 @@ class Mesh_vertices {
   /// The exact world coordinates of vertex i.
   Rational_point operator[](std::size_t i) const {
     const Grid_point g = grid_[i];
-    if (g.x != rational_tag) return {world(g.x, x0_), world(g.y, y0_)};
-    if (g.y < 0) return rational_[std::size_t(-1 - g.y)];
+    if (!is_tag(g.x)) return {world(g.x, x0_), world(g.y, y0_)};
+    if (form_of(g.x) == gmp_form) return rational_[index_of(g.x)];
     Fixed_width_point f{0, 0, 1, 1};
     fixed_point(i, f);
     return {world(f.nx, f.dx, x0_), world(f.ny, f.dy, y0_)};
@@ -92,7 +95,7 @@ class Mesh_vertices {
   Rational_point back() const { return (*this)[size() - 1]; }
 
   /// Whether vertex i is a grid point of the frame (then grid_point(i) names it).
-  bool is_grid(std::size_t i) const { return grid_[i].x != rational_tag; }
+  bool is_grid(std::size_t i) const { return !is_tag(grid_[i].x); }
   Grid_point grid_point(std::size_t i) const { return grid_[i]; }
   /// Vertices that are not grid points: in the fixed-width form, as GMP rationals.
   std::size_t number_of_compact_points() const { return compact_.size() + crossing_.size(); }
@@ -104,20 +107,21 @@ class Mesh_vertices {
   /// (mesh_vertex_predicates.h, double_conversion.h).
   bool fixed_coordinate(std::size_t i, int k, Int128& n, std::uint64_t& d) const {
     const Grid_point g = grid_[i];
-    if (g.x != rational_tag) {
+    if (!is_tag(g.x)) {
       n = k == 0 ? g.x : g.y, d = 1;
       return true;
     }
-    if (g.y < 0) return false;
-    const std::size_t j = std::size_t(g.y >> 2);
-    const std::int64_t form = g.y & 3;
+    const std::uint64_t form = form_of(g.x);
+    if (form == gmp_form) return false;
+    const std::size_t j = index_of(g.x);
     if (form == compact_form) {
-      const Compact& c = compact_[j];
-      n = k == 0 ? c.nx : c.ny, d = k == 0 ? c.dx : c.dy;
+      const Compact_entry& c = compact_[j];
+      if (k == 0) n = c.nx.value(), d = c.dx;
+      else n = c.ny.value(), d = std::uint64_t(g.y);
     } else {
+      if (k == (form == crossing_x_form ? 0 : 1)) return n = g.y, d = 1, true;
       const Crossing& c = crossing_[j];
-      if (k == (form == crossing_x_form ? 0 : 1)) n = c.g, d = 1;
-      else n = c.n, d = c.d;
+      n = c.n.value(), d = c.d;
     }
     return true;
   }
@@ -135,7 +139,7 @@ class Mesh_vertices {
   }
 
   void push_grid(Grid_point g) {
-    if (g.x == rational_tag) push_back(world_of(g));  // the tag's value: the form push_back gives it
+    if (is_tag(g.x) || is_tag(g.y)) push_back(world_of(g));  // tag values: the form push_back gives them
     else grid_.push_back(g);
   }
   /// Any world point; stored as a grid point when it is one exactly.
@@ -151,7 +155,7 @@ class Mesh_vertices {
   /// its rationals.
   int compare_coordinate(std::size_t i, std::size_t j, int k) const {
     const Grid_point gi = grid_[i], gj = grid_[j];
-    if (gi.x != rational_tag && gj.x != rational_tag) {  // two grid points: int64
+    if (!is_tag(gi.x) && !is_tag(gj.x)) {  // two grid points: int64
       const std::int64_t u = k == 0 ? gi.x : gi.y, w = k == 0 ? gj.x : gj.y;
       return (u > w) - (u < w);
     }
@@ -185,19 +189,18 @@ class Mesh_vertices {
   /// vertex sharing can hash and compare the forms.
   bool same_point(std::size_t i, std::size_t j) const {
     const Grid_point a = grid_[i], b = grid_[j];
-    if (a.x != rational_tag || b.x != rational_tag) return a == b;
-    if ((a.y < 0) != (b.y < 0)) return false;
-    if (a.y < 0) return rational_[std::size_t(-1 - a.y)] == rational_[std::size_t(-1 - b.y)];
-    if ((a.y & 3) != (b.y & 3)) return false;  // the form is a function of the point
+    if (!is_tag(a.x) || !is_tag(b.x)) return a == b;  // a grid slot never equals a tagged one
+    if (form_of(a.x) != form_of(b.x)) return false;  // the form is a function of the point
+    if (form_of(a.x) == gmp_form) return rational_[index_of(a.x)] == rational_[index_of(b.x)];
     Fixed_width_point p{0, 0, 1, 1}, q{0, 0, 1, 1};
     fixed_point(i, p), fixed_point(j, q);
     return p == q;
   }
   std::uint64_t stored_hash(std::size_t i) const {
     const Grid_point g = grid_[i];
-    if (g.x != rational_tag) return mix(mix(std::uint64_t(g.x)) ^ std::uint64_t(g.y));
-    if (g.y < 0) {
-      const Rational_point& r = rational_[std::size_t(-1 - g.y)];
+    if (!is_tag(g.x)) return mix(mix(std::uint64_t(g.x)) ^ std::uint64_t(g.y));
+    if (form_of(g.x) == gmp_form) {
+      const Rational_point& r = rational_[index_of(g.x)];
       return mix(mpz_get_ui(mpq_numref(r.x.get_mpq_t())) ^ mix(mpz_get_ui(mpq_denref(r.x.get_mpq_t())) ^
                  mix(mpz_get_ui(mpq_numref(r.y.get_mpq_t())) ^ mix(mpz_get_ui(mpq_denref(r.y.get_mpq_t()))))));
     }
@@ -209,12 +212,13 @@ class Mesh_vertices {
   }
   void pop_back() {
     const Grid_point g = grid_.back();
-    if (g.x == rational_tag && g.y >= 0) {
-      std::size_t j = std::size_t(g.y >> 2) + 1;
-      if ((g.y & 3) == compact_form && j == compact_.size()) compact_.pop_back();
-      if ((g.y & 3) != compact_form && j == crossing_.size()) crossing_.pop_back();
+    if (is_tag(g.x)) {  // its entry goes too when it is the last one of its store
+      const std::size_t j = index_of(g.x) + 1;
+      const std::uint64_t form = form_of(g.x);
+      if (form == compact_form && j == compact_.size()) compact_.pop_back();
+      if ((form == crossing_x_form || form == crossing_y_form) && j == crossing_.size()) crossing_.pop_back();
+      if (form == gmp_form && j == rational_.size()) rational_.pop_back();
     }
-    if (g.x == rational_tag && g.y < 0 && std::size_t(-1 - g.y) + 1 == rational_.size()) rational_.pop_back();
     grid_.pop_back();
   }
 
@@ -283,28 +287,50 @@ class Mesh_vertices {
   Rational_point world_of(Grid_point g) const { return {world(g.x, x0_), world(g.y, y0_)}; }
 
  private:
-  /// Marks a vertex that is not a grid point; y is then 4 * its index in
-  /// compact_ or crossing_ plus its Fixed_form (y >= 0), or -1 - its index
-  /// in rational_. Grid coordinates of the mesher lie in [0, 2^62], so the
-  /// tag never collides.
-  static constexpr std::int64_t rational_tag = std::numeric_limits<std::int64_t>::min();
+  /// A slot whose x is below tag_end is not a grid point: x - tag_begin is
+  /// 4 * the index of its entry plus its form. An int64 coordinate in
+  /// [tag_begin, tag_end) never makes a grid point (integer_of), so a slot
+  /// is read one way only; the mesher's grid coordinates lie in [0, 2^62].
+  static constexpr std::int64_t tag_begin = std::numeric_limits<std::int64_t>::min();
+  static constexpr std::int64_t tag_end = tag_begin + (std::int64_t(1) << 40);
+  /// Which store a tagged slot's entry is in, and what its y holds:
+  /// compact_ (y: the y denominator), crossing_ with x (crossing_x_form) or
+  /// y the int64 coordinate (y: that coordinate), rational_ (y unused).
+  static constexpr std::uint64_t compact_form = 0, crossing_x_form = 1, crossing_y_form = 2, gmp_form = 3;
+  static bool is_tag(std::int64_t x) { return x < tag_end; }
+  static std::uint64_t form_of(std::int64_t x) { return (std::uint64_t(x) - std::uint64_t(tag_begin)) & 3; }
+  static std::size_t index_of(std::int64_t x) { return std::size_t((std::uint64_t(x) - std::uint64_t(tag_begin)) >> 2); }
+  static Grid_point tagged(std::size_t index, std::uint64_t form, std::int64_t y) {
+    return {std::int64_t(std::uint64_t(tag_begin) + (std::uint64_t(index) << 2 | form)), y};
+  }
 
   /// A point in grid units, each coordinate n / d in lowest terms, |n| < 2^126, 0 < d < 2^64.
   using Compact = internal::Fixed_width_point;
 
+  /// A 128-bit numerator in two words: 8-byte aligned, so an entry packs
+  /// without the padding an Int128 member's 16-byte alignment adds.
+  struct Packed_int128 {
+    std::uint64_t lo, hi;
+    Packed_int128() = default;
+    explicit Packed_int128(Int128 v)
+        : lo(std::uint64_t(static_cast<unsigned __int128>(v))), hi(std::uint64_t(static_cast<unsigned __int128>(v) >> 64)) {}
+    Int128 value() const { return Int128((static_cast<unsigned __int128>(hi) << 64) | lo); }
+  };
   /// A fixed-width point with one coordinate an int64 (an input edge's
-  /// crossing with a grid line, the most common non-grid vertex): that
-  /// coordinate g and the other n / d, 32 bytes where a Compact takes 48.
+  /// crossing with a grid line, the most common non-grid vertex): the
+  /// other coordinate n / d here, the int64 in the slot; 24 bytes.
   /// A point has this form exactly when it qualifies, so the stored forms
   /// stay one per point (same_point).
   struct Crossing {
-    Int128 n;
+    Packed_int128 n;
     std::uint64_t d;
-    std::int64_t g;
   };
-  /// Which store a fixed-width point is in: compact_, or crossing_ with x
-  /// (crossing_x_form) or y the int64 coordinate.
-  static constexpr std::int64_t compact_form = 0, crossing_x_form = 1, crossing_y_form = 2;
+  /// The other fixed-width points: both numerators and the x denominator
+  /// (the y denominator is in the slot); 40 bytes.
+  struct Compact_entry {
+    Packed_int128 nx, ny;
+    std::uint64_t dx;
+  };
 
   template <class It>
   void assign(It b, It e) {
@@ -327,7 +353,7 @@ class Mesh_vertices {
       to_world(y, y0_);
       rational_.push_back({std::move(x), std::move(y)});
     }
-    return {rational_tag, -std::int64_t(rational_.size())};
+    return tagged(rational_.size() - 1, gmp_form, 0);
   }
   /// The slot of a fixed-width point that is not a grid point (or whose
   /// integer coordinates do not both make one): a new crossing or compact entry.
@@ -336,15 +362,15 @@ class Mesh_vertices {
       return d == 1 && n >= std::numeric_limits<std::int64_t>::min() && n <= std::numeric_limits<std::int64_t>::max();
     };
     if (int64(c.nx, c.dx)) {
-      crossing_.push_back({c.ny, c.dy, std::int64_t(c.nx)});
-      return {rational_tag, 4 * std::int64_t(crossing_.size() - 1) + crossing_x_form};
+      crossing_.push_back({Packed_int128(c.ny), c.dy});
+      return tagged(crossing_.size() - 1, crossing_x_form, std::int64_t(c.nx));
     }
     if (int64(c.ny, c.dy)) {
-      crossing_.push_back({c.nx, c.dx, std::int64_t(c.ny)});
-      return {rational_tag, 4 * std::int64_t(crossing_.size() - 1) + crossing_y_form};
+      crossing_.push_back({Packed_int128(c.nx), c.dx});
+      return tagged(crossing_.size() - 1, crossing_y_form, std::int64_t(c.ny));
     }
-    compact_.push_back(c);
-    return {rational_tag, 4 * std::int64_t(compact_.size() - 1) + compact_form};
+    compact_.push_back({Packed_int128(c.nx), Packed_int128(c.ny), c.dx});
+    return tagged(compact_.size() - 1, compact_form, std::int64_t(c.dy));
   }
   static std::uint64_t mix(std::uint64_t h) {  // splitmix64's finaliser
     h ^= h >> 30;
@@ -389,11 +415,11 @@ class Mesh_vertices {
     else mpq_mul_2exp(v.get_mpq_t(), v.get_mpq_t(), mp_bitcnt_t(-e_));
     return v;
   }
-  /// v as an int64 other than the tag, if it is one.
+  /// v as an int64 outside the tag range, if it is one.
   static bool integer_of(const Rational& v, std::int64_t& g) {
     if (mpz_cmp_ui(mpq_denref(v.get_mpq_t()), 1) != 0 || !mpz_fits_slong_p(mpq_numref(v.get_mpq_t()))) return false;
     g = std::int64_t(mpz_get_si(mpq_numref(v.get_mpq_t())));
-    return g != rational_tag;
+    return !is_tag(g);
   }
   /// v (canonical) as n / d with |n| < 2^126 and d < 2^64, if it fits.
   static bool fixed_width(const Rational& v, Int128& n, std::uint64_t& d) {
@@ -412,7 +438,7 @@ class Mesh_vertices {
   std::vector<Grid_point> grid_;
   // Deques: growing them never copies what is stored (for the fixed-width
   // form, no transient second copy; mpq_class's move is not noexcept).
-  std::deque<Compact> compact_;
+  std::deque<Compact_entry> compact_;
   std::deque<Crossing> crossing_;
   std::deque<Rational_point> rational_;
   Rational x0_ = 0, y0_ = 0;
@@ -433,8 +459,8 @@ class Mesh_vertices {
     auto int64 = [](Int128 n) {
       return n >= std::numeric_limits<std::int64_t>::min() && n <= std::numeric_limits<std::int64_t>::max();
     };
-    if (c.dx == 1 && c.dy == 1 && int64(c.nx) && int64(c.ny) && std::int64_t(c.nx) != rational_tag &&
-        std::int64_t(c.ny) != rational_tag)
+    if (c.dx == 1 && c.dy == 1 && int64(c.nx) && int64(c.ny) && !is_tag(std::int64_t(c.nx)) &&
+        !is_tag(std::int64_t(c.ny)))
       grid_.push_back({std::int64_t(c.nx), std::int64_t(c.ny)});
     else
       grid_.push_back(slot_of_fixed(c));
