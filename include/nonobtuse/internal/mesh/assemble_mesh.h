@@ -47,24 +47,31 @@ void Quadtree_mesher_2<Traits>::triangulate() {
   // chunks never hold a second copy of the whole mesh.
   std::unique_ptr<std::atomic<bool>[]> ready(new std::atomic<bool>[chunks]);
   for (std::size_t i = 0; i < chunks; ++i) ready[i].store(false);
-  auto merger = std::make_unique<internal::Chunk_merger>(mesh_, stats_.cases, leaves);
+  auto merger = std::make_unique<internal::Chunk_merger>(mesh_, stats_.cases, chunks);
+  std::vector<Grid_point> first_cells(chunks);
+  for (std::size_t i = 0; i < chunks; ++i) {
+    const Cell c = qt_->node(leaf_list[i * chunk_leaves]).cell();
+    first_cells[i] = {c.xmin(), c.ymin()};
+  }
+  const internal::Chunk_sharing sharing(std::move(first_cells));
   // Room for more than the shared domains need (1.3-1.4 vertices, 2.4
   // triangles a leaf): a vector that outgrows its capacity holds the old
   // and the new array at once, and one shrunk at the end is copied, while
   // capacity never written to is never resident (a large block is fresh
   // mapped memory). So reserve generously and keep what was not used.
   internal::release_free_memory();
-  mesh_.vertices.reserve(leaves + leaves / 2);
-  mesh_.vertex_origin.reserve(leaves + leaves / 2);
-  mesh_.triangles.reserve(3 * leaves);
-  mesh_.triangle_case.reserve(3 * leaves);
-  mesh_.triangle_level.reserve(3 * leaves);
+  const std::size_t reserved_vertices = leaves + leaves / 2, reserved_triangles = 3 * leaves;
+  mesh_.vertices.reserve(reserved_vertices);
+  mesh_.vertex_origin.reserve(reserved_vertices);
+  mesh_.triangles.reserve(reserved_triangles);
+  mesh_.triangle_case.reserve(reserved_triangles);
+  mesh_.triangle_level.reserve(reserved_triangles);
   std::size_t merged = 0;
   double merge_ms = 0;
   auto merge_ready = [&](bool all) {
     const auto t = std::chrono::steady_clock::now();
     while (merged < chunks && (all || ready[merged].load(std::memory_order_acquire)) && !out[merged].failed)
-      merger->merge(out[merged++]);
+      merger->merge(out[merged], merged), ++merged;
     merge_ms += ms_since(t);
   };
 
@@ -75,6 +82,7 @@ void Quadtree_mesher_2<Traits>::triangulate() {
       [&](std::size_t i) {
         const std::size_t b = i * chunk_leaves, e = std::min(leaves, b + chunk_leaves);
         const bool ok = fill_chunk(out[i], leaf_list, b, e);
+        if (ok) internal::mark_sharing(out[i], i, sharing);
         ready[i].store(true, std::memory_order_release);
         return ok;
       },
@@ -102,15 +110,17 @@ void Quadtree_mesher_2<Traits>::triangulate() {
   internal::release_free_memory();
   // Unused capacity is not resident (see the reserve above): shrink only
   // what outgrew the reserve and doubled, where half may be unused and
-  // the copy is the smaller cost.
-  auto shrink = [](auto& v) {
-    if (v.capacity() > v.size() + v.size() / 2) v.shrink_to_fit();
+  // the copy is the smaller cost. A reserve larger than the mesh stays:
+  // shrinking it would copy the array for nothing, and that copy was the
+  // peak of the merge (p2t_debug2: 240 MB of triangles held twice).
+  auto shrink = [](auto& v, std::size_t reserved) {
+    if (v.capacity() > reserved && v.capacity() > v.size() + v.size() / 2) v.shrink_to_fit();
   };
-  shrink(mesh_.vertices);
-  shrink(mesh_.vertex_origin);
-  shrink(mesh_.triangles);
-  shrink(mesh_.triangle_case);
-  shrink(mesh_.triangle_level);
+  shrink(mesh_.vertices, reserved_vertices);
+  shrink(mesh_.vertex_origin, reserved_vertices);
+  shrink(mesh_.triangles, reserved_triangles);
+  shrink(mesh_.triangle_case, reserved_triangles);
+  shrink(mesh_.triangle_level, reserved_triangles);
   stats_.assemble_ms = merge_ms + ms_since(t1);
   visitor_->stage_end(Mesher_stage::assemble, stats_.assemble_ms,
                       std::to_string(mesh_.triangles.size()) + " triangles");

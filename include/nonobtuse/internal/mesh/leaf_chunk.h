@@ -11,7 +11,9 @@
 // chunks in order and numbering a vertex when it is first met reproduces
 // exactly the numbering of one sequential loop over the leaves: a vertex new
 // to the mesh is met first in the lowest chunk using it, and within a chunk
-// in local order.
+// in local order. Which vertices another chunk can share, and until which
+// chunk, follows from the leaves' order (chunk_sharing.h): the merge looks
+// up only those, and its index holds only the ones a later chunk can meet.
 #ifndef NONOBTUSE_INTERNAL_MESH_LEAF_CHUNK_H
 #define NONOBTUSE_INTERNAL_MESH_LEAF_CHUNK_H
 
@@ -19,6 +21,7 @@
 #include <nonobtuse/internal/input/grid.h>
 #include <nonobtuse/internal/input/grid_frame.h>
 #include <nonobtuse/internal/geometry/check_tiling.h>
+#include <nonobtuse/internal/mesh/chunk_sharing.h>
 #include <nonobtuse/internal/mesh/grid_point_index.h>
 #include <nonobtuse/internal/geometry/small_point.h>
 
@@ -60,6 +63,10 @@ struct Leaf_chunk {
   std::vector<std::uint8_t> triangle_level;
   std::vector<std::string> case_names;        ///< chunk-local, in order of first use
   std::vector<std::size_t> case_leaves;       ///< leaves per local case
+  /// Per vertex, its Vertex_sharing bits (mark_sharing); and for each vertex
+  /// with shared_after, in order, the last chunk that can emit it.
+  std::vector<std::uint8_t> sharing;
+  std::vector<std::uint32_t> last_chunk;
   // A leaf whose triangulation failed: the chunk stopped there.
   bool failed = false;
   std::int32_t failed_leaf = -1;
@@ -202,17 +209,60 @@ class Leaf_chunk_builder {
   std::map<std::string, std::uint16_t> case_index_;
 };
 
+/// Marks the vertices of chunk `index` with their sharing with other chunks
+/// (chunk_sharing.h), on the thread that filled the chunk.
+inline void mark_sharing(Leaf_chunk& c, std::size_t index, const Chunk_sharing& chunks) {
+  c.sharing.resize(c.vertices.size());
+  for (std::size_t i = 0; i < c.vertices.size(); ++i) {
+    const Leaf_chunk::Vertex& v = c.vertices[i];
+    std::uint32_t last = Chunk_sharing::never;
+    std::uint8_t s = shared_before | shared_after;  // a GMP point (rare): looked up, kept to the end
+    if (v.rational == Leaf_chunk::grid_key) s = chunks.of(unit_cells_around(v.g), index, last);
+    else if (v.rational & Leaf_chunk::fixed_bit)
+      s = chunks.of(unit_cells_around(c.fixed_keys[v.rational & ~Leaf_chunk::fixed_bit]), index, last);
+    c.sharing[i] = s;
+    if (s & shared_after) c.last_chunk.push_back(last);
+  }
+}
+
 /// The mesh's vertices, hashed by their stored form (Mesh_vertices::
 /// same_point): open addressing with linear probing over 4-byte vertex ids,
 /// at most three quarters full. The keys are the mesh's own vertices, so the
 /// index holds no copy of a point: 5-11 bytes a vertex, where a table of grid
-/// keys and a map of rationals took 32 and 110.
+/// keys and a map of rationals took 32 and 110. The merge erases a vertex
+/// once no later chunk can meet it, so it holds the border between the
+/// merged leaves and the others, a few thousand vertices, not the mesh.
 class Mesh_vertex_index {
  public:
   Mesh_vertex_index(const Mesh_vertices& v, std::size_t expected) : v_(v) {
     std::size_t c = 64;
     while (3 * c < 4 * expected) c *= 2;
     slots_.assign(c, none);
+  }
+  /// The vertex equal to vertex `id` (the last one pushed) and false, or
+  /// `id` and true when there is none (then nothing is added).
+  std::pair<std::uint32_t, bool> find(std::uint32_t id) const {
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t i = std::size_t(v_.stored_hash(id)) & mask;; i = (i + 1) & mask) {
+      if (slots_[i] == none) return {id, true};
+      if (v_.same_point(slots_[i], id)) return {slots_[i], false};
+    }
+  }
+  /// Removes vertex `id`, which is present. Backward shift, as in
+  /// Grid_point_index: no tombstones, so probe runs stay short.
+  void erase(std::uint32_t id) {
+    const std::size_t mask = slots_.size() - 1;
+    std::size_t i = std::size_t(v_.stored_hash(id)) & mask;
+    while (slots_[i] != id) i = (i + 1) & mask;
+    --size_;
+    for (std::size_t j = (i + 1) & mask; slots_[j] != none; j = (j + 1) & mask) {
+      const std::size_t h = std::size_t(v_.stored_hash(slots_[j])) & mask;
+      const bool stays = i <= j ? (i < h && h <= j) : (i < h || h <= j);
+      if (stays) continue;
+      slots_[i] = slots_[j];
+      i = j;
+    }
+    slots_[i] = none;
   }
   /// The vertex equal to vertex `id` (the last one pushed), or `id` itself
   /// when it is new (then it is added). Returns it and whether it was new.
@@ -250,11 +300,11 @@ class Mesh_vertex_index {
 /// Merges chunks, in order, into one mesh (see the top of this file).
 class Chunk_merger {
  public:
-  Chunk_merger(Exact_mesh_2& mesh, std::map<std::string, std::size_t>& case_leaves, std::size_t expected_vertices)
-      : mesh_(mesh), cases_(case_leaves), index_(mesh.vertices, expected_vertices) {}
+  Chunk_merger(Exact_mesh_2& mesh, std::map<std::string, std::size_t>& case_leaves, std::size_t chunks)
+      : mesh_(mesh), cases_(case_leaves), index_(mesh.vertices, 4096), drops_(chunks) {}
 
-  /// Consumes c (its buffers are released).
-  void merge(Leaf_chunk& c) {
+  /// Consumes chunk `index` (its buffers are released), marked by mark_sharing.
+  void merge(Leaf_chunk& c, std::size_t index) {
     std::vector<std::uint16_t> case_map(c.case_names.size());
     for (std::size_t i = 0; i < c.case_names.size(); ++i) {
       auto [it, fresh] = case_index_.try_emplace(c.case_names[i], std::uint16_t(mesh_.case_names.size()));
@@ -263,6 +313,7 @@ class Chunk_merger {
       cases_[c.case_names[i]] += c.case_leaves[i];
     }
     std::vector<std::uint32_t> to_mesh(c.vertices.size());
+    std::size_t after = 0;  // into c.last_chunk
     for (std::size_t i = 0; i < c.vertices.size(); ++i) {
       const Leaf_chunk::Vertex& v = c.vertices[i];
       const std::uint32_t next = std::uint32_t(mesh_.vertices.size());
@@ -271,16 +322,23 @@ class Chunk_merger {
       if (v.rational == Leaf_chunk::grid_key) mesh_.vertices.push_grid(v.g);
       else if (v.rational & Leaf_chunk::fixed_bit) mesh_.vertices.push_fixed_width(c.fixed_keys[v.rational & ~Leaf_chunk::fixed_bit]);
       else mesh_.vertices.push_grid_units(c.rational_keys[v.rational]);
-      // A Steiner point (every leaf that emitted it has it strictly inside)
-      // lies in one leaf only, as leaves have disjoint interiors: it is new,
-      // and no later chunk can meet it, so the index neither looks it up
-      // nor keeps it (the centres of interior leaves, most of all).
-      if (v.origin.kind == Vertex_origin::steiner) {
+      // A vertex no other chunk can emit (chunk_sharing.h; every Steiner
+      // point, most of all) is new, and the index neither looks it up nor
+      // keeps it; one a later chunk can emit stays until that chunk is merged.
+      const std::uint8_t s = c.sharing[i];
+      if (s == private_to_chunk) {
         mesh_.vertex_origin.push_back({v.origin.kind, case_map[v.origin.case_index]});
         to_mesh[i] = next;
         continue;
       }
-      const std::pair<std::uint32_t, bool> r = index_.insert(next);
+      std::pair<std::uint32_t, bool> r;
+      if (s & shared_after) {
+        r = index_.insert(next);
+        const std::uint32_t last = c.last_chunk[after++];
+        if (r.second && last != Chunk_sharing::never) drops_[last].push_back(next);
+      } else {
+        r = index_.find(next);
+      }
       if (r.second) {
         mesh_.vertex_origin.push_back({v.origin.kind, case_map[v.origin.case_index]});
       } else {
@@ -296,12 +354,16 @@ class Chunk_merger {
     }
     mesh_.triangle_level.insert(mesh_.triangle_level.end(), c.triangle_level.begin(), c.triangle_level.end());
     c = Leaf_chunk();
+    for (std::uint32_t id : drops_[index]) index_.erase(id);
+    std::vector<std::uint32_t>().swap(drops_[index]);
   }
 
  private:
   Exact_mesh_2& mesh_;
   std::map<std::string, std::size_t>& cases_;
   Mesh_vertex_index index_;
+  /// Per chunk: the vertices to erase from the index once it is merged.
+  std::vector<std::vector<std::uint32_t>> drops_;
   std::map<std::string, std::uint16_t> case_index_;
 };
 
