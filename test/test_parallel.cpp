@@ -246,8 +246,8 @@ TEST_CASE("issue 9: the visitor sees every stage in order, from the constructing
   REQUIRE(check_mesh(m.mesh(), m.rings()).ok);
   const std::vector<std::string> expected = {"begin quadtree",   "end quadtree", "begin triangulate",
                                              "end triangulate",  "begin assemble", "end assemble",
-                                             "begin statistics", "end statistics", "begin verify",
-                                             "end verify"};
+                                             "begin verify",     "end verify",   "begin statistics",
+                                             "end statistics"};
   REQUIRE(rec.events == expected);
   REQUIRE(rec.progress_calls > 0);
   REQUIRE_FALSE(rec.other_thread);

@@ -1,8 +1,8 @@
 // Quadtree_mesher_2's driving after the quadtree: triangulate every leaf
 // (assemble_mesh.h), deepen a failing leaf and start again (the safety
-// net, at most Mesher_options::max_fallbacks times), then the statistics
-// (mesh_statistics.h) and the exact check of the whole mesh
-// (check_mesh.h), each stage told to the visitor.
+// net, at most Mesher_options::max_fallbacks times), then the exact check
+// of the whole mesh (check_mesh.h) and the statistics (mesh_statistics.h),
+// each stage told to the visitor.
 // The class first, outside the guard: included on its own, this file then
 // comes back through Quadtree_mesher_2.h's list of definitions.
 #include <nonobtuse/Quadtree_mesher_2.h>
@@ -11,6 +11,7 @@
 
 #include <nonobtuse/Errors.h>
 #include <nonobtuse/internal/mesh/check_mesh.h>
+#include <nonobtuse/internal/mesh/parallel_chunks.h>
 #include <nonobtuse/internal/mesh/rounding.h>
 
 #include <chrono>
@@ -32,13 +33,9 @@ void Quadtree_mesher_2<Traits>::run() {
       qt_->refine_leaf(f.leaf);
     }
   }
-  {
-    visitor_->stage_begin(Mesher_stage::statistics);
-    const auto t = std::chrono::steady_clock::now();
-    compute_statistics();
-    stats_.statistics_ms = ms_since(t);
-    visitor_->stage_end(Mesher_stage::statistics, stats_.statistics_ms, "statistics and doubles for the writers");
-  }
+  // The check before the statistics: it needs no doubles, so the writers'
+  // doubles (16 bytes a vertex, kept with the mesh) are not live beside its
+  // own arrays; on p2t_debug2 that was the run's peak.
   if (opt_.verify) {
     visitor_->stage_begin(Mesher_stage::verify);
     const auto t = std::chrono::steady_clock::now();
@@ -48,6 +45,16 @@ void Quadtree_mesher_2<Traits>::run() {
     stats_.verify_ms += ms_since(t);
     visitor_->stage_end(Mesher_stage::verify, stats_.verify_ms, "mesh checked exactly");
     if (!r.ok) throw Error("mesh check failed: " + r.why);
+    // Its arrays are freed now, but pages of them that the heap keeps
+    // would stay resident under the statistics' peak.
+    internal::release_free_memory();
+  }
+  {
+    visitor_->stage_begin(Mesher_stage::statistics);
+    const auto t = std::chrono::steady_clock::now();
+    compute_statistics();
+    stats_.statistics_ms = ms_since(t);
+    visitor_->stage_end(Mesher_stage::statistics, stats_.statistics_ms, "statistics and doubles for the writers");
   }
 }
 
