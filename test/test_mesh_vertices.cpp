@@ -194,13 +194,13 @@ TEST_CASE("Mesh_vertices: a leaf's origin of a fixed-width point is the rational
 }
 
 TEST_CASE("Mesh_vertices: int64 coordinates in the slots' tag range read back exactly, in one form", "[mesh][vertices]") {
-  // A slot whose x lies in [INT64_MIN, INT64_MIN + 2^40) names a non-grid
+  // A slot whose x lies in [INT64_MIN, -2^62) names a non-grid
   // entry, so integer points with a coordinate there are kept in the
   // fixed-width form: pushed as a grid point, a world point or a
   // fixed-width point, each is the same form and reads back exactly.
   const std::int64_t low = std::numeric_limits<std::int64_t>::min();
   const std::vector<Grid_point> points = {{low, 0},          {low + 5, low + 6}, {3, low},
-                                          {low + (std::int64_t(1) << 40) - 1, 7}};
+                                          {low + (std::int64_t(1) << 62) - 1, 7}};
   Mesh_vertices v;  // unit 1 at the origin: every int64 pair is an integer point
   for (const Grid_point& g : points) {
     const Rational_point w{Rational(static_cast<long>(g.x)), Rational(static_cast<long>(g.y))};
@@ -223,7 +223,7 @@ TEST_CASE("Mesh_vertices: int64 coordinates in the slots' tag range read back ex
     }
   }
   // The first integer above the range is a grid point again.
-  v.push_grid(Grid_point{low + (std::int64_t(1) << 40), 1});
+  v.push_grid(Grid_point{low + (std::int64_t(1) << 62), 1});
   CHECK(v.is_grid(v.size() - 1));
   // A crossing whose integer coordinate lies in the range, next to GMP and compact points.
   const Rational third = Rational(1) / 3;
@@ -239,4 +239,35 @@ TEST_CASE("Mesh_vertices: int64 coordinates in the slots' tag range read back ex
   CHECK_FALSE(v.same_point(n - 1, n - 2));
   CHECK(v.compare_coordinate(n - 3, n - 2, 0) == -1);
   CHECK(v.compare_coordinate(n - 1, n - 2, 1) == -1);
+  // Crossings whose denominator sits in the tag (below 2^27) or in the entry, on both sides of the limit.
+  Mesh_vertices w(origin_x, origin_y, unit);
+  const std::int64_t top = std::int64_t(1) << grid_bits;
+  const std::vector<Rational> fractions = {Rational(top - 1) / ((std::int64_t(1) << 27) - 1),
+                                           Rational(top - 1) / (std::int64_t(1) << 27), Rational(-5) / 3,
+                                           (big(125) - 1) / ((std::int64_t(1) << 27) - 3)};
+  for (const Rational& q : fractions) {
+    w.push_grid_units({Rational(11), q});
+    w.push_grid_units({q, Rational(-4)});
+    Mesh_vertices::Fixed_width_point f;
+    REQUIRE(Mesh_vertices::to_fixed_width(q, f.nx, f.dx));
+    f.ny = -4, f.dy = 1;
+    w.push_fixed_width(f);
+  }
+  for (std::size_t k = 0; k < fractions.size(); ++k) {
+    CHECK(w[3 * k] == world(Rational(11), fractions[k]));
+    CHECK(w[3 * k + 1] == world(fractions[k], Rational(-4)));
+    CHECK(w.same_point(3 * k + 1, 3 * k + 2));
+    CHECK_FALSE(w.same_point(3 * k, 3 * k + 1));
+    Int128 num = 0;
+    std::uint64_t den = 0;
+    REQUIRE(w.fixed_coordinate(3 * k, 1, num, den));
+    CHECK(Mesh_vertices::from_fixed_width(num, den) == fractions[k]);
+  }
+  CHECK(w.number_of_compact_points() == w.size());
+  w.pop_back();
+  w.pop_back();
+  w.pop_back();
+  w.push_grid_units({Rational(2), Rational(1) / 9});
+  CHECK(w[w.size() - 1] == world(Rational(2), Rational(1) / 9));
+  CHECK(w[w.size() - 2] == world(fractions[2], Rational(-4)));
 }

@@ -10,9 +10,12 @@
 // the edge's small grid direction as denominator) are stored without a heap
 // block: the 16-byte slot of such a vertex holds a tag with the index of its
 // entry and one more number (the integer coordinate of a crossing, a
-// denominator otherwise), and the entry the rest, 24 bytes for a point with
-// one integer coordinate (such a crossing, most of them) and 40 otherwise;
-// the rest are GMP rationals in world coordinates. Two
+// denominator otherwise), and the entry the rest: for a point with one
+// integer coordinate (such a crossing, most of them) 16 bytes when the other
+// coordinate's denominator is below 2^27 (it then sits in the tag; on a
+// domain snapped to 2^-b of the root side it is below 2^(b+1)) and 24
+// otherwise, for the others 40; the rest are GMP rationals in world
+// coordinates. Two
 // GMP rationals with their four limb blocks take about 190 bytes in glibc's
 // malloc, and they scatter small blocks over the heap.
 //
@@ -70,6 +73,7 @@ class Mesh_vertices {
     grid_.clear();
     compact_.clear();
     crossing_.clear();
+    small_crossing_.clear();
     rational_.clear();
   }
   /// New vertices are the grid point (0, 0) (for filling in afterwards).
@@ -98,7 +102,7 @@ class Mesh_vertices {
   bool is_grid(std::size_t i) const { return !is_tag(grid_[i].x); }
   Grid_point grid_point(std::size_t i) const { return grid_[i]; }
   /// Vertices that are not grid points: in the fixed-width form, as GMP rationals.
-  std::size_t number_of_compact_points() const { return compact_.size() + crossing_.size(); }
+  std::size_t number_of_compact_points() const { return compact_.size() + crossing_.size() + small_crossing_.size(); }
   std::size_t number_of_gmp_points() const { return rational_.size(); }
 
   /// Coordinate k of vertex i in grid units as n / d (lowest terms, |n| <
@@ -119,9 +123,13 @@ class Mesh_vertices {
       if (k == 0) n = c.nx.value(), d = c.dx;
       else n = c.ny.value(), d = std::uint64_t(g.y);
     } else {
-      if (k == (form == crossing_x_form ? 0 : 1)) return n = g.y, d = 1, true;
-      const Crossing& c = crossing_[j];
-      n = c.n.value(), d = c.d;
+      if (k == ((form & 3) == crossing_x_form ? 0 : 1)) return n = g.y, d = 1, true;
+      if (form & small_bit) {
+        n = small_crossing_[j].value(), d = small_denominator_of(g.x);
+      } else {
+        const Crossing& c = crossing_[j];
+        n = c.n.value(), d = c.d;
+      }
     }
     return true;
   }
@@ -217,6 +225,7 @@ class Mesh_vertices {
       const std::uint64_t form = form_of(g.x);
       if (form == compact_form && j == compact_.size()) compact_.pop_back();
       if ((form == crossing_x_form || form == crossing_y_form) && j == crossing_.size()) crossing_.pop_back();
+      if ((form & small_bit) && j == small_crossing_.size()) small_crossing_.pop_back();
       if (form == gmp_form && j == rational_.size()) rational_.pop_back();
     }
     grid_.pop_back();
@@ -287,21 +296,29 @@ class Mesh_vertices {
   Rational_point world_of(Grid_point g) const { return {world(g.x, x0_), world(g.y, y0_)}; }
 
  private:
-  /// A slot whose x is below tag_end is not a grid point: x - tag_begin is
-  /// 4 * the index of its entry plus its form. An int64 coordinate in
-  /// [tag_begin, tag_end) never makes a grid point (integer_of), so a slot
-  /// is read one way only; the mesher's grid coordinates lie in [0, 2^62].
+  /// A slot whose x is below tag_end (-2^62) is not a grid point: x -
+  /// tag_begin holds its form (bits 0-2), the index of its entry (bits
+  /// 3-34) and for a small crossing its denominator (bits 35-61). An int64
+  /// coordinate in [tag_begin, tag_end) never makes a grid point
+  /// (integer_of), so a slot is read one way only; the mesher's grid
+  /// coordinates lie in [0, 2^62].
   static constexpr std::int64_t tag_begin = std::numeric_limits<std::int64_t>::min();
-  static constexpr std::int64_t tag_end = tag_begin + (std::int64_t(1) << 40);
+  static constexpr std::int64_t tag_end = tag_begin + (std::int64_t(1) << 62);
   /// Which store a tagged slot's entry is in, and what its y holds:
   /// compact_ (y: the y denominator), crossing_ with x (crossing_x_form) or
-  /// y the int64 coordinate (y: that coordinate), rational_ (y unused).
-  static constexpr std::uint64_t compact_form = 0, crossing_x_form = 1, crossing_y_form = 2, gmp_form = 3;
+  /// y the int64 coordinate (y: that coordinate), small_crossing_ the same
+  /// with small_bit set, rational_ (y unused).
+  static constexpr std::uint64_t compact_form = 0, crossing_x_form = 1, crossing_y_form = 2, gmp_form = 3,
+                                 small_bit = 4;
+  static constexpr std::uint64_t small_denominator_limit = std::uint64_t(1) << 27;
   static bool is_tag(std::int64_t x) { return x < tag_end; }
-  static std::uint64_t form_of(std::int64_t x) { return (std::uint64_t(x) - std::uint64_t(tag_begin)) & 3; }
-  static std::size_t index_of(std::int64_t x) { return std::size_t((std::uint64_t(x) - std::uint64_t(tag_begin)) >> 2); }
-  static Grid_point tagged(std::size_t index, std::uint64_t form, std::int64_t y) {
-    return {std::int64_t(std::uint64_t(tag_begin) + (std::uint64_t(index) << 2 | form)), y};
+  static std::uint64_t payload(std::int64_t x) { return std::uint64_t(x) - std::uint64_t(tag_begin); }
+  static std::uint64_t form_of(std::int64_t x) { return payload(x) & 7; }
+  static std::size_t index_of(std::int64_t x) { return std::size_t((payload(x) >> 3) & 0xffffffffu); }
+  static std::uint64_t small_denominator_of(std::int64_t x) { return payload(x) >> 35; }
+  static Grid_point tagged(std::size_t index, std::uint64_t form, std::int64_t y, std::uint64_t small_d = 0) {
+    if (index > 0xffffffffu) throw std::length_error("Mesh_vertices: more than 2^32 points in one store");
+    return {std::int64_t(std::uint64_t(tag_begin) + (small_d << 35 | std::uint64_t(index) << 3 | form)), y};
   }
 
   /// A point in grid units, each coordinate n / d in lowest terms, |n| < 2^126, 0 < d < 2^64.
@@ -318,7 +335,8 @@ class Mesh_vertices {
   };
   /// A fixed-width point with one coordinate an int64 (an input edge's
   /// crossing with a grid line, the most common non-grid vertex): the
-  /// other coordinate n / d here, the int64 in the slot; 24 bytes.
+  /// other coordinate n / d here, the int64 in the slot; 24 bytes, or only
+  /// n (16 bytes, small_crossing_) when d is below small_denominator_limit.
   /// A point has this form exactly when it qualifies, so the stored forms
   /// stay one per point (same_point).
   struct Crossing {
@@ -361,16 +379,19 @@ class Mesh_vertices {
     auto int64 = [](Int128 n, std::uint64_t d) {
       return d == 1 && n >= std::numeric_limits<std::int64_t>::min() && n <= std::numeric_limits<std::int64_t>::max();
     };
-    if (int64(c.nx, c.dx)) {
-      crossing_.push_back({Packed_int128(c.ny), c.dy});
-      return tagged(crossing_.size() - 1, crossing_x_form, std::int64_t(c.nx));
-    }
-    if (int64(c.ny, c.dy)) {
-      crossing_.push_back({Packed_int128(c.nx), c.dx});
-      return tagged(crossing_.size() - 1, crossing_y_form, std::int64_t(c.ny));
-    }
+    if (int64(c.nx, c.dx)) return crossing_slot(c.ny, c.dy, crossing_x_form, std::int64_t(c.nx));
+    if (int64(c.ny, c.dy)) return crossing_slot(c.nx, c.dx, crossing_y_form, std::int64_t(c.ny));
     compact_.push_back({Packed_int128(c.nx), Packed_int128(c.ny), c.dx});
     return tagged(compact_.size() - 1, compact_form, std::int64_t(c.dy));
+  }
+  /// A crossing's slot: the fractional coordinate n / d, the form, the integer coordinate g.
+  Grid_point crossing_slot(Int128 n, std::uint64_t d, std::uint64_t form, std::int64_t g) {
+    if (d < small_denominator_limit) {
+      small_crossing_.push_back(Packed_int128(n));
+      return tagged(small_crossing_.size() - 1, form | small_bit, g, d);
+    }
+    crossing_.push_back({Packed_int128(n), d});
+    return tagged(crossing_.size() - 1, form, g);
   }
   static std::uint64_t mix(std::uint64_t h) {  // splitmix64's finaliser
     h ^= h >> 30;
@@ -440,6 +461,7 @@ class Mesh_vertices {
   // form, no transient second copy; mpq_class's move is not noexcept).
   std::deque<Compact_entry> compact_;
   std::deque<Crossing> crossing_;
+  std::deque<Packed_int128> small_crossing_;
   std::deque<Rational_point> rational_;
   Rational x0_ = 0, y0_ = 0;
   long e_ = 0;
