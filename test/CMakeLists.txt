@@ -108,7 +108,7 @@ nonobtuse_test(test_cgal SLOW test_cgal_triangulation.cpp test_make_mesh.cpp)
 nonobtuse_test(test_fem_formats test_fem_formats.cpp)
 nonobtuse_test(test_compare test_compare_smoke.cpp)
 nonobtuse_test(test_adaptivity SLOW test_adaptivity.cpp test_adaptivity_cgal.cpp test_limits.cpp)
-nonobtuse_test(test_parallel test_parallel.cpp)
+nonobtuse_test(test_parallel test_parallel.cpp test_chunk_sharing.cpp)
 
 # A kernel with inexact constructions is rejected at compile time, readably.
 add_test(NAME traits_epick_rejected_at_compile_time

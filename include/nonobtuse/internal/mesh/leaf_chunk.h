@@ -231,7 +231,7 @@ inline void mark_sharing(Leaf_chunk& c, std::size_t index, const Chunk_sharing& 
 /// index holds no copy of a point: 5-11 bytes a vertex, where a table of grid
 /// keys and a map of rationals took 32 and 110. The merge erases a vertex
 /// once no later chunk can meet it, so it holds the border between the
-/// merged leaves and the others, a few thousand vertices, not the mesh.
+/// merged leaves and the others, not the mesh (it starts at 4096 slots).
 class Mesh_vertex_index {
  public:
   Mesh_vertex_index(const Mesh_vertices& v, std::size_t expected) : v_(v) {
