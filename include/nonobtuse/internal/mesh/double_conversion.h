@@ -125,6 +125,15 @@ struct Vertex_doubles {
   std::vector<std::uint8_t> exact;
 };
 
+/// Coordinate k of vertex i in world units as s / d * 2^unit_exponent(),
+/// when it has a fixed-width form, the frame's origin is integral in grid
+/// units and o d + n fits: world = (o + n / d) 2^e = (o d + n) / d 2^e.
+inline bool exact_world_fraction(const Mesh_vertices& v, std::size_t i, int k, Int128& s, std::uint64_t& d) {
+  Int128 n;
+  std::int64_t o;
+  return v.integral_origin(k, o) && v.fixed_coordinate(i, k, n, d) && !__builtin_add_overflow(Int128(o) * Int128(d), n, &s);
+}
+
 /// The two coordinates of vertex i: from its stored form in integers
 /// (fraction_to_double) when it has a fixed-width form and the frame's
 /// origin is integral in grid units, else by MPFR on the rational.
@@ -133,11 +142,9 @@ inline std::array<Double_coordinate, 2> vertex_double_coordinates(const Mesh_ver
   std::array<Double_coordinate, 2> c;
   bool done = true;
   for (int k = 0; k < 2 && done; ++k) {
-    Int128 n, s;
+    Int128 s;
     std::uint64_t d;
-    std::int64_t o;
-    // world = (o + n / d) * 2^e = (o d + n) / d * 2^e; |o d| < 2^127.
-    done = v.integral_origin(k, o) && v.fixed_coordinate(i, k, n, d) && !__builtin_add_overflow(Int128(o) * Int128(d), n, &s) &&
+    done = exact_world_fraction(v, i, k, s, d) &&
            fraction_to_double(s < 0, s < 0 ? -static_cast<unsigned __int128>(s) : static_cast<unsigned __int128>(s), d,
                               v.unit_exponent(), c[std::size_t(k)]);
   }

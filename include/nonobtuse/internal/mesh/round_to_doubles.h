@@ -55,6 +55,7 @@
 #include <nonobtuse/internal/mesh/classify_mesh_triangle.h>
 #include <nonobtuse/internal/mesh/double_conversion.h>
 #include <nonobtuse/internal/mesh/parallel_chunks.h>
+#include <nonobtuse/internal/mesh/rounding_candidates.h>
 #include <nonobtuse/internal/geometry/integer_triangle.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -103,18 +104,22 @@ using Point = CGAL::Epick::Point_2;
 /// beside 2^14 triangles or vertices.
 constexpr std::size_t chunk_items = std::size_t(1) << 14;
 
-/// Calls work(begin, end, task) over [0, n) in chunks on `threads` threads.
+/// Calls work(begin, end, task) over [0, n) in chunks of `chunk` items on `threads` threads.
 template <class Work>
-void for_chunks(std::size_t n, unsigned threads, Work&& work) {
-  const std::size_t tasks = (n + chunk_items - 1) / chunk_items;
+void for_chunks(std::size_t n, unsigned threads, Work&& work, std::size_t chunk = chunk_items) {
+  const std::size_t tasks = (n + chunk - 1) / chunk;
   run_tasks(
       tasks, threads,
       [&](std::size_t t) {
-        work(t * chunk_items, std::min(n, (t + 1) * chunk_items), t);
+        work(t * chunk, std::min(n, (t + 1) * chunk), t);
         return true;
       },
       [](std::size_t) {});
 }
+
+/// Queued vertices per task of a sweep's parallel visits: a visit costs
+/// thousands of instructions, and a sweep late in the greedy has few.
+constexpr std::size_t visit_chunk = 256;
 
 /// Counter-clockwise, positive area, no angle above 90 degrees: exact on
 /// doubles. First in 128-bit integers (integer_triangle.h), which decides the
@@ -128,35 +133,6 @@ inline bool good(const Point& a, const Point& b, const Point& c) {
   if (CGAL::orientation(a, b, c) != CGAL::LEFT_TURN) return false;
   return CGAL::angle(c, a, b) != CGAL::OBTUSE && CGAL::angle(a, b, c) != CGAL::OBTUSE &&
          CGAL::angle(b, c, a) != CGAL::OBTUSE;
-}
-
-/// The candidates of a non-double coordinate r (down = the double below it),
-/// nearest first, then by exact distance; ties keep the nearest first.
-inline void coordinate_candidates(const Rational& r, const Double_coordinate& c, int width, std::vector<double>& out,
-                                  std::vector<Rational>& dist2) {
-  out.clear();
-  const double inf = std::numeric_limits<double>::infinity();
-  double lo = c.down, hi = std::nextafter(c.down, inf);
-  for (int k = 0; k < width; ++k) {
-    out.push_back(lo);
-    out.push_back(hi);
-    lo = std::nextafter(lo, -inf);
-    hi = std::nextafter(hi, inf);
-  }
-  std::vector<std::pair<Rational, double>> ranked;
-  ranked.reserve(out.size());
-  // The nearest first, so that a tie (r halfway) keeps it in front.
-  std::stable_partition(out.begin(), out.end(), [&](double d) { return d == c.nearest; });
-  for (double d : out) {
-    const Rational e = Rational(d) - r;
-    ranked.emplace_back(Rational(e * e), d);
-  }
-  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  dist2.clear();
-  for (std::size_t i = 0; i < ranked.size(); ++i) {
-    out[i] = ranked[i].second;
-    dist2.push_back(ranked[i].first);
-  }
 }
 
 }  // namespace round_to_doubles_detail
@@ -220,7 +196,8 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   for (std::size_t i = 0; i < nv; ++i) first[i] = first[i + 1];
   first[nv] = std::uint32_t(incident.size());
 
-  std::vector<std::uint8_t> queued(nv, 0);  // bit 0: queued; bit 1: moved at some time (in `touched`)
+  // bit 0: queued; bit 1: moved at some time (in `touched`); bit 2: moved in this sweep (in `moved_now`)
+  std::vector<std::uint8_t> queued(nv, 0);
   std::vector<std::uint32_t> queue, next, touched;
   std::vector<bool> bad_at_nearest(nt, false);  // for the final count: 1 bit a triangle
   {
@@ -240,52 +217,90 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
       }
   }
 
-  // Bad triangles around v with v at p, stopping once `limit` is reached.
-  auto score = [&](std::uint32_t v, const std::array<double, 2>& p, std::size_t limit) {
-    const std::array<double, 2> keep = out.xy[v];
-    out.xy[v] = p;
+  // Bad triangles around v with v at p (its neighbours where they are),
+  // stopping once `limit` is reached. Reads out.xy but never writes it, so
+  // visits can run side by side.
+  auto score = [&](std::uint32_t v, const Double_pair& p, std::size_t limit) {
+    auto at = [&](std::uint32_t u) { return u == v ? Point(p[0], p[1]) : point(u); };
     std::size_t bad = 0;
-    for (std::size_t k = first[v]; k < first[v + 1] && bad < limit; ++k) bad += !triangle_good(incident[k]);
-    out.xy[v] = keep;
+    for (std::size_t k = first[v]; k < first[v + 1] && bad < limit; ++k) {
+      const auto& f = m.triangles[incident[k]];
+      bad += !good(at(f[0]), at(f[1]), at(f[2]));
+    }
     return bad;
   };
+  // A visit: the pair v takes (see the top of this file). It reads only the
+  // stored vertex v and the doubles of the other vertices of v's triangles.
+  struct Visit_scratch {
+    Double_converter conv;
+    Candidate_scratch candidates;
+    std::vector<Double_pair> ranked;
+  };
+  auto visit = [&](std::uint32_t v, Visit_scratch& scratch) {
+    // A vertex that never moved (bit 1 of queued) is still at its nearest
+    // pair; the conversion is needed for the others, and for the candidates.
+    std::array<Double_coordinate, 2> k;
+    const bool converted = (queued[v] & 2) != 0;
+    if (converted) k = vertex_double_coordinates(m.vertices, v, scratch.conv);
+    Double_pair best = converted ? Double_pair{k[0].nearest, k[1].nearest} : out.xy[v];
+    std::size_t best_score = score(v, best, std::numeric_limits<std::size_t>::max());
+    if (best_score > 0) {
+      if (!converted) k = vertex_double_coordinates(m.vertices, v, scratch.conv);
+      // Every candidate, by exact distance to the vertex (rounding_candidates.h); the first is `best`.
+      rank_candidates(m.vertices, v, k, free_mask[v], width, scratch.candidates, scratch.ranked);
+      for (std::size_t c = 1; c < scratch.ranked.size() && best_score > 0; ++c) {
+        const std::size_t s = score(v, scratch.ranked[c], best_score);
+        if (s < best_score) best_score = s, best = scratch.ranked[c];
+      }
+    }
+    return best;
+  };
 
-  std::vector<double> cx, cy;
-  std::vector<Rational> dx2, dy2;
-  std::vector<std::pair<Rational, std::array<double, 2>>> ranked;
-  Double_converter conv;
+  // A sweep on several threads: every queued vertex is visited first with
+  // the doubles as they are at the start of the sweep (in parallel: the
+  // visits only read), then the moves are made in queue order, as one
+  // thread makes them. Why the result is the one-thread sweep's: a visit of
+  // v is a function of the doubles of the other vertices of v's triangles
+  // (above), and those change during the sweep only when one of them moves
+  // (bit 2 of queued). When v's turn comes and none of them has moved
+  // earlier in this sweep, the early visit saw exactly what the one-thread
+  // visit sees, so its pair is that visit's pair; otherwise v is visited
+  // again, then. v itself does not move before its turn (it is queued once).
+  Visit_scratch scratch;
+  std::vector<Double_pair> early;  // per queue position: the early visit's pair
+  std::vector<std::uint32_t> moved_now;
+  const bool early_visits = opt.threads > 1;
   while (!queue.empty() && out.sweeps < opt.max_sweeps) {
     ++out.sweeps;
     std::sort(queue.begin(), queue.end());
     next.clear();
+    moved_now.clear();
     for (std::uint32_t v : queue) queued[v] &= 2;
-    for (std::uint32_t v : queue) {
-      const auto [kx, ky] = vertex_double_coordinates(m.vertices, v, conv);
-      std::array<double, 2> best = {kx.nearest, ky.nearest};
-      std::size_t best_score = score(v, best, std::numeric_limits<std::size_t>::max());
-      if (best_score > 0) {
-        const Rational_point w = m.vertices[v];  // exact distances: rationals, for these few vertices
-        // Every candidate, by exact distance to the vertex.
-        if (free_mask[v] & 1) coordinate_candidates(w.x, kx, width, cx, dx2);
-        else cx.assign(1, kx.nearest), dx2.assign(1, Rational(0));
-        if (free_mask[v] & 2) coordinate_candidates(w.y, ky, width, cy, dy2);
-        else cy.assign(1, ky.nearest), dy2.assign(1, Rational(0));
-        ranked.clear();
-        for (std::size_t i = 0; i < cx.size(); ++i)
-          for (std::size_t j = 0; j < cy.size(); ++j) ranked.emplace_back(Rational(dx2[i] + dy2[j]), std::array<double, 2>{cx[i], cy[j]});
-        std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-        for (std::size_t c = 1; c < ranked.size() && best_score > 0; ++c) {
-          const std::size_t s = score(v, ranked[c].second, best_score);
-          if (s < best_score) best_score = s, best = ranked[c].second;
-        }
-      }
+    if (early_visits) {
+      early.resize(queue.size());
+      for_chunks(
+          queue.size(), opt.threads,
+          [&](std::size_t b, std::size_t e, std::size_t) {
+            Visit_scratch own;  // (each task its own)
+            for (std::size_t i = b; i < e; ++i) early[i] = visit(queue[i], own);
+          },
+          visit_chunk);
+    }
+    for (std::size_t i = 0; i < queue.size(); ++i) {
+      const std::uint32_t v = queue[i];
+      bool stale = !early_visits;
+      for (std::size_t k = first[v]; k < first[v + 1] && !stale; ++k)
+        for (std::uint32_t u : m.triangles[incident[k]]) stale |= (queued[u] & 4) != 0;
+      const Double_pair best = stale ? visit(v, scratch) : early[i];
       if (best == out.xy[v]) continue;
       if (!(queued[v] & 2)) queued[v] |= 2, touched.push_back(v);
       out.xy[v] = best;
+      queued[v] |= 4, moved_now.push_back(v);
       for (std::size_t k = first[v]; k < first[v + 1]; ++k)
         for (std::uint32_t u : m.triangles[incident[k]])
           if (free_mask[u] && !(queued[u] & 1)) queued[u] |= 1, next.push_back(u);
     }
+    for (std::uint32_t v : moved_now) queued[v] &= 3;
     queue.swap(next);
   }
 
@@ -304,7 +319,7 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   std::vector<std::uint32_t>().swap(first);
   std::sort(touched.begin(), touched.end());
   for (std::uint32_t v : touched) {
-    const auto [kx, ky] = vertex_double_coordinates(m.vertices, v, conv);
+    const auto [kx, ky] = vertex_double_coordinates(m.vertices, v, scratch.conv);
     const std::array<double, 2> p = {kx.nearest, ky.nearest};
     if (out.xy[v] != p) out.moved_nearest.emplace_back(v, p);
   }

@@ -9,7 +9,8 @@
 // denominators multiplied out, is the sign of a sum of two products of four
 // such factors: below 2^(2 * 191 + 2 * 128) = 2^638. So ten 64-bit limbs hold
 // every intermediate value exactly, and the predicates need no GMP, no heap
-// and no gcd. Only what they use is here: products, sums, signs.
+// and no gcd. Only what they use is here: products, sums, shifts, signs and
+// order (round_to_doubles ranks its candidates' exact distances with them).
 //
 // Sign and magnitude; the magnitude is `size` little-endian limbs with a
 // nonzero top limb (size 0: zero). Exceeding the capacity is a programming
@@ -86,6 +87,26 @@ class Wide_integer {
     return r;
   }
   friend Wide_integer operator-(const Wide_integer& a, const Wide_integer& b) { return a + -b; }
+
+  /// a 2^bits. Throws, as a product does, past the capacity.
+  friend Wide_integer shifted_left(const Wide_integer& a, unsigned bits) {
+    if (a.size_ == 0) return a;
+    const std::size_t limbs = bits / 64, rest = bits % 64;
+    if (a.size_ + limbs + (rest != 0 ? 1 : 0) > capacity) throw std::overflow_error("Wide_integer: shift beyond 640 bits");
+    Wide_integer r;
+    for (std::size_t i = 0; i < a.size_; ++i) {
+      r.limb_[i + limbs] |= rest == 0 ? a.limb_[i] : a.limb_[i] << rest;
+      if (rest != 0) r.limb_[i + limbs + 1] = a.limb_[i] >> (64 - rest);
+    }
+    r.size_ = a.size_ + limbs + (rest != 0 ? 1 : 0);
+    r.trim();
+    r.negative_ = a.negative_;
+    return r;
+  }
+
+  /// Order of a and b: -1, 0 or +1.
+  friend int compare(const Wide_integer& a, const Wide_integer& b) { return sign_of_sum(a, -b); }
+  friend bool operator<(const Wide_integer& a, const Wide_integer& b) { return compare(a, b) < 0; }
 
   /// Sign of a + b, without forming it.
   friend int sign_of_sum(const Wide_integer& a, const Wide_integer& b) {
