@@ -6,11 +6,14 @@
 // (double_conversion.h) against MPFR. Values reach the limits of the
 // fixed-width form (126-bit numerators, 64-bit denominators) and beyond it
 // (GMP points, where the fixed-width paths must decline and the fallback
-// decide), and exponents at the edge of the normal doubles.
+// decide), and exponents at the edge of the normal doubles. The rounding's
+// candidate ranking in integers (rounding_candidates.h) against the same
+// ranking by rational distances.
 #include <nonobtuse/internal/input/grid_frame.h>
 #include <nonobtuse/internal/mesh/classify_mesh_triangle.h>
 #include <nonobtuse/internal/mesh/double_conversion.h>
 #include <nonobtuse/internal/mesh/mesh_vertex_predicates.h>
+#include <nonobtuse/internal/mesh/rounding_candidates.h>
 #include <nonobtuse/internal/mesh/wide_integer.h>
 
 #include <catch2/catch.hpp>
@@ -88,7 +91,13 @@ TEST_CASE("fixed width: Wide_integer products, sums and signs agree with GMP", "
     const Wide_integer e = a * c;
     REQUIRE(sign_of_sum(e, -(b * d)) == sign_of(Rational(ra * rc - rb * rd)));
     REQUIRE(sign_of_sum(e, b) == sign_of(Rational(ra * rc + rb)));
+    const unsigned k = unsigned(rng() % 300);  // a shift the candidate ranking uses (up to 248 bits)
+    REQUIRE(to_rational(shifted_left(b, k)) == rb * internal::power_of_two(long(k)));
+    REQUIRE(compare(a, b) == sign_of(Rational(ra - rb)));
+    REQUIRE(compare(p, q) == 0);
+    REQUIRE((a < b) == (ra < rb));
   }
+  CHECK_THROWS_AS(shifted_left(Wide_integer(Int128(1)), 640), std::overflow_error);
 }
 
 TEST_CASE("fixed width: vertex predicates and triangle classes agree with rationals", "[mesh][fixed_width]") {
@@ -227,4 +236,63 @@ TEST_CASE("fixed width: doubles of fractions and of mesh vertices agree with MPF
       REQUIRE(bool(all.exact[i]) == (c[0].exact && c[1].exact));
     }
   }
+}
+
+TEST_CASE("fixed width: rounding candidates ranked in integers in the rationals' order", "[mesh][fixed_width][rounding]") {
+  std::mt19937_64 rng(39);
+  internal::Double_converter mpfr;
+  internal::Candidate_scratch scratch;
+  std::vector<internal::Double_pair> in_integers, in_rationals;
+  std::size_t ranked = 0, declined = 0, ties = 0;
+  // A mesher's frame, the default one, and one at 2^-1100 (subnormal candidates).
+  for (const Mesh_vertices& frame : {Mesh_vertices(Rational(-256), Rational(5) / 8, 9 - grid_bits), Mesh_vertices(),
+                                     Mesh_vertices(Rational(0), Rational(0), -1100)}) {
+    Mesh_vertices v = frame.empty_copy();
+    const bool default_frame = frame.unit_exponent() == 0;
+    for (int i = 0; i < 2000; ++i) v.push_grid_units({random_grid_coordinate(rng), random_grid_coordinate(rng)});
+    // Halfway between two doubles (world = (2^53 + 1) 2^j in the default
+    // frame): equal distances, the nearest (even) double first; with both
+    // coordinates so, the two mixed pairs tie too.
+    const Rational half = internal::power_of_two(53) + 1;
+    for (long j : {-3L, 0L, 7L}) {
+      v.push_grid_units({half * internal::power_of_two(j), Rational(1) / 3});
+      v.push_grid_units({half * internal::power_of_two(j), half * internal::power_of_two(j + 60)});
+      v.push_grid_units({-half, Rational(2) / 5});
+    }
+    // Fixed-width, but (in the default frame: world = grid units) the two
+    // coordinates' ulps 2^184 apart: the rationals decide.
+    const std::size_t far_apart = default_frame ? v.size() : v.size() + 1;
+    if (default_frame) v.push_grid_units({internal::power_of_two(120) / 3, Rational(1) / (3 * internal::power_of_two(60))});
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const auto k = internal::vertex_double_coordinates(v, i, mpfr);
+      const std::uint8_t free_mask = std::uint8_t((k[0].exact ? 0 : 1) | (k[1].exact ? 0 : 2));
+      for (int width = 1; width <= 3; ++width) {
+        internal::rank_candidates_in_rationals(v[i], k, free_mask, width, scratch, in_rationals);
+        // (Not at 2^-1100: MPFR's nearest there is rounded twice, 53 bits then subnormal.)
+        if (frame.unit_exponent() > -1000) REQUIRE(in_rationals.front() == internal::Double_pair{k[0].nearest, k[1].nearest});
+        const bool fits = internal::rank_candidates_in_integers(v, i, k, free_mask, width, scratch, in_integers);
+        if (i == far_apart) REQUIRE(!fits);
+        if (!fits) {
+          ++declined;
+          continue;
+        }
+        ++ranked;
+        REQUIRE(in_integers == in_rationals);
+        // A tie kept in generation order: two candidates at the same exact distance.
+        for (std::size_t c = 1; c < in_rationals.size(); ++c) {
+          const Rational_point p = v[i];
+          auto dist2 = [&](const internal::Double_pair& d) {
+            const Rational x = Rational(d[0]) - p.x, y = Rational(d[1]) - p.y;
+            return Rational(x * x + y * y);
+          };
+          const Rational a = dist2(in_rationals[c - 1]), b = dist2(in_rationals[c]);
+          REQUIRE(a <= b);
+          ties += a == b;
+        }
+      }
+    }
+  }
+  CHECK(ranked > 5000);
+  CHECK(declined > 500);  // GMP points, and the one too far apart
+  CHECK(ties > 0);
 }

@@ -129,6 +129,34 @@ TEST_CASE("rounding: random domains and shared domains: never worse than nearest
       }
 }
 
+TEST_CASE("rounding: the same doubles on 1, 2 and 3 threads, widths 1 and 2", "[rounding][parallel]") {
+  std::vector<Exact_mesh_2> meshes;
+  for (std::uint64_t seed = 0; seed < 8; ++seed) meshes.push_back(Quadtree_mesher_2(Polygonal_domain_2<>(test::random_domain(seed))).mesh());
+  for (const auto& d : test::shared_polygon_domains())
+    if (std::string(d.file) == "cgal_lettre_A_2.poly" || std::string(d.file) == "burkardt_p08_pie_notch.poly")
+      meshes.push_back(Quadtree_mesher_2(Polygonal_domain_2<>(read_domain_file(test::domain_path(d.file)), test::options_for(d))).mesh());
+  std::size_t moved = 0;
+  for (const Exact_mesh_2& m : meshes)
+    for (int width : {1, 2}) {
+      internal::Rounding_options one;
+      one.width = width;
+      const internal::Double_rounding a = internal::round_to_doubles(m, one);
+      moved += a.moved;
+      for (unsigned threads : {2u, 3u}) {
+        internal::Rounding_options many = one;
+        many.threads = threads;
+        const internal::Double_rounding b = internal::round_to_doubles(m, many);
+        REQUIRE(b.xy == a.xy);
+        CHECK(b.bad == a.bad);
+        CHECK(b.bad_nearest == a.bad_nearest);
+        CHECK(b.moved_nearest == a.moved_nearest);
+        CHECK(b.sweeps == a.sweeps);
+        CHECK(b.nearest.xy == a.nearest.xy);
+      }
+    }
+  CHECK(moved > 100);  // the sweeps moved vertices (the early visits were tested against the one-thread ones)
+}
+
 TEST_CASE("rounding: doubles_of prefers the mesh's own doubles, else computes them", "[rounding]") {
   Exact_mesh_2 m;
   m.vertices = {{Rational(0), Rational(0)}, {Rational(1), Rational(0)}, {Rational(1) / 5, Rational(2) / 5}};
