@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -73,6 +74,14 @@ class Double_converter {
   mpfr_t f_;
 };
 
+/// 2^k for -1022 <= k <= 1023 (a normal double), from its bits: std::ldexp(1.0, k).
+inline double double_power_of_two(int k) {
+  const std::uint64_t b = std::uint64_t(k + 1023) << 52;
+  double x;
+  std::memcpy(&x, &b, sizeof x);
+  return x;
+}
+
 /// The Double_coordinate of (-1)^negative * m / d * 2^e (d > 0), correctly
 /// rounded in integers: the quotient to at least 54 bits by 128 / 64-bit
 /// division, the rest of it as a sticky remainder, round-to-nearest-even
@@ -110,7 +119,10 @@ inline bool fraction_to_double(bool negative, unsigned __int128 m, std::uint64_t
   const long top = exponent + bit_length(floor_mantissa) - 1;
   if (top < -1022 || top + 1 > 1023) return false;
   auto make = [&](std::uint64_t mantissa) {  // mantissa * 2^exponent, exact (at most 2^53)
-    const double v = std::ldexp(double(mantissa), int(exponent));
+    // A product by a normal power of two is exact here (the result is a
+    // normal double, checked above), and needs no libm call.
+    const double v = exponent >= -1022 && exponent <= 1023 ? double(mantissa) * double_power_of_two(int(exponent))
+                                                            : std::ldexp(double(mantissa), int(exponent));
     return negative ? -v : v;
   };
   c.nearest = make(floor_mantissa + (up ? 1 : 0));

@@ -56,13 +56,6 @@ inline int frexp_exponent(double x) {
   std::frexp(x, &e);
   return e;
 }
-/// 2^k for -1022 <= k <= 1023 (a normal double), from its bits: std::ldexp(1.0, k).
-inline double power_of_two(int k) {
-  const std::uint64_t b = std::uint64_t(k + 1023) << 52;
-  double x;
-  std::memcpy(&x, &b, sizeof x);
-  return x;
-}
 
 /// What one triangle adds to the statistics.
 struct Triangle_report {
@@ -89,7 +82,7 @@ inline Triangle_report report_triangle(const Mesh_vertices& v, const std::array<
       // Scaled by a power of two to unit size: coordinates of 1e300 or
       // 1e-300 would overflow or underflow the products below.
       const int e = frexp_exponent(std::max({std::abs(ux), std::abs(uy), std::abs(vx), std::abs(vy)}));
-      const double power = e >= -1021 && e <= 1021 ? power_of_two(-e) : 0.0;
+      const double power = e >= -1021 && e <= 1021 ? double_power_of_two(-e) : 0.0;
       ux = scaled(ux, -e, power), uy = scaled(uy, -e, power), vx = scaled(vx, -e, power), vy = scaled(vy, -e, power);
       // Every triangle has positive area (checked exactly); flat in doubles
       // means vertices closer than the doubles near them resolve (precision
@@ -156,10 +149,15 @@ inline void compute_mesh_statistics(Exact_mesh_2& mesh, Mesh_statistics& s, unsi
   s.obtuse_after_nearest_rounding = dr.bad_nearest;
   mesh.rounded_vertices = std::move(dr.xy);
   const auto& moved = dr.moved_nearest;
-  std::vector<bool> is_moved(mesh.vertices.size(), false);  // 1 bit a vertex: most need no search
-  for (const auto& m : moved) is_moved[m.first] = true;
+  // Per vertex, once (not once per triangle): bit 0, moved by the rounding
+  // (most need no search for their nearest pair); bit 1, exact_double_grid_vertex.
+  std::vector<std::uint8_t> flags(mesh.vertices.size(), 0);
+  round_to_doubles_detail::for_chunks(flags.size(), threads, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for (std::size_t i = begin; i < end; ++i) flags[i] = exact_double_grid_vertex(mesh.vertices, i) ? 2 : 0;
+  });
+  for (const auto& m : moved) flags[m.first] |= 1;
   auto nearest = [&](std::uint32_t v) -> const std::array<double, 2>& {
-    if (!is_moved[v]) return mesh.rounded_vertices[v];
+    if (!(flags[v] & 1)) return mesh.rounded_vertices[v];
     const auto it = std::lower_bound(moved.begin(), moved.end(), v,
                                      [](const auto& m, std::uint32_t u) { return m.first < u; });
     return it != moved.end() && it->first == v ? it->second : mesh.rounded_vertices[v];
@@ -172,7 +170,7 @@ inline void compute_mesh_statistics(Exact_mesh_2& mesh, Mesh_statistics& s, unsi
   // kept in a memo by shape (grid_shape_memo.h).
   auto shape_decides = [&](const std::array<std::uint32_t, 3>& f, Integer_triangle& t) {
     for (std::uint32_t v : f)
-      if (is_moved[v] || !exact_double_grid_vertex(mesh.vertices, v)) return false;
+      if (flags[v] != 2) return false;
     if (!grid_integer_triangle(mesh.vertices, f, t)) return false;
     return exactly_double(t[2]) && exactly_double(t[3]) && exactly_double(t[4]) && exactly_double(t[5]) &&
            exactly_double(Int128(t[4]) - t[2]) && exactly_double(Int128(t[5]) - t[3]);

@@ -165,13 +165,14 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   // copied out only at the end (a second array of 16 bytes a vertex during
   // the sweeps otherwise), from out.xy and the vertices that moved.
   auto point = [&](std::uint32_t v) { return Point(out.xy[v][0], out.xy[v][1]); };
-  auto triangle_good = [&](std::size_t t) {
+  // `memo`: the classes of grid triangles by shape (each task its own), or none.
+  auto triangle_good = [&](std::size_t t, Grid_classes_memo* memo) {
     const auto& f = m.triangles[t];
     // Vertices that are exactly their doubles never move, and grid ones
     // decide in their integers (the frame keeps the classes): no conversion.
     Integer_triangle it;
     if ((free_mask[f[0]] | free_mask[f[1]] | free_mask[f[2]]) == 0 && grid_integer_triangle(m.vertices, f, it))
-      return good(classes_of(it));
+      return good(memo ? memo->get(it, [](const Integer_triangle& shape) { return classes_of(shape); }) : classes_of(it));
     return good(point(f[0]), point(f[1]), point(f[2]));
   };
 
@@ -205,8 +206,9 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
     // triangle order, as one loop would.
     std::vector<std::vector<std::uint32_t>> bad_of_chunk((nt + chunk_items - 1) / chunk_items);
     for_chunks(nt, opt.threads, [&](std::size_t b, std::size_t e, std::size_t task) {
+      Grid_classes_memo memo;
       for (std::size_t t = b; t < e; ++t)
-        if (!triangle_good(t)) bad_of_chunk[task].push_back(std::uint32_t(t));
+        if (!triangle_good(t, &memo)) bad_of_chunk[task].push_back(std::uint32_t(t));
     });
     for (const auto& bad : bad_of_chunk)
       for (std::uint32_t t : bad) {
@@ -310,7 +312,8 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
     for_chunks(nt, opt.threads, [&](std::size_t b, std::size_t e, std::size_t task) {
       for (std::size_t t = b; t < e; ++t) {
         const auto& f = m.triangles[t];
-        bad[task] += ((queued[f[0]] | queued[f[1]] | queued[f[2]]) & 2) ? !triangle_good(t) : bool(bad_at_nearest[t]);
+        // (a triangle with a vertex that moved has a vertex that is not a double: no grid shortcut, no memo)
+        bad[task] += ((queued[f[0]] | queued[f[1]] | queued[f[2]]) & 2) ? !triangle_good(t, nullptr) : bool(bad_at_nearest[t]);
       }
     });
     for (std::size_t c : bad) out.bad += c;
