@@ -11,9 +11,11 @@
 //   fewer than w doubles lie strictly between r and the chosen coordinate
 //   (w = 1: none; the error is below one ulp).
 //   Candidates are ranked by their exact Euclidean distance to the exact
-//   vertex (rationals), ties by coordinate rank, the round-to-nearest-even
-//   double of each coordinate first; the first candidate is therefore the
-//   plain nearest rounding (internal::nearest_double of each coordinate).
+//   vertex, ties by coordinate rank, the round-to-nearest-even double of
+//   each coordinate first; the first candidate is therefore the plain
+//   nearest rounding (internal::nearest_double of each coordinate). The
+//   distances are compared in fixed-width integers from the vertex's stored
+//   form, rationals only for GMP points (rounding_candidates.h).
 //
 // Verdict of a rounded triangle
 //   good = counter-clockwise with positive area and no obtuse angle, decided
@@ -37,6 +39,12 @@
 //   the time. Adjacency (vertex -> triangles) is built once in flat arrays;
 //   a sweep costs O(queued vertices x candidates x degree), and the two full
 //   counts (nearest, final) O(triangles).
+//
+// Threads (Rounding_options::threads): the conversions, the two counts and
+// a sweep's visits run on all of them; the moves are made in queue order on
+// one, and a visit whose inputs a move of this sweep changed is made again
+// then (see the sweep below), so xy, every count and the number of sweeps
+// are those of one thread, for any number.
 //
 // Guarantee: none. The result is never worse than nearest rounding
 // (bad <= bad_nearest), but a triangle can stay bad whichever candidates its
