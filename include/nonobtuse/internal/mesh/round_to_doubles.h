@@ -11,9 +11,11 @@
 //   fewer than w doubles lie strictly between r and the chosen coordinate
 //   (w = 1: none; the error is below one ulp).
 //   Candidates are ranked by their exact Euclidean distance to the exact
-//   vertex (rationals), ties by coordinate rank, the round-to-nearest-even
-//   double of each coordinate first; the first candidate is therefore the
-//   plain nearest rounding (internal::nearest_double of each coordinate).
+//   vertex, ties by coordinate rank, the round-to-nearest-even double of
+//   each coordinate first; the first candidate is therefore the plain
+//   nearest rounding (internal::nearest_double of each coordinate). The
+//   distances are compared in fixed-width integers from the vertex's stored
+//   form, rationals only for GMP points (rounding_candidates.h).
 //
 // Verdict of a rounded triangle
 //   good = counter-clockwise with positive area and no obtuse angle, decided
@@ -38,6 +40,12 @@
 //   a sweep costs O(queued vertices x candidates x degree), and the two full
 //   counts (nearest, final) O(triangles).
 //
+// Threads (Rounding_options::threads): the conversions, the two counts and
+// a sweep's visits run on all of them; the moves are made in queue order on
+// one, and a visit whose inputs a move of this sweep changed is made again
+// then (see the sweep below), so xy, every count and the number of sweeps
+// are those of one thread, for any number.
+//
 // Guarantee: none. The result is never worse than nearest rounding
 // (bad <= bad_nearest), but a triangle can stay bad whichever candidates its
 // vertices take (for instance a right angle at a vertex whose legs, rounded,
@@ -55,6 +63,7 @@
 #include <nonobtuse/internal/mesh/classify_mesh_triangle.h>
 #include <nonobtuse/internal/mesh/double_conversion.h>
 #include <nonobtuse/internal/mesh/parallel_chunks.h>
+#include <nonobtuse/internal/mesh/rounding_candidates.h>
 #include <nonobtuse/internal/geometry/integer_triangle.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -103,18 +112,22 @@ using Point = CGAL::Epick::Point_2;
 /// beside 2^14 triangles or vertices.
 constexpr std::size_t chunk_items = std::size_t(1) << 14;
 
-/// Calls work(begin, end, task) over [0, n) in chunks on `threads` threads.
+/// Calls work(begin, end, task) over [0, n) in chunks of `chunk` items on `threads` threads.
 template <class Work>
-void for_chunks(std::size_t n, unsigned threads, Work&& work) {
-  const std::size_t tasks = (n + chunk_items - 1) / chunk_items;
+void for_chunks(std::size_t n, unsigned threads, Work&& work, std::size_t chunk = chunk_items) {
+  const std::size_t tasks = (n + chunk - 1) / chunk;
   run_tasks(
       tasks, threads,
       [&](std::size_t t) {
-        work(t * chunk_items, std::min(n, (t + 1) * chunk_items), t);
+        work(t * chunk, std::min(n, (t + 1) * chunk), t);
         return true;
       },
       [](std::size_t) {});
 }
+
+/// Queued vertices per task of a sweep's parallel visits: a visit costs
+/// thousands of instructions, and a sweep late in the greedy has few.
+constexpr std::size_t visit_chunk = 256;
 
 /// Counter-clockwise, positive area, no angle above 90 degrees: exact on
 /// doubles. First in 128-bit integers (integer_triangle.h), which decides the
@@ -128,35 +141,6 @@ inline bool good(const Point& a, const Point& b, const Point& c) {
   if (CGAL::orientation(a, b, c) != CGAL::LEFT_TURN) return false;
   return CGAL::angle(c, a, b) != CGAL::OBTUSE && CGAL::angle(a, b, c) != CGAL::OBTUSE &&
          CGAL::angle(b, c, a) != CGAL::OBTUSE;
-}
-
-/// The candidates of a non-double coordinate r (down = the double below it),
-/// nearest first, then by exact distance; ties keep the nearest first.
-inline void coordinate_candidates(const Rational& r, const Double_coordinate& c, int width, std::vector<double>& out,
-                                  std::vector<Rational>& dist2) {
-  out.clear();
-  const double inf = std::numeric_limits<double>::infinity();
-  double lo = c.down, hi = std::nextafter(c.down, inf);
-  for (int k = 0; k < width; ++k) {
-    out.push_back(lo);
-    out.push_back(hi);
-    lo = std::nextafter(lo, -inf);
-    hi = std::nextafter(hi, inf);
-  }
-  std::vector<std::pair<Rational, double>> ranked;
-  ranked.reserve(out.size());
-  // The nearest first, so that a tie (r halfway) keeps it in front.
-  std::stable_partition(out.begin(), out.end(), [&](double d) { return d == c.nearest; });
-  for (double d : out) {
-    const Rational e = Rational(d) - r;
-    ranked.emplace_back(Rational(e * e), d);
-  }
-  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  dist2.clear();
-  for (std::size_t i = 0; i < ranked.size(); ++i) {
-    out[i] = ranked[i].second;
-    dist2.push_back(ranked[i].first);
-  }
 }
 
 }  // namespace round_to_doubles_detail
@@ -189,13 +173,14 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   // copied out only at the end (a second array of 16 bytes a vertex during
   // the sweeps otherwise), from out.xy and the vertices that moved.
   auto point = [&](std::uint32_t v) { return Point(out.xy[v][0], out.xy[v][1]); };
-  auto triangle_good = [&](std::size_t t) {
+  // `memo`: the classes of grid triangles by shape (each task its own), or none.
+  auto triangle_good = [&](std::size_t t, Grid_classes_memo* memo) {
     const auto& f = m.triangles[t];
     // Vertices that are exactly their doubles never move, and grid ones
     // decide in their integers (the frame keeps the classes): no conversion.
     Integer_triangle it;
     if ((free_mask[f[0]] | free_mask[f[1]] | free_mask[f[2]]) == 0 && grid_integer_triangle(m.vertices, f, it))
-      return good(classes_of(it));
+      return good(memo ? memo->get(it, [](const Integer_triangle& shape) { return classes_of(shape); }) : classes_of(it));
     return good(point(f[0]), point(f[1]), point(f[2]));
   };
 
@@ -220,7 +205,8 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   for (std::size_t i = 0; i < nv; ++i) first[i] = first[i + 1];
   first[nv] = std::uint32_t(incident.size());
 
-  std::vector<std::uint8_t> queued(nv, 0);  // bit 0: queued; bit 1: moved at some time (in `touched`)
+  // bit 0: queued; bit 1: moved at some time (in `touched`); bit 2: moved in this sweep (in `moved_now`)
+  std::vector<std::uint8_t> queued(nv, 0);
   std::vector<std::uint32_t> queue, next, touched;
   std::vector<bool> bad_at_nearest(nt, false);  // for the final count: 1 bit a triangle
   {
@@ -228,8 +214,9 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
     // triangle order, as one loop would.
     std::vector<std::vector<std::uint32_t>> bad_of_chunk((nt + chunk_items - 1) / chunk_items);
     for_chunks(nt, opt.threads, [&](std::size_t b, std::size_t e, std::size_t task) {
+      Grid_classes_memo memo;
       for (std::size_t t = b; t < e; ++t)
-        if (!triangle_good(t)) bad_of_chunk[task].push_back(std::uint32_t(t));
+        if (!triangle_good(t, &memo)) bad_of_chunk[task].push_back(std::uint32_t(t));
     });
     for (const auto& bad : bad_of_chunk)
       for (std::uint32_t t : bad) {
@@ -240,52 +227,90 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
       }
   }
 
-  // Bad triangles around v with v at p, stopping once `limit` is reached.
-  auto score = [&](std::uint32_t v, const std::array<double, 2>& p, std::size_t limit) {
-    const std::array<double, 2> keep = out.xy[v];
-    out.xy[v] = p;
+  // Bad triangles around v with v at p (its neighbours where they are),
+  // stopping once `limit` is reached. Reads out.xy but never writes it, so
+  // visits can run side by side.
+  auto score = [&](std::uint32_t v, const Double_pair& p, std::size_t limit) {
+    auto at = [&](std::uint32_t u) { return u == v ? Point(p[0], p[1]) : point(u); };
     std::size_t bad = 0;
-    for (std::size_t k = first[v]; k < first[v + 1] && bad < limit; ++k) bad += !triangle_good(incident[k]);
-    out.xy[v] = keep;
+    for (std::size_t k = first[v]; k < first[v + 1] && bad < limit; ++k) {
+      const auto& f = m.triangles[incident[k]];
+      bad += !good(at(f[0]), at(f[1]), at(f[2]));
+    }
     return bad;
   };
+  // A visit: the pair v takes (see the top of this file). It reads only the
+  // stored vertex v and the doubles of the other vertices of v's triangles.
+  struct Visit_scratch {
+    Double_converter conv;
+    Candidate_scratch candidates;
+    std::vector<Double_pair> ranked;
+  };
+  auto visit = [&](std::uint32_t v, Visit_scratch& scratch) {
+    // A vertex that never moved (bit 1 of queued) is still at its nearest
+    // pair; the conversion is needed for the others, and for the candidates.
+    std::array<Double_coordinate, 2> k;
+    const bool converted = (queued[v] & 2) != 0;
+    if (converted) k = vertex_double_coordinates(m.vertices, v, scratch.conv);
+    Double_pair best = converted ? Double_pair{k[0].nearest, k[1].nearest} : out.xy[v];
+    std::size_t best_score = score(v, best, std::numeric_limits<std::size_t>::max());
+    if (best_score > 0) {
+      if (!converted) k = vertex_double_coordinates(m.vertices, v, scratch.conv);
+      // Every candidate, by exact distance to the vertex (rounding_candidates.h); the first is `best`.
+      rank_candidates(m.vertices, v, k, free_mask[v], width, scratch.candidates, scratch.ranked);
+      for (std::size_t c = 1; c < scratch.ranked.size() && best_score > 0; ++c) {
+        const std::size_t s = score(v, scratch.ranked[c], best_score);
+        if (s < best_score) best_score = s, best = scratch.ranked[c];
+      }
+    }
+    return best;
+  };
 
-  std::vector<double> cx, cy;
-  std::vector<Rational> dx2, dy2;
-  std::vector<std::pair<Rational, std::array<double, 2>>> ranked;
-  Double_converter conv;
+  // A sweep on several threads: every queued vertex is visited first with
+  // the doubles as they are at the start of the sweep (in parallel: the
+  // visits only read), then the moves are made in queue order, as one
+  // thread makes them. Why the result is the one-thread sweep's: a visit of
+  // v is a function of the doubles of the other vertices of v's triangles
+  // (above), and those change during the sweep only when one of them moves
+  // (bit 2 of queued). When v's turn comes and none of them has moved
+  // earlier in this sweep, the early visit saw exactly what the one-thread
+  // visit sees, so its pair is that visit's pair; otherwise v is visited
+  // again, then. v itself does not move before its turn (it is queued once).
+  Visit_scratch scratch;
+  std::vector<Double_pair> early;  // per queue position: the early visit's pair
+  std::vector<std::uint32_t> moved_now;
+  const bool early_visits = opt.threads > 1;
   while (!queue.empty() && out.sweeps < opt.max_sweeps) {
     ++out.sweeps;
     std::sort(queue.begin(), queue.end());
     next.clear();
+    moved_now.clear();
     for (std::uint32_t v : queue) queued[v] &= 2;
-    for (std::uint32_t v : queue) {
-      const auto [kx, ky] = vertex_double_coordinates(m.vertices, v, conv);
-      std::array<double, 2> best = {kx.nearest, ky.nearest};
-      std::size_t best_score = score(v, best, std::numeric_limits<std::size_t>::max());
-      if (best_score > 0) {
-        const Rational_point w = m.vertices[v];  // exact distances: rationals, for these few vertices
-        // Every candidate, by exact distance to the vertex.
-        if (free_mask[v] & 1) coordinate_candidates(w.x, kx, width, cx, dx2);
-        else cx.assign(1, kx.nearest), dx2.assign(1, Rational(0));
-        if (free_mask[v] & 2) coordinate_candidates(w.y, ky, width, cy, dy2);
-        else cy.assign(1, ky.nearest), dy2.assign(1, Rational(0));
-        ranked.clear();
-        for (std::size_t i = 0; i < cx.size(); ++i)
-          for (std::size_t j = 0; j < cy.size(); ++j) ranked.emplace_back(Rational(dx2[i] + dy2[j]), std::array<double, 2>{cx[i], cy[j]});
-        std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-        for (std::size_t c = 1; c < ranked.size() && best_score > 0; ++c) {
-          const std::size_t s = score(v, ranked[c].second, best_score);
-          if (s < best_score) best_score = s, best = ranked[c].second;
-        }
-      }
+    if (early_visits) {
+      early.resize(queue.size());
+      for_chunks(
+          queue.size(), opt.threads,
+          [&](std::size_t b, std::size_t e, std::size_t) {
+            Visit_scratch own;  // (each task its own)
+            for (std::size_t i = b; i < e; ++i) early[i] = visit(queue[i], own);
+          },
+          visit_chunk);
+    }
+    for (std::size_t i = 0; i < queue.size(); ++i) {
+      const std::uint32_t v = queue[i];
+      bool stale = !early_visits;
+      for (std::size_t k = first[v]; k < first[v + 1] && !stale; ++k)
+        for (std::uint32_t u : m.triangles[incident[k]]) stale |= (queued[u] & 4) != 0;
+      const Double_pair best = stale ? visit(v, scratch) : early[i];
       if (best == out.xy[v]) continue;
       if (!(queued[v] & 2)) queued[v] |= 2, touched.push_back(v);
       out.xy[v] = best;
+      queued[v] |= 4, moved_now.push_back(v);
       for (std::size_t k = first[v]; k < first[v + 1]; ++k)
         for (std::uint32_t u : m.triangles[incident[k]])
           if (free_mask[u] && !(queued[u] & 1)) queued[u] |= 1, next.push_back(u);
     }
+    for (std::uint32_t v : moved_now) queued[v] &= 3;
     queue.swap(next);
   }
 
@@ -295,7 +320,8 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
     for_chunks(nt, opt.threads, [&](std::size_t b, std::size_t e, std::size_t task) {
       for (std::size_t t = b; t < e; ++t) {
         const auto& f = m.triangles[t];
-        bad[task] += ((queued[f[0]] | queued[f[1]] | queued[f[2]]) & 2) ? !triangle_good(t) : bool(bad_at_nearest[t]);
+        // (a triangle with a vertex that moved has a vertex that is not a double: no grid shortcut, no memo)
+        bad[task] += ((queued[f[0]] | queued[f[1]] | queued[f[2]]) & 2) ? !triangle_good(t, nullptr) : bool(bad_at_nearest[t]);
       }
     });
     for (std::size_t c : bad) out.bad += c;
@@ -304,7 +330,7 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   std::vector<std::uint32_t>().swap(first);
   std::sort(touched.begin(), touched.end());
   for (std::uint32_t v : touched) {
-    const auto [kx, ky] = vertex_double_coordinates(m.vertices, v, conv);
+    const auto [kx, ky] = vertex_double_coordinates(m.vertices, v, scratch.conv);
     const std::array<double, 2> p = {kx.nearest, ky.nearest};
     if (out.xy[v] != p) out.moved_nearest.emplace_back(v, p);
   }
