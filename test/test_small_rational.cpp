@@ -127,6 +127,45 @@ TEST_CASE("Small_rational: random arithmetic and comparisons equal GMP's, overfl
   CHECK(small_results > 1000);
 }
 
+TEST_CASE("Small_rational: copies of a big value share it, and changing one leaves the others", "[cases][small_rational]") {
+  const Rational q = Rational(mpz_class("123456789012345678901234567")) / Rational(mpz_class("98765432109876543210987"));
+  const Small_rational a(q);
+  REQUIRE(!a.is_small());
+  Small_rational b = a, c = a, d = a, e = a, f;
+  f = a;
+  REQUIRE(&b.big() == &a.big());  // one block, no copy
+  REQUIRE(&f.big() == &a.big());
+  b.mul_2exp(3);
+  c.div_2exp(5);
+  d += Small_rational(1);
+  e = -e;
+  f = f * f;
+  Rational q8 = q, q32 = q;
+  mpq_mul_2exp(q8.get_mpq_t(), q8.get_mpq_t(), 3);
+  mpq_div_2exp(q32.get_mpq_t(), q32.get_mpq_t(), 5);
+  require_same(a, q);
+  require_same(b, q8);
+  require_same(c, q32);
+  require_same(d, Rational(q + 1));
+  require_same(e, Rational(-q));
+  require_same(f, Rational(q * q));
+  // Self-assignment and assignment between copies of one block keep it alive.
+  Small_rational g = a;
+  g = g;
+  g = Small_rational(a);
+  require_same(g, q);
+  {
+    Small_rational h = a;
+    g = std::move(h);
+  }
+  require_same(g, q);
+  require_same(a, q);
+  // A big result that fits is stored small, whoever shared the operand.
+  Small_rational z = a - g;
+  REQUIRE(z.is_small());
+  require_same(z, Rational(0));
+}
+
 TEST_CASE("Small_rational: construction from integers and fractions is exact and canonical",
           "[cases][small_rational]") {
   const long lmin = std::numeric_limits<long>::min(), lmax = std::numeric_limits<long>::max();

@@ -12,7 +12,16 @@
 //  * every operation on two small values is done in __int128, where its
 //    intermediate products (below 2^126) and sums (below 2^127) cannot
 //    overflow, and the canonical result is kept small when it fits;
-//  * otherwise the value is a canonical mpq_class on the heap ("big").
+//  * otherwise the value is a canonical mpq_class on the heap ("big"),
+//    shared by the copies of the value (a reference count; a big value is
+//    never changed while shared, an operation makes a new one). A chord
+//    endpoint of a boundary leaf is usually big (its denominator is an input
+//    edge's direction, up to 2^62, times the cell's power of two) and is
+//    copied into every triangle, boundary segment and table of the leaf:
+//    with a deep copy each was a heap block, two GMP limb blocks and a copy.
+//    Operations on big values read the small operand through a read-only
+//    GMP view of its two words (mpz_roinit_n) and write the result straight
+//    into its new shared block: no temporary mpq_class.
 // A value that fits is always stored small (results are demoted), so the
 // representation is canonical: two values are equal iff their
 // representations are. The result of every operation is the exact rational
@@ -25,6 +34,7 @@
 
 #include <gmpxx.h>
 
+#include <atomic>
 #include <cstdint>
 #include <limits>
 #include <ostream>
@@ -38,6 +48,7 @@ namespace nonobtuse {
 namespace internal {
 
 static_assert(sizeof(long) == 8, "Small_rational passes int64 values to GMP's long functions");
+static_assert(sizeof(mp_limb_t) == 8, "Small_rational views a 63-bit magnitude as one GMP limb");
 
 namespace small_rational_detail {
 
@@ -87,10 +98,31 @@ inline void set_mpz(mpz_ptr z, I128 v) {
   if (v < 0) mpz_neg(z, z);
 }
 
+/// A big value's heap block, shared by the copies of one Small_rational.
+/// The count is atomic because copies may be made on several threads (the
+/// mesher's leaf loop); the value itself is immutable once shared.
+struct Shared_big {
+  Rational q;
+  std::atomic<std::uint32_t> refs{1};
+};
+
+/// One more copy of b. (GCC 12 warns of a write to "a region of size 0"
+/// where it inlines this on a path it cannot tell is never taken: a small
+/// value, whose union holds the numerator, not a block.)
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wstringop-overflow"
+#endif
+inline void share(Shared_big* b) { b->refs.fetch_add(1, std::memory_order_relaxed); }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+
 }  // namespace small_rational_detail
 
 class Small_rational {
   using I128 = small_rational_detail::I128;
+  using Big = small_rational_detail::Shared_big;
 
  public:
   Small_rational() noexcept : num_(0), den_(1) {}
@@ -117,18 +149,14 @@ class Small_rational {
     init_from_mpq(q.get_mpq_t());
   }
   Small_rational(const Small_rational& o) : num_(o.num_), den_(o.den_) {
-    if (o.den_ == 0) big_ = new Rational(*o.big_);
+    if (o.den_ == 0) small_rational_detail::share(big_);
   }
   Small_rational(Small_rational&& o) noexcept : num_(o.num_), den_(o.den_) { o.den_ = 1, o.num_ = 0; }
   Small_rational& operator=(const Small_rational& o) {
     if (this != &o) {
-      if (o.den_ == 0) {
-        if (den_ == 0) *big_ = *o.big_;
-        else big_ = new Rational(*o.big_), den_ = 0;
-      } else {
-        release();
-        num_ = o.num_, den_ = o.den_;
-      }
+      if (o.den_ == 0) small_rational_detail::share(o.big_);  // before release: o may share ours
+      release();
+      num_ = o.num_, den_ = o.den_;
     }
     return *this;
   }
@@ -164,23 +192,28 @@ class Small_rational {
   std::int64_t small_den() const { return den_; }
   /// The value as mpq_class (exact; canonical).
   Rational to_mpq() const {
-    if (den_ == 0) return *big_;
+    if (den_ == 0) return big_->q;
     Rational q;
     mpq_set_si(q.get_mpq_t(), num_, static_cast<unsigned long>(den_));  // already canonical
     return q;
   }
-  mpz_class get_num() const { return den_ == 0 ? mpz_class(big_->get_num()) : mpz_class(static_cast<long>(num_)); }
-  mpz_class get_den() const { return den_ == 0 ? mpz_class(big_->get_den()) : mpz_class(static_cast<long>(den_)); }
+  mpz_class get_num() const { return den_ == 0 ? mpz_class(big_->q.get_num()) : mpz_class(static_cast<long>(num_)); }
+  mpz_class get_den() const { return den_ == 0 ? mpz_class(big_->q.get_den()) : mpz_class(static_cast<long>(den_)); }
   int sign() const {
-    if (den_ == 0) return mpq_sgn(big_->get_mpq_t());
+    if (den_ == 0) return mpq_sgn(big_->q.get_mpq_t());
     return (num_ > 0) - (num_ < 0);
   }
   /// The big value (only when !is_small()).
-  const Rational& big() const { return *big_; }
+  const Rational& big() const { return big_->q; }
 
   /// this * 2^k (k >= 0), exact: the trailing zeros of the denominator go first.
   Small_rational& mul_2exp(unsigned k) {
-    if (den_ == 0) return mpq_mul_2exp(big_->get_mpq_t(), big_->get_mpq_t(), k), demote(), *this;
+    if (den_ == 0) {
+      const Big* old = big_;
+      Big* r = new Big;
+      mpq_mul_2exp(r->q.get_mpq_t(), old->q.get_mpq_t(), k);
+      return *this = adopt(r);
+    }
     if (num_ == 0) return *this;
     const unsigned t = unsigned(__builtin_ctzll(std::uint64_t(den_)));
     const unsigned s = k < t ? k : t;
@@ -191,13 +224,18 @@ class Small_rational {
       const I128 n = I128(num_) * (I128(1) << k);
       if (n <= small_rational_detail::limit && n >= -small_rational_detail::limit) return num_ = std::int64_t(n), *this;
     }
-    Rational q = to_mpq();
-    mpq_mul_2exp(q.get_mpq_t(), q.get_mpq_t(), k);
-    return assign_mpq(q);
+    Big* r = new Big;
+    mpq_mul_2exp(r->q.get_mpq_t(), Mpq_view(*this).get(), k);
+    return *this = adopt(r);
   }
   /// this / 2^k (k >= 0), exact: the trailing zeros of the numerator go first.
   Small_rational& div_2exp(unsigned k) {
-    if (den_ == 0) return mpq_div_2exp(big_->get_mpq_t(), big_->get_mpq_t(), k), demote(), *this;
+    if (den_ == 0) {
+      const Big* old = big_;
+      Big* r = new Big;
+      mpq_div_2exp(r->q.get_mpq_t(), old->q.get_mpq_t(), k);
+      return *this = adopt(r);
+    }
     if (num_ == 0) return *this;
     const unsigned t = unsigned(__builtin_ctzll(std::uint64_t(num_)));
     const unsigned s = k < t ? k : t;
@@ -208,9 +246,9 @@ class Small_rational {
       const I128 d = I128(den_) * (I128(1) << k);
       if (d <= small_rational_detail::limit) return den_ = std::int64_t(d), *this;
     }
-    Rational q = to_mpq();
-    mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), k);
-    return assign_mpq(q);
+    Big* r = new Big;
+    mpq_div_2exp(r->q.get_mpq_t(), Mpq_view(*this).get(), k);
+    return *this = adopt(r);
   }
 
   friend Small_rational operator+(const Small_rational& a, const Small_rational& b) { return add(a, b, false); }
@@ -226,7 +264,7 @@ class Small_rational {
       r.set_canonical(n, d);  // coprime by construction (Knuth 4.5.1)
       return r;
     }
-    return from_mpq(a.to_mpq() * b.to_mpq());
+    return big_operation(mpq_mul, a, b);
   }
   friend Small_rational operator/(const Small_rational& a, const Small_rational& b) {
     if (b.sign() == 0) throw std::domain_error("Small_rational: division by zero");
@@ -243,7 +281,7 @@ class Small_rational {
       r.set_canonical(n, d);
       return r;
     }
-    return from_mpq(a.to_mpq() / b.to_mpq());
+    return big_operation(mpq_div, a, b);
   }
   friend Small_rational operator-(const Small_rational& a) {
     if (a.den_ != 0) {
@@ -251,7 +289,9 @@ class Small_rational {
       r.num_ = -a.num_, r.den_ = a.den_;
       return r;
     }
-    return from_mpq(Rational(-a.big()));
+    Big* r = new Big;
+    mpq_neg(r->q.get_mpq_t(), a.big_->q.get_mpq_t());
+    return adopt(r);
   }
   friend Small_rational operator+(const Small_rational& a) { return a; }
   Small_rational& operator+=(const Small_rational& b) { return *this = *this + b; }
@@ -266,13 +306,12 @@ class Small_rational {
       const I128 l = I128(a.num_) * b.den_, r = I128(b.num_) * a.den_;  // below 2^126: no overflow
       return (l > r) - (l < r);
     }
-    const int c = a.den_ == 0 && b.den_ == 0 ? mpq_cmp(a.big_->get_mpq_t(), b.big_->get_mpq_t())
-                                             : mpq_cmp(a.to_mpq().get_mpq_t(), b.to_mpq().get_mpq_t());
+    const int c = mpq_cmp(Mpq_view(a).get(), Mpq_view(b).get());
     return (c > 0) - (c < 0);
   }
   friend bool operator==(const Small_rational& a, const Small_rational& b) {
     if (a.den_ != 0 || b.den_ != 0) return a.den_ == b.den_ && a.num_ == b.num_;  // canonical: small != big
-    return mpq_equal(a.big_->get_mpq_t(), b.big_->get_mpq_t()) != 0;
+    return a.big_ == b.big_ || mpq_equal(a.big_->q.get_mpq_t(), b.big_->q.get_mpq_t()) != 0;
   }
   friend bool operator!=(const Small_rational& a, const Small_rational& b) { return !(a == b); }
   friend bool operator<(const Small_rational& a, const Small_rational& b) { return compare(a, b) < 0; }
@@ -282,7 +321,7 @@ class Small_rational {
 
   /// As GMP prints: "p/q", or "p" for an integer.
   friend std::ostream& operator<<(std::ostream& os, const Small_rational& r) {
-    if (r.den_ == 0) return os << *r.big_;
+    if (r.den_ == 0) return os << r.big_->q;
     os << r.num_;
     if (r.den_ != 1) os << '/' << r.den_;
     return os;
@@ -291,6 +330,46 @@ class Small_rational {
  private:
   static std::uint64_t magnitude64(std::int64_t v) { return v < 0 ? std::uint64_t(0) - std::uint64_t(v) : std::uint64_t(v); }
   static bool fits(I128 v) { return v <= small_rational_detail::limit && v >= -small_rational_detail::limit; }
+
+  /// The value as a read-only mpq, without allocation: a big value's own, or
+  /// a small one's two words seen as one-limb integers (exact: both are
+  /// below 2^63, and a small value is canonical, as GMP requires).
+  class Mpq_view {
+   public:
+    explicit Mpq_view(const Small_rational& r) {
+      if (r.den_ == 0) {
+        p_ = r.big_->q.get_mpq_t();
+        return;
+      }
+      n_ = magnitude64(r.num_), d_ = std::uint64_t(r.den_);
+      mpz_roinit_n(&q_._mp_num, &n_, r.num_ < 0 ? -1 : (r.num_ > 0 ? 1 : 0));
+      mpz_roinit_n(&q_._mp_den, &d_, 1);
+      p_ = &q_;
+    }
+    Mpq_view(const Mpq_view&) = delete;
+    Mpq_view& operator=(const Mpq_view&) = delete;
+    mpq_srcptr get() const { return p_; }
+
+   private:
+    mp_limb_t n_ = 0, d_ = 1;
+    __mpq_struct q_;
+    mpq_srcptr p_;
+  };
+
+  /// f(result, a, b) in GMP, at least one operand big; the result demoted if it fits.
+  static Small_rational big_operation(void (*f)(mpq_ptr, mpq_srcptr, mpq_srcptr), const Small_rational& a,
+                                      const Small_rational& b) {
+    Big* r = new Big;
+    f(r->q.get_mpq_t(), Mpq_view(a).get(), Mpq_view(b).get());
+    return adopt(r);
+  }
+  /// The value of a new, unshared block (canonical): small if it fits.
+  static Small_rational adopt(Big* b) {
+    Small_rational r;
+    r.big_ = b, r.den_ = 0;
+    r.demote();
+    return r;
+  }
 
   static Small_rational add(const Small_rational& a, const Small_rational& b, bool subtract) {
     if (a.den_ != 0 && b.den_ != 0) {
@@ -316,7 +395,7 @@ class Small_rational {
       r.set_canonical(t / I128(g2), I128(ad) * I128(b.den_ / std::int64_t(g2)));
       return r;
     }
-    return from_mpq(subtract ? Rational(a.to_mpq() - b.to_mpq()) : Rational(a.to_mpq() + b.to_mpq()));
+    return big_operation(subtract ? mpq_sub : mpq_add, a, b);
   }
 
   /// n / d with d > 0 and gcd(|n|, d) = 1.
@@ -326,10 +405,10 @@ class Small_rational {
       num_ = std::int64_t(n), den_ = std::int64_t(d);
       return;
     }
-    Rational q;
-    small_rational_detail::set_mpz(mpq_numref(q.get_mpq_t()), n);
-    small_rational_detail::set_mpz(mpq_denref(q.get_mpq_t()), d);
-    big_ = new Rational(std::move(q));
+    Big* b = new Big;
+    small_rational_detail::set_mpz(mpq_numref(b->q.get_mpq_t()), n);
+    small_rational_detail::set_mpz(mpq_denref(b->q.get_mpq_t()), d);
+    big_ = b;
     den_ = 0;
   }
   /// n / d, any d != 0, canonicalised.
@@ -348,23 +427,13 @@ class Small_rational {
         return;
       }
     }
-    big_ = new Rational();
-    mpq_set(big_->get_mpq_t(), q);
+    big_ = new Big;
+    mpq_set(big_->q.get_mpq_t(), q);
     den_ = 0;
   }
-  static Small_rational from_mpq(const Rational& q) {
-    Small_rational r;
-    r.init_from_mpq(q.get_mpq_t());
-    return r;
-  }
-  Small_rational& assign_mpq(const Rational& q) {
-    release();
-    init_from_mpq(q.get_mpq_t());
-    return *this;
-  }
-  /// A big value that now fits becomes small (keeps the representation canonical).
+  /// A new (unshared) big value that fits becomes small (keeps the representation canonical).
   void demote() {
-    const mpq_srcptr q = big_->get_mpq_t();
+    const mpq_srcptr q = big_->q.get_mpq_t();
     if (!mpz_fits_slong_p(mpq_numref(q)) || !mpz_fits_slong_p(mpq_denref(q))) return;
     const long n = mpz_get_si(mpq_numref(q));
     if (n == std::numeric_limits<long>::min()) return;
@@ -373,14 +442,17 @@ class Small_rational {
     num_ = n, den_ = d;
   }
   void release() {
-    if (den_ == 0) delete big_, den_ = 1, num_ = 0;
+    if (den_ == 0) {
+      if (big_->refs.fetch_sub(1, std::memory_order_acq_rel) == 1) delete big_;
+      den_ = 1, num_ = 0;
+    }
   }
 
   union {
     std::int64_t num_;
-    Rational* big_;
+    Big* big_;
   };
-  std::int64_t den_;  ///< 0: the value is *big_
+  std::int64_t den_;  ///< 0: the value is big_->q, shared
 };
 
 inline int sign(const Small_rational& r) { return r.sign(); }
