@@ -113,6 +113,7 @@ inline void border_stretch(const Point& a, const Point& b, const std::vector<Poi
   Rational tb = border_param(b);
   if (tb <= ta) tb += 8;
   std::vector<std::pair<Rational, Point>> pts;
+  pts.reserve(4 + extra.size());
   auto add = [&](const Point& p) {
     Rational t = border_param(p);
     if (t <= ta) t += 8;
@@ -134,6 +135,7 @@ inline void border_stretch(const Point& a, const Point& b, const std::vector<Poi
 /// Region of a one-edge leaf: the chord (free) and the border from e2 back to e1 (fixed).
 inline std::vector<Boundary_segment> region_boundary(const One_edge_leaf& leaf) {
   std::vector<Boundary_segment> out;
+  out.reserve(10);  // the chord, up to 4 corners and 4 midpoints, the last piece
   out.push_back({leaf.e1, leaf.e2, true});
   std::vector<Point> mids;
   for (int i = 0; i < 4; ++i)

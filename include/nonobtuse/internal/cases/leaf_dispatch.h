@@ -330,9 +330,15 @@ inline Basic_leaf_triangulation<Point> triangulate_leaf_in_case_numbers(const Qu
                                                                         bool verify) {
   const Quad_node& q = qt.node(n);
   const Leaf_mapper map(q.cell());
+  // The side points in grid units, in the storage each thread keeps from one
+  // leaf to the next (no allocation per side), then in the frame.
+  static thread_local std::vector<Grid_point> side_points;
+  static thread_local std::vector<std::int32_t> across;
+  side_points.clear();
+  for (int s = 0; s < 4; ++s) qt.append_side_points(n, s, side_points, across);
   std::vector<Point> border;  // side points in the frame
-  for (int s = 0; s < 4; ++s)
-    for (Grid_point p : qt.side_points(n, s)) border.push_back(map.to_frame(p));
+  border.reserve(side_points.size());
+  for (Grid_point p : side_points) border.push_back(map.to_frame(p));
   auto midpoint_flags = [&]() {
     std::array<bool, 4> m{{false, false, false, false}};
     for (const Point& p : border) {

@@ -81,10 +81,15 @@ std::uint64_t tiling_hash(const R&, std::uint64_t h, long) {
 template <class Point>
 class Point_table {
  public:
-  explicit Point_table(std::size_t expected) {
+  Point_table() = default;
+  explicit Point_table(std::size_t expected) { reset(expected); }
+  /// Empties the table for about `expected` points, keeping its storage.
+  void reset(std::size_t expected) {
     std::size_t c = 16;
     while (c < 2 * expected) c *= 2;
     slot_.assign(c, -1);
+    points_.clear();
+    points_.reserve(expected);
   }
   /// Index of p, adding it if `add`; -1 if absent and not added.
   int find(const Point& p, bool add) {
@@ -116,6 +121,27 @@ class Point_table {
 
 inline std::uint64_t key(std::uint32_t u, std::uint32_t v) { return (std::uint64_t(u) << 32) | v; }
 
+/// check_tiling's tables, kept by each thread from one call to the next: a
+/// leaf's check then allocates nothing once the first leaves have been
+/// checked (the mesher checks every boundary leaf).
+template <class Point>
+struct Tiling_scratch {
+  Point_table<Point> pts;
+  std::vector<std::uint64_t> edges, rest;
+  std::vector<std::uint8_t> used;
+
+  /// Ready for `triangles` triangles.
+  void reset(std::size_t triangles) {
+    if (edges.capacity() > 3 * max_kept) *this = Tiling_scratch();  // one huge leaf: do not keep its tables
+    pts.reset(3 * triangles);
+    edges.clear();
+    edges.reserve(3 * triangles);
+    rest.clear();
+    used.clear();
+  }
+  static constexpr std::size_t max_kept = 1 << 12;  ///< triangles
+};
+
 }  // namespace check_tiling_detail
 
 /// Checks `triangles` (which must all be counter-clockwise: check_triangle first)
@@ -131,9 +157,10 @@ Tiling_result check_tiling(const std::vector<Basic_exact_triangle<Point>>& trian
     r.why = std::move(why);
     return r;
   };
-  Point_table<Point> pts(3 * triangles.size());
-  std::vector<std::uint64_t> edges;
-  edges.reserve(3 * triangles.size());
+  static thread_local Tiling_scratch<Point> scratch;
+  scratch.reset(triangles.size());
+  Point_table<Point>& pts = scratch.pts;
+  std::vector<std::uint64_t>& edges = scratch.edges;
   for (const auto& t : triangles) {
     std::array<std::uint32_t, 3> k{};
     for (std::size_t i = 0; i < 3; ++i) k[i] = std::uint32_t(pts.find(t.v[i], true));
@@ -146,11 +173,12 @@ Tiling_result check_tiling(const std::vector<Basic_exact_triangle<Point>>& trian
       return fail("edge " + show(pts[int(edges[i] >> 32)]) + " -> " + show(pts[int(edges[i] & 0xffffffffu)]) +
                   " is used 2 times in the same direction (overlapping triangles)");
   // The triangles' boundary: edges whose reverse is absent, sorted by start point.
-  std::vector<std::uint64_t> rest;
+  std::vector<std::uint64_t>& rest = scratch.rest;
   for (std::uint64_t e : edges)
     if (!std::binary_search(edges.begin(), edges.end(), key(std::uint32_t(e & 0xffffffffu), std::uint32_t(e >> 32))))
       rest.push_back(e);
-  std::vector<std::uint8_t> used(rest.size(), 0);
+  std::vector<std::uint8_t>& used = scratch.used;
+  used.assign(rest.size(), 0);
   std::size_t left = rest.size();
   for (const auto& s : boundary) {
     if (s.a == s.b) {  // nothing to cover; a fixed one must still be one edge

@@ -44,17 +44,36 @@ struct Integer_triangle_classes {
   std::array<int, 3> angle{};
 };
 
+// Each coordinate is below 2^61 in magnitude, so a difference of two is below
+// 2^62 and fits int64: each product below is one 64 x 64 -> 128-bit multiply
+// (not a 128 x 128 one), and a sum of two products is below 2^125.
+inline int integer_triangle_sign(Int128 v) { return (v > 0) - (v < 0); }
+inline Int128 integer_triangle_product(std::int64_t a, std::int64_t b) { return Int128(a) * Int128(b); }
+
 inline Integer_triangle_classes classes_of(const Integer_triangle& t) {
-  auto sgn = [](Int128 v) { return (v > 0) - (v < 0); };
+  const auto mul = integer_triangle_product;
+  const auto sgn = integer_triangle_sign;
   Integer_triangle_classes c;
-  const Int128 ux = Int128(t[2]) - t[0], uy = Int128(t[3]) - t[1];  // p1 - p0
-  const Int128 vx = Int128(t[4]) - t[0], vy = Int128(t[5]) - t[1];  // p2 - p0
-  const Int128 wx = Int128(t[4]) - t[2], wy = Int128(t[5]) - t[3];  // p2 - p1
-  c.orientation = sgn(ux * vy - uy * vx);
-  c.angle[0] = -sgn(ux * vx + uy * vy);     // at p0: (p1 - p0) . (p2 - p0)
-  c.angle[1] = -sgn(-ux * wx - uy * wy);    // at p1: (p2 - p1) . (p0 - p1)
-  c.angle[2] = -sgn(vx * wx + vy * wy);     // at p2: (p0 - p2) . (p1 - p2)
+  const std::int64_t ux = t[2] - t[0], uy = t[3] - t[1];  // p1 - p0
+  const std::int64_t vx = t[4] - t[0], vy = t[5] - t[1];  // p2 - p0
+  const std::int64_t wx = t[4] - t[2], wy = t[5] - t[3];  // p2 - p1
+  c.orientation = sgn(mul(ux, vy) - mul(uy, vx));
+  c.angle[0] = -sgn(mul(ux, vx) + mul(uy, vy));  // at p0: (p1 - p0) . (p2 - p0)
+  c.angle[1] = sgn(mul(ux, wx) + mul(uy, wy));   // at p1: (p2 - p1) . (p0 - p1), negated twice
+  c.angle[2] = -sgn(mul(vx, wx) + mul(vy, wy));  // at p2: (p0 - p2) . (p1 - p2)
   return c;
+}
+
+/// classes_of(t).orientation alone (one cross product).
+inline int orientation_of(const Integer_triangle& t) {
+  return integer_triangle_sign(integer_triangle_product(t[2] - t[0], t[5] - t[1]) -
+                               integer_triangle_product(t[3] - t[1], t[4] - t[0]));
+}
+
+/// classes_of(t).angle[0] alone (one dot product).
+inline int angle_at_first_of(const Integer_triangle& t) {
+  return -integer_triangle_sign(integer_triangle_product(t[2] - t[0], t[4] - t[0]) +
+                                integer_triangle_product(t[3] - t[1], t[5] - t[1]));
 }
 
 /// Rationals to integers over their least common denominator; false when a

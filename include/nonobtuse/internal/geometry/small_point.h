@@ -42,13 +42,33 @@ inline Small_rational dot(const Small_point& o, const Small_point& a, const Smal
 
 /// The six coordinates as integers over their least common denominator, as
 /// to_integer_triangle does for Rational_point (integer_triangle.h); false
-/// when one is big or the common scale does not fit 61 bits.
+/// when one is big or the common scale does not fit 61 bits. Frame
+/// coordinates are mostly dyadic: when every denominator is a power of two,
+/// the least common one is the largest and each scale is a shift (no
+/// division).
 inline bool to_integer_triangle(const Small_point& a, const Small_point& b, const Small_point& c,
                                 Integer_triangle& out) {
   const std::array<const Small_rational*, 6> r{{&a.x, &a.y, &b.x, &b.y, &c.x, &c.y}};
-  std::uint64_t lcm = 1;
+  std::uint64_t all = 0, odd_part = 0;  // OR of the denominators; OR of d & (d - 1)
   for (const Small_rational* v : r) {
     if (!v->is_small()) return false;
+    const std::uint64_t d = std::uint64_t(v->small_den());
+    all |= d;
+    odd_part |= d & (d - 1);
+  }
+  if (odd_part == 0) {  // powers of two: the largest, 2^e, is the common denominator
+    const int e = 63 - __builtin_clzll(all);
+    if (e >= 61) return false;
+    for (std::size_t i = 0; i < 6; ++i) {
+      const int shift = e - __builtin_ctzll(std::uint64_t(r[i]->small_den()));
+      const Int128 v = Int128(r[i]->small_num()) * (Int128(1) << shift);
+      if (v >= integer_triangle_bound || v <= -integer_triangle_bound) return false;
+      out[i] = std::int64_t(v);
+    }
+    return true;
+  }
+  std::uint64_t lcm = 1;
+  for (const Small_rational* v : r) {
     const std::uint64_t d = std::uint64_t(v->small_den());
     if (d != 1 && lcm % d != 0) {
       const unsigned __int128 l = (unsigned __int128)(lcm / std::gcd(lcm, d)) * d;
@@ -67,14 +87,14 @@ inline bool to_integer_triangle(const Small_point& a, const Small_point& b, cons
 /// Orientation of (a, b, c): +1 counter-clockwise; exact.
 inline int orientation(const Small_point& a, const Small_point& b, const Small_point& c) {
   Integer_triangle t;
-  if (to_integer_triangle(a, b, c, t)) return classes_of(t).orientation;
+  if (to_integer_triangle(a, b, c, t)) return orientation_of(t);
   return cross(a, b, c).sign();
 }
 
 /// Angle at o of triangle (o, a, b): -1 acute, 0 right, +1 obtuse; exact.
 inline int angle_kind(const Small_point& o, const Small_point& a, const Small_point& b) {
   Integer_triangle t;
-  if (to_integer_triangle(o, a, b, t)) return classes_of(t).angle[0];
+  if (to_integer_triangle(o, a, b, t)) return angle_at_first_of(t);
   return -dot(o, a, b).sign();
 }
 

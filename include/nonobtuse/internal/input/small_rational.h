@@ -90,12 +90,14 @@ inline U128 gcd128(U128 u, U128 v) {
 
 inline U128 magnitude(I128 v) { return v < 0 ? U128(0) - U128(v) : U128(v); }
 
-/// z = v exactly (any 128-bit value).
+/// z = v exactly (any 128-bit value): its magnitude written as two limbs
+/// (mp_limb_t is 64 bits, asserted above), the sign in the size.
 inline void set_mpz(mpz_ptr z, I128 v) {
   const U128 m = magnitude(v);
-  const std::uint64_t w[2] = {std::uint64_t(m), std::uint64_t(m >> 64)};
-  mpz_import(z, 2, -1, sizeof(std::uint64_t), 0, 0, w);
-  if (v < 0) mpz_neg(z, z);
+  const mp_size_t n = (m >> 64) != 0 ? 2 : (m != 0 ? 1 : 0);
+  mp_limb_t* w = mpz_limbs_write(z, 2);
+  w[0] = mp_limb_t(m), w[1] = mp_limb_t(m >> 64);
+  mpz_limbs_finish(z, v < 0 ? -n : n);
 }
 
 /// A big value's heap block, shared by the copies of one Small_rational.
