@@ -197,12 +197,16 @@ Tiling_result check_tiling(const std::vector<Basic_exact_triangle<Point>>& trian
         const std::size_t j = std::size_t(it - rest.begin());
         if (used[j]) continue;
         const int wi = int(*it & 0xffffffffu);
+        if (wi == end) {  // w = b: the tests below hold for it by themselves (collinear; b is not beyond b)
+          found = j;
+          break;
+        }
         const Point& w = pts[wi];
         // w must lie on the segment, strictly beyond `at` towards b.
         if (orientation(s.a, s.b, w) != 0) continue;
         // (Angle classes rather than dot products: the sign of the same dot
         // product, with the 128-bit fast path where the coordinates allow.)
-        if (wi != end && angle_kind(pts[at], w, s.b) >= 0) continue;  // not towards b
+        if (angle_kind(pts[at], w, s.b) >= 0) continue;  // not towards b
         if (angle_kind(w, pts[at], s.b) < 0) continue;                // beyond b
         found = j;
         break;

@@ -77,6 +77,9 @@ inline U128 gcd128(U128 u, U128 v) {
   };
   if (u == 0) return v;
   if (v == 0) return u;
+  // One Euclid step brings a 128-bit operand below a 64-bit one: gcd(u, v) = gcd(u mod v, v).
+  if ((v >> 64) == 0 && (u >> 64) != 0) u %= v;
+  else if ((u >> 64) == 0 && (v >> 64) != 0) v %= u;
   if ((u >> 64) == 0 && (v >> 64) == 0) return gcd64(std::uint64_t(u), std::uint64_t(v));
   const int shift = ctz(u | v);
   u >>= ctz(u);
@@ -89,6 +92,29 @@ inline U128 gcd128(U128 u, U128 v) {
 }
 
 inline U128 magnitude(I128 v) { return v < 0 ? U128(0) - U128(v) : U128(v); }
+
+inline bool is_power_of_two(std::uint64_t g) { return (g & (g - 1)) == 0; }
+
+/// gcd(|t|, g) for 0 < g < 2^64; without a division when g is a power of two
+/// (the frame's dyadic denominators): then it is the lowest set bit of t, at
+/// most g (two's complement: t and |t| have the same low zero bits).
+inline std::uint64_t gcd_with(I128 t, std::uint64_t g) {
+  if (is_power_of_two(g)) {
+    const std::uint64_t lo = std::uint64_t(U128(t));
+    if (lo == 0) return g;  // 2^64 divides t (or t = 0)
+    const std::uint64_t low_bit = lo & (0 - lo);
+    return low_bit < g ? low_bit : g;
+  }
+  return std::uint64_t(gcd128(magnitude(t) % g, g));
+}
+
+/// t / g for a divisor g of t: a shift when g is a power of two (exact: the
+/// low bits are zero; the arithmetic shift keeps the sign), nothing when 1.
+inline I128 exact_quotient(I128 t, std::uint64_t g) {
+  if (g == 1) return t;
+  if (is_power_of_two(g)) return t >> __builtin_ctzll(g);
+  return t / I128(g);
+}
 
 /// z = v exactly (any 128-bit value): its magnitude written as two limbs
 /// (mp_limb_t is 64 bits, asserted above), the sign in the size.
@@ -377,14 +403,26 @@ class Small_rational {
     if (a.den_ != 0 && b.den_ != 0) {
       Small_rational r;
       const I128 bn = subtract ? -I128(b.num_) : I128(b.num_);
+      using small_rational_detail::exact_quotient;
+      using small_rational_detail::gcd_with;
       if (a.den_ == b.den_) {
         const I128 n = I128(a.num_) + bn;
         if (a.den_ == 1) {
           r.set_canonical(n, 1);
           return r;
         }
-        const std::uint64_t g = std::uint64_t(small_rational_detail::gcd128(small_rational_detail::magnitude(n), std::uint64_t(a.den_)));
-        r.set_canonical(n / I128(g), I128(a.den_) / I128(g));
+        const std::uint64_t g = gcd_with(n, std::uint64_t(a.den_));
+        r.set_canonical(exact_quotient(n, g), exact_quotient(I128(a.den_), g));
+        return r;
+      }
+      // An integer and a fraction: (n1 d + n2) / d is in lowest terms, as a
+      // common factor of it and d would divide n2, and gcd(n2, d) = 1.
+      if (a.den_ == 1) {
+        r.set_canonical(I128(a.num_) * b.den_ + bn, b.den_);
+        return r;
+      }
+      if (b.den_ == 1) {
+        r.set_canonical(I128(a.num_) + bn * a.den_, a.den_);
         return r;
       }
       // Knuth 4.5.1: g = gcd(a.den, b.den); t = a.num (b.den/g) + b.num (a.den/g);
@@ -392,9 +430,8 @@ class Small_rational {
       const std::uint64_t g = small_rational_detail::gcd64(std::uint64_t(a.den_), std::uint64_t(b.den_));
       const std::int64_t ad = a.den_ / std::int64_t(g), bd = b.den_ / std::int64_t(g);
       const I128 t = I128(a.num_) * bd + bn * ad;  // each product below 2^126
-      std::uint64_t g2 = 1;
-      if (g != 1) g2 = std::uint64_t(small_rational_detail::gcd128(small_rational_detail::magnitude(t) % g, g));
-      r.set_canonical(t / I128(g2), I128(ad) * I128(b.den_ / std::int64_t(g2)));
+      const std::uint64_t g2 = g == 1 ? 1 : gcd_with(t, g);
+      r.set_canonical(exact_quotient(t, g2), I128(ad) * I128(b.den_ / std::int64_t(g2)));
       return r;
     }
     return big_operation(subtract ? mpq_sub : mpq_add, a, b);
