@@ -94,3 +94,54 @@ TEST_CASE("square symmetries: the eight maps are exact, invertible, and keep tri
 }
 
 }  // namespace case_tests
+
+namespace case_tests {
+
+// check_tiling keeps its tables per thread (geometry/check_tiling.h): a
+// verdict must not depend on what was checked before, whatever the sizes,
+// and a boundary edge that ends at its segment's end (taken without the
+// geometric tests) must still be exactly the segment's.
+TEST_CASE("check_tiling: verdicts independent of the previous calls, large and small, valid and broken",
+          "[cases][interior]") {
+  using nonobtuse::internal::check_tiling;
+  // The square [0, n]^2 of unit squares, each split into two right triangles.
+  auto grid = [](int n) {
+    Case_triangles t;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        t.push_back({{{pt(i, j), pt(i + 1, j), pt(i + 1, j + 1)}}});
+        t.push_back({{{pt(i, j), pt(i + 1, j + 1), pt(i, j + 1)}}});
+      }
+    return t;
+  };
+  auto square = [](int n, bool fixed) {
+    std::vector<Boundary_segment> b;
+    const std::array<Point, 4> c{{pt(0, 0), pt(n, 0), pt(n, n), pt(0, n)}};
+    for (std::size_t k = 0; k < 4; ++k) b.push_back({c[k], c[(k + 1) % 4], !fixed});
+    return b;
+  };
+  const Case_triangles big = grid(50), small = grid(2);  // 5000 triangles (more than the tables keep), 8
+  Case_triangles gap = small, overlap = small;
+  gap.pop_back();
+  overlap.push_back(overlap.front());
+  for (int round = 0; round < 3; ++round) {
+    REQUIRE(check_tiling(big, square(50, false)).ok);
+    REQUIRE(check_tiling(small, square(2, false)).ok);
+    // The sides of the 2x2 square are chains of two edges: a fixed side must fail.
+    const auto split = check_tiling(small, square(2, true));
+    REQUIRE_FALSE(split.ok);
+    CHECK_THAT(split.why, Catch::Contains("is split into 2 edges"));
+    const auto g = check_tiling(gap, square(2, false));
+    REQUIRE_FALSE(g.ok);
+    const auto o = check_tiling(overlap, square(2, false));
+    REQUIRE_FALSE(o.ok);
+    CHECK_THAT(o.why, Catch::Contains("used 2 times"));
+    // One triangle: each segment is one edge ending at the segment's end.
+    const Case_triangles one{{{{pt(0, 0), pt(2, 0), pt(0, 2)}}}};
+    REQUIRE(check_tiling(one, {{pt(0, 0), pt(2, 0), false}, {pt(2, 0), pt(0, 2), false}, {pt(0, 2), pt(0, 0), false}}).ok);
+    // The same edges against a boundary that does not end where they do.
+    REQUIRE_FALSE(check_tiling(one, {{pt(0, 0), pt(1, 0), true}, {pt(1, 0), pt(0, 2), true}, {pt(0, 2), pt(0, 0), true}}).ok);
+  }
+}
+
+}  // namespace case_tests
