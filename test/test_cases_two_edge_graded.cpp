@@ -126,7 +126,7 @@ Two_edge_leaf placed_leaf(Placement p, std::size_t n, const Rational& x1, const 
 /// The banded 5.5.1* on `leaf`, checked exactly (and its right-angle flags).
 /// Returns its triangle count.
 std::size_t check_banded(const Two_edge_leaf& leaf) {
-  const Case_result r = triangulate_two_edge_5_5_1_banded(leaf);
+  const Case_result r = two_edge_case("5.5.1*", leaf, Apex_fill::banded);
   const Tiling_result v = check_case(leaf, r);
   INFO(describe(leaf));
   INFO(v.why);
@@ -176,6 +176,38 @@ TEST_CASE("graded lemma: a rectangle absorbs one side vertex iff w^2 >= (b-a)(c-
     CHECK(ok > 0);
     CHECK(ok < 256);
   }
+}
+
+TEST_CASE("banded right end: one vertex under the slant", "[cases][two-edge][banded]") {
+  // doc/cases_two_edge.md, "What is left for O(n) on every placement": a
+  // band's right end over x_j < x_k < x2 with H = tau (x2 - x_j) (so c2e2 meets
+  // the top row at A = (x_j, H)) and F the foot of x_k on c2e2 is (x_j, x_k,
+  // A), (x_k, F, A), (x_k, x2, F), none obtuse; the angle of (x_k, F, A') at
+  // x_k, A' = (x_j, H'), is right at H' = tau (x_k - x_j) and obtuse below.
+  int cases = 0;
+  for (const Rational& x2 : {Rational(2), ratio(15, 8), Rational(1), ratio(1, 2)}) {
+    const Rational tau = 2 / x2;
+    const Point c = pt(Rational(0), Rational(2));
+    const Point d = pt(x2, Rational(-2));  // the direction of c2e2
+    for (long a = 1; a < 32; ++a)
+      for (long b = a + 1; b < 32; ++b) {
+        const Rational xj = x2 * ratio(a, 32), xk = x2 * ratio(b, 32);
+        const Rational s = ((xk - c.x) * d.x + (0 - c.y) * d.y) / (d.x * d.x + d.y * d.y);
+        const Point F = pt(c.x + s * d.x, c.y + s * d.y);
+        const Point A = pt(xj, tau * (x2 - xj));
+        for (const Exact_triangle& t : {Exact_triangle{{B(xj), B(xk), A}, true}, Exact_triangle{{B(xk), F, A}, false},
+                                        Exact_triangle{{B(xk), B(x2), F}, true}})
+          REQUIRE(check_triangle(t, nullptr) == Triangle_verdict::ok);
+        const Rational h = tau * (xk - xj);
+        int rights = 0;
+        REQUIRE(check_triangle(Exact_triangle{{B(xk), F, pt(xj, h)}, false}, &rights) == Triangle_verdict::ok);
+        REQUIRE(rights >= 1);
+        REQUIRE(check_triangle(Exact_triangle{{B(xk), F, pt(xj, h - ratio(1, 1 << 20))}, false}, nullptr) ==
+                Triangle_verdict::obtuse);
+        ++cases;
+      }
+  }
+  CHECK(cases == 4 * 31 * 30 / 2);
 }
 
 TEST_CASE("graded 5.5.1*: exact and never larger than the grid, n = 0..40", "[cases][two-edge][graded]") {
@@ -231,7 +263,7 @@ TEST_CASE("banded 5.5.1*: the bands are the graded fill below three points, and 
   for (std::size_t n = 0; n <= 2; ++n)
     for (int rep = 0; rep < 20; ++rep) {
       const Two_edge_leaf leaf = random_leaf(rng, n, 12);
-      const Case_result a = triangulate_two_edge_5_5_1_banded(leaf);
+      const Case_result a = two_edge_case("5.5.1*", leaf, Apex_fill::banded);
       const Case_result b = two_edge_case("5.5.1*", leaf, Apex_fill::graded);
       REQUIRE(a.triangles.size() == b.triangles.size());
       for (std::size_t i = 0; i < a.triangles.size(); ++i) REQUIRE(a.triangles[i].v == b.triangles[i].v);

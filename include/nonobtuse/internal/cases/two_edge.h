@@ -230,14 +230,18 @@ inline void triangulate_apex_grid(const Apex_triangle& T, std::vector<Exact_tria
 }
 
 /// Which fill 5.5.1* (and 5.5.2*'s upper triangle) uses: the graded one
-/// (two_edge_graded.h, included at the end of this file; 5.5.1*'s default)
-/// or the full grid above (5.5.2*'s default, and the graded one's reference).
-enum class Apex_fill { grid, graded };
+/// (two_edge_graded.h, included at the end of this file; 5.5.1*'s default),
+/// the full grid above (5.5.2*'s default, and the graded one's reference) or
+/// the banded one (two_edge_banded.h; no dispatcher's choice, asked for by
+/// its tests and its prover family, so its results carry the table's name).
+enum class Apex_fill { grid, graded, banded };
 
 inline void triangulate_apex_graded(const Apex_triangle& T, std::vector<Exact_triangle>& out);
+inline void triangulate_apex_banded(const Apex_triangle& T, std::vector<Exact_triangle>& out);
 
 inline void triangulate_apex_replacement(const Apex_triangle& T, std::vector<Exact_triangle>& out, Apex_fill fill) {
   if (fill == Apex_fill::graded) triangulate_apex_graded(T, out);
+  else if (fill == Apex_fill::banded) triangulate_apex_banded(T, out);
   else triangulate_apex_grid(T, out);
 }
 
@@ -470,8 +474,10 @@ inline Case_result triangulate_two_edge(const Two_edge_leaf& leaf, Apex_fill fil
 }  // namespace internal
 }  // namespace nonobtuse
 
-// The graded fill defines triangulate_apex_graded, declared above; it builds
-// on this file's frame and grid, so it comes after them.
+// The graded and banded fills define triangulate_apex_graded and
+// triangulate_apex_banded, declared above; they build on this file's frame
+// and grid, so they come after them.
 #include <nonobtuse/internal/cases/two_edge_graded.h>
+#include <nonobtuse/internal/cases/two_edge_banded.h>
 
 #endif

@@ -112,15 +112,6 @@ inline void triangulate_apex_banded(const Apex_triangle& T, std::vector<Exact_tr
   triangulate_apex_graded(rest, out);
 }
 
-/// 5.5.1* with the banded fill (triangulate_apex_banded); not the dispatcher's
-/// choice yet (doc/cases_two_edge.md, "The banded fill").
-inline Case_result triangulate_two_edge_5_5_1_banded(const Two_edge_leaf& leaf) {
-  Case_result r;
-  r.name = "5.5.1*";
-  triangulate_apex_banded(apex_triangle_5_5_1(leaf), r.triangles);
-  return r;
-}
-
 }  // namespace cases
 }  // namespace internal
 }  // namespace nonobtuse

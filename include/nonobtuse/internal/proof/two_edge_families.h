@@ -87,7 +87,7 @@ inline Checked_family two_edge_family(bool e2_on_bottom, int nb, int nr, Two_edg
           if (!(right[j] > right[i])) return out.outside = true, out;
     }
     if (graded) return sym_output(sc::two_edge_case("5.5.1*", leaf, sc::Apex_fill::graded), sc::region_boundary(leaf));
-    if (banded) return sym_output(sc::triangulate_two_edge_5_5_1_banded(leaf), sc::region_boundary(leaf));
+    if (banded) return sym_output(sc::two_edge_case("5.5.1*", leaf, sc::Apex_fill::banded), sc::region_boundary(leaf));
     return sym_output(sc::triangulate_two_edge(leaf), sc::region_boundary(leaf));
   };
   c.confirm = [=](const std::vector<Q>& x) {
@@ -100,7 +100,7 @@ inline Checked_family two_edge_family(bool e2_on_bottom, int nb, int nr, Two_edg
                            : Rational_point{Rational(2), to_rational(x[std::size_t(v)])};
     try {
       const rc::Case_result r = graded   ? rc::two_edge_case("5.5.1*", leaf, rc::Apex_fill::graded)
-                                : banded ? rc::triangulate_two_edge_5_5_1_banded(leaf)
+                                : banded ? rc::two_edge_case("5.5.1*", leaf, rc::Apex_fill::banded)
                                          : rc::triangulate_two_edge(leaf);
       const Tiling_result t = rc::check_case(leaf, r);
       return t.ok ? std::string() : t.why;
