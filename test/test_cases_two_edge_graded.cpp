@@ -123,10 +123,10 @@ Two_edge_leaf placed_leaf(Placement p, std::size_t n, const Rational& x1, const 
   return leaf;
 }
 
-/// The banded 5.5.1* on `leaf`, checked exactly (and its right-angle flags).
-/// Returns its triangle count.
-std::size_t check_banded(const Two_edge_leaf& leaf) {
-  const Case_result r = two_edge_case("5.5.1*", leaf, Apex_fill::banded);
+/// 5.5.1* with `fill` (banded or merged) on `leaf`, checked exactly (and its
+/// right-angle flags), named by the case table. Returns its triangle count.
+std::size_t check_fill(const Two_edge_leaf& leaf, Apex_fill fill) {
+  const Case_result r = two_edge_case("5.5.1*", leaf, fill);
   const Tiling_result v = check_case(leaf, r);
   INFO(describe(leaf));
   INFO(v.why);
@@ -135,6 +135,19 @@ std::size_t check_banded(const Two_edge_leaf& leaf) {
   REQUIRE(right_flags_true(r));
   return r.triangles.size();
 }
+
+std::size_t check_banded(const Two_edge_leaf& leaf) { return check_fill(leaf, Apex_fill::banded); }
+
+/// The merged fill's measured bound (doc/cases_two_edge.md, "The merged
+/// fill": at most 12.4 n for n >= 20 on these placements up to n = 800; not
+/// a proof): 13 n + 60 on every placement and endpoint pair of the tests.
+void check_merged_bound(std::size_t n, std::size_t count) {
+  INFO("n = " << n << ": " << count << " triangles");
+  REQUIRE(count <= 13 * n + 60);
+}
+
+const Placement all_placements[] = {Placement::uniform, Placement::clustered_e1, Placement::clustered_e2,
+                                    Placement::geometric_e2, Placement::geometric_e1};
 
 /// The proven bound for uniform points (doc/cases_two_edge.md, "The banded
 /// fill", uniform bound): 3n + 4 log2(n+1) + 60, and the linear 4n + 73.
@@ -300,6 +313,82 @@ TEST_CASE("banded fill on 5.5.2's upper triangle (horizontal base, c2e2 flatter 
       REQUIRE(v.ok);
       REQUIRE(right_flags_true(r));
     }
+}
+
+TEST_CASE("merged 5.5.1*: exact for n = 0..40, five placements and random dyadic, within its bound", "[cases][two-edge][merged]") {
+  std::mt19937_64 rng(20261224);
+  for (std::size_t n = 0; n <= 40; ++n) {
+    for (const auto& e : banded_endpoints())
+      for (Placement p : all_placements) check_merged_bound(n, check_fill(placed_leaf(p, n, e.first, e.second), Apex_fill::merged));
+    for (int rep = 0; rep < 4; ++rep) check_fill(random_leaf(rng, n, rep % 2 == 0 ? 6 : 30), Apex_fill::merged);
+  }
+}
+
+TEST_CASE("merged 5.5.1*: the graded fill below three points; against graded and banded at n = 10, 50, 200", "[cases][two-edge][merged]") {
+  // n <= 2: no band, every block one strip: the graded fill triangle for
+  // triangle (so the graded machine proofs for n <= 2 cover it).
+  std::mt19937_64 rng(12);
+  for (std::size_t n = 0; n <= 2; ++n)
+    for (int rep = 0; rep < 20; ++rep) {
+      const Two_edge_leaf leaf = random_leaf(rng, n, 12);
+      const Case_result a = two_edge_case("5.5.1*", leaf, Apex_fill::merged);
+      const Case_result b = two_edge_case("5.5.1*", leaf, Apex_fill::graded);
+      REQUIRE(a.triangles.size() == b.triangles.size());
+      for (std::size_t i = 0; i < a.triangles.size(); ++i) REQUIRE(a.triangles[i].v == b.triangles[i].v);
+    }
+  // e1 = (1/4, 0), e2 = c4. Where the gaps shrink towards e2 the banded fill
+  // cuts no band and is the graded fill; the merged strips merge there.
+  for (std::size_t n : {10u, 50u, 200u})
+    for (Placement p : all_placements) {
+      const Two_edge_leaf leaf = placed_leaf(p, n, ratio(1, 4), Rational(2));
+      const std::size_t merged = check_fill(leaf, Apex_fill::merged);
+      const std::size_t graded = two_edge_case("5.5.1*", leaf, Apex_fill::graded).triangles.size();
+      const std::size_t banded = two_edge_case("5.5.1*", leaf, Apex_fill::banded).triangles.size();
+      INFO("placement " << int(p) << " n = " << n << ": graded " << graded << ", banded " << banded << ", merged " << merged);
+      check_merged_bound(n, merged);
+      CHECK(merged <= graded);
+      CHECK(merged <= banded + 2);
+      if (n == 200 && p == Placement::clustered_e2) CHECK(10 * merged < graded);
+    }
+}
+
+TEST_CASE("merged 5.5.1*: no more than 14 triangles over the graded fill on 300 random leaves", "[cases][two-edge][merged]") {
+  // The 1 500-leaf comparison of doc/cases_two_edge.md, in part (3 to 32
+  // dyadic bottom points with 8 to 27 bits).
+  std::mt19937_64 rng(5);
+  std::size_t fewer = 0;
+  for (int r = 0; r < 300; ++r) {
+    const std::size_t n = 3 + rng() % 30;
+    const Two_edge_leaf leaf = random_leaf(rng, n, 8 + int(rng() % 20));
+    const std::size_t merged = check_fill(leaf, Apex_fill::merged);
+    const std::size_t graded = two_edge_case("5.5.1*", leaf, Apex_fill::graded).triangles.size();
+    INFO(describe(leaf));
+    REQUIRE(merged <= graded + 14);
+    fewer += merged < graded;
+  }
+  CHECK(fewer > 200);
+}
+
+TEST_CASE("merged fill on 5.5.2's upper triangle: exact", "[cases][two-edge][merged]") {
+  std::mt19937_64 rng(53);
+  for (std::size_t nb = 0; nb <= 24; nb += 3)
+    for (std::size_t nr = 0; nr <= 6; nr += 2) {
+      Two_edge_leaf leaf = random_leaf(rng, nb, 14);
+      leaf.e2 = pt(Rational(2), ratio(long(1 + rng() % 255), 128));
+      for (std::size_t i = 1; i <= nr; ++i) leaf.side_points.push_back(pt(Rational(2), leaf.e2.y * ratio(long(i), long(nr + 1))));
+      const Case_result r = two_edge_case("5.5.2*", leaf, Apex_fill::merged);
+      INFO(describe(leaf));
+      const Tiling_result v = check_case(leaf, r);
+      INFO(v.why);
+      REQUIRE(v.ok);
+      REQUIRE(right_flags_true(r));
+    }
+}
+
+TEST_CASE("merged 5.5.1*: bound up to n = 200, every placement exact", "[.][long][slow][cases][two-edge][merged]") {
+  for (std::size_t n = 41; n <= 200; ++n)
+    for (const auto& e : banded_endpoints())
+      for (Placement p : all_placements) check_merged_bound(n, check_fill(placed_leaf(p, n, e.first, e.second), Apex_fill::merged));
 }
 
 TEST_CASE("banded 5.5.1*: uniform bound up to n = 200, every placement exact", "[.][long][slow][cases][two-edge][banded]") {

@@ -231,17 +231,21 @@ inline void triangulate_apex_grid(const Apex_triangle& T, std::vector<Exact_tria
 
 /// Which fill 5.5.1* (and 5.5.2*'s upper triangle) uses: the graded one
 /// (two_edge_graded.h, included at the end of this file; 5.5.1*'s default),
-/// the full grid above (5.5.2*'s default, and the graded one's reference) or
-/// the banded one (two_edge_banded.h; no dispatcher's choice, asked for by
-/// its tests and its prover family, so its results carry the table's name).
-enum class Apex_fill { grid, graded, banded };
+/// the full grid above (5.5.2*'s default, and the graded one's reference),
+/// the banded one (two_edge_banded.h) or the merged one (two_edge_merged.h);
+/// the last two are no dispatcher's choice, asked for by their tests and
+/// prover families, so that their results carry the table's name.
+enum class Apex_fill { grid, graded, banded, merged };
 
 inline void triangulate_apex_graded(const Apex_triangle& T, std::vector<Exact_triangle>& out);
 inline void triangulate_apex_banded(const Apex_triangle& T, std::vector<Exact_triangle>& out);
+inline void triangulate_apex_merged(const Apex_triangle& T, std::vector<Exact_triangle>& out);
+inline Apex_triangle cut_apex_bands(const Apex_triangle& T, std::vector<Exact_triangle>& out);
 
 inline void triangulate_apex_replacement(const Apex_triangle& T, std::vector<Exact_triangle>& out, Apex_fill fill) {
   if (fill == Apex_fill::graded) triangulate_apex_graded(T, out);
   else if (fill == Apex_fill::banded) triangulate_apex_banded(T, out);
+  else if (fill == Apex_fill::merged) triangulate_apex_merged(T, out);
   else triangulate_apex_grid(T, out);
 }
 
@@ -474,10 +478,11 @@ inline Case_result triangulate_two_edge(const Two_edge_leaf& leaf, Apex_fill fil
 }  // namespace internal
 }  // namespace nonobtuse
 
-// The graded and banded fills define triangulate_apex_graded and
-// triangulate_apex_banded, declared above; they build on this file's frame
+// The graded, banded and merged fills define triangulate_apex_graded,
+// triangulate_apex_banded and triangulate_apex_merged, declared above; they build on this file's frame
 // and grid, so they come after them.
 #include <nonobtuse/internal/cases/two_edge_graded.h>
 #include <nonobtuse/internal/cases/two_edge_banded.h>
+#include <nonobtuse/internal/cases/two_edge_merged.h>
 
 #endif

@@ -81,18 +81,19 @@ inline Apex_band apex_band(const Rational& y, const std::vector<Rational>& x, co
 
 }  // namespace two_edge_detail
 
-/// 5.5.1* banded. While the base row has k >= 3 vertices between its ends and
-/// a band would leave at most 2k/3 of them (so the bands cost O(n) triangles
-/// for every input), one band (apex_band) is cut off; the triangle that is
-/// left, (apex, row's ends) with the row's vertices as base points, is similar
-/// in shape to the input (angle at e1 not acute, the same sides) and goes to
-/// the graded fill. Every band triangle is right by construction or passed
-/// the exact lemma test; the new vertices lie on the rows, on apex-e1 and on
-/// apex-e2 (free), none on the base. A base that is not horizontal goes to
-/// the graded fill directly.
-inline void triangulate_apex_banded(const Apex_triangle& T, std::vector<Exact_triangle>& out) {
+/// The bands of 5.5.1* banded. While the base row has k >= 3 vertices
+/// between its ends and a band would leave at most 2k/3 of them (so the bands
+/// cost O(n) triangles for every input), one band (apex_band) is cut off.
+/// Returns the triangle that is left, (apex, row's ends) with the row's
+/// vertices as base points: similar in shape to the input (angle at e1 not
+/// acute, the same sides), an apex triangle for the graded or merged fill.
+/// Every band triangle is right by construction or passed the exact lemma
+/// test; the new vertices lie on the rows, on apex-e1 and on apex-e2 (free),
+/// none on the base. A base that is not horizontal, or with fewer than
+/// three points, is returned as it is.
+inline Apex_triangle cut_apex_bands(const Apex_triangle& T, std::vector<Exact_triangle>& out) {
   using namespace two_edge_detail;
-  if (T.e1.y != T.e2.y || T.base.size() < 3) return triangulate_apex_graded(T, out);
+  if (T.e1.y != T.e2.y || T.base.size() < 3) return T;
   const Rational dy = T.apex.y - T.e1.y;
   const Rational slope_1 = (T.apex.x - T.e1.x) / dy, slope_2 = (T.apex.x - T.e2.x) / dy;
   Rational y = T.e1.y;
@@ -109,7 +110,13 @@ inline void triangulate_apex_banded(const Apex_triangle& T, std::vector<Exact_tr
   }
   Apex_triangle rest{T.apex, pt(x.front(), y), pt(x.back(), y), {}};
   for (std::size_t i = 1; i + 1 < x.size(); ++i) rest.base.push_back(pt(x[i], y));
-  triangulate_apex_graded(rest, out);
+  return rest;
+}
+
+/// 5.5.1* banded: the bands (cut_apex_bands), then the graded fill on the
+/// triangle left.
+inline void triangulate_apex_banded(const Apex_triangle& T, std::vector<Exact_triangle>& out) {
+  triangulate_apex_graded(cut_apex_bands(T, out), out);
 }
 
 }  // namespace cases

@@ -81,43 +81,35 @@ std::vector<Rational> graded_strip(const std::vector<Rational>& u, const Rationa
   return kept;
 }
 
-}  // namespace two_edge_detail
+/// The point at (s, t) of the frame of apex-e2 (exact: P = apex + (s d + t n) / |d|^2).
+inline Point apex_frame_point(const Apex_frame& f, const Rational& s, const Rational& t) {
+  const Point c = f.column(s), l = f.level(t);
+  return Point{f.a.x + c.x + l.x, f.a.y + c.y + l.y};
+}
 
-/// 5.5.1* graded. Right of the altitude from e1 (s > s(e1)): the
-/// perpendiculars to apex-e2 from every base point V_j down to apex-e2 (free)
-/// cut strips j = 0 .. n between columns rho_j+1 and rho_j, each a graded strip
-/// along t whose incoming side is column rho_j (V_j and the vertices kept by
-/// strip j-1) and whose slanted end is the base edge V_j V_j+1; strip n's
-/// outgoing side is the altitude. Left of it: the parallels to apex-e2
-/// through the altitude's vertices z_1 < .. < z_k up to apex-e1 (free) cut
-/// bands i = k .. 0, each a graded strip along -s whose incoming side is
-/// level z_i+1 (altitude vertex first, apex-e1 vertex last) and whose
+/// Right of the altitude from e1, strip j (between columns rho_j+1 and
+/// rho_j) above level u[0]: a graded strip along t whose incoming side is
+/// column rho_j with vertices at u[0] < .. < u[m] = tau_j (the last one V_j)
+/// and whose slanted end is the base edge V_j V_j+1. Returns the positions
+/// kept on column rho_j+1 (u[0] first).
+inline std::vector<Rational> graded_right_strip(const Apex_grid& g, std::size_t j, const std::vector<Rational>& u,
+                                                std::vector<Exact_triangle>& out) {
+  const Rational &r_in = g.rho[j], &r_out = g.rho[j + 1];
+  const std::size_t m = u.size() - 1;
+  auto in = [&](std::size_t k) { return k == m ? g.V[j] : apex_frame_point(g.f, r_in, u[k]); };
+  auto out_at = [&](const Rational& t) { return apex_frame_point(g.f, r_out, t); };
+  return graded_strip(u, (r_in - r_out) * (r_in - r_out), g.tau[j + 1], in, out_at, g.V[j + 1], out);
+}
+
+/// Left of the altitude: the parallels to apex-e2 through the altitude's
+/// vertices z_1 < .. < z_k (`kept` without its first entry, 0) up to apex-e1
+/// (free) cut bands i = k .. 0, each a graded strip along -s whose incoming
+/// side is level z_i+1 (altitude vertex first, apex-e1 vertex last) and whose
 /// slanted end lies on apex-e1; band 0's outgoing side is apex-e2 (free).
-/// Every triangle is right by construction or passed the exact lemma test
-/// of graded_strip. Strip j has at most j + 2 incoming vertices; with the
-/// lemma holding everywhere every strip keeps at most its own end vertex:
-/// O(n) triangles (doc/cases_two_edge.md).
-inline void triangulate_apex_graded(const Apex_triangle& T, std::vector<Exact_triangle>& out) {
-  using namespace two_edge_detail;
-  const Apex_grid g(T);
-  const Apex_frame& f = g.f;
-  auto at = [&](const Rational& s, const Rational& t) {
-    const Point c = f.column(s), l = f.level(t);
-    return Point{f.a.x + c.x + l.x, f.a.y + c.y + l.y};
-  };
-  // Right part: strip j, incoming column rho_j (u = t), outgoing column rho_j+1.
-  std::vector<Rational> kept;  // vertices kept by the last strip (t), 0 first
-  for (std::size_t j = 0; j <= g.n; ++j) {
-    std::vector<Rational> u{Rational(0)};
-    for (std::size_t k = 1; k < kept.size(); ++k) u.push_back(kept[k]);
-    if (j > 0) u.push_back(g.tau[j]);
-    const Rational &r_in = g.rho[j], &r_out = g.rho[j + 1];
-    const std::size_t m = u.size() - 1;
-    auto in = [&](std::size_t k) { return k == m ? g.V[j] : at(r_in, u[k]); };
-    auto out_at = [&](const Rational& t) { return at(r_out, t); };
-    kept = graded_strip(u, (r_in - r_out) * (r_in - r_out), g.tau[j + 1], in, out_at, g.V[j + 1], out);
-  }
-  // Left part: levels z_0 = 0 < z_1 .. z_k (kept on the altitude) < z_k+1 = t(e1).
+inline void graded_left_part(const Apex_triangle& T, const Apex_grid& g, const std::vector<Rational>& kept,
+                             std::vector<Exact_triangle>& out) {
+  auto at = [&](const Rational& s, const Rational& t) { return apex_frame_point(g.f, s, t); };
+  // Levels z_0 = 0 < z_1 .. z_k (kept on the altitude) < z_k+1 = t(e1).
   std::vector<Rational> z{Rational(0)};
   for (std::size_t k = 1; k < kept.size(); ++k) z.push_back(kept[k]);
   z.push_back(g.tau[g.n + 1]);
@@ -136,6 +128,33 @@ inline void triangulate_apex_graded(const Apex_triangle& T, std::vector<Exact_tr
     auto out_at = [&](const Rational& v) { return at(-v, z_out); };
     top = graded_strip(u, (z_in - z_out) * (z_in - z_out), -(z[i] * slope), in, out_at, W(i), out);
   }
+}
+
+}  // namespace two_edge_detail
+
+/// 5.5.1* graded. Right of the altitude from e1 (s > s(e1)): the
+/// perpendiculars to apex-e2 from every base point V_j down to apex-e2 (free)
+/// cut strips j = 0 .. n between columns rho_j+1 and rho_j, each a graded strip
+/// along t whose incoming side is column rho_j (V_j and the vertices kept by
+/// strip j-1) and whose slanted end is the base edge V_j V_j+1; strip n's
+/// outgoing side is the altitude. Left of it: the parallels to apex-e2
+/// through the altitude's vertices up to apex-e1 (graded_left_part).
+/// Every triangle is right by construction or passed the exact lemma test
+/// of graded_strip. Strip j has at most j + 2 incoming vertices; with the
+/// lemma holding everywhere every strip keeps at most its own end vertex:
+/// O(n) triangles (doc/cases_two_edge.md).
+inline void triangulate_apex_graded(const Apex_triangle& T, std::vector<Exact_triangle>& out) {
+  using namespace two_edge_detail;
+  const Apex_grid g(T);
+  // Right part: strip j, incoming column rho_j (u = t), outgoing column rho_j+1.
+  std::vector<Rational> kept;  // vertices kept by the last strip (t), 0 first
+  for (std::size_t j = 0; j <= g.n; ++j) {
+    std::vector<Rational> u{Rational(0)};
+    for (std::size_t k = 1; k < kept.size(); ++k) u.push_back(kept[k]);
+    if (j > 0) u.push_back(g.tau[j]);
+    kept = graded_right_strip(g, j, u, out);
+  }
+  graded_left_part(T, g, kept, out);
 }
 
 }  // namespace cases
