@@ -18,7 +18,7 @@ set(headers
   geometry/exact_triangle.h geometry/check_tiling.h
   cases/canonical_leaf.h cases/case_registry.h cases/constructions.h cases/square_symmetry.h cases/interior.h
   cases/adjacent_below_left.h cases/adjacent_below_right.h cases/adjacent_above_right.h cases/adjacent.h
-  cases/opposite.h cases/two_edge.h cases/two_edge_graded.h cases/two_edge_banded.h)
+  cases/opposite.h cases/two_edge.h cases/two_edge_graded.h cases/two_edge_banded.h cases/two_edge_merged.h)
 # exact_triangle.h takes a 128-bit integer fast path when the coordinates are
 # integers over a common denominator (geometry/integer_triangle.h). Symbolic
 # coordinates never are: the copy gets a stand-in that always declines, so

@@ -17,7 +17,7 @@ set(NONOBTUSE_SYM_HEADERS_IN
   geometry/exact_triangle.h geometry/check_tiling.h
   cases/canonical_leaf.h cases/case_registry.h cases/constructions.h cases/square_symmetry.h cases/interior.h
   cases/adjacent_below_left.h cases/adjacent_below_right.h cases/adjacent_above_right.h cases/adjacent.h
-  cases/opposite.h cases/two_edge.h cases/two_edge_graded.h cases/two_edge_banded.h)
+  cases/opposite.h cases/two_edge.h cases/two_edge_graded.h cases/two_edge_banded.h cases/two_edge_merged.h)
 set(NONOBTUSE_SYM_OUT ${CMAKE_BINARY_DIR}/generated)
 set(sym_outputs)
 set(sym_inputs)

@@ -42,7 +42,7 @@ struct Summary {
 };
 
 void usage() {
-  std::cerr << "usage: prove-cases [--family SUBSTRING] [--text] [--max-level N] [--budget SECONDS] [--chart-budget N] [--two-edge-max N] [--graded-max N] [--banded N] [--out DIR]\n"
+  std::cerr << "usage: prove-cases [--family SUBSTRING] [--text] [--max-level N] [--budget SECONDS] [--chart-budget N] [--two-edge-max N] [--graded-max N] [--banded N] [--merged N] [--out DIR]\n"
                "       prove-cases --check DIR [--family SUBSTRING] [--skip SUBSTRING] [--allow-open]\n";
 }
 
@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
   int two_edge_max = 1;  // two-edge leaves with n <= this many side points (doc/proofs.md)
   int graded_max = 2;    // the graded 5.5.1* fill alone with n <= this many bottom points
   std::vector<int> banded;  // the banded 5.5.1* fill alone with these numbers of bottom points
+  std::vector<int> merged;  // the merged 5.5.1* fill alone, the same
   int max_level = 12;
   double budget = 1e9;
   for (int i = 1; i < argc; ++i) {
@@ -66,6 +67,7 @@ int main(int argc, char** argv) {
     else if (a == "--two-edge-max" && i + 1 < argc) two_edge_max = std::atoi(argv[++i]);
     else if (a == "--graded-max" && i + 1 < argc) graded_max = std::atoi(argv[++i]);
     else if (a == "--banded" && i + 1 < argc) banded.push_back(std::atoi(argv[++i]));
+    else if (a == "--merged" && i + 1 < argc) merged.push_back(std::atoi(argv[++i]));
     else if (a == "--allow-open") allow_open = true;
     else if (a == "--budget" && i + 1 < argc) budget = std::atof(argv[++i]);
     else if (a == "--chart-budget" && i + 1 < argc) chart_budget() = std::atoi(argv[++i]);
@@ -78,6 +80,7 @@ int main(int argc, char** argv) {
   std::vector<Checked_family> fams = dispatcher_families();
   for (auto& f : two_edge_families(two_edge_max, graded_max)) fams.push_back(f);
   for (int n : banded) fams.push_back(banded_two_edge_family(n));
+  for (int n : merged) fams.push_back(merged_two_edge_family(n));
   if (text || !check_dir.empty())
     for (auto& f : text_variant_families()) fams.push_back(f);
   const auto t0 = std::chrono::steady_clock::now();

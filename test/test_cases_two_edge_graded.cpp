@@ -324,7 +324,7 @@ TEST_CASE("merged 5.5.1*: exact for n = 0..40, five placements and random dyadic
   }
 }
 
-TEST_CASE("merged 5.5.1*: the graded fill below three points; against graded and banded at n = 10, 50, 200", "[cases][two-edge][merged]") {
+TEST_CASE("merged 5.5.1*: the graded fill below three points, and against graded and banded at n = 10, 50, 200", "[cases][two-edge][merged]") {
   // n <= 2: no band, every block one strip: the graded fill triangle for
   // triangle (so the graded machine proofs for n <= 2 cover it).
   std::mt19937_64 rng(12);

@@ -19,10 +19,10 @@ namespace internal {
 namespace proof {
 
 /// What a two-edge family runs: the entry (triangulate_two_edge, what the
-/// dispatcher selects) or the graded or the banded 5.5.1* fill alone on every
-/// 5.5.1 leaf (two_edge_graded.h, two_edge_banded.h), whether or not the
-/// text's construction holds there.
-enum class Two_edge_target { entry, graded_5_5_1_star, banded_5_5_1_star };
+/// dispatcher selects) or the graded, the banded or the merged 5.5.1* fill
+/// alone on every 5.5.1 leaf (two_edge_graded.h, two_edge_banded.h,
+/// two_edge_merged.h), whether or not the text's construction holds there.
+enum class Two_edge_target { entry, graded_5_5_1_star, banded_5_5_1_star, merged_5_5_1_star };
 
 /// 5.5.1 (e2 = (x2, 0), x1 < x2 <= 2) with `nb` bottom points, or 5.5.2
 /// (e2 = (2, y2), 0 < y2 < 2) with `nb` bottom and `nr` right points.
@@ -31,8 +31,16 @@ inline Checked_family two_edge_family(bool e2_on_bottom, int nb, int nr, Two_edg
   Checked_family c;
   const bool graded = target == Two_edge_target::graded_5_5_1_star;
   const bool banded = target == Two_edge_target::banded_5_5_1_star;
+  const bool merged = target == Two_edge_target::merged_5_5_1_star;
+  const sc::Apex_fill sym_fill = banded ? sc::Apex_fill::banded : merged ? sc::Apex_fill::merged : sc::Apex_fill::graded;
+  const rc::Apex_fill fill = banded ? rc::Apex_fill::banded : merged ? rc::Apex_fill::merged : rc::Apex_fill::graded;
+  const bool fill_alone = graded || banded || merged;
   c.fam.name = std::string("5.5 two-edge ") +
-               (graded ? "graded 5.5.1*" : banded ? "banded 5.5.1*" : e2_on_bottom ? "5.5.1" : "5.5.2") +
+               (graded   ? "graded 5.5.1*"
+                : banded ? "banded 5.5.1*"
+                : merged ? "merged 5.5.1*"
+                : e2_on_bottom ? "5.5.1"
+                               : "5.5.2") +
                " bottom points " + std::to_string(nb) + (e2_on_bottom ? "" : " right points " + std::to_string(nr));
   c.fam.params.push_back("x1");
   for (int i = 0; i < nb; ++i) c.fam.params.push_back("b" + std::to_string(i + 1));
@@ -86,8 +94,7 @@ inline Checked_family two_edge_family(bool e2_on_bottom, int nb, int nr, Two_edg
         for (std::size_t j = i + 2; j < right.size(); ++j)
           if (!(right[j] > right[i])) return out.outside = true, out;
     }
-    if (graded) return sym_output(sc::two_edge_case("5.5.1*", leaf, sc::Apex_fill::graded), sc::region_boundary(leaf));
-    if (banded) return sym_output(sc::two_edge_case("5.5.1*", leaf, sc::Apex_fill::banded), sc::region_boundary(leaf));
+    if (fill_alone) return sym_output(sc::two_edge_case("5.5.1*", leaf, sym_fill), sc::region_boundary(leaf));
     return sym_output(sc::triangulate_two_edge(leaf), sc::region_boundary(leaf));
   };
   c.confirm = [=](const std::vector<Q>& x) {
@@ -99,9 +106,7 @@ inline Checked_family two_edge_family(bool e2_on_bottom, int nb, int nr, Two_edg
     leaf.e2 = e2_on_bottom ? Rational_point{to_rational(x[std::size_t(v)]), Rational(0)}
                            : Rational_point{Rational(2), to_rational(x[std::size_t(v)])};
     try {
-      const rc::Case_result r = graded   ? rc::two_edge_case("5.5.1*", leaf, rc::Apex_fill::graded)
-                                : banded ? rc::two_edge_case("5.5.1*", leaf, rc::Apex_fill::banded)
-                                         : rc::triangulate_two_edge(leaf);
+      const rc::Case_result r = fill_alone ? rc::two_edge_case("5.5.1*", leaf, fill) : rc::triangulate_two_edge(leaf);
       const Tiling_result t = rc::check_case(leaf, r);
       return t.ok ? std::string() : t.why;
     } catch (const std::exception& e) {
@@ -129,6 +134,13 @@ inline std::vector<Checked_family> two_edge_families(int max_n = 2, int graded_m
 /// default set (prove-cases --banded N).
 inline Checked_family banded_two_edge_family(int n) {
   return two_edge_family(true, n, 0, Two_edge_target::banded_5_5_1_star);
+}
+
+/// The merged 5.5.1* fill alone with n bottom points (n >= 3, as the banded
+/// one: below three it is the graded fill's text). Not in the default set
+/// (prove-cases --merged N).
+inline Checked_family merged_two_edge_family(int n) {
+  return two_edge_family(true, n, 0, Two_edge_target::merged_5_5_1_star);
 }
 
 }  // namespace proof
