@@ -138,6 +138,21 @@ std::size_t check_fill(const Two_edge_leaf& leaf, Apex_fill fill) {
 
 std::size_t check_banded(const Two_edge_leaf& leaf) { return check_fill(leaf, Apex_fill::banded); }
 
+/// `fill` is the graded fill triangle for triangle on 20 random leaves with
+/// n = 0, 1, 2 bottom points each (so the graded machine proofs for n <= 2
+/// cover it).
+void require_graded_below_three(Apex_fill fill, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  for (std::size_t n = 0; n <= 2; ++n)
+    for (int rep = 0; rep < 20; ++rep) {
+      const Two_edge_leaf leaf = random_leaf(rng, n, 12);
+      const Case_result a = two_edge_case("5.5.1*", leaf, fill);
+      const Case_result b = two_edge_case("5.5.1*", leaf, Apex_fill::graded);
+      REQUIRE(a.triangles.size() == b.triangles.size());
+      for (std::size_t i = 0; i < a.triangles.size(); ++i) REQUIRE(a.triangles[i].v == b.triangles[i].v);
+    }
+}
+
 /// The merged fill's measured bound (doc/cases_two_edge.md, "The merged
 /// fill": at most 12.4 n for n >= 20 on these placements up to n = 800; not
 /// a proof): 13 n + 60 on every placement and endpoint pair of the tests.
@@ -272,15 +287,7 @@ TEST_CASE("banded 5.5.1*: exact for n = 0..40, uniform, clustered, geometric and
 TEST_CASE("banded 5.5.1*: the bands are the graded fill below three points, and a different fill above", "[cases][two-edge][banded]") {
   // n <= 2: no band is cut, the banded fill is the graded one triangle for
   // triangle (so the graded machine proofs for n <= 2 cover it).
-  std::mt19937_64 rng(11);
-  for (std::size_t n = 0; n <= 2; ++n)
-    for (int rep = 0; rep < 20; ++rep) {
-      const Two_edge_leaf leaf = random_leaf(rng, n, 12);
-      const Case_result a = two_edge_case("5.5.1*", leaf, Apex_fill::banded);
-      const Case_result b = two_edge_case("5.5.1*", leaf, Apex_fill::graded);
-      REQUIRE(a.triangles.size() == b.triangles.size());
-      for (std::size_t i = 0; i < a.triangles.size(); ++i) REQUIRE(a.triangles[i].v == b.triangles[i].v);
-    }
+  require_graded_below_three(Apex_fill::banded, 11);
   // Uniform n = 10 / 50 / 200 (e1 = (1/4, 0), e2 = c4): far below the graded fill.
   for (std::size_t n : {10u, 50u, 200u}) {
     const Two_edge_leaf leaf = placed_leaf(Placement::uniform, n, ratio(1, 4), Rational(2));
@@ -293,25 +300,24 @@ TEST_CASE("banded 5.5.1*: the bands are the graded fill below three points, and 
   }
 }
 
-TEST_CASE("banded fill on 5.5.2's upper triangle (horizontal base, c2e2 flatter than 45 degrees): exact", "[cases][two-edge][banded]") {
-  // The lower grid of 5.5.2* and the banded fill on its upper triangle, whose
-  // base points are the tops of the lower verticals; checked as a 5.5.2 leaf.
+TEST_CASE("banded and merged fills on 5.5.2's upper triangle (horizontal base, c2e2 flatter than 45 degrees): exact", "[cases][two-edge][banded][merged]") {
+  // The lower grid of 5.5.2* and the banded or merged fill on its upper
+  // triangle, whose base points are the tops of the lower verticals; checked
+  // as a 5.5.2 leaf.
   std::mt19937_64 rng(52);
   for (std::size_t nb = 0; nb <= 24; nb += 3)
     for (std::size_t nr = 0; nr <= 6; nr += 2) {
       Two_edge_leaf leaf = random_leaf(rng, nb, 14);
       leaf.e2 = pt(Rational(2), ratio(long(1 + rng() % 255), 128));
       for (std::size_t i = 1; i <= nr; ++i) leaf.side_points.push_back(pt(Rational(2), leaf.e2.y * ratio(long(i), long(nr + 1))));
-      Case_result r;
-      r.name = "5.5.2*";
-      const Lower_lines_5_5_2 lower = lower_lines_5_5_2(leaf);
-      triangulate_5_5_2_lower(leaf, lower, r.triangles);
-      triangulate_apex_banded(upper_triangle_5_5_2(leaf, lower), r.triangles);
-      INFO(describe(leaf));
-      const Tiling_result v = check_case(leaf, r);
-      INFO(v.why);
-      REQUIRE(v.ok);
-      REQUIRE(right_flags_true(r));
+      for (Apex_fill fill : {Apex_fill::banded, Apex_fill::merged}) {
+        const Case_result r = two_edge_case("5.5.2*", leaf, fill);
+        INFO(describe(leaf));
+        const Tiling_result v = check_case(leaf, r);
+        INFO(v.why);
+        REQUIRE(v.ok);
+        REQUIRE(right_flags_true(r));
+      }
     }
 }
 
@@ -327,15 +333,7 @@ TEST_CASE("merged 5.5.1*: exact for n = 0..40, five placements and random dyadic
 TEST_CASE("merged 5.5.1*: the graded fill below three points, and against graded and banded at n = 10, 50, 200", "[cases][two-edge][merged]") {
   // n <= 2: no band, every block one strip: the graded fill triangle for
   // triangle (so the graded machine proofs for n <= 2 cover it).
-  std::mt19937_64 rng(12);
-  for (std::size_t n = 0; n <= 2; ++n)
-    for (int rep = 0; rep < 20; ++rep) {
-      const Two_edge_leaf leaf = random_leaf(rng, n, 12);
-      const Case_result a = two_edge_case("5.5.1*", leaf, Apex_fill::merged);
-      const Case_result b = two_edge_case("5.5.1*", leaf, Apex_fill::graded);
-      REQUIRE(a.triangles.size() == b.triangles.size());
-      for (std::size_t i = 0; i < a.triangles.size(); ++i) REQUIRE(a.triangles[i].v == b.triangles[i].v);
-    }
+  require_graded_below_three(Apex_fill::merged, 12);
   // e1 = (1/4, 0), e2 = c4. Where the gaps shrink towards e2 the banded fill
   // cuts no band and is the graded fill; the merged strips merge there.
   for (std::size_t n : {10u, 50u, 200u})
@@ -367,22 +365,6 @@ TEST_CASE("merged 5.5.1*: no more than 14 triangles over the graded fill on 300 
     fewer += merged < graded;
   }
   CHECK(fewer > 200);
-}
-
-TEST_CASE("merged fill on 5.5.2's upper triangle: exact", "[cases][two-edge][merged]") {
-  std::mt19937_64 rng(53);
-  for (std::size_t nb = 0; nb <= 24; nb += 3)
-    for (std::size_t nr = 0; nr <= 6; nr += 2) {
-      Two_edge_leaf leaf = random_leaf(rng, nb, 14);
-      leaf.e2 = pt(Rational(2), ratio(long(1 + rng() % 255), 128));
-      for (std::size_t i = 1; i <= nr; ++i) leaf.side_points.push_back(pt(Rational(2), leaf.e2.y * ratio(long(i), long(nr + 1))));
-      const Case_result r = two_edge_case("5.5.2*", leaf, Apex_fill::merged);
-      INFO(describe(leaf));
-      const Tiling_result v = check_case(leaf, r);
-      INFO(v.why);
-      REQUIRE(v.ok);
-      REQUIRE(right_flags_true(r));
-    }
 }
 
 TEST_CASE("merged 5.5.1*: bound up to n = 200, every placement exact", "[.][long][slow][cases][two-edge][merged]") {

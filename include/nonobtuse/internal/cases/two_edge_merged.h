@@ -33,18 +33,18 @@ constexpr int merge_tries = 2;
 /// columns rho_j1 (outgoing) and rho_j0 (incoming, vertices at P[0] < .. <
 /// P.back() = tau_j0, the last one V_j0), under the base edges V_j0 .. V_j1.
 /// One strip is a graded strip. A block of two or more is split at jm = (j0 +
-/// j1) / 2 and, at the highest incoming vertex t* = P[i] < tau_j0 whose cell
-/// [P[i-1], t*] passes (t* - P[i-1])^2 >= (rho_j0 - rho_jm)(rho_jm - rho_j1)
-/// and above which both halves can be built on a straight bottom, merged:
-/// below t* one graded strip of the block's width, ended by that cell
-/// (absorbing the half-blocks' common column at (rho_jm, t*)); above t* the
-/// two halves, each with `straight_bottom` (its inner columns may not reach
-/// t*, which is the merged cell's top side). Without a merge (or where none
-/// passes) the halves share the block's bottom, allowed only if
-/// `straight_bottom` is false (the bottom is apex-e2, free). Returns false
-/// (and emits nothing) if a straight bottom cannot be had; else the
-/// positions kept on column rho_j1 (P[0] first) in `kept`.
-
+/// j1) / 2 and merged at the highest incoming vertex t* = P[i] < tau_j0
+/// (of at most merge_tries) whose cell [P[i-1], t*] passes (t* - P[i-1])^2
+/// >= (rho_j0 - rho_jm)(rho_jm - rho_j1) and above which both halves can be
+/// built on a straight bottom: below t* one graded strip of the block's
+/// width, ended by that cell (absorbing the halves' common column at
+/// (rho_jm, t*)); above t* the two halves, each with `straight_bottom` (no
+/// inner column of theirs may reach t*, the merged cell's top side).
+/// Unmerged, the halves share the block's bottom: allowed only if
+/// `straight_bottom` is false (the bottom is apex-e2, free), and then taken
+/// where it is the cheaper of the two. Returns false (and emits nothing) if
+/// a straight bottom cannot be had; else the positions kept on column
+/// rho_j1 (P[0] first) in `kept`.
 inline bool merged_block(const Apex_grid& g, std::size_t j0, std::size_t j1, const std::vector<Rational>& P,
                          bool straight_bottom, std::vector<Rational>& kept, std::vector<Exact_triangle>& out) {
   if (j1 == j0 + 1) {
