@@ -123,10 +123,10 @@ Two_edge_leaf placed_leaf(Placement p, std::size_t n, const Rational& x1, const 
   return leaf;
 }
 
-/// The banded 5.5.1* on `leaf`, checked exactly (and its right-angle flags).
-/// Returns its triangle count.
-std::size_t check_banded(const Two_edge_leaf& leaf) {
-  const Case_result r = triangulate_two_edge_5_5_1_banded(leaf);
+/// 5.5.1* with `fill` (banded or merged) on `leaf`, checked exactly (and its
+/// right-angle flags), named by the case table. Returns its triangle count.
+std::size_t check_fill(const Two_edge_leaf& leaf, Apex_fill fill) {
+  const Case_result r = two_edge_case("5.5.1*", leaf, fill);
   const Tiling_result v = check_case(leaf, r);
   INFO(describe(leaf));
   INFO(v.why);
@@ -135,6 +135,34 @@ std::size_t check_banded(const Two_edge_leaf& leaf) {
   REQUIRE(right_flags_true(r));
   return r.triangles.size();
 }
+
+std::size_t check_banded(const Two_edge_leaf& leaf) { return check_fill(leaf, Apex_fill::banded); }
+
+/// `fill` is the graded fill triangle for triangle on 20 random leaves with
+/// n = 0, 1, 2 bottom points each (so the graded machine proofs for n <= 2
+/// cover it).
+void require_graded_below_three(Apex_fill fill, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  for (std::size_t n = 0; n <= 2; ++n)
+    for (int rep = 0; rep < 20; ++rep) {
+      const Two_edge_leaf leaf = random_leaf(rng, n, 12);
+      const Case_result a = two_edge_case("5.5.1*", leaf, fill);
+      const Case_result b = two_edge_case("5.5.1*", leaf, Apex_fill::graded);
+      REQUIRE(a.triangles.size() == b.triangles.size());
+      for (std::size_t i = 0; i < a.triangles.size(); ++i) REQUIRE(a.triangles[i].v == b.triangles[i].v);
+    }
+}
+
+/// The merged fill's measured bound (doc/cases_two_edge.md, "The merged
+/// fill": at most 12.4 n for n >= 20 on these placements up to n = 800; not
+/// a proof): 13 n + 60 on every placement and endpoint pair of the tests.
+void check_merged_bound(std::size_t n, std::size_t count) {
+  INFO("n = " << n << ": " << count << " triangles");
+  REQUIRE(count <= 13 * n + 60);
+}
+
+const Placement all_placements[] = {Placement::uniform, Placement::clustered_e1, Placement::clustered_e2,
+                                    Placement::geometric_e2, Placement::geometric_e1};
 
 /// The proven bound for uniform points (doc/cases_two_edge.md, "The banded
 /// fill", uniform bound): 3n + 4 log2(n+1) + 60, and the linear 4n + 73.
@@ -176,6 +204,38 @@ TEST_CASE("graded lemma: a rectangle absorbs one side vertex iff w^2 >= (b-a)(c-
     CHECK(ok > 0);
     CHECK(ok < 256);
   }
+}
+
+TEST_CASE("banded right end: one vertex under the slant", "[cases][two-edge][banded]") {
+  // doc/cases_two_edge.md, "What is left for O(n) on every placement": a
+  // band's right end over x_j < x_k < x2 with H = tau (x2 - x_j) (so c2e2 meets
+  // the top row at A = (x_j, H)) and F the foot of x_k on c2e2 is (x_j, x_k,
+  // A), (x_k, F, A), (x_k, x2, F), none obtuse; the angle of (x_k, F, A') at
+  // x_k, A' = (x_j, H'), is right at H' = tau (x_k - x_j) and obtuse below.
+  int cases = 0;
+  for (const Rational& x2 : {Rational(2), ratio(15, 8), Rational(1), ratio(1, 2)}) {
+    const Rational tau = 2 / x2;
+    const Point c = pt(Rational(0), Rational(2));
+    const Point d = pt(x2, Rational(-2));  // the direction of c2e2
+    for (long a = 1; a < 32; ++a)
+      for (long b = a + 1; b < 32; ++b) {
+        const Rational xj = x2 * ratio(a, 32), xk = x2 * ratio(b, 32);
+        const Rational s = ((xk - c.x) * d.x + (0 - c.y) * d.y) / (d.x * d.x + d.y * d.y);
+        const Point F = pt(c.x + s * d.x, c.y + s * d.y);
+        const Point A = pt(xj, tau * (x2 - xj));
+        for (const Exact_triangle& t : {Exact_triangle{{B(xj), B(xk), A}, true}, Exact_triangle{{B(xk), F, A}, false},
+                                        Exact_triangle{{B(xk), B(x2), F}, true}})
+          REQUIRE(check_triangle(t, nullptr) == Triangle_verdict::ok);
+        const Rational h = tau * (xk - xj);
+        int rights = 0;
+        REQUIRE(check_triangle(Exact_triangle{{B(xk), F, pt(xj, h)}, false}, &rights) == Triangle_verdict::ok);
+        REQUIRE(rights >= 1);
+        REQUIRE(check_triangle(Exact_triangle{{B(xk), F, pt(xj, h - ratio(1, 1 << 20))}, false}, nullptr) ==
+                Triangle_verdict::obtuse);
+        ++cases;
+      }
+  }
+  CHECK(cases == 4 * 31 * 30 / 2);
 }
 
 TEST_CASE("graded 5.5.1*: exact and never larger than the grid, n = 0..40", "[cases][two-edge][graded]") {
@@ -227,15 +287,7 @@ TEST_CASE("banded 5.5.1*: exact for n = 0..40, uniform, clustered, geometric and
 TEST_CASE("banded 5.5.1*: the bands are the graded fill below three points, and a different fill above", "[cases][two-edge][banded]") {
   // n <= 2: no band is cut, the banded fill is the graded one triangle for
   // triangle (so the graded machine proofs for n <= 2 cover it).
-  std::mt19937_64 rng(11);
-  for (std::size_t n = 0; n <= 2; ++n)
-    for (int rep = 0; rep < 20; ++rep) {
-      const Two_edge_leaf leaf = random_leaf(rng, n, 12);
-      const Case_result a = triangulate_two_edge_5_5_1_banded(leaf);
-      const Case_result b = two_edge_case("5.5.1*", leaf, Apex_fill::graded);
-      REQUIRE(a.triangles.size() == b.triangles.size());
-      for (std::size_t i = 0; i < a.triangles.size(); ++i) REQUIRE(a.triangles[i].v == b.triangles[i].v);
-    }
+  require_graded_below_three(Apex_fill::banded, 11);
   // Uniform n = 10 / 50 / 200 (e1 = (1/4, 0), e2 = c4): far below the graded fill.
   for (std::size_t n : {10u, 50u, 200u}) {
     const Two_edge_leaf leaf = placed_leaf(Placement::uniform, n, ratio(1, 4), Rational(2));
@@ -248,26 +300,77 @@ TEST_CASE("banded 5.5.1*: the bands are the graded fill below three points, and 
   }
 }
 
-TEST_CASE("banded fill on 5.5.2's upper triangle (horizontal base, c2e2 flatter than 45 degrees): exact", "[cases][two-edge][banded]") {
-  // The lower grid of 5.5.2* and the banded fill on its upper triangle, whose
-  // base points are the tops of the lower verticals; checked as a 5.5.2 leaf.
+TEST_CASE("banded and merged fills on 5.5.2's upper triangle (horizontal base, c2e2 flatter than 45 degrees): exact", "[cases][two-edge][banded][merged]") {
+  // The lower grid of 5.5.2* and the banded or merged fill on its upper
+  // triangle, whose base points are the tops of the lower verticals; checked
+  // as a 5.5.2 leaf.
   std::mt19937_64 rng(52);
   for (std::size_t nb = 0; nb <= 24; nb += 3)
     for (std::size_t nr = 0; nr <= 6; nr += 2) {
       Two_edge_leaf leaf = random_leaf(rng, nb, 14);
       leaf.e2 = pt(Rational(2), ratio(long(1 + rng() % 255), 128));
       for (std::size_t i = 1; i <= nr; ++i) leaf.side_points.push_back(pt(Rational(2), leaf.e2.y * ratio(long(i), long(nr + 1))));
-      Case_result r;
-      r.name = "5.5.2*";
-      const Lower_lines_5_5_2 lower = lower_lines_5_5_2(leaf);
-      triangulate_5_5_2_lower(leaf, lower, r.triangles);
-      triangulate_apex_banded(upper_triangle_5_5_2(leaf, lower), r.triangles);
-      INFO(describe(leaf));
-      const Tiling_result v = check_case(leaf, r);
-      INFO(v.why);
-      REQUIRE(v.ok);
-      REQUIRE(right_flags_true(r));
+      for (Apex_fill fill : {Apex_fill::banded, Apex_fill::merged}) {
+        const Case_result r = two_edge_case("5.5.2*", leaf, fill);
+        INFO(describe(leaf));
+        const Tiling_result v = check_case(leaf, r);
+        INFO(v.why);
+        REQUIRE(v.ok);
+        REQUIRE(right_flags_true(r));
+      }
     }
+}
+
+TEST_CASE("merged 5.5.1*: exact for n = 0..40, five placements and random dyadic, within its bound", "[cases][two-edge][merged]") {
+  std::mt19937_64 rng(20261224);
+  for (std::size_t n = 0; n <= 40; ++n) {
+    for (const auto& e : banded_endpoints())
+      for (Placement p : all_placements) check_merged_bound(n, check_fill(placed_leaf(p, n, e.first, e.second), Apex_fill::merged));
+    for (int rep = 0; rep < 4; ++rep) check_fill(random_leaf(rng, n, rep % 2 == 0 ? 6 : 30), Apex_fill::merged);
+  }
+}
+
+TEST_CASE("merged 5.5.1*: the graded fill below three points, and against graded and banded at n = 10, 50, 200", "[cases][two-edge][merged]") {
+  // n <= 2: no band, every block one strip: the graded fill triangle for
+  // triangle (so the graded machine proofs for n <= 2 cover it).
+  require_graded_below_three(Apex_fill::merged, 12);
+  // e1 = (1/4, 0), e2 = c4. Where the gaps shrink towards e2 the banded fill
+  // cuts no band and is the graded fill; the merged strips merge there.
+  for (std::size_t n : {10u, 50u, 200u})
+    for (Placement p : all_placements) {
+      const Two_edge_leaf leaf = placed_leaf(p, n, ratio(1, 4), Rational(2));
+      const std::size_t merged = check_fill(leaf, Apex_fill::merged);
+      const std::size_t graded = two_edge_case("5.5.1*", leaf, Apex_fill::graded).triangles.size();
+      const std::size_t banded = two_edge_case("5.5.1*", leaf, Apex_fill::banded).triangles.size();
+      INFO("placement " << int(p) << " n = " << n << ": graded " << graded << ", banded " << banded << ", merged " << merged);
+      check_merged_bound(n, merged);
+      CHECK(merged <= graded);
+      CHECK(merged <= banded + 2);
+      if (n == 200 && p == Placement::clustered_e2) CHECK(10 * merged < graded);
+    }
+}
+
+TEST_CASE("merged 5.5.1*: no more than 14 triangles over the graded fill on 300 random leaves", "[cases][two-edge][merged]") {
+  // The 1 500-leaf comparison of doc/cases_two_edge.md, in part (3 to 32
+  // dyadic bottom points with 8 to 27 bits).
+  std::mt19937_64 rng(5);
+  std::size_t fewer = 0;
+  for (int r = 0; r < 300; ++r) {
+    const std::size_t n = 3 + rng() % 30;
+    const Two_edge_leaf leaf = random_leaf(rng, n, 8 + int(rng() % 20));
+    const std::size_t merged = check_fill(leaf, Apex_fill::merged);
+    const std::size_t graded = two_edge_case("5.5.1*", leaf, Apex_fill::graded).triangles.size();
+    INFO(describe(leaf));
+    REQUIRE(merged <= graded + 14);
+    fewer += merged < graded;
+  }
+  CHECK(fewer > 200);
+}
+
+TEST_CASE("merged 5.5.1*: bound up to n = 200, every placement exact", "[.][long][slow][cases][two-edge][merged]") {
+  for (std::size_t n = 41; n <= 200; ++n)
+    for (const auto& e : banded_endpoints())
+      for (Placement p : all_placements) check_merged_bound(n, check_fill(placed_leaf(p, n, e.first, e.second), Apex_fill::merged));
 }
 
 TEST_CASE("banded 5.5.1*: uniform bound up to n = 200, every placement exact", "[.][long][slow][cases][two-edge][banded]") {
