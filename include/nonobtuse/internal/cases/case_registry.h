@@ -50,6 +50,45 @@ inline unsigned midpoint_key(const std::array<bool, 4>& m) {
   return (m[0] ? key_m1 : 0u) | (m[1] ? key_m2 : 0u) | (m[2] ? key_m3 : 0u) | (m[3] ? key_m4 : 0u);
 }
 
+/// How the paper's text (section 5) relates to an entry's construction: what
+/// the "text held?" cell of the case table in doc/cases.md is computed from
+/// (`prove-cases --text-table`), with the prover's verdicts.
+enum class Text_relation {
+  library,    ///< the text's construction is the library's: the cell is the library's own proof verdict
+  variant,    ///< the text words the selection differently (a loose "acute", a threshold): its literal
+              ///< reading is a text variant (internal/proof/text_variants.h), whose verdict is the cell
+  none,       ///< the text gives no construction ("trivially follows", a lost figure; or a replacement)
+  completed,  ///< the text names too few lines; the entry is the text completed (plus, if named, the
+              ///< variants that run the completed text where the library does not use it)
+  irrational  ///< the text's construction has irrational points, which the prover (rational functions)
+              ///< cannot run; the entry is the library's rational version of it (the note says where the
+              ///< text's own points are checked)
+};
+
+/// An entry's text relation: `variants` is the start of the names of the
+/// text variant families that run the text's reading ("" for none), `note`
+/// what the cell adds in words ("" for nothing).
+struct Text_reading {
+  Text_relation relation;
+  const char* variants;
+  const char* note;
+};
+
+constexpr Text_reading text_is_library(const char* note = "") { return {Text_relation::library, "", note}; }
+constexpr Text_reading text_variant(const char* variants, const char* note = "") {
+  return {Text_relation::variant, variants, note};
+}
+constexpr Text_reading no_text_construction(const char* note = "") { return {Text_relation::none, "", note}; }
+constexpr Text_reading text_completed(const char* variants, const char* note = "") {
+  return {Text_relation::completed, variants, note};
+}
+/// The note of the cases whose text splits the angle at m2 by Note 1 where it
+/// is "not acute" (AR-1.1, BA-1.2).
+constexpr const char* text_splits_where_not_acute =
+    "the text splits by Note 1 where the angle e1 m2 e2 is \"not acute\", the library where it is obtuse: at a "
+    "right angle the split gives two right triangles, either way valid (not run as a variant)";
+constexpr Text_reading text_irrational(const char* note) { return {Text_relation::irrational, "", note}; }
+
 /// One case. `Frame` is what the family's constructions read (the leaf in
 /// the family's canonical position); `Example` the family's input type,
 /// for the atlas and the tests.
@@ -62,6 +101,7 @@ struct Case_entry {
   bool (*holds)(const Frame&);                ///< parameter region within the key; null: the rest of it
   Case_triangles (*construct)(const Frame&);  ///< the construction
   Example (*example)();                       ///< a representative input (the atlas draws it)
+  Text_reading text;                          ///< how the paper's text relates to the construction
 };
 
 /// The chord of an adjacent-sides leaf in canonical position (section 5.2):

@@ -55,24 +55,32 @@ inline int midpoint_count(const std::array<bool, 4>& m) { return int(m[0]) + int
 /// square's symmetries, one construction (the fan) for all but interior-0.
 inline const std::array<Case_entry<std::array<bool, 4>, std::array<bool, 4>>, 6>& interior_cases() {
   using M = std::array<bool, 4>;
+  constexpr Text_reading figure_4_lost =
+      no_text_construction("figure 4 is lost; the text says only that the triangles are trivially not obtuse");
   static const std::array<Case_entry<M, M>, 6> table{{
       {"interior-0", "right angles at c2, c4", "no midpoint", any_key,
        [](const M& m) { return midpoint_count(m) == 0; }, interior_triangles,
-       [] { return M{{false, false, false, false}}; }},
+       [] { return M{{false, false, false, false}}; },
+       figure_4_lost},
       {"interior-1", "Def. 8 (a on the perpendicular at the midpoint)", "one midpoint", any_key,
        [](const M& m) { return midpoint_count(m) == 1; }, interior_triangles,
-       [] { return M{{true, false, false, false}}; }},
+       [] { return M{{true, false, false, false}}; },
+       figure_4_lost},
       {"interior-2a", "Def. 8 (a on the perpendicular at each midpoint)", "two adjacent midpoints", any_key,
        [](const M& m) { return midpoint_count(m) == 2 && m[0] != m[2]; }, interior_triangles,
-       [] { return M{{true, true, false, false}}; }},
+       [] { return M{{true, true, false, false}}; },
+       figure_4_lost},
       {"interior-2o", "Def. 8 (a on the perpendicular at each midpoint)", "two opposite midpoints", any_key,
        [](const M& m) { return midpoint_count(m) == 2; }, interior_triangles,
-       [] { return M{{true, false, true, false}}; }},
+       [] { return M{{true, false, true, false}}; },
+       figure_4_lost},
       {"interior-3", "Def. 8 (a on the perpendicular at each midpoint)", "three midpoints", any_key,
        [](const M& m) { return midpoint_count(m) == 3; }, interior_triangles,
-       [] { return M{{true, true, true, false}}; }},
+       [] { return M{{true, true, true, false}}; },
+       figure_4_lost},
       {"interior-4", "Def. 8 (a on the perpendicular at each midpoint)", "four midpoints", any_key, nullptr,
-       interior_triangles, [] { return M{{true, true, true, true}}; }},
+       interior_triangles, [] { return M{{true, true, true, true}}; },
+       figure_4_lost},
   }};
   return table;
 }

@@ -415,23 +415,27 @@ inline const std::array<Case_entry<Two_edge_frame, Two_edge_leaf>, 4>& two_edge_
       {"5.5.1", "Corollary 1 per band; Note 1 for the altitude", "Corollary 1 holds in every band", 0u,
        [](const Two_edge_frame& f) { return two_edge_text_5_5_1_holds(f.apex); },
        triangulate_two_edge_text_5_5_1,
-       [] { return Two_edge_leaf{pt(ratio(1, 2), Rational(0)), c4(), {pt(1, 0)}}; }},
+       [] { return Two_edge_leaf{pt(ratio(1, 2), Rational(0)), c4(), {pt(1, 0)}}; },
+       text_completed("text 5.5.1 ", "the text names too few lines for rectangles and right triangles right of the altitude: the trapezoids A'_k V_k V_k+1 D'_k need a diagonal, A'V_k+1 is the only one that can work; the library uses the completed text only where every band passes h^2 >= c(b - c)")},
       {"5.5.1*", "graded strips: right triangles, and vertices absorbed where w^2 >= (b - a)(c - b) (Thales)",
        "otherwise", 0u, nullptr, triangulate_two_edge_5_5_1_star,
        [] {
          return Two_edge_leaf{pt(ratio(1, 4), Rational(0)), pt(ratio(15, 8), Rational(0)),
                               {pt(ratio(3, 2), Rational(0)), pt(ratio(97, 64), Rational(0))}};
-       }},
+       },
+       no_text_construction("the library's replacement for 5.5.1")},
       {"5.5.2", "lower grid: right angles; upper triangle: Corollary 1 per band",
        "Corollary 1 holds in every band of the upper triangle", e2_on_right_side,
        [](const Two_edge_frame& f) { return two_edge_text_5_5_1_holds(f.apex); },
-       triangulate_two_edge_text_5_5_2, [] { return Two_edge_leaf{pt(ratio(1, 4), Rational(0)), pt(2, 1), {}}; }},
+       triangulate_two_edge_text_5_5_2, [] { return Two_edge_leaf{pt(ratio(1, 4), Rational(0)), pt(2, 1), {}}; },
+       text_completed("text 5.5.2 ", "\"in the same manner\": the upper triangle is completed as 5.5.1, the lower grid always holds; the library uses it only where every band of the upper triangle passes the band test")},
       {"5.5.2*", "lower grid and upper grid: rectangles cut by a diagonal, right triangles only", "otherwise",
        e2_on_right_side, nullptr, triangulate_two_edge_5_5_2_star,
        [] {
          return Two_edge_leaf{pt(ratio(1, 4), Rational(0)), pt(Rational(2), ratio(1, 2)),
                               {pt(1, 0), pt(ratio(3, 2), Rational(0)), c4(), pt(Rational(2), ratio(1, 4))}};
-       }},
+       },
+       no_text_construction("the library's replacement for 5.5.2")},
   }};
   return table;
 }

@@ -7,37 +7,38 @@
 
 #include <nonobtuse/internal/proof/families.h>
 
+#include <array>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace nonobtuse {
 namespace internal {
 namespace proof {
 
-/// BL-2.6 {m3, m4} as the text splits it: BL-2.6b for yl >= T, BL-2.6c below
-/// (the fan from a where the angle a e2 e1 is not obtuse). The text's number
-/// is 0.2343; its v_max 0.013288 = 1 - 2 sqrt(0.2434), radius 0.8783 and range
-/// 0.41877-0.58123 come from 0.2434 (doc/cases_BL.md).
-inline Checked_family text_BL_2_6(const std::string& label, long tn, long td) {
+/// A below-left family (section 5.2.1, L = (0, yl), B = (xb, 0),
+/// 0 < yl <= xb < 1) with midpoint set `mids`, selected as the text words
+/// it: `choose` (a generic lambda, run on the symbolic and on the concrete
+/// frame, whose `obtuse` is Corollary 1's split as the library computes it)
+/// names the entry of BL_cases() the text uses there; the construction is
+/// that entry's. `tag` is appended to the case names.
+template <class Choose>
+Checked_family text_BL(const std::string& name, const std::string& tag, const std::array<bool, 4>& mids,
+                       Choose choose) {
   Checked_family c;
   c.text_variant = true;
-  c.fam.name = "text BL-2.6 split yl >= " + label;
+  c.fam.name = name;
   c.fam.params = {"xb", "yl"};
   c.fam.root = box2(0, 1, 0, 1);
-  const std::array<bool, 4> mids{{false, false, true, true}};
-  const std::string tag = " [text, split " + label + "]";
   c.fam.run = [=]() {
     const Sym xb = Sym::param(0), yl = Sym::param(1);
     Run_output out;
     if (!(yl > 0 && yl <= xb && xb < 1)) return out.outside = true, out;
     const sym::Rational_point L{Sym(0), yl}, B{xb, Sym(0)};
     const sc::One_edge_leaf leaf{L, B, mids};
-    const sc::BL_frame f{xb, yl, L, B, sym::Rational_point{xb, yl}, mids};
-    sc::Case_result r = sc::construct_named(sc::BL_cases(),
-                                            !sc::bl::angle_a_e2_e1_obtuse(f) ? "BL-2.6a"
-                                            : (yl >= Sym(q_ratio(tn, td)))   ? "BL-2.6b"
-                                                                             : "BL-2.6c",
-                                            f);
+    sc::BL_frame f{xb, yl, L, B, sym::Rational_point{xb, yl}, mids};
+    f.obtuse = sc::bl::angle_a_e2_e1_obtuse(f);
+    sc::Case_result r = sc::construct_named(sc::BL_cases(), choose(f), f);
     r.name += tag;
     return sym_output(r, sc::region_boundary(leaf));
   };
@@ -45,14 +46,69 @@ inline Checked_family text_BL_2_6(const std::string& label, long tn, long td) {
     const Rational xb = to_rational(x[0]), yl = to_rational(x[1]);
     const Rational_point L{Rational(0), yl}, B{xb, Rational(0)};
     const rc::One_edge_leaf leaf{L, B, mids};
-    const rc::BL_frame f{xb, yl, L, B, Rational_point{xb, yl}, mids};
-    return concrete_verdict(leaf, [&] {
-      return rc::construct_named(rc::BL_cases(),
-                                 !rc::bl::angle_a_e2_e1_obtuse(f)    ? "BL-2.6a"
-                                 : (yl >= Rational(q_ratio(tn, td))) ? "BL-2.6b"
-                                                                     : "BL-2.6c",
-                                 f);
-    });
+    rc::BL_frame f{xb, yl, L, B, Rational_point{xb, yl}, mids};
+    f.obtuse = rc::bl::angle_a_e2_e1_obtuse(f);
+    return concrete_verdict(leaf, [&] { return rc::construct_named(rc::BL_cases(), choose(f), f); });
+  };
+  return c;
+}
+
+/// BL-2.6 {m3, m4} as the text splits it: BL-2.6b for yl >= T, BL-2.6c below;
+/// the fan from a (BL-2.6a) where the angle a e2 e1 is not obtuse, or, with
+/// `acute`, only where it is acute (the text's word). The text's number is
+/// 0.2343; its v_max 0.013288 = 1 - 2 sqrt(0.2434), radius 0.8783 and range
+/// 0.41877-0.58123 come from 0.2434 (doc/cases_BL.md).
+inline Checked_family text_BL_2_6(const std::string& label, long tn, long td, bool acute = false) {
+  const std::string reading = acute ? "a iff acute, split " + label : "split " + label;
+  return text_BL(acute ? "text BL-2.6 a iff acute, split yl >= " + label : "text BL-2.6 split yl >= " + label,
+                 " [text, " + reading + "]", {{false, false, true, true}}, [=](const auto& f) {
+                   using Number = std::decay_t<decltype(f.yl)>;
+                   const bool a = acute ? f.yl > f.xb * (1 - f.xb) : !f.obtuse;
+                   return a ? "BL-2.6a" : f.yl >= Number(q_ratio(tn, td)) ? "BL-2.6b" : "BL-2.6c";
+                 });
+}
+
+/// A below-left midpoint set whose text uses the fan from a (case "<k.j>a")
+/// only where the angle a e2 e1 is *acute* ("if angle a e2 e1 is acute"),
+/// and its case "<k.j>b" otherwise: at the right angle yl = xb (1 - xb),
+/// where the library uses the fan, the text uses the b construction.
+inline Checked_family text_BL_a_iff_acute(const std::string& k_j, const std::array<bool, 4>& mids) {
+  const std::string a = "BL-" + k_j + "a", b = "BL-" + k_j + "b";
+  return text_BL("text BL-" + k_j + " a iff acute", " [text, a iff acute]", mids, [a, b](const auto& f) {
+    return f.yl > f.xb * (1 - f.xb) ? a.c_str() : b.c_str();
+  });
+}
+
+/// BA-2 {m1, m2} (section 5.3.1, normal form L = (0, yl), R = (2, yr),
+/// 0 <= yl < 1 < yr <= 2, domain above) as the text words it: BA-2a "if the
+/// domain ... contains the center", read as the closed domain (a on the
+/// chord, yl + yr = 2, included), BA-2b if it "does not contain a". The
+/// library uses BA-2a only where a is strictly above the chord.
+inline Checked_family text_BA_2_closed() {
+  Checked_family c;
+  c.text_variant = true;
+  c.fam.name = "text BA-2 a iff the closed domain holds a";
+  c.fam.params = {"yl", "yr"};
+  c.fam.root = box2(0, 1, 1, 2);
+  const std::array<bool, 4> mids{{true, true, false, false}};
+  const std::string tag = " [text, a iff the closed domain holds a]";
+  auto choose = [](const auto& f) { return f.yl + f.yr <= 2 ? "BA-2a" : "BA-2b"; };
+  c.fam.run = [=]() {
+    const Sym yl = Sym::param(0), yr = Sym::param(1);
+    Run_output out;
+    if (!(yl >= 0 && yl < 1 && yr > 1 && yr <= 2)) return out.outside = true, out;
+    sc::Opposite_normal_form f{yl, yr};
+    f.m1 = f.m2 = true;
+    const sc::One_edge_leaf leaf{f.L(), f.R(), mids};
+    sc::Case_result r = sc::construct_named(sc::opposite_cases(), choose(f), f);
+    r.name += tag;
+    return sym_output(r, sc::region_boundary(leaf));
+  };
+  c.confirm = [=](const std::vector<Q>& x) {
+    rc::Opposite_normal_form f{to_rational(x[0]), to_rational(x[1])};
+    f.m1 = f.m2 = true;
+    const rc::One_edge_leaf leaf{f.L(), f.R(), mids};
+    return concrete_verdict(leaf, [&] { return rc::construct_named(rc::opposite_cases(), choose(f), f); });
   };
   return c;
 }
@@ -89,8 +145,18 @@ inline Checked_family text_BR_0_acute() {
   return c;
 }
 
+/// Every text variant, in section order. The registry entries name them
+/// (Case_entry::text, case_registry.h) by the start of their names.
 inline std::vector<Checked_family> text_variant_families() {
-  return {text_BL_2_6("0.2343", 2343, 10000), text_BL_2_6("0.2434", 2434, 10000), text_BR_0_acute()};
+  return {text_BL_a_iff_acute("1.3", {{false, false, true, false}}),
+          text_BL_a_iff_acute("1.4", {{false, false, false, true}}),
+          text_BL_a_iff_acute("2.1", {{true, true, false, false}}),
+          text_BL_a_iff_acute("2.5", {{false, true, false, true}}),
+          text_BL_2_6("0.2343", 2343, 10000),
+          text_BL_2_6("0.2434", 2434, 10000),
+          text_BL_2_6("0.2343", 2343, 10000, true),
+          text_BR_0_acute(),
+          text_BA_2_closed()};
 }
 
 }  // namespace proof
