@@ -18,6 +18,7 @@
 #include <nonobtuse/internal/cases/opposite.h>
 #include <nonobtuse/internal/cases/two_edge.h>
 #include <nonobtuse/internal/cases/adjacent.h>
+#include <nonobtuse/internal/cases/case_tables.h>
 #include <nonobtuse/io/write_svg_case.h>
 #include <nonobtuse/io/write_svg_case_map.h>
 
@@ -296,12 +297,7 @@ void case_table_rows(std::ostream& os, const char* section, const Table& table) 
 void print_case_table(std::ostream& os) {
   os << "| case | section | selected when (midpoint set; parameter region, first match in table order) | rests on "
         "| atlas |\n|---|---|---|---|---|\n";
-  case_table_rows(os, "5.1", interior_cases());
-  case_table_rows(os, "5.2.1", BL_cases());
-  case_table_rows(os, "5.2.2", BR_cases());
-  case_table_rows(os, "5.2.3", AR_cases());
-  case_table_rows(os, "5.3", opposite_cases());
-  case_table_rows(os, "5.5", two_edge_cases());
+  for_each_case_table([&](const char* section, const auto& table) { case_table_rows(os, section, table); });
 }
 
 int main(int argc, char** argv) {

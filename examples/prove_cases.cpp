@@ -3,14 +3,20 @@
 //
 //   prove-cases [--family SUBSTRING] [--text] [--out DIR]
 //   prove-cases --check DIR
+//   prove-cases --text-table DIR
 //
 // One line per case: name, proved / refuted / open, number of certificate
 // boxes, and for a refutation the exact counterexample (confirmed by the
 // concrete mpq code and its exact checker). --text adds the paper's literal
 // constructions (text variants), which do not count for the exit code. Exit
 // 0 only if every case the dispatcher can select is proved (resp. every
-// certificate re-checks).
+// certificate re-checks). --text-table prints the "text held?" table of
+// doc/cases.md from the registry and the certificates stored in DIR
+// (without re-checking them: --check does), and exits 1 if a case is in no
+// certificate or a registry entry names a text variant that is not stored.
 #include <nonobtuse/internal/proof/families.h>
+#include <nonobtuse/internal/proof/stored_certificates.h>
+#include <nonobtuse/internal/proof/text_table.h>
 #include <nonobtuse/internal/proof/text_variants.h>
 #include <nonobtuse/internal/proof/two_edge_families.h>
 
@@ -29,12 +35,6 @@ using namespace nonobtuse::internal::proof;
 
 namespace {
 
-std::string file_name(const std::string& fam) {
-  std::string s;
-  for (char c : fam) s += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') ? c : '_';
-  return s + ".cert";
-}
-
 struct Summary {
   long boxes = 0, undecided = 0;
   bool refuted = false, open = false, text = false;
@@ -43,13 +43,14 @@ struct Summary {
 
 void usage() {
   std::cerr << "usage: prove-cases [--family SUBSTRING] [--text] [--max-level N] [--budget SECONDS] [--chart-budget N] [--two-edge-max N] [--graded-max N] [--banded N] [--out DIR]\n"
-               "       prove-cases --check DIR [--family SUBSTRING] [--skip SUBSTRING] [--allow-open]\n";
+               "       prove-cases --check DIR [--family SUBSTRING] [--skip SUBSTRING] [--allow-open]\n"
+               "       prove-cases --text-table DIR\n";
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string out_dir, check_dir, filter, skip;  // skip: leave out the families whose name contains it
+  std::string out_dir, check_dir, table_dir, filter, skip;  // skip: leave out the families whose name contains it
   bool text = false, allow_open = false;
   int two_edge_max = 1;  // two-edge leaves with n <= this many side points (doc/proofs.md)
   int graded_max = 2;    // the graded 5.5.1* fill alone with n <= this many bottom points
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--out" && i + 1 < argc) out_dir = argv[++i];
     else if (a == "--check" && i + 1 < argc) check_dir = argv[++i];
+    else if (a == "--text-table" && i + 1 < argc) table_dir = argv[++i];
     else if (a == "--family" && i + 1 < argc) filter = argv[++i];
     else if (a == "--skip" && i + 1 < argc) skip = argv[++i];
     else if (a == "--text") text = true;
@@ -78,8 +80,18 @@ int main(int argc, char** argv) {
   std::vector<Checked_family> fams = dispatcher_families();
   for (auto& f : two_edge_families(two_edge_max, graded_max)) fams.push_back(f);
   for (int n : banded) fams.push_back(banded_two_edge_family(n));
-  if (text || !check_dir.empty())
+  if (text || !check_dir.empty() || !table_dir.empty())
     for (auto& f : text_variant_families()) fams.push_back(f);
+  if (!table_dir.empty()) {
+    std::vector<std::string> problems;
+    const auto counts = print_text_table(std::cout, stored_families(table_dir, fams), problems);
+    for (const auto& [section, n] : counts)
+      std::cerr << section << ": " << n.rows << " rows, " << n.held << " held, " << n.refuted << " refuted, " << n.open
+                << " open, " << n.none << " no text construction, " << n.completed << " under-specified, completed, "
+                << n.irrational << " irrational\n";
+    for (const std::string& p : problems) std::cerr << "prove-cases --text-table: " << p << "\n";
+    return problems.empty() ? 0 : 1;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   bool ok = true;
 
@@ -108,7 +120,7 @@ int main(int argc, char** argv) {
     for (const Checked_family& cf : fams) {
       if (!filter.empty() && cf.fam.name.find(filter) == std::string::npos) continue;
       if (!skip.empty() && cf.fam.name.find(skip) != std::string::npos) continue;
-      std::ifstream in(check_dir + "/" + file_name(cf.fam.name));
+      std::ifstream in(check_dir + "/" + certificate_file_name(cf.fam.name));
       if (!in) {
         if (cf.text_variant) continue;  // text variants are optional
         std::cout << cf.fam.name << ": no certificate\n";
@@ -206,7 +218,7 @@ int main(int argc, char** argv) {
     }
     std::ofstream cert;
     if (!out_dir.empty()) {
-      cert.open(out_dir + "/" + file_name(cf.fam.name));
+      cert.open(out_dir + "/" + certificate_file_name(cf.fam.name));
       cert << "# prove-cases certificate: " << cf.fam.name << "\n# box: level index... | per path case:codes\n";
     }
     for (const auto& [name, rec] : r.cases) {

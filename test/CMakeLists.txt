@@ -169,6 +169,13 @@ if(TARGET prove-cases AND EXISTS ${CMAKE_SOURCE_DIR}/doc/proofs/certificates)
     COMMAND $<TARGET_FILE:prove-cases> --check ${CMAKE_SOURCE_DIR}/doc/proofs/certificates --family "5.3 opposite")
   set_tests_properties(cases_certificates_recheck_opposite PROPERTIES LABELS "fast;proof-heavy;cases;proof"
                        TIMEOUT ${NONOBTUSE_FAST_TIMEOUT})
+  # The "text held?" table of doc/cases.md, from the registry and the
+  # certificates (read, not re-checked: the two tests above re-check them).
+  add_test(NAME cases_text_table_is_current
+    COMMAND ${CMAKE_COMMAND} -DPROVER=$<TARGET_FILE:prove-cases> -DCERTS=${CMAKE_SOURCE_DIR}/doc/proofs/certificates
+            -DDOC=${CMAKE_SOURCE_DIR}/doc/cases.md -DOUT=${CMAKE_CURRENT_BINARY_DIR}/text_table.md
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/text_table_is_current.cmake)
+  set_tests_properties(cases_text_table_is_current PROPERTIES LABELS "fast;cases;proof" TIMEOUT 60)
 endif()
 
 # The case atlas, failure atlas and parameter maps in doc/cases/ are what

@@ -6,6 +6,7 @@
 #define NONOBTUSE_INTERNAL_PROOF_TEXT_VARIANTS_H
 
 #include <nonobtuse/internal/proof/families.h>
+#include <nonobtuse/internal/proof/two_edge_families.h>
 
 #include <array>
 #include <string>
@@ -156,7 +157,11 @@ inline std::vector<Checked_family> text_variant_families() {
           text_BL_2_6("0.2434", 2434, 10000),
           text_BL_2_6("0.2343", 2343, 10000, true),
           text_BR_0_acute(),
-          text_BA_2_closed()};
+          text_BA_2_closed(),
+          // 5.5.1 and 5.5.2 completed as the library does, on every leaf (the
+          // library only where the band test holds): the smallest n that fails.
+          two_edge_family(true, 1, 0, Two_edge_target::text_everywhere),
+          two_edge_family(false, 0, 0, Two_edge_target::text_everywhere)};
 }
 
 }  // namespace proof

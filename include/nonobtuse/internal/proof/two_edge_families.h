@@ -22,7 +22,9 @@ namespace proof {
 /// dispatcher selects) or the graded or the banded 5.5.1* fill alone on every
 /// 5.5.1 leaf (two_edge_graded.h, two_edge_banded.h), whether or not the
 /// text's construction holds there.
-enum class Two_edge_target { entry, graded_5_5_1_star, banded_5_5_1_star };
+/// text_everywhere: the text's construction (the entry 5.5.1 or 5.5.2) on
+/// every leaf, a text variant (text_variants.h).
+enum class Two_edge_target { entry, graded_5_5_1_star, banded_5_5_1_star, text_everywhere };
 
 /// 5.5.1 (e2 = (x2, 0), x1 < x2 <= 2) with `nb` bottom points, or 5.5.2
 /// (e2 = (2, y2), 0 < y2 < 2) with `nb` bottom and `nr` right points.
@@ -31,8 +33,12 @@ inline Checked_family two_edge_family(bool e2_on_bottom, int nb, int nr, Two_edg
   Checked_family c;
   const bool graded = target == Two_edge_target::graded_5_5_1_star;
   const bool banded = target == Two_edge_target::banded_5_5_1_star;
-  c.fam.name = std::string("5.5 two-edge ") +
+  const bool text = target == Two_edge_target::text_everywhere;
+  const char* text_case = e2_on_bottom ? "5.5.1" : "5.5.2";
+  c.text_variant = text;
+  c.fam.name = std::string(text ? "text " : "5.5 two-edge ") +
                (graded ? "graded 5.5.1*" : banded ? "banded 5.5.1*" : e2_on_bottom ? "5.5.1" : "5.5.2") +
+               (text ? " everywhere" : "") +
                " bottom points " + std::to_string(nb) + (e2_on_bottom ? "" : " right points " + std::to_string(nr));
   c.fam.params.push_back("x1");
   for (int i = 0; i < nb; ++i) c.fam.params.push_back("b" + std::to_string(i + 1));
@@ -88,6 +94,11 @@ inline Checked_family two_edge_family(bool e2_on_bottom, int nb, int nr, Two_edg
     }
     if (graded) return sym_output(sc::two_edge_case("5.5.1*", leaf, sc::Apex_fill::graded), sc::region_boundary(leaf));
     if (banded) return sym_output(sc::triangulate_two_edge_5_5_1_banded(leaf), sc::region_boundary(leaf));
+    if (text) {
+      sc::Case_result r = sc::two_edge_case(text_case, leaf);
+      r.name += " [text, everywhere]";
+      return sym_output(r, sc::region_boundary(leaf));
+    }
     return sym_output(sc::triangulate_two_edge(leaf), sc::region_boundary(leaf));
   };
   c.confirm = [=](const std::vector<Q>& x) {
@@ -101,6 +112,7 @@ inline Checked_family two_edge_family(bool e2_on_bottom, int nb, int nr, Two_edg
     try {
       const rc::Case_result r = graded   ? rc::two_edge_case("5.5.1*", leaf, rc::Apex_fill::graded)
                                 : banded ? rc::triangulate_two_edge_5_5_1_banded(leaf)
+                                : text   ? rc::two_edge_case(text_case, leaf)
                                          : rc::triangulate_two_edge(leaf);
       const Tiling_result t = rc::check_case(leaf, r);
       return t.ok ? std::string() : t.why;
