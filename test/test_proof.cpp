@@ -1,10 +1,16 @@
 // The case prover (doc/proofs.md): its exact building blocks, and that it
 // refutes constructions that fail (with exact counterexamples the concrete
 // code confirms) and proves and re-checks one that holds.
+#include <nonobtuse/internal/cases/case_tables.h>
 #include <nonobtuse/internal/proof/families.h>
+#include <nonobtuse/internal/proof/stored_certificates.h>
 #include <nonobtuse/internal/proof/text_variants.h>
 
 #include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <set>
 
 using namespace nonobtuse::internal::proof;
 
@@ -173,4 +179,106 @@ TEST_CASE("cases proof: BR-2.1b is proved on its polar chart, and the adjacent f
   const Family_result rb = prove_family(bad.fam, lim);
   REQUIRE(rb.cases.count("BR-2.1a"));
   CHECK(rb.cases.at("BR-2.1a").refuted);
+}
+
+TEST_CASE("cases proof: every registry entry says how the text relates to it, naming only existing text variants",
+          "[cases][proof]") {
+  namespace rc = nonobtuse::internal::cases;
+  const std::vector<Checked_family> variants = text_variant_families();
+  std::set<std::string> named;  // the variant families some entry names
+  int entries = 0;
+  rc::for_each_case_table([&](const char*, const auto& table) {
+    for (const auto& e : table) {
+      ++entries;
+      INFO(e.name);
+      REQUIRE(e.text.variants != nullptr);
+      REQUIRE(e.text.note != nullptr);
+      const bool runs_variants =
+          e.text.relation == rc::Text_relation::variant || e.text.relation == rc::Text_relation::completed;
+      CHECK(runs_variants == (*e.text.variants != 0));
+      if (e.text.relation == rc::Text_relation::irrational) CHECK(*e.text.note != 0);  // says where it is checked
+      if (!runs_variants) continue;
+      int matches = 0;
+      for (const Checked_family& v : variants)
+        if (v.fam.name.rfind(e.text.variants, 0) == 0) {
+          ++matches;
+          named.insert(v.fam.name);
+        }
+      CHECK(matches > 0);
+    }
+  });
+  CHECK(entries == 73);
+  for (const Checked_family& v : variants) {
+    INFO(v.fam.name);
+    CHECK(v.text_variant);
+    CHECK(named.count(v.fam.name) == 1);  // no variant that no entry reads
+  }
+}
+
+TEST_CASE("cases proof: the text's 'acute' of BL-1.3 holds: BL-1.3b is valid on the right-angle curve too",
+          "[cases][proof]") {
+  Checked_family f = text_BL_a_iff_acute("1.3", {{false, false, true, false}});
+  const Family_result r = prove_family(f.fam, Search_limits{});
+  CHECK(r.complete);
+  CHECK(r.cases.count("BL-1.3b [text, a iff acute]") == 1);
+  for (const auto& [name, rec] : r.cases) {
+    INFO(name);
+    CHECK(!rec.refuted);
+    CHECK(rec.undecided == 0);
+  }
+}
+
+TEST_CASE("cases proof: BA-2a where 'the domain contains the center' read closed fails on the chord through it",
+          "[cases][proof]") {
+  Checked_family f = text_BA_2_closed();
+  const Family_result r = prove_family(f.fam, Search_limits{});
+  const auto it = r.cases.find("BA-2a [text, a iff the closed domain holds a]");
+  REQUIRE(it != r.cases.end());
+  REQUIRE(it->second.refuted);
+  const std::vector<Q>& x = it->second.counterexample;
+  CHECK(x[0] + x[1] == 2);  // a on the chord: a zero-area triangle
+  CHECK(!f.confirm(x).empty());
+  CHECK(!r.cases.at("BA-2b [text, a iff the closed domain holds a]").refuted);
+}
+
+TEST_CASE("cases proof: the text's 5.5.1, completed, fails with one bottom point where the library does not use it",
+          "[cases][proof]") {
+  Checked_family f = two_edge_family(true, 1, 0, Two_edge_target::text_everywhere);
+  CHECK(f.text_variant);
+  const Family_result r = prove_family(f.fam, Search_limits{});
+  const auto it = r.cases.find("5.5.1 [text, everywhere]");
+  REQUIRE(it != r.cases.end());
+  REQUIRE(it->second.refuted);
+  const std::vector<Q>& x = it->second.counterexample;
+  CHECK(!f.confirm(x).empty());
+  // the library does not select the text's 5.5.1 there
+  const auto zero = to_rational(Q(0));
+  nonobtuse::internal::cases::Two_edge_leaf leaf{{to_rational(x[0]), zero}, {to_rational(x[2]), zero},
+                                                 {{to_rational(x[1]), zero}}};
+  CHECK(nonobtuse::internal::cases::triangulate_two_edge(leaf).name == "5.5.1*");
+}
+
+TEST_CASE("cases proof: a stored certificate's verdicts are read per case, names with spaces included",
+          "[cases][proof]") {
+  const std::string path = "test_proof_stored_certificate.cert";
+  {
+    std::ofstream os(path);
+    os << "# prove-cases certificate: text X\n# box: level index... | per path case:codes\n"
+          "refuted 9/16 62/256 | C [text, split 1]\n"
+          "1 0 0 | A [text, split 1]:TBBZ B:X C [text, split 1]:refuted\n"
+          "1 1 0 | A [text, split 1]:TB?B D:U\n"
+          "1 0 1 | \n";
+  }
+  std::map<std::string, Stored_case> cases;
+  REQUIRE(read_stored_cases(path, 2, cases));
+  std::remove(path.c_str());
+  CHECK(cases.size() == 4);
+  CHECK(cases["A [text, split 1]"].open);  // its '?' in the second box
+  CHECK(!cases["A [text, split 1]"].refuted);
+  CHECK(!cases["B"].open);
+  CHECK(cases["D"].open);
+  REQUIRE(cases["C [text, split 1]"].refuted);
+  CHECK(cases["C [text, split 1]"].counterexample == std::vector<Q>{q_ratio(9, 16), q_ratio(31, 128)});
+  CHECK(!read_stored_cases("no such certificate.cert", 2, cases));
+  CHECK(certificate_file_name("text BL-2.6 split yl >= 0.2343") == "text_BL-2.6_split_yl____0.2343.cert");
 }
