@@ -133,6 +133,14 @@ std::vector<Failure> text_failures() {
              One_edge_leaf{L, B, {{false, false, false, false}}},
              construct_named(BR_cases(), "BR-0b", Adjacent_chord{L, B}));
   }
+  {
+    Opposite_normal_form f{ratio(1, 4), ratio(7, 4)};
+    f.m1 = f.m2 = true;
+    one_edge("BA-2a_closed_domain",
+             "text BA-2 'the domain contains the center' read closed: BA-2a at e1 = (0, 1/4), e2 = (2, 7/4)",
+             "the centre a lies on the chord: the closed reading sends the leaf to BA-2a, whose (L, a, a) has zero area",
+             One_edge_leaf{f.L(), f.R(), {{true, true, false, false}}}, construct_named(opposite_cases(), "BA-2a", f));
+  }
   auto two_edge = [&](const std::string& file, const std::string& title, const std::string& why,
                       const Two_edge_leaf& leaf, Case_result r) {
     std::vector<Point> dots = leaf.side_points;
