@@ -11,11 +11,24 @@
 #include <array>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace nonobtuse {
 namespace internal {
 namespace proof {
+
+/// The shell of a text variant: a family marked text_variant (its verdicts
+/// do not count for prove-cases' exit code) with its name, parameters and
+/// root box; the caller sets run and confirm.
+inline Checked_family text_family(const std::string& name, std::vector<std::string> params, const Box& root) {
+  Checked_family c;
+  c.text_variant = true;
+  c.fam.name = name;
+  c.fam.params = std::move(params);
+  c.fam.root = root;
+  return c;
+}
 
 /// A below-left family (section 5.2.1, L = (0, yl), B = (xb, 0),
 /// 0 < yl <= xb < 1) with midpoint set `mids`, selected as the text words
@@ -26,11 +39,7 @@ namespace proof {
 template <class Choose>
 Checked_family text_BL(const std::string& name, const std::string& tag, const std::array<bool, 4>& mids,
                        Choose choose) {
-  Checked_family c;
-  c.text_variant = true;
-  c.fam.name = name;
-  c.fam.params = {"xb", "yl"};
-  c.fam.root = box2(0, 1, 0, 1);
+  Checked_family c = text_family(name, {"xb", "yl"}, box2(0, 1, 0, 1));
   c.fam.run = [=]() {
     const Sym xb = Sym::param(0), yl = Sym::param(1);
     Run_output out;
@@ -86,11 +95,7 @@ inline Checked_family text_BL_a_iff_acute(const std::string& k_j, const std::arr
 /// chord, yl + yr = 2, included), BA-2b if it "does not contain a". The
 /// library uses BA-2a only where a is strictly above the chord.
 inline Checked_family text_BA_2_closed() {
-  Checked_family c;
-  c.text_variant = true;
-  c.fam.name = "text BA-2 a iff the closed domain holds a";
-  c.fam.params = {"yl", "yr"};
-  c.fam.root = box2(0, 1, 1, 2);
+  Checked_family c = text_family("text BA-2 a iff the closed domain holds a", {"yl", "yr"}, box2(0, 1, 1, 2));
   const std::array<bool, 4> mids{{true, true, false, false}};
   const std::string tag = " [text, a iff the closed domain holds a]";
   auto choose = [](const auto& f) { return f.yl + f.yr <= 2 ? "BA-2a" : "BA-2b"; };
@@ -117,11 +122,7 @@ inline Checked_family text_BA_2_closed() {
 /// BR-0 (no midpoint) as the text words it: BR-0a only if the angle c3 e2 e1
 /// is acute, BR-0b otherwise (the library uses BR-0a where it is not obtuse).
 inline Checked_family text_BR_0_acute() {
-  Checked_family c;
-  c.text_variant = true;
-  c.fam.name = "text BR-0 a iff acute";
-  c.fam.params = {"xb", "yl"};
-  c.fam.root = box2(1, 2, 0, 1);
+  Checked_family c = text_family("text BR-0 a iff acute", {"xb", "yl"}, box2(1, 2, 0, 1));
   const std::string tag = " [text, a iff acute]";
   c.fam.run = [=]() {
     const Sym xb = Sym::param(0), yl = Sym::param(1);
