@@ -89,6 +89,22 @@ inline Checked_family text_BL_a_iff_acute(const std::string& k_j, const std::arr
   });
 }
 
+/// BL-1.2 {m2} as the text words it: the fan from a where the angle a e2 e1
+/// is not obtuse; else BL-1.2b "if angle m2 e2 e1 is acute and e2 is
+/// horizontally at least 1/4 of the way along the bottom side" (xb >= 1/2),
+/// BL-1.2c "if angle m2 e2 e1 is also obtuse or e2 is ... within the
+/// leftmost 1/4". The right angle at e2 with xb >= 1/2 is in neither; this
+/// reading gives it to BL-1.2b (the library to BL-1.2c).
+inline Checked_family text_BL_1_2_right_angle_to_b() {
+  return text_BL("text BL-1.2 right angle m2 e2 e1 to b", " [text, right angle to b]", {{false, true, false, false}},
+                 [](const auto& f) {
+                   using Number = std::decay_t<decltype(f.yl)>;
+                   return !f.obtuse ? "BL-1.2a"
+                          : 2 * f.yl >= f.xb * (1 - f.xb) && f.xb >= Number(q_ratio(1, 2)) ? "BL-1.2b"
+                                                                                        : "BL-1.2c";
+                 });
+}
+
 /// BA-2 {m1, m2} (section 5.3.1, normal form L = (0, yl), R = (2, yr),
 /// 0 <= yl < 1 < yr <= 2, domain above) as the text words it: BA-2a "if the
 /// domain ... contains the center", read as the closed domain (a on the
@@ -150,7 +166,8 @@ inline Checked_family text_BR_0_acute() {
 /// Every text variant, in section order. The registry entries name them
 /// (Case_entry::text, case_registry.h) by the start of their names.
 inline std::vector<Checked_family> text_variant_families() {
-  return {text_BL_a_iff_acute("1.3", {{false, false, true, false}}),
+  return {text_BL_1_2_right_angle_to_b(),
+          text_BL_a_iff_acute("1.3", {{false, false, true, false}}),
           text_BL_a_iff_acute("1.4", {{false, false, false, true}}),
           text_BL_a_iff_acute("2.1", {{true, true, false, false}}),
           text_BL_a_iff_acute("2.5", {{false, true, false, true}}),
