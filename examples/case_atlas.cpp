@@ -18,6 +18,7 @@
 #include <nonobtuse/internal/cases/opposite.h>
 #include <nonobtuse/internal/cases/two_edge.h>
 #include <nonobtuse/internal/cases/adjacent.h>
+#include <nonobtuse/internal/cases/case_tables.h>
 #include <nonobtuse/io/write_svg_case.h>
 #include <nonobtuse/io/write_svg_case_map.h>
 
@@ -131,6 +132,14 @@ std::vector<Failure> text_failures() {
              "the angle c3 e2 e1 is exactly right: the text sends it to BR-0b, whose b is e1 (zero-area triangles)",
              One_edge_leaf{L, B, {{false, false, false, false}}},
              construct_named(BR_cases(), "BR-0b", Adjacent_chord{L, B}));
+  }
+  {
+    Opposite_normal_form f{ratio(1, 4), ratio(7, 4)};
+    f.m1 = f.m2 = true;
+    one_edge("BA-2a_closed_domain",
+             "text BA-2 'the domain contains the center' read closed: BA-2a at e1 = (0, 1/4), e2 = (2, 7/4)",
+             "the centre a lies on the chord: the closed reading sends the leaf to BA-2a, whose (L, a, a) has zero area",
+             One_edge_leaf{f.L(), f.R(), {{true, true, false, false}}}, construct_named(opposite_cases(), "BA-2a", f));
   }
   auto two_edge = [&](const std::string& file, const std::string& title, const std::string& why,
                       const Two_edge_leaf& leaf, Case_result r) {
@@ -296,12 +305,7 @@ void case_table_rows(std::ostream& os, const char* section, const Table& table) 
 void print_case_table(std::ostream& os) {
   os << "| case | section | selected when (midpoint set; parameter region, first match in table order) | rests on "
         "| atlas |\n|---|---|---|---|---|\n";
-  case_table_rows(os, "5.1", interior_cases());
-  case_table_rows(os, "5.2.1", BL_cases());
-  case_table_rows(os, "5.2.2", BR_cases());
-  case_table_rows(os, "5.2.3", AR_cases());
-  case_table_rows(os, "5.3", opposite_cases());
-  case_table_rows(os, "5.5", two_edge_cases());
+  for_each_case_table([&](const char* section, const auto& table) { case_table_rows(os, section, table); });
 }
 
 int main(int argc, char** argv) {
