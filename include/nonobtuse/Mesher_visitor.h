@@ -16,11 +16,14 @@
 
 namespace nonobtuse {
 
-/// The stages of Quadtree_mesher_2, in the order they run. `triangulate` is
-/// the per-leaf work (on all threads: leaf cases, per-leaf exact checks,
-/// chunk-local vertex sharing); `assemble` merges the chunks into one mesh
-/// in leaf order; `statistics` classifies the triangles and chooses the
-/// writers' doubles; `verify` is the whole-mesh exact check.
+/// The stages of Quadtree_mesher_2. `triangulate` is the per-leaf work (on
+/// all threads: leaf cases, per-leaf exact checks, chunk-local vertex
+/// sharing); `assemble` merges the chunks into one mesh in leaf order;
+/// `verify` is the whole-mesh exact check; `statistics` classifies the
+/// triangles and chooses the writers' doubles. They run in that order:
+/// quadtree, triangulate, assemble, verify, statistics (the check needs no
+/// doubles, so running it first keeps them out of its peak); the
+/// enumerators keep their older order, which callers may index by.
 enum class Mesher_stage { quadtree, triangulate, assemble, statistics, verify };
 
 inline const char* to_string(Mesher_stage s) {
