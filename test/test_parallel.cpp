@@ -12,6 +12,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <numeric>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -160,6 +161,43 @@ TEST_CASE("issue 9: the check reports the same first defect on 1, 2 and 3 thread
     REQUIRE_FALSE(r.ok);
     CHECK_THAT(r.why, Catch::StartsWith("vertices " + std::to_string(v) + " and " +
                                         std::to_string(m.vertices.size() - 1) + " coincide"));
+  }
+}
+
+TEST_CASE("issue 9: the check's vertex order is the exact order, with floors first for non-grid vertices", "[parallel][checker]") {
+  const Polygonal_domain_2<> d = shared("cgshop_simple_polygon_250.poly", 0);
+  Mesher_options o;
+  o.verify = false;
+  const Quadtree_mesher_2 mesher(d, o);
+  const Exact_mesh_2& good = mesher.mesh();
+  const Mesh_vertices& V = good.vertices;
+  REQUIRE(V.number_of_gmp_points() == 0);
+  std::vector<std::uint32_t> non_grid;
+  for (std::uint32_t i = 0; i < V.size(); ++i)
+    if (!V.is_grid(i)) non_grid.push_back(i);
+  REQUIRE(non_grid.size() > 1000);
+  const internal::Vertex_doubles none;
+  const internal::check_mesh_detail::Vertex_order order_of(V, none);
+  std::vector<std::uint32_t> reference(V.size());
+  std::iota(reference.begin(), reference.end(), std::uint32_t(0));
+  std::sort(reference.begin(), reference.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const int c = order_of.compare(a, b);
+    return c != 0 ? c < 0 : a < b;
+  });
+  for (unsigned t : {1u, 2u, 3u})
+    REQUIRE(internal::check_mesh_detail::sorted_vertices(V, order_of, false, t) == reference);
+  // A copy of a non-grid vertex (crossings share a grid line, so their floors
+  // tie there) is found next to it, whichever vertex it copies.
+  for (std::size_t j = 0; j < non_grid.size(); j += non_grid.size() / 40) {
+    Exact_mesh_2 m = good;
+    const std::uint32_t v = non_grid[j];
+    m.vertices.push_back(m.vertices[v]);
+    for (unsigned t : {1u, 2u}) {
+      const Mesh_check_result r = check_mesh(m, mesher.rings(), none, t);
+      REQUIRE_FALSE(r.ok);
+      CHECK_THAT(r.why, Catch::StartsWith("vertices " + std::to_string(v) + " and " +
+                                          std::to_string(m.vertices.size() - 1) + " coincide"));
+    }
   }
 }
 

@@ -108,6 +108,57 @@ void sort_on_threads(It first, It last, Less less, unsigned threads) {
     std::inplace_merge(first, first + std::ptrdiff_t(bound[k]), first + std::ptrdiff_t(bound[k + 1]), less);
 }
 
+/// The floor of coordinate k of vertex i in grid units, clamped to int64
+/// (floor and clamp are monotone, so a < b implies floor(a) <= floor(b)),
+/// if vertex i has a fixed-width form.
+inline bool coordinate_floor(const Mesh_vertices& v, std::uint32_t i, int k, std::int64_t& f) {
+  Int128 n;
+  std::uint64_t d;
+  if (!v.fixed_coordinate(i, k, n, d)) return false;
+  Int128 q = n / Int128(d);
+  if (n % Int128(d) != 0 && n < 0) --q;
+  const Int128 lo = std::numeric_limits<std::int64_t>::min(), hi = std::numeric_limits<std::int64_t>::max();
+  f = std::int64_t(q < lo ? lo : q > hi ? hi : q);
+  return true;
+}
+
+/// Sorts the non-grid vertices [first, last) by `exact_less` (the exact
+/// order, ties by index). The exact comparison reads two fixed-width
+/// fractions a coordinate (128-bit products); most pairs already differ in
+/// the floor of a coordinate, so each vertex's two floors are taken once and
+/// compared first, the exact order only where they tie: x's floor, then x,
+/// then y's floor, then y, then the index is the exact order (the floor is
+/// monotone). Costs 24 bytes a non-grid vertex while it runs; a GMP point
+/// (no fixed-width form) sends the run to `exact_less` alone.
+template <class It, class Less>
+void sort_non_grid_vertices(const Mesh_vertices& v, It first, It last, Less exact_less, unsigned threads) {
+  struct Keyed {
+    std::int64_t fx, fy;
+    std::uint32_t i;
+  };
+  std::vector<Keyed> keyed;
+  keyed.reserve(std::size_t(last - first));
+  for (It p = first; p != last; ++p) {
+    Keyed k{0, 0, *p};
+    if (!coordinate_floor(v, k.i, 0, k.fx) || !coordinate_floor(v, k.i, 1, k.fy)) {
+      sort_on_threads(first, last, exact_less, threads);
+      return;
+    }
+    keyed.push_back(k);
+  }
+  sort_on_threads(
+      keyed.begin(), keyed.end(),
+      [&](const Keyed& a, const Keyed& b) {
+        if (a.fx != b.fx) return a.fx < b.fx;
+        if (const int c = v.compare_coordinate(a.i, b.i, 0)) return c < 0;
+        if (a.fy != b.fy) return a.fy < b.fy;
+        if (const int c = v.compare_coordinate(a.i, b.i, 1)) return c < 0;
+        return a.i < b.i;
+      },
+      threads);
+  for (std::size_t j = 0; j < keyed.size(); ++j) first[std::ptrdiff_t(j)] = keyed[j].i;
+}
+
 /// The vertices in Vertex_order, ties (coincident vertices) by index. With
 /// doubles, by Vertex_order itself; without them, the grid vertices by their
 /// int64 pairs (a few instructions a comparison) and the others by the
@@ -132,7 +183,7 @@ inline std::vector<std::uint32_t> sorted_vertices(const Mesh_vertices& v, const 
         return p.x != q.x ? p.x < q.x : p.y != q.y ? p.y < q.y : a < b;
       },
       threads);
-  sort_on_threads(grid_end, order.end(), less, threads);
+  sort_non_grid_vertices(v, grid_end, order.end(), less, threads);
   std::inplace_merge(order.begin(), grid_end, order.end(), less);
   return order;
 }
