@@ -105,13 +105,26 @@ TEST_CASE("issue 9: 1, 2 and 3 threads give the same mesh, checked exactly", "[p
   }
 }
 
+namespace {
+
+/// cgshop_simple_polygon_250 meshed without the whole-mesh check, built once
+/// for the checker tests below (which tamper with copies of its mesh).
+const Quadtree_mesher_2<>& unchecked_mesh_of_simple_polygon_250() {
+  static const Polygonal_domain_2<> d = shared("cgshop_simple_polygon_250.poly", 0);
+  static const Quadtree_mesher_2<> mesher(d, [] {
+    Mesher_options o;
+    o.verify = false;
+    return o;
+  }());
+  return mesher;
+}
+
+}  // namespace
+
 TEST_CASE("issue 9: the check reports the same first defect on 1, 2 and 3 threads", "[parallel][checker]") {
   // Over three chunks of triangles and three edge passes, so that a later
   // chunk or pass can find its defect first.
-  const Polygonal_domain_2<> d = shared("cgshop_simple_polygon_250.poly", 0);
-  Mesher_options o;
-  o.verify = false;
-  const Quadtree_mesher_2 mesher(d, o);
+  const auto& mesher = unchecked_mesh_of_simple_polygon_250();
   const Exact_mesh_2& good = mesher.mesh();
   const std::size_t nt = good.triangles.size();
   REQUIRE(nt > 2 * internal::check_mesh_detail::triangles_per_task);
@@ -165,10 +178,7 @@ TEST_CASE("issue 9: the check reports the same first defect on 1, 2 and 3 thread
 }
 
 TEST_CASE("issue 9: the check's vertex order is the exact order, with floors first for non-grid vertices", "[parallel][checker]") {
-  const Polygonal_domain_2<> d = shared("cgshop_simple_polygon_250.poly", 0);
-  Mesher_options o;
-  o.verify = false;
-  const Quadtree_mesher_2 mesher(d, o);
+  const auto& mesher = unchecked_mesh_of_simple_polygon_250();
   const Exact_mesh_2& good = mesher.mesh();
   const Mesh_vertices& V = good.vertices;
   REQUIRE(V.number_of_gmp_points() == 0);
