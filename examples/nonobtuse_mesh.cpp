@@ -39,7 +39,7 @@ const char* usage =
     "                         at most H (domain units; exact decimal or p/q)\n"
     "  --max-leaves N         refuse a domain whose quadtree would have more than N leaves: before\n"
     "                         building (from an estimate) or when the build reaches N\n"
-    "  --memory-budget MB     the same limit from memory: MB / 800 bytes a leaf (default: half of\n"
+    "  --memory-budget MB     the same limit from memory: MB / 320 bytes a leaf (default: half of\n"
     "                         physical memory; --max-leaves wins when both are given)\n"
     "  -o FILE                write the mesh; the extension chooses the format: .eoff (exact OFF,\n"
     "                         p/q coordinates), .off (doubles), .vtu (ParaView, case and level per\n"

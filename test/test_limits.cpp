@@ -106,6 +106,15 @@ TEST_CASE("limits: the memory budget gives the leaf limit", "[limits]") {
   CHECK(l.leaf_limit() == (std::size_t(1) << 20) / bytes_per_leaf);
   l.max_leaves = 7;  // explicit leaves win
   CHECK(l.leaf_limit() == 7);
+  // An adaptive mesh costs more a leaf than a static run: its default limit is lower,
+  // and a cost the caller set is kept.
+  Resource_limits a;
+  a.memory_budget_mb = 64;
+  CHECK(a.for_adaptive_mesh().leaf_limit() == 64 * ((std::size_t(1) << 20) / adaptive_bytes_per_leaf));
+  CHECK(a.for_adaptive_mesh().leaf_limit() < a.leaf_limit());
+  a.leaf_bytes = 100;
+  CHECK(a.for_adaptive_mesh().leaf_limit() == 64 * ((std::size_t(1) << 20) / 100));
+  CHECK(contains(a.describe(), "at 100 bytes a leaf"));
   const Resource_limits defaults;
   if (physical_memory_bytes() > 0) CHECK(defaults.budget_mb() == physical_memory_bytes() / 2 / (std::size_t(1) << 20));
   CHECK(contains(defaults.describe(), "half of physical memory"));
@@ -114,6 +123,9 @@ TEST_CASE("limits: the memory budget gives the leaf limit", "[limits]") {
 TEST_CASE("limits: refine_to_size stops at the leaf limit and changes nothing (section 6)", "[limits][adaptivity]") {
   const Polygonal_domain_2<> d(data_domain("burkardt_double_hex.poly"), at_precision(10));
   Adaptive_quadtree_mesh_2<> m(d);
+  // Its tree counts a leaf at the adaptive mesh's cost.
+  CHECK(m.quadtree().limits().bytes_of_a_leaf() == adaptive_bytes_per_leaf);
+  CHECK(m.quadtree().limits().leaf_limit() == Resource_limits{}.for_adaptive_mesh().leaf_limit());
   const Exact_mesh_2 before = m.exact_mesh();
   const std::size_t nodes = m.quadtree().number_of_nodes(), leaves = m.quadtree().statistics().leaves;
   m.set_limits(leaves_at_most(leaves + 200));

@@ -127,7 +127,7 @@ class Adaptive_quadtree_mesh_2 {
   /// like any failing operation, changes nothing.
   explicit Adaptive_quadtree_mesh_2(const Polygonal_domain_2<Traits>& domain, int max_fallbacks = 8,
                                     const Resource_limits& limits = {})
-      : frame_(domain.frame()), rings_(domain.rational_rings()), qt_(domain, limits) {
+      : frame_(domain.frame()), rings_(domain.rational_rings()), qt_(domain, limits.for_adaptive_mesh()) {
     internal::assert_exact_kernel<Traits>();
     for (const Grid_ring& r : qt_.domain().rings) input_vertices_.insert(r.points.begin(), r.points.end());
     for (int attempt = 0;; ++attempt) {
@@ -162,7 +162,7 @@ class Adaptive_quadtree_mesh_2 {
   // ---- the mesh --------------------------------------------------------------
   const Quadtree_2& quadtree() const { return qt_; }
   /// The leaf limit of later refinements (Quadtree_2::set_limits); the current tree may be above a lower one.
-  void set_limits(const Resource_limits& limits) { qt_.set_limits(limits); }
+  void set_limits(const Resource_limits& limits) { qt_.set_limits(limits.for_adaptive_mesh()); }
   const Grid_frame& frame() const { return frame_; }
   const std::vector<std::vector<Rational_point>>& rings() const { return rings_; }
   std::size_t number_of_triangles() const { return store_.number_of_triangles(); }

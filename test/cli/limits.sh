@@ -29,15 +29,16 @@ refused() {
 # The letter A with --max-size 0.05: 5.7e7 leaves (bad_alloc or the OOM killer before the limits).
 # (An 8 GB budget, not the default half of physical memory, so that no machine tries to build it.)
 refused letter_A_max_size "the quadtree would have about 5.76e+07 leaves" "from the size bound" \
-  "(every in-domain quad down to level 16)" "(memory budget 8000 MB, at 800 bytes a leaf)" \
+  "(every in-domain quad down to level 16)" "(memory budget 8000 MB, at 320 bytes a leaf)" \
   "raise it with --max-leaves N or --memory-budget MB" -- \
   "$data/cgal_lettre_A_2.poly" --precision 16 --max-size 0.05 --memory-budget 8000
 
 # Estimated (about 3200 leaves) above the limit: refused before building.
 refused estimate_above "the quadtree would have about 3189 leaves" "above the leaf limit 3000 (--max-leaves)" -- \
   "$data/triangle_A.poly" --precision 16 --max-leaves 3000
-# The memory budget as the limit: 1 MB is 1310 leaves at 800 bytes a leaf.
-refused memory_budget "above the leaf limit 1310 (memory budget 1 MB, at 800 bytes a leaf)" -- \
+# The memory budget as the limit: 1 MB is 3276 leaves at 320 bytes a leaf (estimated 3189 leaves,
+# built 4018: stopped during the build).
+refused memory_budget "would pass the leaf limit 3276 (memory budget 1 MB, at 320 bytes a leaf)" -- \
   "$data/triangle_A.poly" --precision 16 --memory-budget 1
 # Estimated below, built above (4018 leaves): stopped during the build, naming the quad and its level.
 refused build_guard "leaf limit reached: the quadtree has 3499 leaves" "(level " \
@@ -81,6 +82,6 @@ if [ -n "$shared" ]; then
     fail "$shared/domains/p2t_debug2.poly is missing (set -DNONOBTUSE_SHARED_DIR=<folder holding domains/>)"
   refused debug2_precision_30 "the quadtree would have about 1.64e+07 leaves" "from acute angles" \
     "raise it with --max-leaves N or --memory-budget MB" -- "$shared/domains/p2t_debug2.poly" --precision 30 \
-    --memory-budget 8000
+    --memory-budget 4000
 fi
 echo "limits: ok"
