@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <mutex>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -285,10 +286,27 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
                                [&](std::uint32_t a, const Rational_point& q) { return less(V[a], q); });
     return it != order.end() && V[*it] == p ? *it : nv;
   };
-  // Looked up now, so that `order` is freed before the edges are built.
+  // Looked up now, so that `order` is freed before the edges are built; on
+  // `threads` threads, in pieces of a ring (a lookup reads the point's
+  // rationals: about 0.5 us, 5 ms for afroeurasia's 10k points).
   std::vector<std::vector<std::size_t>> ring_vertex(rings.size());
-  for (std::size_t k = 0; k < rings.size(); ++k)
-    for (const Rational_point& p : rings[k]) ring_vertex[k].push_back(vertex_at(p));
+  {
+    constexpr std::size_t points_per_task = 1024;
+    std::vector<std::pair<std::size_t, std::size_t>> pieces;  // (ring, first point)
+    for (std::size_t k = 0; k < rings.size(); ++k) {
+      ring_vertex[k].resize(rings[k].size());
+      for (std::size_t i = 0; i < rings[k].size(); i += points_per_task) pieces.emplace_back(k, i);
+    }
+    internal::run_tasks(
+        pieces.size(), threads,
+        [&](std::size_t t) {
+          const auto [k, b] = pieces[t];
+          for (std::size_t i = b; i < std::min(rings[k].size(), b + points_per_task); ++i)
+            ring_vertex[k][i] = vertex_at(rings[k][i]);
+          return true;
+        },
+        [](std::size_t) {});
+  }
   std::vector<std::uint32_t>().swap(order);
 
   // 3. Tiling. Directed edges, grouped by their smaller end; a repeated one
@@ -323,6 +341,13 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
       lo = hi;
     }
     const std::size_t passes = counts.size();
+    // The passes' edge arrays, handed from one pass to the next (at most one
+    // per thread at a time): a fresh array a pass faulted in its pages again
+    // (a fault costs about 10 us here: huge_pages.h), on two threads twice
+    // as many, as each thread's heap keeps its own.
+    const std::size_t most = counts.empty() ? 0 : *std::max_element(counts.begin(), counts.end());
+    std::mutex spare_guard;
+    std::vector<std::vector<std::uint64_t>> spare;
     std::vector<std::vector<std::uint64_t>> rest_of(passes);
     std::vector<std::uint64_t> overlap_of(passes, std::numeric_limits<std::uint64_t>::max());
     const std::size_t stop = internal::run_tasks(
@@ -336,7 +361,13 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
             slot[m + 1] = start;
             start += c;
           }
-          std::vector<std::uint64_t> edges(counts[pass]);
+          std::vector<std::uint64_t> edges;
+          {
+            std::lock_guard<std::mutex> lock(spare_guard);
+            if (!spare.empty()) edges.swap(spare.back()), spare.pop_back();
+          }
+          edges.reserve(most);
+          edges.assign(counts[pass], 0);
           for (const auto& f : mesh.triangles)
             for (std::size_t i = 0; i < 3; ++i) {
               const std::uint32_t u = f[i], v = f[(i + 1) % 3], m = low(u, v);
@@ -361,9 +392,14 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
               i = j;
             }
           }
+          {
+            std::lock_guard<std::mutex> lock(spare_guard);
+            spare.push_back(std::move(edges));
+          }
           return overlap == std::numeric_limits<std::uint64_t>::max();
         },
         [](std::size_t) {});
+    std::vector<std::vector<std::uint64_t>>().swap(spare);
     if (stop < passes) {
       const std::uint64_t e = overlap_of[stop];
       return fail(not_tiled + "edge " + internal::show(V[from(e)]) + " -> " + internal::show(V[to(e)]) +

@@ -7,6 +7,16 @@
 // merge afterwards; an atomic counter balances it as well as a work-stealing
 // scheduler would, and the package stays header-only with no new dependency.
 //
+// Threads: the helpers are kept in one pool for the whole process (started
+// on first use, grown to the largest number asked for) instead of started
+// and joined per call: a run calls the runner a dozen times and more (every
+// sweep of the rounding, every stage of the check), and a thread start and
+// join costs about 0.3 ms on an idle VM, more under load. A call that
+// finds the pool busy (another thread's run) starts its own threads, as
+// before. A helper joins a call only while tasks are left; once the calling
+// thread has run out of tasks it waits only for the helpers that joined,
+// not for one that has not been scheduled yet.
+//
 // Determinism: tasks may run in any order on any thread; whoever merges
 // their buffers does so in task order, so nothing of the schedule shows in
 // the result. A task may stop the run (a leaf failed); the lowest stopping
@@ -15,16 +25,23 @@
 #ifndef NONOBTUSE_INTERNAL_MESH_PARALLEL_CHUNKS_H
 #define NONOBTUSE_INTERNAL_MESH_PARALLEL_CHUNKS_H
 
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <cstddef>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+// (after a standard header: they define __GLIBC__)
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
-
-#include <algorithm>
-#include <atomic>
-#include <cstddef>
-#include <exception>
-#include <thread>
-#include <vector>
+#if defined(__unix__)
+#include <unistd.h>
+#endif
 
 namespace nonobtuse {
 namespace internal {
@@ -46,11 +63,90 @@ inline unsigned resolve_threads(int requested) {
   return h == 0 ? 1u : h;
 }
 
+namespace parallel_chunks_detail {
+
+/// The helper threads run_tasks shares (see the top of this file). One job
+/// at a time: `job` is the loop of the call that holds the pool, open to
+/// helpers until that call has run out of tasks.
+class Helper_pool {
+ public:
+  /// The process's pool. Never destroyed: helpers sleep on a condition
+  /// variable until the process ends (joining them from a static
+  /// destructor would hang in a forked child, which has none of them; a
+  /// child gets a pool of its own instead).
+  static Helper_pool& instance() {
+    static std::mutex guard;
+    static Helper_pool* pool = nullptr;
+    std::lock_guard<std::mutex> lock(guard);
+    if (pool == nullptr || pool->owner_ != process_id()) pool = new Helper_pool;
+    return *pool;
+  }
+
+  /// Makes `job` available to up to `helpers` pool threads; false if the
+  /// pool is running another call's job (the caller then starts threads).
+  bool open(const std::function<void()>* job, unsigned helpers) {
+    std::unique_lock<std::mutex> lock(m_);
+    if (job_ != nullptr || busy_ != 0) return false;
+    while (started_ < helpers) {
+      try {
+        std::thread([this] { serve(); }).detach();
+        ++started_;
+      } catch (...) {
+        break;  // no more threads to be had: the ones there and the caller do the work
+      }
+    }
+    job_ = job;
+    wanted_ = helpers;
+    lock.unlock();
+    wake_.notify_all();
+    return true;
+  }
+
+  /// No helper joins the job any more; returns once those that joined have left it.
+  void close() {
+    std::unique_lock<std::mutex> lock(m_);
+    job_ = nullptr;
+    left_.wait(lock, [&] { return busy_ == 0; });
+  }
+
+ private:
+  static long process_id() {
+#if defined(__unix__)
+    return long(getpid());
+#else
+    return 0;
+#endif
+  }
+
+  void serve() {
+    std::unique_lock<std::mutex> lock(m_);
+    for (;;) {
+      wake_.wait(lock, [&] { return job_ != nullptr && wanted_ > 0; });
+      const std::function<void()>* job = job_;
+      --wanted_, ++busy_;
+      lock.unlock();
+      (*job)();  // (the loop catches the tasks' exceptions)
+      lock.lock();
+      if (--busy_ == 0) left_.notify_all();
+    }
+  }
+
+  std::mutex m_;
+  std::condition_variable wake_, left_;
+  unsigned started_ = 0;                         // helpers started (detached)
+  const std::function<void()>* job_ = nullptr;  // the open job, or none
+  unsigned wanted_ = 0;                          // helpers the open job may still take
+  unsigned busy_ = 0;                            // helpers inside a job
+  long owner_ = process_id();
+};
+
+}  // namespace parallel_chunks_detail
+
 /// Calls work(i) once for every i in [0, tasks) on `threads` threads.
 /// work(i) returns false to say "stop": tasks above i are then skipped (those
 /// already running finish), tasks below i still run. After each task it
 /// completes, the calling thread runs on_progress(tasks done so far).
-/// After all joined: the lowest task that stopped (returned false or threw)
+/// After all completed: the lowest task that stopped (returned false or threw)
 /// is the one a sequential loop would have stopped at; if it threw, its
 /// exception is rethrown, and returned otherwise (tasks, if none stopped).
 /// Every task below it completed.
@@ -81,15 +177,26 @@ std::size_t run_tasks(std::size_t tasks, unsigned threads, Work&& work, Progress
     }
   };
   threads = unsigned(std::min<std::size_t>(std::max(1u, threads), std::max<std::size_t>(tasks, 1)));
-  std::vector<std::thread> pool;
-  pool.reserve(threads - 1);
-  try {
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(loop, false);
-  } catch (...) {
-    // No more threads to be had: the ones started and this one do the work.
+  if (threads > 1) {
+    const std::function<void()> helper_loop = [&] { loop(false); };
+    parallel_chunks_detail::Helper_pool& pool = parallel_chunks_detail::Helper_pool::instance();
+    if (pool.open(&helper_loop, threads - 1)) {
+      loop(true);
+      pool.close();
+    } else {
+      std::vector<std::thread> own;
+      own.reserve(threads - 1);
+      try {
+        for (unsigned t = 1; t < threads; ++t) own.emplace_back(loop, false);
+      } catch (...) {
+        // No more threads to be had: the ones started and this one do the work.
+      }
+      loop(true);
+      for (std::thread& t : own) t.join();
+    }
+  } else {
+    loop(true);
   }
-  loop(true);
-  for (std::thread& t : pool) t.join();
   const std::size_t s = stop.load();
   if (s < tasks && errors[s]) std::rethrow_exception(errors[s]);
   return s;

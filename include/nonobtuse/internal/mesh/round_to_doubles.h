@@ -62,6 +62,7 @@
 #include <nonobtuse/internal/input/rational.h>
 #include <nonobtuse/internal/mesh/classify_mesh_triangle.h>
 #include <nonobtuse/internal/mesh/double_conversion.h>
+#include <nonobtuse/internal/mesh/huge_pages.h>
 #include <nonobtuse/internal/mesh/parallel_chunks.h>
 #include <nonobtuse/internal/mesh/rounding_candidates.h>
 #include <nonobtuse/internal/geometry/integer_triangle.h>
@@ -151,7 +152,7 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   const std::size_t nv = m.vertices.size(), nt = m.triangles.size();
   const int width = std::max(1, opt.width);
   Double_rounding out;
-  out.xy.resize(nv);
+  resize_on_huge_pages(out.xy, nv);
   if (opt.keep_nearest) out.nearest.exact.resize(nv);
   std::vector<std::uint8_t> free_mask(nv, 0);  // bit k: coordinate k is not a double
   {
