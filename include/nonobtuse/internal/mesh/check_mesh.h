@@ -245,11 +245,13 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
         [&](std::size_t task) {
           const std::size_t end = std::min(nt, (task + 1) * triangles_per_task);
           internal::Grid_classes_memo memo;  // (each task its own: no locks, no schedule in the result)
+          std::size_t rights = 0;  // (stored once: the tasks' slots share cache lines)
           for (std::size_t k = task * triangles_per_task; k < end; ++k)
-            if (defect(k, rights_of[task], memo)) {
+            if (defect(k, rights, memo)) {
               defect_of[task] = k;
               return false;
             }
+          rights_of[task] = rights;
           return true;
         },
         [](std::size_t) {});
@@ -377,8 +379,9 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
           auto other_first = [](std::uint32_t m, std::uint64_t e) {
             return from(e) == m ? std::uint64_t(to(e)) << 1 : (std::uint64_t(from(e)) << 1) | 1;
           };
-          std::vector<std::uint64_t>& boundary = rest_of[pass];
-          std::uint64_t& overlap = overlap_of[pass];
+          // (stored once at the end: the passes' slots share cache lines)
+          std::vector<std::uint64_t> boundary;
+          std::uint64_t overlap = std::numeric_limits<std::uint64_t>::max();
           for (std::size_t m = lo, b = 0; m < hi; b = slot[++m]) {
             const std::size_t e = slot[m + 1];
             auto by_other = [&](std::uint64_t x, std::uint64_t y) { return other_first(std::uint32_t(m), x) < other_first(std::uint32_t(m), y); };
@@ -396,6 +399,8 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
             std::lock_guard<std::mutex> lock(spare_guard);
             spare.push_back(std::move(edges));
           }
+          rest_of[pass] = std::move(boundary);
+          overlap_of[pass] = overlap;
           return overlap == std::numeric_limits<std::uint64_t>::max();
         },
         [](std::size_t) {});

@@ -182,7 +182,7 @@ inline void compute_mesh_statistics(Exact_mesh_2& mesh, Mesh_statistics& s, unsi
   const std::size_t nt = mesh.triangles.size();
   std::vector<Chunk_result> results((nt + round_to_doubles_detail::chunk_items - 1) / round_to_doubles_detail::chunk_items);
   round_to_doubles_detail::for_chunks(nt, threads, [&](std::size_t begin, std::size_t end, std::size_t task) {
-    Chunk_result& r = results[task];
+    Chunk_result r;  // (stored once at the end: the tasks' slots share cache lines)
     Grid_shape_memo<Triangle_report> memo;  // (each task its own)
     for (std::size_t t = begin; t < end; ++t) {
       const auto& f = mesh.triangles[t];
@@ -195,6 +195,7 @@ inline void compute_mesh_statistics(Exact_mesh_2& mesh, Mesh_statistics& s, unsi
       r.min_angle = std::min(r.min_angle, q.min_angle);
       r.max_angle = std::max(r.max_angle, q.max_angle);
     }
+    results[task] = r;
   });
   for (const Chunk_result& r : results) {
     s.right_triangles += r.right_triangles;

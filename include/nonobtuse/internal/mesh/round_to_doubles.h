@@ -159,14 +159,16 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
     std::vector<std::size_t> non_double((nv + chunk_items - 1) / chunk_items, 0);  // per task
     for_chunks(nv, opt.threads, [&](std::size_t b, std::size_t e, std::size_t task) {
       Double_converter conv;  // (one MPFR variable reused for every coordinate of the chunk)
+      std::size_t count = 0;  // (stored once: the tasks' slots share cache lines)
       for (std::size_t i = b; i < e; ++i) {
         // From the stored form, in integers (double_conversion.h).
         const auto [cx, cy] = vertex_double_coordinates(m.vertices, i, conv);
         out.xy[i] = {cx.nearest, cy.nearest};
         free_mask[i] = std::uint8_t((cx.exact ? 0 : 1) | (cy.exact ? 0 : 2));
-        non_double[task] += free_mask[i] != 0;
+        count += free_mask[i] != 0;
         if (opt.keep_nearest) out.nearest.exact[i] = free_mask[i] == 0;
       }
+      non_double[task] = count;
     });
     for (std::size_t c : non_double) out.non_double_vertices += c;
   }
@@ -216,8 +218,10 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
     std::vector<std::vector<std::uint32_t>> bad_of_chunk((nt + chunk_items - 1) / chunk_items);
     for_chunks(nt, opt.threads, [&](std::size_t b, std::size_t e, std::size_t task) {
       Grid_classes_memo memo;
+      std::vector<std::uint32_t> bad;  // (moved in once: the tasks' vectors share cache lines)
       for (std::size_t t = b; t < e; ++t)
-        if (!triangle_good(t, &memo)) bad_of_chunk[task].push_back(std::uint32_t(t));
+        if (!triangle_good(t, &memo)) bad.push_back(std::uint32_t(t));
+      bad_of_chunk[task] = std::move(bad);
     });
     for (const auto& bad : bad_of_chunk)
       for (std::uint32_t t : bad) {
@@ -319,11 +323,13 @@ inline Double_rounding round_to_doubles(const Exact_mesh_2& m, const Rounding_op
   {
     std::vector<std::size_t> bad((nt + chunk_items - 1) / chunk_items, 0);  // per task
     for_chunks(nt, opt.threads, [&](std::size_t b, std::size_t e, std::size_t task) {
+      std::size_t count = 0;  // (stored once: the tasks' slots share cache lines)
       for (std::size_t t = b; t < e; ++t) {
         const auto& f = m.triangles[t];
         // (a triangle with a vertex that moved has a vertex that is not a double: no grid shortcut, no memo)
-        bad[task] += ((queued[f[0]] | queued[f[1]] | queued[f[2]]) & 2) ? !triangle_good(t, nullptr) : bool(bad_at_nearest[t]);
+        count += ((queued[f[0]] | queued[f[1]] | queued[f[2]]) & 2) ? !triangle_good(t, nullptr) : bool(bad_at_nearest[t]);
       }
+      bad[task] = count;
     });
     for (std::size_t c : bad) out.bad += c;
   }
