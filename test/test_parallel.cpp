@@ -12,6 +12,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -238,6 +241,65 @@ TEST_CASE("issue 9: the task runner stops at the lowest stopping task, whatever 
                 40, threads, [&](std::size_t i) { return i != 5; }, [](std::size_t) {}) == 5);
     REQUIRE(internal::run_tasks(40, threads, [](std::size_t) { return true; }, [](std::size_t) {}) == 40);
   }
+}
+
+TEST_CASE("issue 9: the task runner's shared helper threads serve nested and concurrent calls", "[parallel]") {
+  // Each call's result is its own: every task of every call runs exactly
+  // once, whether the pool's helpers, a call's own threads (the pool is
+  // busy) or the calling thread ran it. (Catch's assertions stay on this
+  // thread: the calls report, the test asserts.)
+  struct Call {
+    std::size_t sum = 0;  // of the squares of the tasks' numbers, each counted as often as it ran
+    bool helped = false;  // a task ran on another thread than the caller
+  };
+  auto sum_of_squares = [](std::size_t tasks, unsigned threads) {
+    std::vector<std::thread::id> by(tasks);
+    std::atomic<std::size_t> sum{0};
+    Call c;
+    const std::size_t stopped = internal::run_tasks(
+        tasks, threads,
+        [&](std::size_t i) {
+          sum += i * i;
+          by[i] = std::this_thread::get_id();
+          std::this_thread::sleep_for(std::chrono::microseconds(200));  // (so that a helper gets tasks too)
+          return true;
+        },
+        [](std::size_t) {});
+    c.sum = stopped == tasks ? sum.load() : 0;
+    c.helped = std::count(by.begin(), by.end(), std::this_thread::get_id()) < std::ptrdiff_t(tasks);
+    return c;
+  };
+  auto expected = [](std::size_t tasks) {
+    std::size_t s = 0;
+    for (std::size_t i = 0; i < tasks; ++i) s += i * i;
+    return s;
+  };
+  bool helped = false;
+  for (int round = 0; round < 20; ++round) {  // the same helpers, call after call
+    const Call c = sum_of_squares(40, 2);
+    REQUIRE(c.sum == expected(40));
+    helped |= c.helped;
+  }
+  REQUIRE(helped);
+  // Calls from inside a task (the outer call holds the pool).
+  std::vector<std::size_t> inner(8, 0);
+  REQUIRE(internal::run_tasks(
+              8, 2,
+              [&](std::size_t i) {
+                inner[i] = sum_of_squares(10 + i, 2).sum;
+                return true;
+              },
+              [](std::size_t) {}) == 8);
+  for (std::size_t i = 0; i < 8; ++i) REQUIRE(inner[i] == expected(10 + i));
+  // Calls from two threads at once (each finds the pool busy or free).
+  std::size_t a = 0, b = 0;
+  std::thread other([&] {
+    for (int k = 0; k < 10; ++k) a += sum_of_squares(30, 3).sum;
+  });
+  for (int k = 0; k < 10; ++k) b += sum_of_squares(30, 2).sum;
+  other.join();
+  REQUIRE(a == 10 * expected(30));
+  REQUIRE(b == 10 * expected(30));
 }
 
 TEST_CASE("issue 9: 128-bit triangle classes agree with exact rationals", "[parallel][exact]") {
