@@ -251,6 +251,7 @@ TEST_CASE("issue 9: the task runner's shared helper threads serve nested and con
   struct Call {
     std::size_t sum = 0;  // of the squares of the tasks' numbers, each counted as often as it ran
     bool helped = false;  // a task ran on another thread than the caller
+    std::size_t last_progress = 0;
   };
   auto sum_of_squares = [](std::size_t tasks, unsigned threads) {
     std::vector<std::thread::id> by(tasks);
@@ -264,7 +265,7 @@ TEST_CASE("issue 9: the task runner's shared helper threads serve nested and con
           std::this_thread::sleep_for(std::chrono::microseconds(200));  // (so that a helper gets tasks too)
           return true;
         },
-        [](std::size_t) {});
+        [&](std::size_t done) { c.last_progress = done; });
     c.sum = stopped == tasks ? sum.load() : 0;
     c.helped = std::count(by.begin(), by.end(), std::this_thread::get_id()) < std::ptrdiff_t(tasks);
     return c;
@@ -278,6 +279,7 @@ TEST_CASE("issue 9: the task runner's shared helper threads serve nested and con
   for (int round = 0; round < 20; ++round) {  // the same helpers, call after call
     const Call c = sum_of_squares(40, 2);
     REQUIRE(c.sum == expected(40));
+    REQUIRE(c.last_progress == 40);  // the last progress report counts every task, whoever ran it
     helped |= c.helped;
   }
   REQUIRE(helped);

@@ -145,10 +145,13 @@ class Helper_pool {
 /// Calls work(i) once for every i in [0, tasks) on `threads` threads.
 /// work(i) returns false to say "stop": tasks above i are then skipped (those
 /// already running finish), tasks below i still run. After each task it
-/// completes, the calling thread runs on_progress(tasks done so far).
-/// After all completed: the lowest task that stopped (returned false or threw)
-/// is the one a sequential loop would have stopped at; if it threw, its
-/// exception is rethrown, and returned otherwise (tasks, if none stopped).
+/// completes, the calling thread runs on_progress(tasks done so far), and
+/// once more when all are done if its last call did not count them all (the
+/// helpers ran the last tasks, or every task): the last call counts every
+/// completed task. After all completed: the lowest task that stopped
+/// (returned false or threw) is the one a sequential loop would have
+/// stopped at; if it threw, its exception is rethrown, and returned
+/// otherwise (tasks, if none stopped).
 /// Every task below it completed.
 template <class Work, class Progress>
 std::size_t run_tasks(std::size_t tasks, unsigned threads, Work&& work, Progress&& on_progress) {
@@ -159,6 +162,7 @@ std::size_t run_tasks(std::size_t tasks, unsigned threads, Work&& work, Progress
     while (i < s && !stop.compare_exchange_weak(s, i)) {
     }
   };
+  std::size_t reported = 0;  // the count of the caller's last on_progress
   auto loop = [&](bool caller) {
     for (;;) {
       const std::size_t i = next.fetch_add(1);
@@ -173,7 +177,10 @@ std::size_t run_tasks(std::size_t tasks, unsigned threads, Work&& work, Progress
       }
       if (!go_on) lower_stop(i);
       const std::size_t d = done.fetch_add(1) + 1;
-      if (caller) on_progress(d);
+      if (caller) {
+        on_progress(d);
+        reported = d;
+      }
     }
   };
   threads = unsigned(std::min<std::size_t>(std::max(1u, threads), std::max<std::size_t>(tasks, 1)));
@@ -181,8 +188,11 @@ std::size_t run_tasks(std::size_t tasks, unsigned threads, Work&& work, Progress
     const std::function<void()> helper_loop = [&] { loop(false); };
     parallel_chunks_detail::Helper_pool& pool = parallel_chunks_detail::Helper_pool::instance();
     if (pool.open(&helper_loop, threads - 1)) {
+      struct Close {  // (also when on_progress throws: the helpers use this frame)
+        parallel_chunks_detail::Helper_pool& pool;
+        ~Close() { pool.close(); }
+      } close{pool};
       loop(true);
-      pool.close();
     } else {
       std::vector<std::thread> own;
       own.reserve(threads - 1);
@@ -197,6 +207,7 @@ std::size_t run_tasks(std::size_t tasks, unsigned threads, Work&& work, Progress
   } else {
     loop(true);
   }
+  if (done.load() != reported) on_progress(done.load());
   const std::size_t s = stop.load();
   if (s < tasks && errors[s]) std::rethrow_exception(errors[s]);
   return s;
