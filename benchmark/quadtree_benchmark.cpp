@@ -1,7 +1,10 @@
-// bench-quadtree: the balanced quadtree's build rate on one core (paper
-// sections 3 and 4), beside p4est's 1.5-3 M quadrants per second per core.
+// bench-quadtree: the balanced quadtree's build rate (paper sections 3 and
+// 4), beside p4est's 1.5-3 M quadrants per second per core.
 //
-//   build/bin/bench-quadtree [--runs N] [--max-depth D] DOMAIN[:PRECISION]...
+//   build/bin/bench-quadtree [--runs N] [--max-depth D] [--threads T] DOMAIN[:PRECISION]...
+//
+// --threads T builds on T threads (default 1; 0: one per hardware thread);
+// the tree, and so its fingerprint, is the same for every T.
 //
 // For each domain (a .poly or WKT file, optionally ":B" to snap to 2^-B of
 // the root side) the quadtree is built N times (default 3) from the
@@ -11,8 +14,8 @@
 // (re-run as the build does it on every non-boundary child of a boundary
 // quad, timed apart; `walks` counts the children whose class the build
 // took from Theorem 1's border walk),
-// the constructor's CPU time (this thread's clock: the wall times count
-// other processes on a loaded machine), leaves per second of build plus
+// the constructor's CPU time (the process's clock, all its threads: the wall
+// times count other processes on a loaded machine), leaves per second of build plus
 // balance by wall and by CPU time, bytes per leaf (node array plus the
 // nodes' edge lists), and the tree's fingerprint (internal/quadtree/
 // tree_fingerprint.h: equal before and after a change of the build means the
@@ -43,11 +46,12 @@ struct Run {
   double build_ms = 0, balance_ms = 0, exterior_ms = 0, cpu_ms = 0;
 };
 
-/// This thread's CPU time, ms: on a loaded machine the wall time also counts
-/// the time other processes had the core.
-double thread_cpu_ms() {
+/// The process's CPU time, ms (all threads, the build's helpers included):
+/// on a loaded machine the wall time also counts the time other processes
+/// had the cores.
+double process_cpu_ms() {
   timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
 
@@ -74,14 +78,15 @@ double exterior_ms(const Quadtree_2& qt, std::size_t& checksum, std::size_t& wal
 }  // namespace
 
 int main(int argc, char** argv) {
-  int runs = 3, max_depth = -1;
+  int runs = 3, max_depth = -1, threads = 1;
   std::vector<std::string> specs;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--runs" && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
     else if (a == "--max-depth" && i + 1 < argc) max_depth = std::atoi(argv[++i]);
+    else if (a == "--threads" && i + 1 < argc) threads = std::atoi(argv[++i]);
     else if (a == "--help") {
-      std::cout << "usage: bench-quadtree [--runs N] [--max-depth D] DOMAIN[:PRECISION]...\n";
+      std::cout << "usage: bench-quadtree [--runs N] [--max-depth D] [--threads T] DOMAIN[:PRECISION]...\n";
       return 0;
     } else specs.push_back(a);
   }
@@ -89,7 +94,9 @@ int main(int argc, char** argv) {
     std::cerr << "bench-quadtree: no domain given (try --help)\n";
     return 2;
   }
-  std::printf("run of median CPU time of %d, one core; p4est 2.2: 1.5-3 M quadrants/s/core\n", runs);
+  std::printf("run of median CPU time of %d, %d thread(s) (0: one per hardware thread); p4est 2.2: 1.5-3 M "
+              "quadrants/s/core\n",
+              runs, threads);
   std::printf("%-26s %9s %9s %8s %10s %8s %8s %8s %10s %10s %7s %8s %16s\n", "domain", "leaves", "nodes", "cond_ms",
               "balance_ms", "exter_ms", "total_ms", "cpu_ms", "leaves/s", "leaves/cpu-s", "B/leaf", "walks",
               "fingerprint");
@@ -109,10 +116,10 @@ int main(int argc, char** argv) {
       std::size_t leaves = 0, nodes = 0, bytes = 0, checksum = 0, walks = 0;
       std::uint64_t fingerprint = 0;
       for (int k = 0; k < runs; ++k) {
-        const double c0 = thread_cpu_ms();
-        const Quadtree_2 qt(domain);
+        const double c0 = process_cpu_ms();
+        const Quadtree_2 qt(domain, Resource_limits{}, threads);
         Run x;
-        x.cpu_ms = thread_cpu_ms() - c0;
+        x.cpu_ms = process_cpu_ms() - c0;
         x.build_ms = qt.statistics().build_ms;
         x.balance_ms = qt.statistics().balance_ms;
         std::size_t rerun_walks = 0;

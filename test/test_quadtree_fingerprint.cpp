@@ -13,6 +13,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -41,6 +42,69 @@ TEST_CASE("quadtree sections 3-4: the build's tree is unchanged (golden fingerpr
     CHECK(qt.statistics().leaves == g.leaves);
     CHECK(internal::tree_fingerprint(qt) == g.fingerprint);
   }
+}
+
+TEST_CASE("quadtree sections 3-4: the tree is the same for 1, 2 and 3 build threads", "[quadtree][fingerprint]") {
+  // Node by node (ids, links, cells, classes, edge lists), the statistics
+  // (border walks included: the parallel levels ask the tree again with what
+  // a sequential build saw) and the fingerprint. Greenland's deep levels have
+  // tens of thousands of nodes, so they run on the threads in many chunks.
+  for (const char* file : {"ne50_greenland.poly", "ne50_lake_superior.poly", "p2t_bird.poly"}) {
+    INFO(file);
+    Domain_options opt;
+    opt.precision = 16;
+    const Polygonal_domain_2<> domain(read_domain_file(test::domain_path(file)), opt);
+    const Quadtree_2 one(domain, Resource_limits{}, 1);
+    for (int threads : {2, 3}) {
+      INFO("threads " << threads);
+      const Quadtree_2 qt(domain, Resource_limits{}, threads);
+      REQUIRE(qt.number_of_nodes() == one.number_of_nodes());
+      std::size_t differing = 0;
+      for (std::int32_t i = 0; i < std::int32_t(qt.number_of_nodes()); ++i) {
+        const Quad_node &a = one.node(i), &b = qt.node(i);
+        const bool same = a.cell() == b.cell() && a.parent == b.parent && a.first_child == b.first_child &&
+                          a.cls == b.cls && a.kind == b.kind && a.border_class == b.border_class &&
+                          a.split_origin == b.split_origin && a.proper_edges == b.proper_edges &&
+                          std::equal(a.edges.begin(), a.edges.end(), b.edges.begin(), b.edges.end());
+        differing += same ? 0 : 1;
+      }
+      CHECK(differing == 0);
+      const Quadtree_statistics &s = one.statistics(), &t = qt.statistics();
+      CHECK(t.leaves_per_level == s.leaves_per_level);
+      CHECK(t.leaves == s.leaves);
+      CHECK(t.exterior == s.exterior);
+      CHECK(t.two_edge == s.two_edge);
+      CHECK(t.vertex_splits == s.vertex_splits);
+      CHECK(t.edge_splits == s.edge_splits);
+      CHECK(t.balance_splits == s.balance_splits);
+      CHECK(t.border_walks == s.border_walks);
+      CHECK(internal::tree_fingerprint(qt) == internal::tree_fingerprint(one));
+    }
+    CHECK(one.statistics().border_walks > 0);
+  }
+}
+
+TEST_CASE("quadtree: a leaf limit reached in a parallel level names the node a sequential build stops at",
+          "[quadtree][fingerprint]") {
+  Domain_options opt;
+  opt.precision = 16;
+  // Estimated at 399 leaves, its vertex and edge conditions alone make 7942:
+  // the limit passes the estimate and stops the build in its deep levels.
+  const Polygonal_domain_2<> domain(read_domain_file(test::domain_path("p2t_deadly_quad.poly")), opt);
+  Resource_limits limits;
+  limits.max_leaves = 5000;
+  auto message = [&](int threads) {
+    try {
+      const Quadtree_2 qt(domain, limits, threads);
+    } catch (const Leaf_limit_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string one = message(1);
+  CHECK(one.find("vertex or edge condition") != std::string::npos);
+  CHECK(message(2) == one);
+  CHECK(message(3) == one);
 }
 
 TEST_CASE("quadtree section 3: a split's edge contacts for four children agree with box_contact", "[quadtree][cells]") {

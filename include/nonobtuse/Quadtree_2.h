@@ -65,13 +65,22 @@ class Quadtree_2 {
  public:
   /// The domain must outlive the quadtree. Refuses (Leaf_limit_error) a
   /// domain whose estimated tree is above the leaf limit, and stops the
-  /// build, and any later refinement, before a split would pass it.
+  /// build, and any later refinement, before a split would pass it. The
+  /// vertex and edge conditions are enforced on `threads` threads (0: one
+  /// per hardware thread); the tree, its node ids and its statistics are the
+  /// same for every value.
   template <class K>
-  explicit Quadtree_2(const Polygonal_domain_2<K>& d, const Resource_limits& limits = {})
-      : Quadtree_2(d.grid(), d.frame(), d.options().max_depth, limits) {}
+  explicit Quadtree_2(const Polygonal_domain_2<K>& d, const Resource_limits& limits = {}, int threads = 1)
+      : Quadtree_2(d.grid(), d.frame(), d.options().max_depth, limits, threads) {}
 
-  Quadtree_2(const Grid_domain& g, const Grid_frame& f, int max_depth, const Resource_limits& limits = {})
-      : domain_(&g), frame_(f), max_depth_(max_depth), limits_(limits), max_leaves_(limits.leaf_limit()) {
+  Quadtree_2(const Grid_domain& g, const Grid_frame& f, int max_depth, const Resource_limits& limits = {},
+             int threads = 1)
+      : domain_(&g),
+        frame_(f),
+        max_depth_(max_depth),
+        limits_(limits),
+        max_leaves_(limits.leaf_limit()),
+        threads_(threads) {
     estimate_ = internal::estimate_quadtree_size(g);
     internal::refuse_if_above_limit(estimate_, limits_);
     build();
@@ -202,6 +211,7 @@ class Quadtree_2 {
   // Construction: breadth-first build under the vertex and edge conditions,
   // child classification, splits and the leaf limit (internal/quadtree/build.h).
   void build();
+  void build_levels();
   void enforce_conditions(std::vector<std::int32_t> current);
   void split(std::int32_t n, Split_origin why, std::int32_t chain);
   void classify_child(std::int32_t child, std::int32_t parent);
@@ -233,6 +243,7 @@ class Quadtree_2 {
   int max_depth_;
   Resource_limits limits_;
   std::size_t max_leaves_;
+  int threads_;  // the base build's (build_levels)
   Quadtree_size_estimate estimate_;
   internal::Chunked_array<Quad_node> nodes_;
   Quadtree_statistics stats_;

@@ -80,7 +80,7 @@ class Quadtree_mesher_2 {
     internal::check_size_level(size_level, domain.options().max_depth);  // a size no depth reaches: say so first
     estimate_ = internal::estimate_quadtree_size(domain.grid(), std::min(size_level, max_supported_depth));
     internal::refuse_if_above_limit(estimate_, opt_.limits);
-    qt_ = std::make_unique<Quadtree_2>(domain, opt_.limits);
+    qt_ = std::make_unique<Quadtree_2>(domain, opt_.limits, opt_.threads);
     if (opt_.max_size > 0) internal::refine_tree_to_level(*qt_, size_level);
     stats_.quadtree_ms = ms_since(t0);
     visitor_->stage_end(Mesher_stage::quadtree, stats_.quadtree_ms,

@@ -11,10 +11,14 @@
 #define NONOBTUSE_INTERNAL_QUADTREE_BUILD_H
 
 #include <nonobtuse/Errors.h>
+#include <nonobtuse/internal/mesh/parallel_chunks.h>
 #include <nonobtuse/internal/quadtree/classify_child.h>
+#include <nonobtuse/internal/quadtree/corner_class.h>
 #include <nonobtuse/internal/quadtree/segment_box.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -125,7 +129,9 @@ inline void Quadtree_2::split(std::int32_t n, Split_origin why, std::int32_t cha
   }
 }
 
-/// Breadth-first, level by level: subdivide while the vertex or edge condition holds.
+/// Breadth-first, level by level: subdivide while the vertex or edge condition
+/// holds (adaptation's new quads, whose splits may reuse freed ids; the base
+/// build is build_levels).
 inline void Quadtree_2::enforce_conditions(std::vector<std::int32_t> current) {
   std::vector<std::int32_t> next;
   while (!current.empty()) {
@@ -139,6 +145,108 @@ inline void Quadtree_2::enforce_conditions(std::vector<std::int32_t> current) {
       for (int i = 0; i < 4; ++i) next.push_back(node(n).first_child + i);
     }
     current.swap(next);
+  }
+}
+
+/// The base build's breadth-first pass, one level at a time, each level's
+/// work on threads_ threads, building the tree enforce_conditions would: the
+/// same nodes with the same ids (children appended in the order of their
+/// parents), the same statistics, the same error at the same node. A level
+/// is three steps. (1) Which of its nodes split: split_reason reads the node
+/// alone (in parallel). (2) In node order, alone: the depth and leaf limits
+/// and the counts, as split() does them, and the children's ids, so that a
+/// level's children are one range, the next level. (3) The children's cells,
+/// edge lists and classes (in parallel, by chunks of parents). A child's
+/// class reads the tree around it (corner_class_from_tree), which a
+/// sequential build sees with the children of this level's earlier parents;
+/// here those are being written by other threads, so step (3) reads the tree
+/// up to the parents' level only. The class it finds is a fact of the domain
+/// either way; only the count of border walks could differ, so for each
+/// child that walked, the tree is asked again, once every child is written,
+/// with exactly the part a sequential build had seen (the children of the
+/// parents before its own), and the walk is counted if that finds nothing.
+inline void Quadtree_2::build_levels() {
+  const unsigned threads = internal::resolve_threads(threads_);
+  // Below this many nodes a level runs on the calling thread: starting
+  // threads would cost more than the level (the result is the same).
+  constexpr std::size_t chunk_nodes = 1024;
+  constexpr std::size_t parallel_from = 2 * chunk_nodes;
+  auto for_chunks = [threads](std::size_t n, std::size_t per_chunk, const auto& work) {
+    const std::size_t tasks = (n + per_chunk - 1) / per_chunk;
+    auto task = [&](std::size_t t) {
+      work(t * per_chunk, std::min(n, (t + 1) * per_chunk));
+      return true;
+    };
+    if (threads <= 1 || n < parallel_from) {
+      for (std::size_t t = 0; t < tasks; ++t) task(t);
+    } else {
+      internal::run_tasks(tasks, threads, task, [](std::size_t) {});
+    }
+  };
+  const auto node_of = [this](std::int32_t id) -> const Quad_node& { return nodes_[std::size_t(id)]; };
+  std::vector<std::uint8_t> splits;    // per node of the level: its Split_reason::Kind
+  std::vector<std::int32_t> parents;   // the level's nodes that split, in order
+  std::vector<std::vector<std::int32_t>> walked;  // per chunk of parents: children that walked, in order
+  std::int32_t begin = root(), end = root() + 1;  // the level's nodes: one range of ids
+  while (begin < end) {
+    const std::size_t count = std::size_t(end - begin);
+    splits.assign(count, 0);
+    for_chunks(count, chunk_nodes, [&](std::size_t b, std::size_t e) {
+      for (std::size_t k = b; k < e; ++k) splits[k] = std::uint8_t(split_reason(node(begin + std::int32_t(k))).kind);
+    });
+    parents.clear();
+    for (std::size_t k = 0; k < count; ++k) {
+      if (splits[k] == internal::Split_reason::none) continue;
+      const std::int32_t n = begin + std::int32_t(k);
+      if (node(n).cell().level >= max_depth_) depth_limit(node(n), split_reason(node(n)));
+      (splits[k] == internal::Split_reason::vertex ? stats_.vertex_splits : stats_.edge_splits) += 1;
+      check_leaf_limit(n, Split_origin::condition);
+      const int level = node(n).level();
+      stats_.leaves += 3;
+      --level_count_[std::size_t(level)];
+      level_count_[std::size_t(level) + 1] += 4;
+      parents.push_back(n);
+    }
+    const std::int32_t first = std::int32_t(nodes_.size());
+    nodes_.grow_by(4 * parents.size());
+    for (std::size_t k = 0; k < parents.size(); ++k) {
+      Quad_node& p = nodes_[std::size_t(parents[k])];
+      p.first_child = first + 4 * std::int32_t(k);
+      p.split_origin = Split_origin::condition;
+    }
+    const std::size_t chunks = (parents.size() + chunk_nodes / 4 - 1) / (chunk_nodes / 4);
+    if (walked.size() < chunks) walked.resize(chunks);
+    for_chunks(parents.size(), chunk_nodes / 4, [&](std::size_t b, std::size_t e) {
+      std::vector<std::int32_t>& walks = walked[b / (chunk_nodes / 4)];
+      walks.clear();
+      std::vector<std::uint8_t> contacts;
+      std::vector<std::int32_t> proper, touching;
+      for (std::size_t k = b; k < e; ++k) {
+        const std::int32_t n = parents[k];
+        const Quad_node& p = node(n);
+        for (int i = 0; i < 4; ++i) {
+          Quad_node& c = nodes_[std::size_t(p.first_child + i)];
+          c.set_cell(p.cell().child(i));
+          c.parent = n;
+        }
+        internal::child_contacts(*domain_, p, contacts);
+        for (int i = 0; i < 4; ++i) {
+          std::size_t walk = 0;
+          internal::classify_child(*domain_, node_of, n, nodes_[std::size_t(p.first_child + i)], contacts, proper,
+                                   touching, walk, first);
+          if (walk > 0) walks.push_back(p.first_child + i);
+        }
+      }
+    });
+    for (std::size_t t = 0; t < chunks; ++t)
+      for (std::int32_t c : walked[t]) {
+        const std::int32_t parent = node(c).parent;
+        if (internal::corner_class_from_tree(node_of, parent, node(c).cell().anchor_corner(),
+                                             node(parent).first_child) == Quad_class::boundary)
+          ++stats_.border_walks;
+      }
+    begin = first;
+    end = std::int32_t(nodes_.size());
   }
 }
 
@@ -164,7 +272,7 @@ inline void Quadtree_2::build() {
   count_leaf(nodes_[0], +1);  // the leaf count the limit checks; compute_statistics() recounts at the end
 
   base_build_ = true;
-  enforce_conditions({root()});
+  build_levels();
   const auto t1 = std::chrono::steady_clock::now();
 
   balance_base();

@@ -65,16 +65,17 @@ inline void child_contacts(const Grid_domain& d, const Quad_node& p, std::vector
 /// squares connect through it); else Q's anchor, a corner of the parent off
 /// the curve, read from the tree around it (corner_class_from_tree); else
 /// Theorem 1's walk on the parent's border, counted in `walks`.
-/// `node(id)` gives a node of the tree.
+/// `node(id)` gives a node of the tree; `children_below` bounds the tree
+/// read (corner_class_from_tree).
 template <class Node_of>
 Quad_class untouched_child_class(const Grid_domain& d, const Node_of& node, std::int32_t parent, const Cell& Q,
-                                 std::int32_t touching, std::size_t& walks) {
+                                 std::int32_t touching, std::size_t& walks, std::int32_t children_below = INT32_MAX) {
   if (touching >= 0) return touched_quad_class(d, touching, Q);
   const Quad_node& p = node(parent);
   const int i = Q.child_index();
   for (int j : {i ^ 1, i ^ 2})
     if (j < i && node(p.first_child + j).cls != Quad_class::boundary) return node(p.first_child + j).cls;
-  const Quad_class known = corner_class_from_tree(node, parent, Q.anchor_corner());
+  const Quad_class known = corner_class_from_tree(node, parent, Q.anchor_corner(), children_below);
   if (known != Quad_class::boundary) return known;
   ++walks;
   return non_boundary_child_class(p.cell(), p.border_class, d, p.edges, Q);
@@ -84,11 +85,13 @@ Quad_class untouched_child_class(const Grid_domain& d, const Node_of& node, std:
 /// of node `parent` from the parent's closed edge list. The parent's children
 /// before q in child order are classified already. `contacts` are
 /// child_contacts(d, p); proper and touching are scratch buffers (kept by the
-/// caller so that no child allocates them). `node(id)` gives a node of the tree.
+/// caller so that no child allocates them). `node(id)` gives a node of the
+/// tree; `children_below` bounds the tree read (corner_class_from_tree).
 template <class Node_of>
 void classify_child(const Grid_domain& d, const Node_of& node, std::int32_t parent, Quad_node& q,
                     const std::vector<std::uint8_t>& contacts, std::vector<std::int32_t>& proper,
-                    std::vector<std::int32_t>& touching, std::size_t& walks) {
+                    std::vector<std::int32_t>& touching, std::size_t& walks,
+                    std::int32_t children_below = INT32_MAX) {
   const Quad_node& p = node(parent);
   proper.clear();
   touching.clear();
@@ -106,7 +109,8 @@ void classify_child(const Grid_domain& d, const Node_of& node, std::int32_t pare
   } else if (q.proper_edges > 0) {
     q.cls = Quad_class::boundary;
   } else {
-    q.cls = untouched_child_class(d, node, parent, q.cell(), touching.empty() ? -1 : touching[0], walks);
+    q.cls = untouched_child_class(d, node, parent, q.cell(), touching.empty() ? -1 : touching[0], walks,
+                                  children_below);
   }
   if (p.cls == Quad_class::boundary) {
     // The child's border class matters only if no edge meets its border.

@@ -30,8 +30,13 @@ inline int child_at_corner(int k) {
 /// Class of corner k of node n, which must be off the curve, from the quads
 /// of the tree around it that no edge enters; Quad_class::boundary if every
 /// quad there is a boundary quad. `node(id)` gives a node of the tree.
+/// Only the children of nodes whose first_child is below `children_below`
+/// are looked at (the others count as leaves): the level-parallel build
+/// (build.h) reads a tree whose newest level other threads are writing, and
+/// asks again with the bound a sequential build had.
 template <class Node_of>
-Quad_class corner_class_from_tree(const Node_of& node, std::int32_t n, int k) {
+Quad_class corner_class_from_tree(const Node_of& node, std::int32_t n, int k,
+                                  std::int32_t children_below = INT32_MAX) {
   // Corner offsets in units of a child's side, from its lower-left corner.
   static constexpr int cx[4] = {0, 1, 1, 0}, cy[4] = {0, 0, 1, 1};
   for (;;) {
@@ -56,7 +61,7 @@ Quad_class corner_class_from_tree(const Node_of& node, std::int32_t n, int k) {
       for (std::int32_t m = p.first_child + j;;) {
         const Quad_node& s = node(m);
         if (s.cls != Quad_class::boundary) return s.cls;
-        if (s.is_leaf()) break;
+        if (s.is_leaf() || s.first_child >= children_below) break;
         m = s.first_child + child_at_corner(kj);
       }
     }

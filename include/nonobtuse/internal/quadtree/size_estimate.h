@@ -34,7 +34,6 @@
 #include <cstdint>
 #include <sstream>
 #include <string>
-#include <unordered_set>
 #include <vector>
 
 namespace nonobtuse {
@@ -63,29 +62,58 @@ inline int coordinate_depth(std::int64_t c) {
   return grid_bits - std::min(tz, grid_bits);
 }
 
+/// The number of distinct cells (level, ix, iy) of the chains above the
+/// vertices: a vertex of depth k has the cells of levels 0 .. k-1 that hold
+/// it (a coordinate on the root's upper or right side in the last cell). In
+/// Morton order the vertices in one cell of any level are consecutive, so
+/// each vertex adds only the levels of its chain below the deepest cell it
+/// shares with the vertices before it: a sort instead of a hash set of every
+/// chain's cells (which was a tenth of afroeurasia's quadtree build, twice
+/// in a mesher run).
+inline double vertex_chain_cells(const Grid_domain& g) {
+  struct Chain {
+    std::uint64_t x, y;  // clamped below 2^grid_bits: the cell of a level is a prefix
+    int depth;
+  };
+  const std::uint64_t top = (std::uint64_t(1) << grid_bits) - 1;
+  std::vector<Chain> chains;
+  for (const Grid_ring& r : g.rings)
+    for (const Grid_point& p : r.points) {
+      const int k = std::max(coordinate_depth(p.x), coordinate_depth(p.y));
+      if (k > 0) chains.push_back({std::min(std::uint64_t(p.x), top), std::min(std::uint64_t(p.y), top), k});
+    }
+  // Is the highest set bit of a below that of b?
+  const auto msb_below = [](std::uint64_t a, std::uint64_t b) { return a < b && a < (a ^ b); };
+  std::sort(chains.begin(), chains.end(), [&](const Chain& a, const Chain& b) {
+    return msb_below(a.x ^ b.x, a.y ^ b.y) ? a.y < b.y : a.x < b.x;
+  });
+  const auto bit_length = [](std::uint64_t v) {
+    int n = 0;
+    for (; v != 0; v >>= 1) ++n;
+    return n;
+  };
+  double cells = 0;
+  int counted = 0;  // the levels 0 .. counted-1 of the current vertex's chain are counted
+  for (std::size_t i = 0; i < chains.size(); ++i) {
+    if (i > 0) {
+      // The levels 0 .. shared at which the vertex and the one before lie in one cell.
+      const int shared = grid_bits - std::max(bit_length(chains[i].x ^ chains[i - 1].x),
+                                              bit_length(chains[i].y ^ chains[i - 1].y));
+      counted = std::min(counted, shared + 1);
+    }
+    if (chains[i].depth > counted) {
+      cells += chains[i].depth - counted;
+      counted = chains[i].depth;
+    }
+  }
+  return cells;
+}
+
 /// `size_level`: the level a size bound refines every in-domain quad to (0: none).
 inline Quadtree_size_estimate estimate_quadtree_size(const Grid_domain& g, int size_level = 0) {
   Quadtree_size_estimate est;
   // Vertex chains: the distinct cells (level, ix, iy) above every vertex.
-  struct Key_hash {
-    std::size_t operator()(const std::pair<std::int64_t, std::int64_t>& k) const {
-      return std::size_t(std::uint64_t(k.first) * 0x9E3779B97F4A7C15ULL ^
-                         (std::uint64_t(k.second) + (std::uint64_t(k.first) << 7)));
-    }
-  };
-  std::vector<std::unordered_set<std::pair<std::int64_t, std::int64_t>, Key_hash>> split_cells(std::size_t(grid_bits) +
-                                                                                               1);
-  double splits = 0;
-  for (const Grid_ring& r : g.rings)
-    for (const Grid_point& p : r.points) {
-      const int k = std::max(coordinate_depth(p.x), coordinate_depth(p.y));
-      for (int l = 0; l < k; ++l) {
-        const int shift = grid_bits - l;
-        const std::int64_t last = (std::int64_t(1) << l) - 1;
-        const std::pair<std::int64_t, std::int64_t> cell{std::min(p.x >> shift, last), std::min(p.y >> shift, last)};
-        if (split_cells[std::size_t(l)].insert(cell).second) splits += 1;
-      }
-    }
+  const double splits = vertex_chain_cells(g);
   est.vertex_leaves = (1 + 3 * splits) * balance_factor;
 
   // Acute angles that straddle no axis (Lemma 5), in doubles: an estimate.
