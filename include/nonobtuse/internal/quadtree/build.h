@@ -152,14 +152,15 @@ inline void Quadtree_2::enforce_conditions(std::vector<std::int32_t> current) {
 /// work on threads_ threads, building the tree enforce_conditions would: the
 /// same nodes with the same ids (children appended in the order of their
 /// parents), the same statistics, the same error at the same node. A level
-/// is three steps. (1) Which of its nodes split: split_reason reads the node
-/// alone (in parallel). (2) In node order, alone: the depth and leaf limits
-/// and the counts, as split() does them, and the children's ids, so that a
-/// level's children are one range, the next level. (3) The children's cells,
-/// edge lists and classes (in parallel, by chunks of parents). A child's
+/// is two steps. (1) In node order, alone: the depth and leaf limits and the
+/// counts, as split() does them, and the children's ids, so that a level's
+/// children are one range, the next level. (2) The children's cells, edge
+/// lists and classes, and whether each must split in turn (split_reason reads
+/// the node alone), in parallel by chunks of parents: one parallel step a
+/// level, since each is a join that a loaded machine can stall. A child's
 /// class reads the tree around it (corner_class_from_tree), which a
 /// sequential build sees with the children of this level's earlier parents;
-/// here those are being written by other threads, so step (3) reads the tree
+/// here those are being written by other threads, so step (2) reads the tree
 /// up to the parents' level only. The class it finds is a fact of the domain
 /// either way; only the count of border walks could differ, so for each
 /// child that walked, the tree is asked again, once every child is written,
@@ -167,33 +168,18 @@ inline void Quadtree_2::enforce_conditions(std::vector<std::int32_t> current) {
 /// parents before its own), and the walk is counted if that finds nothing.
 inline void Quadtree_2::build_levels() {
   const unsigned threads = internal::resolve_threads(threads_);
-  // Below this many nodes a level runs on the calling thread: starting
-  // threads would cost more than the level (the result is the same).
-  constexpr std::size_t chunk_nodes = 1024;
-  constexpr std::size_t parallel_from = 2 * chunk_nodes;
-  auto for_chunks = [threads](std::size_t n, std::size_t per_chunk, const auto& work) {
-    const std::size_t tasks = (n + per_chunk - 1) / per_chunk;
-    auto task = [&](std::size_t t) {
-      work(t * per_chunk, std::min(n, (t + 1) * per_chunk));
-      return true;
-    };
-    if (threads <= 1 || n < parallel_from) {
-      for (std::size_t t = 0; t < tasks; ++t) task(t);
-    } else {
-      internal::run_tasks(tasks, threads, task, [](std::size_t) {});
-    }
-  };
+  // Parents a task (about a millisecond of work); a level of fewer than two
+  // tasks runs on the calling thread, where starting a thread would cost
+  // more than it saves (the result is the same).
+  constexpr std::size_t chunk_parents = 256;
   const auto node_of = [this](std::int32_t id) -> const Quad_node& { return nodes_[std::size_t(id)]; };
-  std::vector<std::uint8_t> splits;    // per node of the level: its Split_reason::Kind
+  // Per node of the level: its Split_reason::Kind; the next level's, filled by step (2).
+  std::vector<std::uint8_t> splits{std::uint8_t(split_reason(node(root())).kind)}, next_splits;
   std::vector<std::int32_t> parents;   // the level's nodes that split, in order
   std::vector<std::vector<std::int32_t>> walked;  // per chunk of parents: children that walked, in order
   std::int32_t begin = root(), end = root() + 1;  // the level's nodes: one range of ids
   while (begin < end) {
     const std::size_t count = std::size_t(end - begin);
-    splits.assign(count, 0);
-    for_chunks(count, chunk_nodes, [&](std::size_t b, std::size_t e) {
-      for (std::size_t k = b; k < e; ++k) splits[k] = std::uint8_t(split_reason(node(begin + std::int32_t(k))).kind);
-    });
     parents.clear();
     for (std::size_t k = 0; k < count; ++k) {
       if (splits[k] == internal::Split_reason::none) continue;
@@ -214,10 +200,12 @@ inline void Quadtree_2::build_levels() {
       p.first_child = first + 4 * std::int32_t(k);
       p.split_origin = Split_origin::condition;
     }
-    const std::size_t chunks = (parents.size() + chunk_nodes / 4 - 1) / (chunk_nodes / 4);
+    const std::size_t chunks = (parents.size() + chunk_parents - 1) / chunk_parents;
     if (walked.size() < chunks) walked.resize(chunks);
-    for_chunks(parents.size(), chunk_nodes / 4, [&](std::size_t b, std::size_t e) {
-      std::vector<std::int32_t>& walks = walked[b / (chunk_nodes / 4)];
+    next_splits.assign(4 * parents.size(), 0);
+    const auto chunk = [&](std::size_t t) {
+      const std::size_t b = t * chunk_parents, e = std::min(parents.size(), b + chunk_parents);
+      std::vector<std::int32_t>& walks = walked[t];
       walks.clear();
       std::vector<std::uint8_t> contacts;
       std::vector<std::int32_t> proper, touching;
@@ -235,9 +223,16 @@ inline void Quadtree_2::build_levels() {
           internal::classify_child(*domain_, node_of, n, nodes_[std::size_t(p.first_child + i)], contacts, proper,
                                    touching, walk, first);
           if (walk > 0) walks.push_back(p.first_child + i);
+          next_splits[4 * k + std::size_t(i)] = std::uint8_t(split_reason(node(p.first_child + i)).kind);
         }
       }
-    });
+      return true;
+    };
+    if (threads > 1 && chunks >= 2) {
+      internal::run_tasks(chunks, threads, chunk, [](std::size_t) {});
+    } else {
+      for (std::size_t t = 0; t < chunks; ++t) chunk(t);
+    }
     for (std::size_t t = 0; t < chunks; ++t)
       for (std::int32_t c : walked[t]) {
         const std::int32_t parent = node(c).parent;
@@ -245,6 +240,7 @@ inline void Quadtree_2::build_levels() {
                                              node(parent).first_child) == Quad_class::boundary)
           ++stats_.border_walks;
       }
+    splits.swap(next_splits);
     begin = first;
     end = std::int32_t(nodes_.size());
   }
