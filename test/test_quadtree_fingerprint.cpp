@@ -8,6 +8,7 @@
 
 #include <nonobtuse/Quadtree_2.h>
 #include <nonobtuse/internal/quadtree/segment_box.h>
+#include <nonobtuse/internal/quadtree/size_estimate.h>
 #include <nonobtuse/internal/quadtree/tree_fingerprint.h>
 #include <nonobtuse/io/read_domain.h>
 
@@ -16,7 +17,9 @@
 #include <algorithm>
 #include <cstdint>
 #include <random>
+#include <set>
 #include <string>
+#include <tuple>
 
 using namespace nonobtuse;
 
@@ -105,6 +108,46 @@ TEST_CASE("quadtree: a leaf limit reached in a parallel level names the node a s
   CHECK(one.find("vertex or edge condition") != std::string::npos);
   CHECK(message(2) == one);
   CHECK(message(3) == one);
+}
+
+TEST_CASE("size estimate: the vertex chains' cells by Morton order equal a set of every chain's cells",
+          "[quadtree][estimate]") {
+  // Vertices in clusters (chains sharing deep cells), on the root's upper and
+  // right sides (the last cell of a level), repeated, and at depth 0.
+  std::mt19937_64 rng(12);
+  const std::int64_t side = std::int64_t(1) << grid_bits;
+  for (int round = 0; round < 200; ++round) {
+    Grid_domain g;
+    g.rings.resize(1 + round % 3);
+    const int depth = 1 + round % 24;
+    const std::int64_t step = side >> depth;
+    const std::int64_t cx = std::int64_t(rng() % (std::uint64_t(1) << depth)) * step;
+    const std::int64_t cy = std::int64_t(rng() % (std::uint64_t(1) << depth)) * step;
+    for (Grid_ring& r : g.rings)
+      for (int i = 0; i < 40; ++i) {
+        const int spread = int(rng() % std::uint64_t(depth + 1));
+        auto coordinate = [&](std::int64_t c) {
+          const std::uint64_t pick = rng() % 16;
+          if (pick == 0) return side;
+          if (pick == 1) return std::int64_t(0);
+          const std::int64_t off = std::int64_t(rng() % (std::uint64_t(1) << spread)) * step;
+          return std::min(side, c + off);
+        };
+        r.points.push_back(Grid_point{coordinate(cx), coordinate(cy)});
+        if (i % 7 == 0) r.points.push_back(r.points.back());
+      }
+    std::set<std::tuple<int, std::int64_t, std::int64_t>> cells;
+    for (const Grid_ring& r : g.rings)
+      for (const Grid_point& p : r.points) {
+        const int k = std::max(internal::coordinate_depth(p.x), internal::coordinate_depth(p.y));
+        for (int l = 0; l < k; ++l) {
+          const std::int64_t last = (std::int64_t(1) << l) - 1;
+          cells.insert({l, std::min(p.x >> (grid_bits - l), last), std::min(p.y >> (grid_bits - l), last)});
+        }
+      }
+    INFO("round " << round);
+    REQUIRE(internal::vertex_chain_cells(g) == double(cells.size()));
+  }
 }
 
 TEST_CASE("quadtree section 3: a split's edge contacts for four children agree with box_contact", "[quadtree][cells]") {
