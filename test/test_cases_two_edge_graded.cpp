@@ -1,7 +1,8 @@
 // 5.5.1* graded (include/nonobtuse/internal/cases/two_edge_graded.h) against
 // its reference, the full grid of triangulate_apex_grid, and 5.5.1* banded
 // (two_edge_banded.h: bands that halve the base before the graded fill,
-// with the proven uniform bound of doc/cases_two_edge.md): every fill is
+// with the proven uniform bound of doc/cases_two_edge.md) and 5.5.1* merged
+// (two_edge_merged.h, the dispatcher's fill; measured bound): every fill is
 // checked exactly (check_case: counter-clockwise, no obtuse angle by exact
 // dot-product signs, exact tiling with only the given side points on the quad
 // sides), every right_by_construction flag is checked to be a right angle,
@@ -254,7 +255,8 @@ TEST_CASE("graded 5.5.1*: O(n) where the lemma holds (geometric spacing), n = 10
 }
 
 TEST_CASE("graded 5.5.1*: the text's counterexamples and the 5.5.2* upper triangle", "[cases][two-edge][graded]") {
-  // The brief's counterexample (text fails): the dispatcher now fills it graded.
+  // The brief's counterexample (text fails): the dispatcher fills it merged
+  // (two points: the graded fill's text).
   Two_edge_leaf l{B(ratio(1, 4)), B(ratio(15, 8)), {B(ratio(3, 2)), B(ratio(3, 2) + ratio(1, 64))}};
   const Case_result r = triangulate_two_edge(l);
   CHECK(r.name == "5.5.1*");
@@ -365,6 +367,43 @@ TEST_CASE("merged 5.5.1*: no more than 14 triangles over the graded fill on 300 
     fewer += merged < graded;
   }
   CHECK(fewer > 200);
+}
+
+TEST_CASE("merged 5.5.1* is the dispatcher's fill", "[cases][two-edge][merged]") {
+  // The entry and two_edge_case without a fill give the merged fill triangle
+  // for triangle wherever 5.5.1* is selected (random leaves, 3 to 30 points,
+  // where the text's construction fails on most of them).
+  std::mt19937_64 rng(2026122301);
+  int star = 0;
+  for (int r = 0; r < 60; ++r) {
+    const Two_edge_leaf leaf = random_leaf(rng, 3 + rng() % 28, 10 + int(rng() % 16));
+    const Case_result entry = triangulate_two_edge(leaf);
+    if (entry.name != "5.5.1*") continue;
+    ++star;
+    const Case_result merged = two_edge_case("5.5.1*", leaf, Apex_fill::merged);
+    const Case_result by_name = two_edge_case("5.5.1*", leaf);
+    REQUIRE(entry.triangles.size() == merged.triangles.size());
+    REQUIRE(by_name.triangles.size() == merged.triangles.size());
+    for (std::size_t i = 0; i < merged.triangles.size(); ++i) {
+      REQUIRE(entry.triangles[i].v == merged.triangles[i].v);
+      REQUIRE(by_name.triangles[i].v == merged.triangles[i].v);
+    }
+    REQUIRE(check_case(leaf, entry).ok);
+  }
+  CHECK(star > 30);
+}
+
+TEST_CASE("merged 5.5.1*: the creep placement (clustered at e2 near c4) stays under 12 n, n = 100 to 1600", "[cases][two-edge][merged]") {
+  // doc/cases_two_edge.md, "Count: measured, not proved": e1 = (63/32, 0),
+  // e2 = (127/64, 0), points clustered at e2, is where triangles per point
+  // grew the longest (7.08 n at n = 25, 11.38 n at n = 1 600, then down to
+  // 11.16 n at n = 12 800). Every mesh checked exactly (0.3 s of CPU in all).
+  for (std::size_t n : {100u, 200u, 400u, 800u, 1600u}) {
+    const std::size_t count = check_fill(placed_leaf(Placement::clustered_e2, n, ratio(63, 32), ratio(127, 64)), Apex_fill::merged);
+    INFO("n = " << n << ": " << count << " triangles");
+    CHECK(count <= 12 * n);
+    CHECK(count > 8 * n);  // the placement still is the one that creeps
+  }
 }
 
 TEST_CASE("merged 5.5.1*: bound up to n = 200, every placement exact", "[.][long][slow][cases][two-edge][merged]") {

@@ -27,9 +27,10 @@
 //    b, e2) "like 5.5.1" inherits the 5.5.1 failure and gets 5.5.1* there.
 // The entry point uses the text's construction whenever its exact test holds
 // (names "5.5.1", "5.5.2") and the replacement otherwise ("5.5.1*", "5.5.2*").
-// 5.5.1* fills with the graded construction of two_edge_graded.h by default
-// (Apex_fill; the grid stays as its reference and as 5.5.2*'s default). The
-// fill is a field of the frame the table's constructions read, so the
+// 5.5.1* fills with the merged construction of two_edge_merged.h by default
+// (Apex_fill; the graded fill of two_edge_graded.h below three points, far
+// smaller above; the grid stays as the reference and as 5.5.2*'s default).
+// The fill is a field of the frame the table's constructions read, so the
 // dispatcher and a test asking for the grid take the same path.
 #ifndef NONOBTUSE_INTERNAL_CASES_TWO_EDGE_H
 #define NONOBTUSE_INTERNAL_CASES_TWO_EDGE_H
@@ -230,11 +231,12 @@ inline void triangulate_apex_grid(const Apex_triangle& T, std::vector<Exact_tria
 }
 
 /// Which fill 5.5.1* (and 5.5.2*'s upper triangle) uses: the graded one
-/// (two_edge_graded.h, included at the end of this file; 5.5.1*'s default),
-/// the full grid above (5.5.2*'s default, and the graded one's reference),
-/// the banded one (two_edge_banded.h) or the merged one (two_edge_merged.h);
-/// the last two are no dispatcher's choice, asked for by their tests and
-/// prover families, so that their results carry the table's name.
+/// (two_edge_graded.h, included at the end of this file), the full grid
+/// above (5.5.2*'s default, and the graded one's reference), the banded one
+/// (two_edge_banded.h) or the merged one (two_edge_merged.h; 5.5.1*'s
+/// default, doc/cases_two_edge.md "The merged fill"); the others are asked
+/// for by their tests and prover families, so that their results carry the
+/// table's name.
 enum class Apex_fill { grid, graded, banded, merged };
 
 inline void triangulate_apex_graded(const Apex_triangle& T, std::vector<Exact_triangle>& out);
@@ -346,9 +348,9 @@ struct Two_edge_frame {
 /// e2 on the right side (5.5.2); e2 = c4 counts as 5.5.1.
 inline bool two_edge_e2_on_right(const Two_edge_leaf& leaf) { return leaf.e2.y != 0; }
 
-/// The fill the dispatcher gives the replacement: graded for 5.5.1*, the
+/// The fill the dispatcher gives the replacement: merged for 5.5.1*, the
 /// grid for 5.5.2*'s upper triangle (doc/cases_two_edge.md).
-inline Apex_fill dispatcher_fill(bool e2_on_right) { return e2_on_right ? Apex_fill::grid : Apex_fill::graded; }
+inline Apex_fill dispatcher_fill(bool e2_on_right) { return e2_on_right ? Apex_fill::grid : Apex_fill::merged; }
 
 /// The frame of `leaf` (two_edge_e2_on_right(leaf) is `e2_on_right`, asked
 /// once by the caller: the prover forks on every comparison).
@@ -469,9 +471,9 @@ inline Case_result two_edge_case(const std::string& name, const Two_edge_leaf& l
 }
 
 /// Section 5.5 entry: a two-edge leaf in canonical position, the first case
-/// of the table that holds. `fill` is 5.5.1*'s (the graded fill unless the
-/// reference grid is asked for); 5.5.2* keeps the grid (dispatcher_fill).
-inline Case_result triangulate_two_edge(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::graded) {
+/// of the table that holds. `fill` is 5.5.1*'s (the merged fill unless
+/// another is asked for); 5.5.2* keeps the grid (dispatcher_fill).
+inline Case_result triangulate_two_edge(const Two_edge_leaf& leaf, Apex_fill fill = Apex_fill::merged) {
   check_two_edge_leaf(leaf);
   const bool right = two_edge_e2_on_right(leaf);
   return triangulate_by_table(two_edge_cases(), two_edge_key(right),
