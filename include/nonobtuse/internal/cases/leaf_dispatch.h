@@ -19,7 +19,9 @@
 #include <nonobtuse/internal/cases/square_symmetry.h>
 #include <nonobtuse/internal/cases/two_edge.h>
 
+#include <algorithm>
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -130,6 +132,11 @@ inline std::string check_interior_piece(const std::array<bool, 4>& mids, const C
 struct Interior_pattern {
   std::string name;
   std::vector<std::array<std::array<int, 2>, 3>> triangles;  ///< frame coordinates 0..2, counter-clockwise
+  /// The same triangles on the pattern's distinct vertices, listed in order
+  /// of first use by `triangles`: a leaf loop that numbers vertices as it
+  /// meets them looks each one up once, not once per triangle.
+  std::vector<std::array<int, 2>> vertices;
+  std::vector<std::array<std::uint8_t, 3>> corners;  ///< indices into vertices
 };
 
 /// Bit i of `mask` is midpoint i (paper order: m1 left, m2 top, m3 right, m4 bottom).
@@ -146,6 +153,13 @@ inline const Interior_pattern& interior_pattern(unsigned mask) {
         std::array<std::array<int, 2>, 3> f{};
         for (std::size_t i = 0; i < 3; ++i) f[i] = {int(tr.v[i].x.get_num().get_si()), int(tr.v[i].y.get_num().get_si())};
         t[m].triangles.push_back(f);
+        std::array<std::uint8_t, 3> k{};
+        for (std::size_t i = 0; i < 3; ++i) {
+          const auto at = std::find(t[m].vertices.begin(), t[m].vertices.end(), f[i]);
+          k[i] = std::uint8_t(at - t[m].vertices.begin());
+          if (at == t[m].vertices.end()) t[m].vertices.push_back(f[i]);
+        }
+        t[m].corners.push_back(k);
       }
     }
     return t;
@@ -281,8 +295,54 @@ class Leaf_mapper {
   }
   /// In the cases' number type: grid points stay small integers.
   Point to_grid(const Point& f) const { return Point{Rational(up(f.x) + x0_), Rational(up(f.y) + y0_)}; }
+  /// to_grid(f) in the mesh's fixed-width form (each coordinate n / d in
+  /// lowest terms, |n| < 2^126, 0 < d < 2^63), without GMP; false when a
+  /// coordinate does not fit that way (the caller then takes to_grid). A
+  /// coordinate that is not a grid integer has a numerator beyond 64 bits
+  /// (a grid coordinate up to 2^62 times its denominator), so to_grid makes
+  /// a GMP value for nearly every vertex that is not a grid point.
+  bool to_grid_fixed_width(const Point& f, Int128& nx, std::uint64_t& dx, Int128& ny, std::uint64_t& dy) const {
+    return to_grid_fixed_width(f.x, ix0_, nx, dx) && to_grid_fixed_width(f.y, iy0_, ny, dy);
+  }
 
  private:
+  using U128 = unsigned __int128;
+  /// The frame value N / D (lowest terms, D > 0) at grid offset o: N 2^k / D
+  /// + o. With s = min(k, ctz D) and D' = D / 2^s it is (N 2^(k-s) + o D') / D',
+  /// in lowest terms: if s = ctz D, D' is odd and prime to N; otherwise
+  /// k - s = 0 and D' divides D, prime to N. Bounds: |N| 2^(k-s) < 2^125 is
+  /// checked, D' < 2^63 is checked and |o| < 2^62 (a cell corner), so
+  /// |o D'| < 2^125 and the sum is below 2^126, exact in __int128.
+  bool fixed_width_of(Int128 num, U128 den, std::int64_t o, Int128& n, std::uint64_t& d) const {
+    const std::uint64_t lo = std::uint64_t(den);
+    const unsigned tz = lo != 0 ? unsigned(__builtin_ctzll(lo)) : 64 + unsigned(__builtin_ctzll(std::uint64_t(den >> 64)));
+    const unsigned s = k_ < tz ? k_ : tz, up = k_ - s;
+    den >>= s;
+    if ((den >> 63) != 0) return false;
+    const U128 m = num < 0 ? U128(0) - U128(num) : U128(num);
+    if ((m >> (125 - up)) != 0) return false;  // up <= 61 (k < grid_bits)
+    n = num * (Int128(1) << up) + Int128(o) * Int128(den);
+    d = std::uint64_t(den);
+    return true;
+  }
+  bool to_grid_fixed_width(const Small_rational& v, std::int64_t o, Int128& n, std::uint64_t& d) const {
+    if (v.is_small()) return fixed_width_of(v.small_num(), U128(v.small_den()), o, n, d);
+    return to_grid_fixed_width(v.big(), o, n, d);
+  }
+  /// A GMP value: its one or two limbs read in place (mp_limb_t is 64 bits).
+  bool to_grid_fixed_width(const nonobtuse::Rational& v, std::int64_t o, Int128& n, std::uint64_t& d) const {
+    const mpz_srcptr num = mpq_numref(v.get_mpq_t()), den = mpq_denref(v.get_mpq_t());
+    const int ns = num->_mp_size < 0 ? -num->_mp_size : num->_mp_size;
+    if (ns > 2 || den->_mp_size > 2) return false;
+    auto read = [](mpz_srcptr z, int size) {
+      U128 m = 0;
+      for (int i = size - 1; i >= 0; --i) m = (m << 64) | z->_mp_d[i];
+      return m;
+    };
+    const U128 m = read(num, ns);
+    if ((m >> 126) != 0) return false;
+    return fixed_width_of(num->_mp_size < 0 ? -Int128(m) : Int128(m), read(den, den->_mp_size), o, n, d);
+  }
   static void shift_down(Small_rational& v, unsigned k) { v.div_2exp(k); }
   static void shift_up(Small_rational& v, unsigned k) { v.mul_2exp(k); }
   static void shift_down(nonobtuse::Rational& v, unsigned k) { mpq_div_2exp(v.get_mpq_t(), v.get_mpq_t(), k); }
@@ -324,10 +384,12 @@ inline std::vector<Frame_chord> frame_chords(const Quadtree_2& qt, std::int32_t 
 /// every program; set only while no mesher runs on another thread.
 inline void (*tamper_piece_for_tests)(Case_result&) = nullptr;
 
-/// The triangulation of leaf n in grid units in the cases' number type (no
-/// GMP where the values fit): what the mesher's leaf loop reads.
-inline Basic_leaf_triangulation<Point> triangulate_leaf_in_case_numbers(const Quadtree_2& qt, std::int32_t n,
-                                                                        bool verify) {
+/// The triangulation of leaf n in its 2x2 frame (Leaf_mapper(cell) maps it
+/// to grid units), into `out`, whose storage is reused from one leaf to the
+/// next: what the mesher's leaf loop reads. It maps each vertex itself, in
+/// fixed-width integers where they fit (Leaf_mapper::to_grid_fixed_width).
+inline void triangulate_leaf_in_frame(const Quadtree_2& qt, std::int32_t n, bool verify,
+                                      Basic_leaf_triangulation<Point>& out) {
   const Quad_node& q = qt.node(n);
   const Leaf_mapper map(q.cell());
   // The side points in grid units, in the storage each thread keeps from one
@@ -336,8 +398,8 @@ inline Basic_leaf_triangulation<Point> triangulate_leaf_in_case_numbers(const Qu
   static thread_local std::vector<std::int32_t> across;
   side_points.clear();
   for (int s = 0; s < 4; ++s) qt.append_side_points(n, s, side_points, across);
-  std::vector<Point> border;  // side points in the frame
-  border.reserve(side_points.size());
+  static thread_local std::vector<Point> border;  // side points in the frame
+  border.clear();
   for (Grid_point p : side_points) border.push_back(map.to_frame(p));
   auto midpoint_flags = [&]() {
     std::array<bool, 4> m{{false, false, false, false}};
@@ -354,7 +416,8 @@ inline Basic_leaf_triangulation<Point> triangulate_leaf_in_case_numbers(const Qu
   auto fail = [&](const std::string& name, const std::string& why) {
     throw Error("leaf triangulation failed at " + qt.describe_cell(q.cell()) + ", case " + name + ": " + why);
   };
-  std::vector<Case_result> pieces;
+  static thread_local std::vector<Case_result> pieces;
+  pieces.clear();
   if (q.cls == Quad_class::interior) {
     const std::array<bool, 4> mids = midpoint_flags();
     pieces.push_back(triangulate_interior(mids));
@@ -400,17 +463,24 @@ inline Basic_leaf_triangulation<Point> triangulate_leaf_in_case_numbers(const Qu
       }
     }
   }
-  Basic_leaf_triangulation<Point> out;
-  std::size_t count = 0;
-  for (const auto& p : pieces) count += p.triangles.size();
-  out.triangles.reserve(count);
+  out.case_name.clear();
+  out.triangles.clear();
   for (auto& p : pieces) {
-    out.case_name += (out.case_name.empty() ? "" : "+") + p.name;
-    for (auto& t : p.triangles) {  // the pieces are not needed afterwards: map in place
-      for (auto& v : t.v) v = map.to_grid(v);
-      out.triangles.push_back(std::move(t));
-    }
+    if (!out.case_name.empty()) out.case_name += '+';
+    out.case_name += p.name;
+    for (auto& t : p.triangles) out.triangles.push_back(std::move(t));  // the pieces are not needed afterwards
   }
+}
+
+/// The triangulation of leaf n in grid units in the cases' number type (no
+/// GMP where the values fit).
+inline Basic_leaf_triangulation<Point> triangulate_leaf_in_case_numbers(const Quadtree_2& qt, std::int32_t n,
+                                                                        bool verify) {
+  Basic_leaf_triangulation<Point> out;
+  triangulate_leaf_in_frame(qt, n, verify, out);
+  const Leaf_mapper map(qt.node(n).cell());
+  for (auto& t : out.triangles)
+    for (auto& v : t.v) v = map.to_grid(v);
   return out;
 }
 

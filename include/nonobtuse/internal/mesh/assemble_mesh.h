@@ -134,7 +134,7 @@ bool Quadtree_mesher_2<Traits>::fill_chunk(internal::Leaf_chunk& c, const std::v
   // Interior leaves: the case index of each of the 16 patterns, looked up once.
   std::array<std::uint16_t, 16> pattern_case{};
   std::array<bool, 16> pattern_seen{};
-  std::vector<std::array<Grid_point, 3>> grid_triangles;
+  internal::cases::Basic_leaf_triangulation<internal::cases::Point> lt;  // storage kept from leaf to leaf
   for (std::size_t k = b; k < e; ++k) {
     const std::int32_t n = leaf_list[k];
     const Quad_node& q = qt_->node(n);
@@ -142,28 +142,35 @@ bool Quadtree_mesher_2<Traits>::fill_chunk(internal::Leaf_chunk& c, const std::v
     const auto origin_of = [&](const auto& p) { return origin_in_leaf(q, p); };
     try {
       if (q.cls == Quad_class::interior) {
-        // Integer path (leaf_dispatch.h): the pattern was checked once in its frame.
-        grid_triangles.clear();
+        // Integer path (leaf_dispatch.h): the pattern was checked once in its
+        // frame; each of its distinct vertices is placed and numbered once.
         const unsigned mask = internal::cases::interior_midpoint_mask(*qt_, n);
-        const internal::cases::Interior_pattern& pat =
-            internal::cases::triangulate_interior_leaf_on_grid(*qt_, n, mask, grid_triangles);
+        const internal::cases::Interior_pattern& pat = internal::cases::interior_pattern(mask);
         if (!pattern_seen[mask]) pattern_seen[mask] = true, pattern_case[mask] = out.case_of_leaf(pat.name);
         else ++c.case_leaves[pattern_case[mask]];
         const std::uint16_t ci = pattern_case[mask];
-        for (const auto& t : grid_triangles) {
-          std::array<std::uint32_t, 3> f{};
-          for (std::size_t i = 0; i < 3; ++i) f[i] = out.vertex(t[i], origin_of, ci);
-          out.triangle(f, ci, q.cell().level);
+        const Cell& cell = q.cell();
+        const std::int64_t h = cell.size() / 2, x0 = cell.xmin(), y0 = cell.ymin();
+        std::array<std::uint32_t, 9> id{};  // corners, midpoints, centre
+        for (std::size_t i = 0; i < pat.vertices.size(); ++i) {
+          const auto& f = pat.vertices[i];
+          const Grid_point g{x0 + f[0] * h, y0 + f[1] * h};
+          id[i] = f[0] == 1 && f[1] == 1 ? out.private_vertex(g, origin_of(g), ci) : out.vertex(g, origin_of, ci);
         }
+        for (const auto& t : pat.corners) out.triangle({id[t[0]], id[t[1]], id[t[2]]}, ci, cell.level);
         continue;
       }
-      const auto lt = internal::cases::triangulate_leaf_in_case_numbers(*qt_, n, opt_.verify);
+      internal::cases::triangulate_leaf_in_frame(*qt_, n, opt_.verify, lt);
+      const internal::cases::Leaf_mapper map(q.cell());
       const std::uint16_t ci = out.case_of_leaf(lt.case_name);
-      for (const auto& t : lt.triangles) {
-        std::array<std::uint32_t, 3> f{};
-        for (std::size_t i = 0; i < 3; ++i) f[i] = out.vertex(t.v[i], origin_of, ci);
-        out.triangle(f, ci, q.cell().level);
-      }
+      // Each vertex to grid units in fixed-width integers when it fits, as
+      // the chunk keeps it; otherwise through the cases' numbers (GMP).
+      auto vertex = [&](const internal::cases::Point& p) {
+        internal::Leaf_chunk::Fixed_point g;
+        if (map.to_grid_fixed_width(p, g.nx, g.dx, g.ny, g.dy)) return out.vertex(g, origin_of, ci);
+        return out.vertex(map.to_grid(p), origin_of, ci);
+      };
+      for (const auto& t : lt.triangles) out.triangle({vertex(t.v[0]), vertex(t.v[1]), vertex(t.v[2])}, ci, q.cell().level);
     } catch (const Error& err) {
       c.failed = true;
       c.failed_leaf = n;

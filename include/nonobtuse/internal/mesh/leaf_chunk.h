@@ -110,6 +110,20 @@ class Leaf_chunk_builder {
     if (f.dx == 1 && f.dy == 1) return vertex(to_rational_point(g), origin_of, ci);  // a grid point held as GMP
     return fixed_vertex(f, [&] { return origin_of(f); }, ci);
   }
+  /// A point given in the fixed-width form (Leaf_mapper::to_grid_fixed_width):
+  /// kept as the Small_point overload keeps the same point.
+  template <class Origin>
+  std::uint32_t vertex(const Leaf_chunk::Fixed_point& f, const Origin& origin_of, std::uint16_t ci) {
+    if (f.dx == 1 && f.dy == 1) return vertex(Grid_point{std::int64_t(f.nx), std::int64_t(f.ny)}, origin_of, ci);
+    return fixed_vertex(f, [&] { return origin_of(f); }, ci);
+  }
+  /// A grid point strictly inside the leaf being filled (an interior
+  /// leaf's centre): no other leaf emits it, as the leaves' interiors are
+  /// disjoint, so it is new and needs no entry in the index.
+  std::uint32_t private_vertex(Grid_point g, Vertex_origin::Kind origin, std::uint16_t ci) {
+    c_.vertices.push_back({g, Leaf_chunk::grid_key, {origin, ci}});
+    return std::uint32_t(c_.vertices.size() - 1);
+  }
   template <class Origin>
   std::uint32_t vertex(const Rational_point& g, const Origin& origin_of, std::uint16_t ci) {
     if (g.x.get_den() == 1 && g.y.get_den() == 1)  // grid points fit in int64 (62-bit grid)
