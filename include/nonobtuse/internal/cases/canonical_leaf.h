@@ -105,31 +105,69 @@ inline bool on_border(const Point& p) {
   return ((p.x == 0 || p.x == 2) && p.y >= 0 && p.y <= 2) || ((p.y == 0 || p.y == 2) && p.x >= 0 && p.x <= 2);
 }
 
+/// The side border_param puts p on: 0 bottom, 1 right, 2 top, 3 left.
+inline int border_side(const Point& p) {
+  if (p.y == 0 && p.x < 2) return 0;
+  if (p.x == 2 && p.y < 2) return 1;
+  if (p.y == 2 && p.x > 0) return 2;
+  return 3;
+}
+
+/// The sign of border_param(p) - border_param(q), for p on side sp and q on
+/// side sq (border_side): the sides, then the one coordinate that moves
+/// along the side, compared. No sum is formed: a chord endpoint is often a
+/// large rational, and border_stretch compares each point several times.
+inline int compare_border_params(const Point& p, int sp, const Point& q, int sq) {
+  if (sp != sq) return sp < sq ? -1 : 1;
+  auto cmp = [](const Rational& u, const Rational& v) { return u == v ? 0 : (u < v ? -1 : 1); };
+  switch (sp) {
+    case 0: return cmp(p.x, q.x);
+    case 1: return cmp(p.y, q.y);
+    case 2: return cmp(q.x, p.x);  // 4 + (2 - x): x decreasing
+    default: return cmp(q.y, p.y);
+  }
+}
+
 /// The fixed border stretch from a to b (counter-clockwise), split at the
-/// corners and at the given extra points that lie strictly inside it.
+/// corners and at the given extra points that lie strictly inside it. A
+/// point's place is border_param(p), plus 8 when it is at most a's (the
+/// stretch wraps past c1), compared as (wrapped, border_param) without
+/// computing it.
 inline void border_stretch(const Point& a, const Point& b, const std::vector<Point>& extra,
                            std::vector<Boundary_segment>& out) {
-  const Rational ta = border_param(a);
-  Rational tb = border_param(b);
-  if (tb <= ta) tb += 8;
-  std::vector<std::pair<Rational, Point>> pts;
+  struct Place {
+    const Point* p;
+    int side;
+    bool wrapped;
+  };
+  const int sa = border_side(a);
+  auto place = [&](const Point& p) {
+    const int s = border_side(p);
+    return Place{&p, s, compare_border_params(p, s, a, sa) <= 0};
+  };
+  auto order = [](const Place& u, const Place& v) {
+    if (u.wrapped != v.wrapped) return v.wrapped ? -1 : 1;
+    return compare_border_params(*u.p, u.side, *v.p, v.side);
+  };
+  const Place end = place(b);
+  const Point corners[4] = {c1(), c4(), c3(), c2()};
+  std::vector<Place> pts;
   pts.reserve(4 + extra.size());
   auto add = [&](const Point& p) {
-    Rational t = border_param(p);
-    if (t <= ta) t += 8;
-    if (t < tb) pts.push_back({t, p});
+    const Place t = place(p);
+    if (order(t, end) < 0) pts.push_back(t);
   };
-  for (const Point& c : {c1(), c4(), c3(), c2()}) add(c);
+  for (const Point& c : corners) add(c);
   for (const Point& p : extra) add(p);
-  std::sort(pts.begin(), pts.end(), [](const auto& u, const auto& v) { return u.first < v.first; });
-  pts.erase(std::unique(pts.begin(), pts.end(), [](const auto& u, const auto& v) { return u.first == v.first; }),
+  std::sort(pts.begin(), pts.end(), [&](const Place& u, const Place& v) { return order(u, v) < 0; });
+  pts.erase(std::unique(pts.begin(), pts.end(), [&](const Place& u, const Place& v) { return order(u, v) == 0; }),
             pts.end());
-  Point at = a;
-  for (const auto& [t, p] : pts) {
-    out.push_back({at, p, false});
-    at = p;
+  const Point* at = &a;
+  for (const Place& t : pts) {
+    out.push_back({*at, *t.p, false});
+    at = t.p;
   }
-  out.push_back({at, b, false});
+  out.push_back({*at, b, false});
 }
 
 /// Region of a one-edge leaf: the chord (free) and the border from e2 back to e1 (fixed).

@@ -78,6 +78,7 @@ struct Square_symmetry {
 
   /// Maps a case's triangles in place (counter-clockwise kept).
   void apply(Case_triangles& triangles) const {
+    if (a == 1 && d == 1) return;  // the identity (b = c = 0): nothing moves, nothing to copy
     const bool reverse = reverses_orientation();
     for (Exact_triangle& t : triangles) {
       for (Point& p : t.v) p = (*this)(p);
