@@ -5,11 +5,15 @@
 // endpoints at corners and midpoints, chords through the centre and along the
 // diagonals.
 #include <nonobtuse/internal/cases/leaf_dispatch.h>
+#include <nonobtuse/internal/mesh/mesh_vertices.h>
 
 #include <catch2/catch.hpp>
 
 #include "support/case_tests.h"
 
+#include <algorithm>
+#include <array>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -150,6 +154,155 @@ TEST_CASE("Leaf_mapper::chord: Quadtree_2's clipped edge mapped into the frame, 
   CHECK(tested > 19000);
 }
 
+TEST_CASE("Leaf_mapper::to_grid_fixed_width: to_grid's point in the mesh's fixed-width form, without GMP",
+          "[cases][dispatch]") {
+  // The reference is the GMP route the mesher took before: to_grid, then
+  // Mesh_vertices::to_fixed_width. Frame values: small ones with dyadic,
+  // odd and mixed denominators up to 2^63 - 1, numerators up to 2^63 - 1,
+  // chord endpoints (big: denominators up to 2^125), at every cell level.
+  using nonobtuse::grid_bits;
+  using nonobtuse::internal::Int128;
+  std::mt19937_64 g(17);
+  const std::int64_t top = std::int64_t(1) << grid_bits;
+  const std::int64_t max64 = std::numeric_limits<std::int64_t>::max();
+  int fast = 0, big_fast = 0, fallback = 0;
+  auto same_as_reference = [&](const Leaf_mapper& map, const Point& f, bool must_fit) {
+    Int128 nx = 0, ny = 0;
+    std::uint64_t dx = 0, dy = 0;
+    const bool ok = map.to_grid_fixed_width(f, nx, dx, ny, dy);
+    const Point r = map.to_grid(f);
+    Int128 rnx = 0, rny = 0;
+    std::uint64_t rdx = 0, rdy = 0;
+    const bool rx = Mesh_vertices::to_fixed_width(r.x.to_mpq(), rnx, rdx);
+    const bool ry = Mesh_vertices::to_fixed_width(r.y.to_mpq(), rny, rdy);
+    INFO("frame point " << to_string(f) << ", grid point " << to_string(r));
+    if (ok) {
+      REQUIRE((rx && ry));
+      REQUIRE((nx == rnx && dx == rdx && ny == rny && dy == rdy));
+      ++fast;
+      big_fast += !f.x.is_small() || !f.y.is_small();
+    } else {
+      // Declined only past the bounds of its comment: never for a small value.
+      REQUIRE(!must_fit);
+      ++fallback;
+    }
+  };
+  auto random_small = [&]() {
+    std::int64_t d = 1;
+    switch (g() % 4) {
+      case 0: d = std::int64_t(1) << (g() % 63); break;                                  // dyadic
+      case 1: d = std::int64_t(g() % std::uint64_t(max64)) | 1; break;                    // odd
+      case 2: d = std::int64_t(1 + g() % std::uint64_t(max64)); break;                    // any
+      default: d = max64; break;
+    }
+    std::int64_t n = std::int64_t(g() % std::uint64_t(max64));
+    if (g() % 3 == 0) n = max64;
+    if (g() % 8 == 0) n = std::int64_t(g() % 5);
+    if (g() & 1) n = -n;
+    return Rational::fraction(n, d);
+  };
+  for (int i = 0; i < 20000; ++i) {
+    Cell c;
+    c.level = int(g() % std::uint64_t(grid_bits));
+    const std::uint64_t cells = std::uint64_t(1) << c.level;
+    c.ix = std::int64_t(g() % cells);
+    c.iy = std::int64_t(g() % cells);
+    const Leaf_mapper map(c);
+    same_as_reference(map, Point{random_small(), random_small()}, true);
+    // A denominator beyond 64 bits that no power of two cancels: declined.
+    same_as_reference(map, Point{random_small(), Rational::fraction128(1, (__int128(1) << 100) + 7)}, false);
+    // A chord endpoint: the frame values of an input edge through the cell.
+    const std::uint64_t span = std::uint64_t(c.size()) + 1;
+    const Grid_point p{c.xmin() + std::int64_t(g() % span), c.ymin() + std::int64_t(g() % span)};
+    const Grid_point q{std::int64_t(g() % std::uint64_t(top + 1)), std::int64_t(g() % std::uint64_t(top + 1))};
+    if (p == q) continue;
+    const auto chord = map.chord(p, q);
+    same_as_reference(map, chord.first, false);
+    same_as_reference(map, chord.second, false);
+  }
+  CHECK(fast > 30000);
+  CHECK(big_fast > 1000);  // the two-limb path is exercised
+  CHECK(fallback > 0);     // and so is the way back to GMP
+}
+
+TEST_CASE("interior patterns: their distinct vertices, in order of first use, give back their triangles",
+          "[cases][interior]") {
+  for (unsigned m = 0; m < 16; ++m) {
+    const Interior_pattern& pat = interior_pattern(m);
+    INFO("pattern " << m << " " << pat.name);
+    REQUIRE(pat.corners.size() == pat.triangles.size());
+    REQUIRE(pat.vertices.size() <= 9);
+    std::vector<std::array<int, 2>> met;  // first use, as a leaf loop numbers them
+    for (std::size_t t = 0; t < pat.triangles.size(); ++t)
+      for (std::size_t i = 0; i < 3; ++i) {
+        REQUIRE(pat.corners[t][i] < pat.vertices.size());
+        REQUIRE(pat.vertices[pat.corners[t][i]] == pat.triangles[t][i]);
+        if (std::find(met.begin(), met.end(), pat.triangles[t][i]) == met.end()) met.push_back(pat.triangles[t][i]);
+      }
+    REQUIRE(met == pat.vertices);
+    // 4 corners, the pattern's midpoints, and the centre when it is used.
+    const std::size_t mids = std::size_t(__builtin_popcount(m));
+    const bool centre = std::find(met.begin(), met.end(), std::array<int, 2>{{1, 1}}) != met.end();
+    CHECK(pat.vertices.size() == 4 + mids + (centre ? 1 : 0));
+  }
+}
+
+TEST_CASE("border_stretch: the segments of the order of border_param, from sides and coordinates",
+          "[cases][canonical]") {
+  // The reference sorts by border_param sums, as border_stretch did; points
+  // are corners, midpoints, dyadics and large rationals on every side.
+  auto reference = [](const Point& a, const Point& b, const std::vector<Point>& extra) {
+    const Rational ta = border_param(a);
+    Rational tb = border_param(b);
+    if (tb <= ta) tb += 8;
+    std::vector<std::pair<Rational, Point>> pts;
+    auto add = [&](const Point& p) {
+      Rational t = border_param(p);
+      if (t <= ta) t += 8;
+      if (t < tb) pts.push_back({t, p});
+    };
+    for (const Point& c : {c1(), c4(), c3(), c2()}) add(c);
+    for (const Point& p : extra) add(p);
+    std::sort(pts.begin(), pts.end(), [](const auto& u, const auto& v) { return u.first < v.first; });
+    pts.erase(std::unique(pts.begin(), pts.end(), [](const auto& u, const auto& v) { return u.first == v.first; }),
+              pts.end());
+    std::vector<Boundary_segment> out;
+    Point at = a;
+    for (const auto& tp : pts) {
+      out.push_back({at, tp.second, false});
+      at = tp.second;
+    }
+    out.push_back({at, b, false});
+    return out;
+  };
+  std::mt19937_64 g(5);
+  auto random_place = [&]() {
+    switch (g() % 4) {
+      case 0: return Rational(std::int64_t(g() % 8));                   // corners and midpoints
+      case 1: return Rational::fraction(std::int64_t(g() % 64), 8);     // dyadic
+      case 2: return ratio(long(g() % 8000), 1000);                       // odd denominators
+      default:  // a large rational in [0, 8)
+        return Rational::fraction128(__int128(g() % 8) * ((__int128(1) << 100) + 7) + __int128(g()),
+                                     (__int128(1) << 100) + 7);
+    }
+  };
+  for (int i = 0; i < 5000; ++i) {
+    const Point a = border_point(random_place()), b = i % 9 == 0 ? a : border_point(random_place());
+    std::vector<Point> extra;
+    for (int k = int(g() % 6); k > 0; --k) extra.push_back(border_point(random_place()));
+    if (i % 4 == 0 && !extra.empty()) extra.push_back(extra.front());  // a repeated point
+    std::vector<Boundary_segment> got;
+    border_stretch(a, b, extra, got);
+    const std::vector<Boundary_segment> want = reference(a, b, extra);
+    INFO("from " << to_string(a) << " to " << to_string(b));
+    REQUIRE(got.size() == want.size());
+    for (std::size_t k = 0; k < got.size(); ++k) {
+      REQUIRE(got[k].a == want[k].a);
+      REQUIRE(got[k].b == want[k].b);
+      REQUIRE(got[k].may_subdivide == want[k].may_subdivide);
+    }
+  }
+}
 
 namespace {
 

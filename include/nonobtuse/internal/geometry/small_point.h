@@ -40,6 +40,16 @@ inline Small_rational dot(const Small_point& o, const Small_point& a, const Smal
   return (a.x - o.x) * (b.x - o.x) + (a.y - o.y) * (b.y - o.y);
 }
 
+/// out = n * f (0 < f < 2^61) if its magnitude is below integer_triangle_bound.
+/// A product that overflows int64 is beyond the bound anyway.
+inline bool scale_below_bound(std::int64_t n, std::int64_t f, std::int64_t& out) {
+  std::int64_t v = 0;
+  if (__builtin_mul_overflow(n, f, &v)) return false;
+  if (v >= integer_triangle_bound || v <= -integer_triangle_bound) return false;
+  out = v;
+  return true;
+}
+
 /// The six coordinates as integers over their least common denominator, as
 /// to_integer_triangle does for Rational_point (integer_triangle.h); false
 /// when one is big or the common scale does not fit 61 bits. Frame
@@ -60,26 +70,27 @@ inline bool to_integer_triangle(const Small_point& a, const Small_point& b, cons
     const int e = 63 - __builtin_clzll(all);
     if (e >= 61) return false;
     for (std::size_t i = 0; i < 6; ++i) {
-      const int shift = e - __builtin_ctzll(std::uint64_t(r[i]->small_den()));
-      const Int128 v = Int128(r[i]->small_num()) * (Int128(1) << shift);
-      if (v >= integer_triangle_bound || v <= -integer_triangle_bound) return false;
-      out[i] = std::int64_t(v);
+      const int shift = e - __builtin_ctzll(std::uint64_t(r[i]->small_den()));  // below 61
+      if (!scale_below_bound(r[i]->small_num(), std::int64_t(1) << shift, out[i])) return false;
     }
     return true;
   }
+  // Most triangles have one denominator besides 1 (a chord's, or a
+  // construction's): that one is the lcm, found without a gcd or a division.
   std::uint64_t lcm = 1;
   for (const Small_rational* v : r) {
     const std::uint64_t d = std::uint64_t(v->small_den());
-    if (d != 1 && lcm % d != 0) {
+    if (d == 1 || d == lcm) continue;
+    if (lcm % d != 0) {
       const unsigned __int128 l = (unsigned __int128)(lcm / std::gcd(lcm, d)) * d;
       if (l >= (unsigned __int128)integer_triangle_bound) return false;
       lcm = std::uint64_t(l);
     }
   }
   for (std::size_t i = 0; i < 6; ++i) {
-    const Int128 v = Int128(r[i]->small_num()) * Int128(lcm / std::uint64_t(r[i]->small_den()));
-    if (v >= integer_triangle_bound || v <= -integer_triangle_bound) return false;
-    out[i] = std::int64_t(v);
+    const std::uint64_t d = std::uint64_t(r[i]->small_den());
+    const std::uint64_t f = d == 1 ? lcm : (d == lcm ? 1 : lcm / d);  // below 2^61
+    if (!scale_below_bound(r[i]->small_num(), std::int64_t(f), out[i])) return false;
   }
   return true;
 }
