@@ -118,6 +118,20 @@ TEST_CASE("dispatch: two-edge wedges at every corner, with many side points", "[
   CHECK(checked > 500);
 }
 
+namespace {
+
+/// A cell at a random level up to the deepest, anywhere on the 62-bit grid.
+Cell random_cell(std::mt19937_64& g) {
+  Cell c;
+  c.level = int(g() % std::uint64_t(nonobtuse::grid_bits));
+  const std::uint64_t cells = std::uint64_t(1) << c.level;
+  c.ix = std::int64_t(g() % cells);
+  c.iy = std::int64_t(g() % cells);
+  return c;
+}
+
+}  // namespace
+
 TEST_CASE("Leaf_mapper::chord: Quadtree_2's clipped edge mapped into the frame, the same exact points",
           "[cases][dispatch]") {
   // The chord is computed from the grid integers in 128 bits; the reference
@@ -129,11 +143,7 @@ TEST_CASE("Leaf_mapper::chord: Quadtree_2's clipped edge mapped into the frame, 
   const std::int64_t top = std::int64_t(1) << grid_bits;
   int tested = 0;
   for (int i = 0; i < 20000; ++i) {
-    Cell c;
-    c.level = int(g() % std::uint64_t(grid_bits));
-    const std::uint64_t cells = std::uint64_t(1) << c.level;
-    c.ix = std::int64_t(g() % cells);
-    c.iy = std::int64_t(g() % cells);
+    const Cell c = random_cell(g);
     const std::uint64_t span = std::uint64_t(c.size()) + 1;
     Grid_point p{c.xmin() + std::int64_t(g() % span), c.ymin() + std::int64_t(g() % span)};
     if (i % 7 == 0) p = c.corner(i % 4);
@@ -202,11 +212,7 @@ TEST_CASE("Leaf_mapper::to_grid_fixed_width: to_grid's point in the mesh's fixed
     return Rational::fraction(n, d);
   };
   for (int i = 0; i < 20000; ++i) {
-    Cell c;
-    c.level = int(g() % std::uint64_t(grid_bits));
-    const std::uint64_t cells = std::uint64_t(1) << c.level;
-    c.ix = std::int64_t(g() % cells);
-    c.iy = std::int64_t(g() % cells);
+    const Cell c = random_cell(g);
     const Leaf_mapper map(c);
     same_as_reference(map, Point{random_small(), random_small()}, true);
     // A denominator beyond 64 bits that no power of two cancels: declined.
