@@ -171,7 +171,6 @@ TEST_CASE("Leaf_mapper::to_grid_fixed_width: to_grid's point in the mesh's fixed
   // odd and mixed denominators up to 2^63 - 1, numerators up to 2^63 - 1,
   // chord endpoints (big: denominators up to 2^125), at every cell level.
   using nonobtuse::grid_bits;
-  using nonobtuse::internal::Int128;
   std::mt19937_64 g(17);
   const std::int64_t top = std::int64_t(1) << grid_bits;
   const std::int64_t max64 = std::numeric_limits<std::int64_t>::max();
