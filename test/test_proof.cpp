@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <fstream>
 #include <set>
+#include <tuple>
 
 using namespace nonobtuse::internal::proof;
 
@@ -195,9 +196,10 @@ TEST_CASE("cases proof: every registry entry says how the text relates to it, na
       REQUIRE(e.text.note != nullptr);
       const bool runs_variants =
           e.text.relation == rc::Text_relation::variant || e.text.relation == rc::Text_relation::completed;
-      CHECK(runs_variants == (*e.text.variants != 0));
+      const bool may_run_variants = e.text.relation == rc::Text_relation::irrational;
+      if (!may_run_variants) CHECK(runs_variants == (*e.text.variants != 0));
       if (e.text.relation == rc::Text_relation::irrational) CHECK(*e.text.note != 0);  // says where it is checked
-      if (!runs_variants) continue;
+      if (*e.text.variants == 0) continue;
       int matches = 0;
       for (const Checked_family& v : variants)
         if (v.fam.name.rfind(e.text.variants, 0) == 0) {
@@ -226,6 +228,68 @@ TEST_CASE("cases proof: the text's 'acute' of BL-1.3 holds: BL-1.3b is valid on 
     CHECK(!rec.refuted);
     CHECK(rec.undecided == 0);
   }
+}
+
+TEST_CASE("cases proof: Note 1 where the angle at m2 is 'not acute' (AR-1.1, BA-1.2, the text's word) holds and "
+          "splits the right angle the library keeps whole",
+          "[cases][proof]") {
+  using nonobtuse::Rational;
+  using nonobtuse::Rational_point;
+  for (const Checked_family& f : {text_AR_1_1_not_acute(), text_BA_1_2_not_acute()}) {
+    INFO(f.fam.name);
+    const Family_result r = prove_family(f.fam, Search_limits{});
+    CHECK(r.complete);
+    REQUIRE(r.cases.size() == 1);
+    CHECK(!r.cases.begin()->second.refuted);
+    CHECK(r.cases.begin()->second.undecided == 0);
+  }
+  // On the right-angle curves (AR-1.1: xb + 2 yl = 5; BA-1.2: (2 - yl)(2 - yr) = 1) the text's split is two
+  // triangles where the library has one, and valid; off them the two agree.
+  const auto split_adds_one = [](const rc::One_edge_leaf& leaf, const rc::Case_result& library, const rc::Point& m) {
+    rc::Case_result text = library;
+    note1_where_not_acute(text.triangles, leaf.e1, leaf.e2, m);
+    CHECK(rc::check_case(leaf, text).ok);
+    return text.triangles.size() - library.triangles.size();
+  };
+  for (const auto& [xb, yl, extra] : {std::tuple{q_ratio(3, 2), q_ratio(7, 4), 1u},
+                                      {q_ratio(3, 2), q_ratio(3, 2), 0u},
+                                      {q_ratio(7, 4), q_ratio(15, 8), 0u}}) {
+    const rc::Point L = Rational_point{Rational(0), Rational(yl)}, B = Rational_point{Rational(xb), Rational(0)};
+    const rc::One_edge_leaf leaf{L, B, {{false, true, false, false}}};
+    CHECK(split_adds_one(leaf, rc::construct_named(rc::AR_cases(), "AR-1.1", rc::Adjacent_chord{L, B}), rc::m2()) ==
+          extra);
+    CHECK(text_AR_1_1_not_acute().confirm({xb, yl}).empty());
+  }
+  for (const auto& [yl, yr, extra] : {std::tuple{q_ratio(1, 2), q_ratio(4, 3), 1u},
+                                      {q_ratio(1, 2), q_ratio(3, 2), 0u},
+                                      {q_ratio(0, 1), q_ratio(3, 2), 1u}}) {
+    rc::Opposite_normal_form f{Rational(yl), Rational(yr)};
+    f.m2 = true;
+    const rc::One_edge_leaf leaf{f.L(), f.R(), {{false, true, false, false}}};
+    CHECK(split_adds_one(leaf, rc::construct_named(rc::opposite_cases(), "BA-1.2", f), rc::m2()) == extra);
+    CHECK(text_BA_1_2_not_acute().confirm({yl, yr}).empty());
+  }
+}
+
+TEST_CASE("cases proof: BR-2.1b with e1 on the circle, which the text assigns to no case, holds on the polar chart",
+          "[cases][proof]") {
+  using nonobtuse::Rational;
+  using nonobtuse::Rational_point;
+  const Checked_family f = text_BR_2_1_circle_to_b();
+  const Family_result r = prove_family(f.fam, Search_limits{});
+  CHECK(r.complete);
+  REQUIRE(r.cases.count("BR-2.1b [text, circle to b]") == 1);
+  CHECK(!r.cases.at("BR-2.1b [text, circle to b]").refuted);
+  CHECK(r.cases.at("BR-2.1b [text, circle to b]").undecided == 0);
+  // The chart's face r = 1 is the circle: (r, t) = (1, 1/2) is (x, y) = (7/5, 1/5), where (2 - x)^2 = y (2 - y).
+  // There the library takes BR-2.1a, and BR-2.1b (the variant's reading) is valid too.
+  const Rational x(q_ratio(7, 5)), y(q_ratio(1, 5));
+  CHECK((2 - x) * (2 - x) == y * (2 - y));
+  const rc::Point L = Rational_point{Rational(0), y}, B = Rational_point{x, Rational(0)};
+  const rc::One_edge_leaf leaf{L, B, {{true, true, false, false}}};
+  CHECK(rc::triangulate_adjacent(leaf).name == "BR-2.1a");
+  CHECK(rc::check_case(leaf, rc::construct_named(rc::BR_cases(), "BR-2.1b", rc::Adjacent_chord{L, B})).ok);
+  CHECK(f.confirm({Q(1), q_ratio(1, 2)}).empty());
 }
 
 TEST_CASE("cases proof: BA-2a where 'the domain contains the center' read closed fails on the chord through it",

@@ -149,7 +149,7 @@ inline const std::array<Case_entry<Adjacent_chord, One_edge_leaf>, 8>& AR_cases(
       {"AR-1.1", "Def. 8, Note 1 (at m2 if x + 2y > 5)", "", key_m2, nullptr,
        [](const Adjacent_chord& f) { return triangulate_AR_1_1(f.L, f.B); },
        [] { return adjacent_example(15, 8, 7, 4, {{false, true, false, false}}); },
-       text_is_library(text_splits_where_not_acute)},
+       text_variant("text AR-1.1 ", text_splits_where_not_acute)},
       {"AR-1.2", "AR-1.1 reflected in y = x (Note 1 if 2x + y > 5)", "", key_m3, nullptr,
        [](const Adjacent_chord& f) { return triangulate_AR_1_2(f.L, f.B); },
        [] { return adjacent_example(3, 2, 15, 8, {{false, false, true, false}}); },

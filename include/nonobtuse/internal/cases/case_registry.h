@@ -85,9 +85,13 @@ constexpr Text_reading text_completed(const char* variants, const char* note = "
 /// The note of the cases whose text splits the angle at m2 by Note 1 where it
 /// is "not acute" (AR-1.1, BA-1.2).
 constexpr const char* text_splits_where_not_acute =
-    "the text splits by Note 1 where the angle e1 m2 e2 is \"not acute\", the library where it is obtuse: at a "
-    "right angle the split gives two right triangles, either way valid (not run as a variant)";
-constexpr Text_reading text_irrational(const char* note) { return {Text_relation::irrational, "", note}; }
+    "the text splits by Note 1 where the angle e1 m2 e2 is \"not acute\", the library only where it is obtuse: at "
+    "a right angle the text's split gives two triangles right at the foot, the library's one right triangle";
+/// `variants`, if named, run a reading of the text's selection with the
+/// library's rational construction.
+constexpr Text_reading text_irrational(const char* note, const char* variants = "") {
+  return {Text_relation::irrational, variants, note};
+}
 
 /// One case. `Frame` is what the family's constructions read (the leaf in
 /// the family's canonical position); `Example` the family's input type,

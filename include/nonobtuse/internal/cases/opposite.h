@@ -366,7 +366,7 @@ inline const std::array<Case_entry<Opposite_normal_form, One_edge_leaf>, 15>& op
        nullptr,
        triangulate_BA_1_2,
        [] { return opposite_example(1, 14, {{false, true, false, false}}); },
-       text_is_library(text_splits_where_not_acute)},
+       text_variant("text BA-1.2 ", text_splits_where_not_acute)},
       {"BA-2a", "R acute to a m2; Note 1 at a", "yl < 1 < yr, a strictly above the chord (yl + yr < 2)", key_m1 | key_m2,
        [](const Opposite_normal_form& f) { return orientation(f.L(), f.R(), center()) > 0; },
        triangulate_BA_2a,

@@ -153,6 +153,7 @@ inline std::map<std::string, Text_counts> print_text_table(std::ostream& os, con
         case rc::Text_relation::irrational:
           relation = "irrational points";
           held = "not run (irrational points); the library's rational version: " + lib.words;
+          if (*e.text.variants) held += "; " + variant_verdicts(stored, e.text.variants, e.name, problem).words;
           ++n.irrational;
           break;
       }

@@ -9,6 +9,7 @@
 #include <nonobtuse/internal/proof/two_edge_families.h>
 
 #include <array>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -163,6 +164,144 @@ inline Checked_family text_BR_0_acute() {
   return c;
 }
 
+/// The pieces the variants build themselves, as one overload set for the
+/// mesher's rational points (rc) and the prover's symbolic ones (sc), so
+/// that each piece is written once for both.
+namespace both_worlds {
+using nonobtuse::internal::angle_kind;
+using nonobtuse::sym::internal::angle_kind;
+using rc::foot;
+using rc::tri;
+using sc::foot;
+using sc::tri;
+}  // namespace both_worlds
+
+/// Note 1 as AR-1.1 and BA-1.2 word it ("if angle e1 m2 e2 is not acute,
+/// then point b is added according to note 1"), on the library's triangles
+/// `t`, whose first triangle note1() emitted as (a, b, o) or split where the
+/// angle at o is obtuse: where that angle is right, split it too, by the
+/// perpendicular from o, into (a, f, o) and (f, b, o), right at the foot f.
+/// The foot lies strictly inside ab because the cases keep the angles at a
+/// and b acute; the prover checks that as it checks every triangle.
+template <class Triangles, class Pt>
+void note1_where_not_acute(Triangles& t, const Pt& a, const Pt& b, const Pt& o) {
+  if (both_worlds::angle_kind(o, a, b) != 0) return;  // acute: the text keeps (a, b, o); obtuse: split already
+  if (t.empty() || !(t[0].v[0] == a && t[0].v[1] == b && t[0].v[2] == o))
+    throw std::logic_error("text variant: the case's first triangle is not note 1's (a, b, o)");
+  const Pt f = both_worlds::foot(o, a, b);
+  t[0] = both_worlds::tri(a, f, o, true);
+  t.insert(t.begin() + 1, both_worlds::tri(f, b, o, true));
+}
+
+/// AR-1.1 {m2} (section 5.2.3: L = (0, yl), B = (xb, 0), 1 < xb, yl < 2,
+/// domain on the big side) with Note 1 where the angle e1 m2 e2 is not
+/// acute: split on the line xb + 2 yl = 5 too, where the library keeps the
+/// right triangle (e1, e2, m2).
+inline Checked_family text_AR_1_1_not_acute() {
+  Checked_family c = text_family("text AR-1.1 note 1 where not acute", {"xb", "yl"}, box2(1, 2, 1, 2));
+  const std::array<bool, 4> mids{{false, true, false, false}};
+  const std::string tag = " [text, note 1 where not acute]";
+  c.fam.run = [=]() {
+    const Sym xb = Sym::param(0), yl = Sym::param(1);
+    Run_output out;
+    if (!(xb > 1 && xb < 2 && yl > 1 && yl < 2)) return out.outside = true, out;
+    const sym::Rational_point L{Sym(0), yl}, B{xb, Sym(0)};
+    const sc::One_edge_leaf leaf{L, B, mids};
+    sc::Case_result r = sc::construct_named(sc::AR_cases(), "AR-1.1", sc::Adjacent_chord{L, B});
+    note1_where_not_acute(r.triangles, L, B, sc::m2());
+    r.name += tag;
+    return sym_output(r, sc::region_boundary(leaf));
+  };
+  c.confirm = [=](const std::vector<Q>& x) {
+    const rc::Point L = Rational_point{Rational(0), to_rational(x[1])},
+                    B = Rational_point{to_rational(x[0]), Rational(0)};
+    const rc::One_edge_leaf leaf{L, B, mids};
+    return concrete_verdict(leaf, [&] {
+      rc::Case_result r = rc::construct_named(rc::AR_cases(), "AR-1.1", rc::Adjacent_chord{L, B});
+      note1_where_not_acute(r.triangles, L, B, rc::m2());
+      return r;
+    });
+  };
+  return c;
+}
+
+/// BA-1.2 {m2} (section 5.3.1, normal form L = (0, yl), R = (2, yr),
+/// 0 <= yl < 1 < yr <= 2, domain above) with Note 1 where the angle e1 m2 e2
+/// is not acute: split on the curve (2 - yl)(2 - yr) = 1 too.
+inline Checked_family text_BA_1_2_not_acute() {
+  Checked_family c = text_family("text BA-1.2 note 1 where not acute", {"yl", "yr"}, box2(0, 1, 1, 2));
+  const std::array<bool, 4> mids{{false, true, false, false}};
+  const std::string tag = " [text, note 1 where not acute]";
+  c.fam.run = [=]() {
+    const Sym yl = Sym::param(0), yr = Sym::param(1);
+    Run_output out;
+    if (!(yl >= 0 && yl < 1 && yr > 1 && yr <= 2)) return out.outside = true, out;
+    sc::Opposite_normal_form f{yl, yr};
+    f.m2 = true;
+    const sc::One_edge_leaf leaf{f.L(), f.R(), mids};
+    sc::Case_result r = sc::construct_named(sc::opposite_cases(), "BA-1.2", f);
+    note1_where_not_acute(r.triangles, f.L(), f.R(), sc::m2());
+    r.name += tag;
+    return sym_output(r, sc::region_boundary(leaf));
+  };
+  c.confirm = [=](const std::vector<Q>& x) {
+    rc::Opposite_normal_form f{to_rational(x[0]), to_rational(x[1])};
+    f.m2 = true;
+    const rc::One_edge_leaf leaf{f.L(), f.R(), mids};
+    return concrete_verdict(leaf, [&] {
+      rc::Case_result r = rc::construct_named(rc::opposite_cases(), "BA-1.2", f);
+      note1_where_not_acute(r.triangles, f.L(), f.R(), rc::m2());
+      return r;
+    });
+  };
+  return c;
+}
+
+/// BR-2.1 {m1, m2} (section 5.2.2: e1 = L = (0, y), e2 = B = (x, 0),
+/// 1 < x < 2, 0 < y < 1) with the circle given to BR-2.1b: the text uses
+/// BR-2.1a "if b lies outside Disk(c3, c4)" and BR-2.1b "if b would lie
+/// within" it, and assigns b = (x, y) on the circle to neither; the library
+/// gives it to BR-2.1a, this reading to BR-2.1b (the library's rational
+/// construction, b = (x, (2 - x)^2 / 2)). In (x, y) the circle and that b's
+/// height are tangent at (2, 0), which keeps halving open there (doc/proofs.md),
+/// so this runs on the library's polar chart about (2, 1) (br21b_chart_family):
+///   x = 2 - r c,  y = 1 - r s,  c = (1 - t^2)/(1 + t^2),  s = 2t/(1 + t^2),
+/// (r, t) in [0, 1]^2, whose image is the closed quarter disk: every (x, y)
+/// of BR-2.1b in this reading, the circle included, has r = |(x, y) - (2, 1)|
+/// in (0, 1] and t = tan(theta/2) in (0, 1), and the circle is the face
+/// r = 1 ((2 - x)^2 - y (2 - y) = r^2 - 1), so the split is a box face.
+/// Only the BR-2.1b paths are kept: BR-2.1a strictly outside the disk is the
+/// library's, proved by its adjacent family.
+inline Checked_family text_BR_2_1_circle_to_b() {
+  Checked_family c = text_family("text BR-2.1 circle to b", {"r", "t"}, box2(0, 1, 0, 1));
+  const std::array<bool, 4> mids{{true, true, false, false}};
+  const std::string tag = " [text, circle to b]";
+  auto choose = [](const auto& y, const auto& x) { return (2 - x) * (2 - x) > y * (2 - y) ? "BR-2.1a" : "BR-2.1b"; };
+  c.fam.run = [=]() {
+    const Sym r = Sym::param(0), t = Sym::param(1);
+    const Sym den = 1 + t * t;
+    const Sym x = 2 - r * (1 - t * t) / den, y = 1 - r * (2 * t) / den;
+    Run_output out;
+    if (!(x > 1 && x < 2 && y > 0 && y < 1)) return out.outside = true, out;
+    const sym::Rational_point L{Sym(0), y}, B{x, Sym(0)};
+    const sc::One_edge_leaf leaf{L, B, mids};
+    sc::Case_result res = sc::construct_named(sc::BR_cases(), choose(y, x), sc::Adjacent_chord{L, B});
+    if (res.name != "BR-2.1b") return out.outside = true, out;
+    res.name += tag;
+    return sym_output(res, sc::region_boundary(leaf));
+  };
+  c.confirm = [=](const std::vector<Q>& p) {
+    const Q den = 1 + p[1] * p[1];
+    const Rational x = to_rational(2 - p[0] * (1 - p[1] * p[1]) / den), y = to_rational(1 - p[0] * (2 * p[1]) / den);
+    const rc::Point L = Rational_point{Rational(0), y}, B = Rational_point{x, Rational(0)};
+    const rc::One_edge_leaf leaf{L, B, mids};
+    return concrete_verdict(leaf, [&] {
+      return rc::construct_named(rc::BR_cases(), choose(y, x), rc::Adjacent_chord{L, B});
+    });
+  };
+  return c;
+}
+
 /// Every text variant, in section order. The registry entries name them
 /// (Case_entry::text, case_registry.h) by the start of their names.
 inline std::vector<Checked_family> text_variant_families() {
@@ -175,6 +314,9 @@ inline std::vector<Checked_family> text_variant_families() {
           text_BL_2_6("0.2434", 2434, 10000),
           text_BL_2_6("0.2343", 2343, 10000, true),
           text_BR_0_acute(),
+          text_BR_2_1_circle_to_b(),
+          text_AR_1_1_not_acute(),
+          text_BA_1_2_not_acute(),
           text_BA_2_closed(),
           // 5.5.1 and 5.5.2 completed as the library does, on every leaf (the
           // library only where the band test holds): the smallest n that fails.
