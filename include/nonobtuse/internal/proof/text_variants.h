@@ -82,7 +82,9 @@ inline Checked_family text_BL_2_6(const std::string& label, long tn, long td, bo
 /// A below-left midpoint set whose text uses the fan from a (case "<k.j>a")
 /// only where the angle a e2 e1 is *acute* ("if angle a e2 e1 is acute"),
 /// and its case "<k.j>b" otherwise: at the right angle yl = xb (1 - xb),
-/// where the library uses the fan, the text uses the b construction.
+/// where the library uses the fan, this reading uses the b construction
+/// (BL-2.1, BL-2.5: "otherwise", "alternatively"; BL-1.3, BL-1.4 say b "if
+/// obtuse" and leave the right angle to neither).
 inline Checked_family text_BL_a_iff_acute(const std::string& k_j, const std::array<bool, 4>& mids) {
   const std::string a = "BL-" + k_j + "a", b = "BL-" + k_j + "b";
   return text_BL("text BL-" + k_j + " a iff acute", " [text, a iff acute]", mids, [a, b](const auto& f) {
