@@ -230,12 +230,14 @@ TEST_CASE("cases proof: the text's 'acute' of BL-1.3 holds: BL-1.3b is valid on 
   }
 }
 
-TEST_CASE("cases proof: Note 1 where the angle at m2 is 'not acute' (AR-1.1, BA-1.2, the text's word) holds and "
-          "splits the right angle the library keeps whole",
-          "[cases][proof]") {
+TEST_CASE(
+    "cases proof: Note 1 where the angle at the midpoint is 'not acute' (AR-1.1, AR-1.2, BA-1.2) holds and "
+    "splits the right angle the library keeps whole",
+    "[cases][proof]") {
   using nonobtuse::Rational;
   using nonobtuse::Rational_point;
-  for (const Checked_family& f : {text_AR_1_1_not_acute(), text_BA_1_2_not_acute()}) {
+  for (const Checked_family& f :
+       {text_AR_1_not_acute("AR-1.1", 1), text_AR_1_not_acute("AR-1.2", 2), text_BA_1_2_not_acute()}) {
     INFO(f.fam.name);
     const Family_result r = prove_family(f.fam, Search_limits{});
     CHECK(r.complete);
@@ -258,7 +260,17 @@ TEST_CASE("cases proof: Note 1 where the angle at m2 is 'not acute' (AR-1.1, BA-
     const rc::One_edge_leaf leaf{L, B, {{false, true, false, false}}};
     CHECK(split_adds_one(leaf, rc::construct_named(rc::AR_cases(), "AR-1.1", rc::Adjacent_chord{L, B}), rc::m2()) ==
           extra);
-    CHECK(text_AR_1_1_not_acute().confirm({xb, yl}).empty());
+    CHECK(text_AR_1_not_acute("AR-1.1", 1).confirm({xb, yl}).empty());
+  }
+  // AR-1.2 is AR-1.1 reflected in y = x: its note 1 triangle comes rotated, (e2, m3, e1); right on 2 xb + yl = 5.
+  for (const auto& [xb, yl, extra] : {std::tuple{q_ratio(7, 4), q_ratio(3, 2), 1u},
+                                      {q_ratio(3, 2), q_ratio(3, 2), 0u},
+                                      {q_ratio(15, 8), q_ratio(7, 4), 0u}}) {
+    const rc::Point L = Rational_point{Rational(0), Rational(yl)}, B = Rational_point{Rational(xb), Rational(0)};
+    const rc::One_edge_leaf leaf{L, B, {{false, false, true, false}}};
+    CHECK(split_adds_one(leaf, rc::construct_named(rc::AR_cases(), "AR-1.2", rc::Adjacent_chord{L, B}), rc::m3()) ==
+          extra);
+    CHECK(text_AR_1_not_acute("AR-1.2", 2).confirm({xb, yl}).empty());
   }
   for (const auto& [yl, yr, extra] : {std::tuple{q_ratio(1, 2), q_ratio(4, 3), 1u},
                                       {q_ratio(1, 2), q_ratio(3, 2), 0u},

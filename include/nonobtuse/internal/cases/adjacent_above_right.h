@@ -153,7 +153,7 @@ inline const std::array<Case_entry<Adjacent_chord, One_edge_leaf>, 8>& AR_cases(
       {"AR-1.2", "AR-1.1 reflected in y = x (Note 1 if 2x + y > 5)", "", key_m3, nullptr,
        [](const Adjacent_chord& f) { return triangulate_AR_1_2(f.L, f.B); },
        [] { return adjacent_example(3, 2, 15, 8, {{false, false, true, false}}); },
-       text_is_library()},
+       text_variant("text AR-1.2 ", "the text's AR-1.1 reflected in y = x: Note 1 where the angle e1 m3 e2 is \"not acute\" (2x + y >= 5), the library only where it is obtuse")},
       {"AR-2", "Note 1 (feet of m2, m3); the diagonal splits the obtuse angle", "", key_m2 | key_m3, nullptr,
        [](const Adjacent_chord& f) { return triangulate_AR_2(f.L, f.B); },
        [] { return adjacent_example(7, 4, 5, 4, {{false, true, true, false}}); },

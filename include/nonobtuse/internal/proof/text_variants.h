@@ -180,28 +180,34 @@ using sc::tri;
 
 /// Note 1 as AR-1.1 and BA-1.2 word it ("if angle e1 m2 e2 is not acute,
 /// then point b is added according to note 1"), on the library's triangles
-/// `t`, whose first triangle note1() emitted as (a, b, o) or split where the
-/// angle at o is obtuse: where that angle is right, split it too, by the
-/// perpendicular from o, into (a, f, o) and (f, b, o), right at the foot f.
-/// The foot lies strictly inside ab because the cases keep the angles at a
-/// and b acute; the prover checks that as it checks every triangle.
+/// `t`, whose first triangle note1() emitted as (a, b, o) (or a rotation of
+/// it, after a reflection of the square) or split where the angle at o is
+/// obtuse: where that angle is right, split it too, by the perpendicular
+/// from o, into (a, f, o) and (f, b, o), right at the foot f. The foot lies
+/// strictly inside ab because the cases keep the angles at a and b acute;
+/// the prover checks that as it checks every triangle.
 template <class Triangles, class Pt>
 void note1_where_not_acute(Triangles& t, const Pt& a, const Pt& b, const Pt& o) {
   if (both_worlds::angle_kind(o, a, b) != 0) return;  // acute: the text keeps (a, b, o); obtuse: split already
-  if (t.empty() || !(t[0].v[0] == a && t[0].v[1] == b && t[0].v[2] == o))
+  const auto is_abo = [&](std::size_t k) {
+    return t[0].v[k] == a && t[0].v[(k + 1) % 3] == b && t[0].v[(k + 2) % 3] == o;
+  };
+  if (t.empty() || !(is_abo(0) || is_abo(1) || is_abo(2)))
     throw std::logic_error("text variant: the case's first triangle is not note 1's (a, b, o)");
   const Pt f = both_worlds::foot(o, a, b);
   t[0] = both_worlds::tri(a, f, o, true);
   t.insert(t.begin() + 1, both_worlds::tri(f, b, o, true));
 }
 
-/// AR-1.1 {m2} (section 5.2.3: L = (0, yl), B = (xb, 0), 1 < xb, yl < 2,
-/// domain on the big side) with Note 1 where the angle e1 m2 e2 is not
-/// acute: split on the line xb + 2 yl = 5 too, where the library keeps the
-/// right triangle (e1, e2, m2).
-inline Checked_family text_AR_1_1_not_acute() {
-  Checked_family c = text_family("text AR-1.1 note 1 where not acute", {"xb", "yl"}, box2(1, 2, 1, 2));
-  const std::array<bool, 4> mids{{false, true, false, false}};
+/// AR-1.1 {m2} or AR-1.2 {m3} (section 5.2.3: L = (0, yl), B = (xb, 0),
+/// 1 < xb, yl < 2, domain on the big side; the text's AR-1.2 is its AR-1.1
+/// reflected in y = x) with Note 1 where the angle e1 m e2 is not acute:
+/// split on the line xb + 2 yl = 5 (AR-1.2: 2 xb + yl = 5) too, where the
+/// library keeps the right triangle (e1, e2, m). `mid` is m's index (1, 2).
+inline Checked_family text_AR_1_not_acute(const std::string& name, int mid) {
+  Checked_family c = text_family("text " + name + " note 1 where not acute", {"xb", "yl"}, box2(1, 2, 1, 2));
+  std::array<bool, 4> mids{{false, false, false, false}};
+  mids[std::size_t(mid)] = true;
   const std::string tag = " [text, note 1 where not acute]";
   c.fam.run = [=]() {
     const Sym xb = Sym::param(0), yl = Sym::param(1);
@@ -209,8 +215,8 @@ inline Checked_family text_AR_1_1_not_acute() {
     if (!(xb > 1 && xb < 2 && yl > 1 && yl < 2)) return out.outside = true, out;
     const sym::Rational_point L{Sym(0), yl}, B{xb, Sym(0)};
     const sc::One_edge_leaf leaf{L, B, mids};
-    sc::Case_result r = sc::construct_named(sc::AR_cases(), "AR-1.1", sc::Adjacent_chord{L, B});
-    note1_where_not_acute(r.triangles, L, B, sc::m2());
+    sc::Case_result r = sc::construct_named(sc::AR_cases(), name, sc::Adjacent_chord{L, B});
+    note1_where_not_acute(r.triangles, L, B, sc::midpoint(mid));
     r.name += tag;
     return sym_output(r, sc::region_boundary(leaf));
   };
@@ -219,8 +225,8 @@ inline Checked_family text_AR_1_1_not_acute() {
                     B = Rational_point{to_rational(x[0]), Rational(0)};
     const rc::One_edge_leaf leaf{L, B, mids};
     return concrete_verdict(leaf, [&] {
-      rc::Case_result r = rc::construct_named(rc::AR_cases(), "AR-1.1", rc::Adjacent_chord{L, B});
-      note1_where_not_acute(r.triangles, L, B, rc::m2());
+      rc::Case_result r = rc::construct_named(rc::AR_cases(), name, rc::Adjacent_chord{L, B});
+      note1_where_not_acute(r.triangles, L, B, rc::midpoint(mid));
       return r;
     });
   };
@@ -317,7 +323,8 @@ inline std::vector<Checked_family> text_variant_families() {
           text_BL_2_6("0.2343", 2343, 10000, true),
           text_BR_0_acute(),
           text_BR_2_1_circle_to_b(),
-          text_AR_1_1_not_acute(),
+          text_AR_1_not_acute("AR-1.1", 1),
+          text_AR_1_not_acute("AR-1.2", 2),
           text_BA_1_2_not_acute(),
           text_BA_2_closed(),
           // 5.5.1 and 5.5.2 completed as the library does, on every leaf (the
