@@ -245,32 +245,29 @@ TEST_CASE(
     CHECK(!r.cases.begin()->second.refuted);
     CHECK(r.cases.begin()->second.undecided == 0);
   }
-  // On the right-angle curves (AR-1.1: xb + 2 yl = 5; BA-1.2: (2 - yl)(2 - yr) = 1) the text's split is two
-  // triangles where the library has one, and valid; off them the two agree.
+  // On the right-angle curves (AR-1.1: xb + 2 yl = 5, AR-1.2: 2 xb + yl = 5; BA-1.2: (2 - yl)(2 - yr) = 1) the
+  // text's split is two triangles where the library has one, and valid; off them the two agree.
   const auto split_adds_one = [](const rc::One_edge_leaf& leaf, const rc::Case_result& library, const rc::Point& m) {
     rc::Case_result text = library;
     note1_where_not_acute(text.triangles, leaf.e1, leaf.e2, m);
     CHECK(rc::check_case(leaf, text).ok);
     return text.triangles.size() - library.triangles.size();
   };
-  for (const auto& [xb, yl, extra] : {std::tuple{q_ratio(3, 2), q_ratio(7, 4), 1u},
-                                      {q_ratio(3, 2), q_ratio(3, 2), 0u},
-                                      {q_ratio(7, 4), q_ratio(15, 8), 0u}}) {
+  // AR-1.2 is AR-1.1 reflected in y = x: its note 1 triangle comes rotated, (e2, m3, e1).
+  for (const auto& [name, mid, xb, yl, extra] : {std::tuple{"AR-1.1", 1, q_ratio(3, 2), q_ratio(7, 4), 1u},
+                                                 {"AR-1.1", 1, q_ratio(3, 2), q_ratio(3, 2), 0u},
+                                                 {"AR-1.1", 1, q_ratio(7, 4), q_ratio(15, 8), 0u},
+                                                 {"AR-1.2", 2, q_ratio(7, 4), q_ratio(3, 2), 1u},
+                                                 {"AR-1.2", 2, q_ratio(3, 2), q_ratio(3, 2), 0u},
+                                                 {"AR-1.2", 2, q_ratio(15, 8), q_ratio(7, 4), 0u}}) {
+    INFO(name << " at " << xb << ", " << yl);
     const rc::Point L = Rational_point{Rational(0), Rational(yl)}, B = Rational_point{Rational(xb), Rational(0)};
-    const rc::One_edge_leaf leaf{L, B, {{false, true, false, false}}};
-    CHECK(split_adds_one(leaf, rc::construct_named(rc::AR_cases(), "AR-1.1", rc::Adjacent_chord{L, B}), rc::m2()) ==
-          extra);
-    CHECK(text_AR_1_not_acute("AR-1.1", 1).confirm({xb, yl}).empty());
-  }
-  // AR-1.2 is AR-1.1 reflected in y = x: its note 1 triangle comes rotated, (e2, m3, e1); right on 2 xb + yl = 5.
-  for (const auto& [xb, yl, extra] : {std::tuple{q_ratio(7, 4), q_ratio(3, 2), 1u},
-                                      {q_ratio(3, 2), q_ratio(3, 2), 0u},
-                                      {q_ratio(15, 8), q_ratio(7, 4), 0u}}) {
-    const rc::Point L = Rational_point{Rational(0), Rational(yl)}, B = Rational_point{Rational(xb), Rational(0)};
-    const rc::One_edge_leaf leaf{L, B, {{false, false, true, false}}};
-    CHECK(split_adds_one(leaf, rc::construct_named(rc::AR_cases(), "AR-1.2", rc::Adjacent_chord{L, B}), rc::m3()) ==
-          extra);
-    CHECK(text_AR_1_not_acute("AR-1.2", 2).confirm({xb, yl}).empty());
+    std::array<bool, 4> mids{{false, false, false, false}};
+    mids[std::size_t(mid)] = true;
+    const rc::One_edge_leaf leaf{L, B, mids};
+    CHECK(split_adds_one(leaf, rc::construct_named(rc::AR_cases(), name, rc::Adjacent_chord{L, B}),
+                         rc::midpoint(mid)) == extra);
+    CHECK(text_AR_1_not_acute(name, mid).confirm({xb, yl}).empty());
   }
   for (const auto& [yl, yr, extra] : {std::tuple{q_ratio(1, 2), q_ratio(4, 3), 1u},
                                       {q_ratio(1, 2), q_ratio(3, 2), 0u},

@@ -157,7 +157,7 @@ inline const std::array<Case_entry<Adjacent_chord, One_edge_leaf>, 8>& AR_cases(
       {"AR-2", "Note 1 (feet of m2, m3); the diagonal splits the obtuse angle", "", key_m2 | key_m3, nullptr,
        [](const Adjacent_chord& f) { return triangulate_AR_2(f.L, f.B); },
        [] { return adjacent_example(7, 4, 5, 4, {{false, true, true, false}}); },
-       text_is_library("its \"two acute triangles\" are one right and one acute triangle")},
+       text_is_library("its \"two acute triangles\" are one right and one acute triangle; at y = x the quadrilateral is a rectangle, with no obtuse angle to split: the text names no diagonal there, the library takes b m3 (either diagonal gives two right triangles)")},
       {"AR'-0", "right angle at c1", "", other_side, nullptr,
        [](const Adjacent_chord& f) { return triangulate_AR_prime_0(f.L, f.B); },
        [] { return adjacent_example(3, 2, 3, 2, {{false, false, false, false}}, true); },
