@@ -54,6 +54,29 @@ const char* usage =
     "  --quiet                no statistics on stdout\n"
     "  --help                 this text\n";
 
+/// Two-edge leaves (section 5.5, any number of side points): the most side
+/// points one has (points deeper neighbours put on its sides) and the
+/// triangles of that leaf, and the most triangles of any (for --stats).
+struct Two_edge_summary {
+  std::size_t max_points = 0, triangles_at_max = 0, max_triangles = 0;
+};
+
+Two_edge_summary two_edge_summary(const nonobtuse::Quadtree_2& qt) {
+  using namespace nonobtuse;
+  Two_edge_summary r;
+  for (const std::int32_t n : qt.leaves()) {
+    const Quad_node& q = qt.node(n);
+    if (!q.in_domain() || q.kind != Boundary_kind::two_edge_case) continue;
+    std::size_t points = 0;
+    for (int side = 0; side < 4; ++side) points += qt.side_points(n, side).size();
+    const std::size_t t = internal::cases::triangulate_leaf(qt, n, false).triangles.size();
+    if (points > r.max_points || (points == r.max_points && t > r.triangles_at_max))
+      r.max_points = points, r.triangles_at_max = t;
+    r.max_triangles = std::max(r.max_triangles, t);
+  }
+  return r;
+}
+
 std::size_t parse_count(const std::string& flag, const char* v) {
   char* end = nullptr;
   errno = 0;
@@ -120,14 +143,19 @@ int main(int argc, char** argv) {
     const auto t2 = std::chrono::steady_clock::now();
     std::unique_ptr<Quadtree_2> own_qt;
     std::unique_ptr<Quadtree_mesher_2<>> mesher;
+    // Only the leaves' picture reads the mesher's tree after meshing; the
+    // two-edge summary is read before the tree is freed, so the check and
+    // the statistics peak without it.
+    Two_edge_summary two_edge;
+    mopt.keep_quadtree = !svg.empty();
+    if (!stats_file.empty()) mopt.quadtree_done = [&](const Quadtree_2& t) { two_edge = two_edge_summary(t); };
     if (quadtree_only) own_qt = std::make_unique<Quadtree_2>(domain, mopt.limits);
     else mesher = std::make_unique<Quadtree_mesher_2<>>(domain, mopt);
-    const Quadtree_2& qt = quadtree_only ? *own_qt : mesher->quadtree();
     const auto t3 = std::chrono::steady_clock::now();
     auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
 
     const Grid_frame& f = domain.frame();
-    const Quadtree_statistics& s = qt.statistics();
+    const Quadtree_statistics& s = quadtree_only ? own_qt->statistics() : mesher->quadtree_statistics();
     const Snap_report& snap = domain.snap_report();
     if (!quiet) {
       std::cout << "domain        " << input << ": " << domain.polygons().size() << " polygon(s), "
@@ -138,7 +166,7 @@ int main(int argc, char** argv) {
                   << " vertices moved, largest displacement " << to_decimal_string(snap.max_displacement) << " ("
                   << snap.worst_vertex << ")\n";
       std::cout << "vertex depth  " << domain.grid().vertex_depth << "\n";
-      const Quadtree_size_estimate& est = mesher ? mesher->size_estimate() : qt.size_estimate();
+      const Quadtree_size_estimate& est = mesher ? mesher->size_estimate() : own_qt->size_estimate();
       std::cout << "quadtree      " << s.leaves << " leaves, max depth " << s.max_depth
                 << " (estimated before building: " << internal::leaves_in_words(est.total()) << "; limit "
                 << mopt.limits.leaf_limit() << ")\n";
@@ -194,7 +222,7 @@ int main(int argc, char** argv) {
     if (!svg.empty()) {
       std::ofstream os(svg);
       if (!os) throw Error("cannot write " + svg);
-      write_svg(os, qt);
+      write_svg(os, quadtree_only ? *own_qt : mesher->quadtree());
       if (!quiet) std::cout << "wrote         " << svg << "\n";
     }
     if (!domain_out.empty()) {
@@ -218,7 +246,7 @@ int main(int argc, char** argv) {
          << ",\n  \"precision\": " << (snap.snapped ? std::to_string(snap.precision) : std::string("null"))
          << ",\n  \"max_displacement\": \"" << snap.max_displacement << "\",\n  \"leaves\": " << s.leaves
          << ",\n  \"estimated_leaves\": "
-         << std::llround((mesher ? mesher->size_estimate() : qt.size_estimate()).total())
+         << std::llround((mesher ? mesher->size_estimate() : own_qt->size_estimate()).total())
          << ",\n  \"leaf_limit\": " << mopt.limits.leaf_limit() << ",\n  \"max_depth\": " << s.max_depth
          << ",\n  \"interior\": " << s.interior << ",\n  \"exterior\": " << s.exterior
          << ",\n  \"boundary\": " << s.boundary << ",\n  \"one_edge\": " << s.one_edge
@@ -237,21 +265,10 @@ int main(int argc, char** argv) {
           os << (first ? "" : ", ") << "\"" << name << "\": " << count;
           first = false;
         }
-        // Two-edge leaves (section 5.5, any number of side points): the most
-        // side points one has (points deeper neighbours put on its sides) and
-        // the triangles of that leaf, and the most triangles of any.
-        std::size_t max_points = 0, triangles_at_max = 0, max_triangles = 0;
-        for (const std::int32_t n : qt.leaves()) {
-          const Quad_node& q = qt.node(n);
-          if (!q.in_domain() || q.kind != Boundary_kind::two_edge_case) continue;
-          std::size_t points = 0;
-          for (int side = 0; side < 4; ++side) points += qt.side_points(n, side).size();
-          const std::size_t t = internal::cases::triangulate_leaf(qt, n, false).triangles.size();
-          if (points > max_points || (points == max_points && t > triangles_at_max)) max_points = points, triangles_at_max = t;
-          max_triangles = std::max(max_triangles, t);
-        }
-        os << "},\n  \"two_edge_leaves\": {\"max_side_points\": " << max_points
-           << ", \"triangles_at_max_side_points\": " << triangles_at_max << ", \"max_triangles\": " << max_triangles;
+        // (Read from the tree while the mesher still had it: two_edge_summary.)
+        os << "},\n  \"two_edge_leaves\": {\"max_side_points\": " << two_edge.max_points
+           << ", \"triangles_at_max_side_points\": " << two_edge.triangles_at_max
+           << ", \"max_triangles\": " << two_edge.max_triangles;
         os << "},\n  \"time_ms_mesh\": {\"triangulate\": " << m.triangulate_ms << ", \"assemble\": " << m.assemble_ms
            << ", \"statistics\": " << m.statistics_ms << ", \"verify\": " << m.verify_ms << "},\n";
       }

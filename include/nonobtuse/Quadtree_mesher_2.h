@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -55,6 +56,18 @@ struct Mesher_options {
   /// stream (a line per stage of a second or more, leaves every few seconds;
   /// nothing for small domains). nonobtuse-mesh passes std::cerr.
   std::ostream* progress = nullptr;
+  /// Keep the quadtree once the mesh is built, for quadtree(). When false it
+  /// is freed as soon as the leaves are triangulated (the last stage that
+  /// reads it), so the whole-mesh check and the statistics peak without it:
+  /// on p2t_debug2 the tree is 675 MB of a 2 GB peak. quadtree() must not be
+  /// called then; quadtree_statistics() still answers. nonobtuse-mesh turns
+  /// it off unless it draws the leaves (--svg).
+  bool keep_quadtree = true;
+  /// When set, called once with the final quadtree (after the leaves are
+  /// triangulated, before it is freed when keep_quadtree is false), from the
+  /// constructing thread: what a caller reads of the tree besides its
+  /// statistics (nonobtuse-mesh's two-edge leaves for --stats).
+  std::function<void(const Quadtree_2&)> quadtree_done;
 };
 
 /// `Traits` is a model of QuadtreeMeshTraits_2 (doc/concepts.md): any CGAL
@@ -89,7 +102,13 @@ class Quadtree_mesher_2 {
     visitor_ = &silent_;  // the printer dies here; the visitor is only used while constructing
   }
 
-  const Quadtree_2& quadtree() const { return *qt_; }
+  /// The balanced quadtree the mesh was built from; only with Mesher_options::keep_quadtree.
+  const Quadtree_2& quadtree() const {
+    if (!qt_) throw Error("Quadtree_mesher_2::quadtree(): the tree was freed (Mesher_options::keep_quadtree is false)");
+    return *qt_;
+  }
+  /// The quadtree's statistics, also when the tree itself was freed.
+  const Quadtree_statistics& quadtree_statistics() const { return qt_ ? qt_->statistics() : quadtree_statistics_; }
   const Exact_mesh_2& mesh() const { return mesh_; }
   const Mesh_statistics& statistics() const { return stats_; }
   /// The quadtree's size as estimated before building (size bound included).
@@ -123,7 +142,7 @@ class Quadtree_mesher_2 {
   // The statistics of the finished mesh: the writers' doubles, angle classes
   // decided exactly, the angle range (internal/mesh/mesh_statistics.h).
   void compute_statistics() {
-    stats_.max_depth = qt_->statistics().max_depth;
+    stats_.max_depth = quadtree_statistics().max_depth;
     internal::compute_mesh_statistics(mesh_, stats_, internal::resolve_threads(opt_.threads));
   }
 
@@ -140,6 +159,7 @@ class Quadtree_mesher_2 {
   Mesher_visitor silent_;
   Mesher_visitor* visitor_ = &silent_;
   std::unique_ptr<Quadtree_2> qt_;
+  Quadtree_statistics quadtree_statistics_;  ///< kept when the tree is freed (keep_quadtree false)
   Exact_mesh_2 mesh_;
   Mesh_statistics stats_;
   Quadtree_size_estimate estimate_;

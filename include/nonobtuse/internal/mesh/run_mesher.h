@@ -2,7 +2,8 @@
 // (assemble_mesh.h), deepen a failing leaf and start again (the safety
 // net, at most Mesher_options::max_fallbacks times), then the exact check
 // of the whole mesh (check_mesh.h) and the statistics (mesh_statistics.h),
-// each stage told to the visitor.
+// each stage told to the visitor; the quadtree is freed before the check
+// unless the caller keeps it (Mesher_options::keep_quadtree).
 // The class first, outside the guard: included on its own, this file then
 // comes back through Quadtree_mesher_2.h's list of definitions.
 #include <nonobtuse/Quadtree_mesher_2.h>
@@ -32,6 +33,15 @@ void Quadtree_mesher_2<Traits>::run() {
       visitor_->fallback(f.what());
       qt_->refine_leaf(f.leaf);
     }
+  }
+  // No stage after the leaves reads the tree (the fallbacks above were the
+  // last to change it), nor the input vertices' set.
+  if (opt_.quadtree_done) opt_.quadtree_done(*qt_);
+  if (!opt_.keep_quadtree) {
+    quadtree_statistics_ = qt_->statistics();
+    qt_.reset();
+    decltype(input_vertices_)().swap(input_vertices_);
+    internal::release_free_memory();
   }
   // The check before the statistics: it needs no doubles, so the writers'
   // doubles (16 bytes a vertex, kept with the mesh) are not live beside its
