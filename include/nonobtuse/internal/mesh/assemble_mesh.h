@@ -1,8 +1,9 @@
 // Quadtree_mesher_2's leaf loop and assembly (paper section 5): every
 // in-domain leaf triangulated in parallel chunks of consecutive leaves
 // (leaf_chunk.h, parallel_chunks.h), interior leaves on the integer path,
-// the others through the case dispatch; the constructing thread merges the
-// finished chunks in order into one mesh with shared exact vertices.
+// the others through the case dispatch; the threads merge the finished
+// chunks, in order where it matters, into one mesh with shared exact
+// vertices (Chunk_merger, leaf_chunk.h).
 // The class first, outside the guard: included on its own, this file then
 // comes back through Quadtree_mesher_2.h's list of definitions.
 #include <nonobtuse/Quadtree_mesher_2.h>
@@ -19,6 +20,7 @@
 #include <atomic>
 #include <chrono>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -42,9 +44,10 @@ void Quadtree_mesher_2<Traits>::triangulate() {
   const unsigned threads = internal::resolve_threads(opt_.threads);
   stats_.threads = threads;
 
-  // The constructing thread merges finished chunks, in order, between its
-  // own chunks: a chunk's buffers are freed soon after it is done, so the
-  // chunks never hold a second copy of the whole mesh.
+  // A thread that finishes a chunk merges the finished chunks that are next
+  // in order (Chunk_merger: the ordered step under a lock, the copy after
+  // it, beside the other threads): a chunk's buffers are freed soon after
+  // it is done, so the chunks never hold a second copy of the whole mesh.
   std::unique_ptr<std::atomic<bool>[]> ready(new std::atomic<bool>[chunks]);
   for (std::size_t i = 0; i < chunks; ++i) ready[i].store(false);
   auto merger = std::make_unique<internal::Chunk_merger>(mesh_, stats_.cases, chunks);
@@ -66,13 +69,32 @@ void Quadtree_mesher_2<Traits>::triangulate() {
   mesh_.triangles.reserve(reserved_triangles);
   mesh_.triangle_case.reserve(reserved_triangles);
   mesh_.triangle_level.reserve(reserved_triangles);
-  std::size_t merged = 0;
-  double merge_ms = 0;
-  auto merge_ready = [&](bool all) {
-    const auto t = std::chrono::steady_clock::now();
-    while (merged < chunks && (all || ready[merged].load(std::memory_order_acquire)) && !out[merged].failed)
-      merger->merge(out[merged], merged), ++merged;
-    merge_ms += ms_since(t);
+  std::mutex merge_lock;
+  std::size_t resolved = 0;  // chunks merged or being copied (under merge_lock)
+  bool merge_broken = false;  // a resolve threw: the mesh is lost, merge no more
+  std::vector<double> merge_ms_of(chunks, 0.0);
+  auto merge_ready = [&] {
+    for (;;) {
+      const auto t = std::chrono::steady_clock::now();
+      std::size_t k = 0;
+      internal::Chunk_merger::Placement place;
+      {
+        const std::lock_guard<std::mutex> hold(merge_lock);
+        if (merge_broken || resolved == chunks || !ready[resolved].load(std::memory_order_acquire) ||
+            out[resolved].failed)
+          return;
+        k = resolved;
+        try {
+          place = merger->resolve(out[k], k);
+        } catch (...) {
+          merge_broken = true;
+          throw;
+        }
+        ++resolved;
+      }
+      merger->copy(out[k], place);
+      merge_ms_of[k] = ms_since(t);
+    }
   };
 
   visitor_->stage_begin(Mesher_stage::triangulate);
@@ -84,26 +106,30 @@ void Quadtree_mesher_2<Traits>::triangulate() {
         const bool ok = fill_chunk(out[i], leaf_list, b, e);
         if (ok) internal::mark_sharing(out[i], i, sharing);
         ready[i].store(true, std::memory_order_release);
+        // Every thread that makes a chunk ready looks for the next one
+        // after it, so the last chunk made ready is merged by someone.
+        if (ok) merge_ready();
         return ok;
       },
-      [&](std::size_t done) {
-        merge_ready(false);
-        visitor_->leaves_done(std::min(leaves, done * chunk_leaves), leaves);
-      });
+      [&](std::size_t done) { visitor_->leaves_done(std::min(leaves, done * chunk_leaves), leaves); });
   const double phase_ms = ms_since(t0);
   if (stopped < chunks) {
     stats_.triangulate_ms = phase_ms;
     visitor_->stage_end(Mesher_stage::triangulate, phase_ms, "stopped at a failing leaf");
     throw Leaf_failure(out[stopped].failure, out[stopped].failed_leaf);
   }
-  // Triangulate: the per-leaf phase less the merging the constructing
-  // thread did meanwhile; assemble: all merging. They add up to wall time.
+  merge_ready();  // none is left (each task merges after making its chunk ready): certain now
+  // Triangulate: the per-leaf phase less the merging's share of it (all
+  // threads' merging time over the threads); assemble: that share and what
+  // follows. They add up to wall time.
+  double merge_ms = 0;
+  for (const double m : merge_ms_of) merge_ms += m;
+  merge_ms /= threads;
   stats_.triangulate_ms = phase_ms - merge_ms;
   visitor_->stage_end(Mesher_stage::triangulate, stats_.triangulate_ms,
                       std::to_string(leaves) + " leaves on " + std::to_string(threads) + " thread(s)");
 
   visitor_->stage_begin(Mesher_stage::assemble);
-  merge_ready(true);
   const auto t1 = std::chrono::steady_clock::now();
   merger.reset();
   std::vector<internal::Leaf_chunk>().swap(out);

@@ -29,11 +29,13 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <deque>
 #include <limits>
 #include <map>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -67,6 +69,10 @@ struct Leaf_chunk {
   /// with shared_after, in order, the last chunk that can emit it.
   std::vector<std::uint8_t> sharing;
   std::vector<std::uint32_t> last_chunk;
+  /// The vertices the merge's ordered step places (Chunk_merger): shared
+  /// with other chunks, or not stored as a grid point; ascending.
+  std::vector<std::uint32_t> special;
+  std::vector<std::uint32_t> to_mesh;  ///< per vertex, its mesh id (Chunk_merger)
   // A leaf whose triangulation failed: the chunk stopped there.
   bool failed = false;
   std::int32_t failed_leaf = -1;
@@ -222,7 +228,10 @@ inline void mark_sharing(Leaf_chunk& c, std::size_t index, const Chunk_sharing& 
       s = chunks.of(unit_cells_around(c.fixed_keys[v.rational & ~Leaf_chunk::fixed_bit]), index, last);
     c.sharing[i] = s;
     if (s & shared_after) c.last_chunk.push_back(last);
+    if (s != private_to_chunk || v.rational != Leaf_chunk::grid_key || !Mesh_vertices::stored_as_itself(v.g))
+      c.special.push_back(std::uint32_t(i));
   }
+  c.to_mesh.resize(c.vertices.size());
 }
 
 /// The mesh's vertices, hashed by their stored form (Mesh_vertices::
@@ -297,65 +306,130 @@ class Mesh_vertex_index {
   std::size_t size_ = 0;
 };
 
-/// Merges chunks, in order, into one mesh (see the top of this file).
+/// Merges chunks into one mesh (see the top of this file) in two steps a
+/// chunk. resolve(), one chunk at a time in chunk order, does what depends
+/// on the chunks before it: the ids of the vertices another chunk can share
+/// (the index) and of the non-grid points (their stores number entries in
+/// vertex order), the case names, and the room the chunk takes at the end
+/// of every array. copy(), on any thread, beside other copies and the next
+/// resolves, writes the rest: the chunk's private grid vertices (most of
+/// its vertices) and all its triangles. It writes what one ordered loop
+/// would: a private vertex is new to the mesh, so its id is the chunk's
+/// first id plus the new vertices before it in local order, that is its
+/// local index less the vertices before it that resolve found in earlier
+/// chunks (those, and only those, have ids below the chunk's first id).
+/// A copy writes through pointers taken by resolve, inside arrays that a
+/// later resolve grows only within their capacity, or after every copy in
+/// flight is done; and it writes no vertex that resolve reads or refines.
 class Chunk_merger {
  public:
+  /// Where resolve put a chunk: its first vertex id and the arrays at its place.
+  struct Placement {
+    std::uint32_t first_vertex = 0;
+    Grid_point* slots = nullptr;
+    Vertex_origin* origins = nullptr;
+    std::array<std::uint32_t, 3>* triangles = nullptr;
+    std::uint16_t* triangle_case = nullptr;
+    std::uint8_t* triangle_level = nullptr;
+    std::vector<std::uint16_t> case_map;  ///< chunk-local case index -> the mesh's
+  };
+
   Chunk_merger(Exact_mesh_2& mesh, std::map<std::string, std::size_t>& case_leaves, std::size_t chunks)
       : mesh_(mesh), cases_(case_leaves), index_(mesh.vertices, 4096), drops_(chunks) {}
 
-  /// Consumes chunk `index` (its buffers are released), marked by mark_sharing.
-  void merge(Leaf_chunk& c, std::size_t index) {
-    std::vector<std::uint16_t> case_map(c.case_names.size());
+  /// The ordered step for chunk `index` (marked by mark_sharing), the next
+  /// one in order; one call at a time. Then copy(c, placement) must follow.
+  Placement resolve(Leaf_chunk& c, std::size_t index) {
+    Placement p;
+    p.case_map.resize(c.case_names.size());
     for (std::size_t i = 0; i < c.case_names.size(); ++i) {
       auto [it, fresh] = case_index_.try_emplace(c.case_names[i], std::uint16_t(mesh_.case_names.size()));
       if (fresh) mesh_.case_names.push_back(c.case_names[i]);
-      case_map[i] = it->second;
+      p.case_map[i] = it->second;
       cases_[c.case_names[i]] += c.case_leaves[i];
     }
-    std::vector<std::uint32_t> to_mesh(c.vertices.size());
-    std::size_t after = 0;  // into c.last_chunk
-    for (std::size_t i = 0; i < c.vertices.size(); ++i) {
+    const std::size_t base = mesh_.vertices.size(), local = c.vertices.size();
+    const std::size_t first_triangle = mesh_.triangles.size(), triangles = c.triangles.size();
+    // Growing an array moves it under the copies still writing into it.
+    if (base + local > mesh_.vertices.capacity() || base + local > mesh_.vertex_origin.capacity() ||
+        first_triangle + triangles > mesh_.triangles.capacity() ||
+        first_triangle + triangles > mesh_.triangle_case.capacity() ||
+        first_triangle + triangles > mesh_.triangle_level.capacity())
+      while (copying_.load(std::memory_order_acquire) != 0) std::this_thread::yield();
+    // Room for every local vertex; the ones found in earlier chunks give theirs back below.
+    mesh_.vertices.resize(base + local);
+    mesh_.vertex_origin.resize(base + local);
+    std::size_t found = 0, after = 0;  // after: into c.last_chunk
+    for (const std::uint32_t i : c.special) {
       const Leaf_chunk::Vertex& v = c.vertices[i];
-      const std::uint32_t next = std::uint32_t(mesh_.vertices.size());
-      // Pushed first, then looked up: the index compares stored forms, and a
-      // vertex already in the mesh is popped again.
-      if (v.rational == Leaf_chunk::grid_key) mesh_.vertices.push_grid(v.g);
-      else if (v.rational & Leaf_chunk::fixed_bit) mesh_.vertices.push_fixed_width(c.fixed_keys[v.rational & ~Leaf_chunk::fixed_bit]);
-      else mesh_.vertices.push_grid_units(c.rational_keys[v.rational]);
-      // A vertex no other chunk can emit (chunk_sharing.h; every Steiner
-      // point, most of all) is new, and the index neither looks it up nor
-      // keeps it; one a later chunk can emit stays until that chunk is merged.
+      const std::uint32_t id = std::uint32_t(base + i - found);
+      // Written first, then looked up: the index compares stored forms, and
+      // a vertex already in the mesh is unset again.
+      if (v.rational == Leaf_chunk::grid_key) mesh_.vertices.set_grid(id, v.g);
+      else if (v.rational & Leaf_chunk::fixed_bit) mesh_.vertices.set_fixed_width(id, c.fixed_keys[v.rational & ~Leaf_chunk::fixed_bit]);
+      else mesh_.vertices.set_grid_units(id, c.rational_keys[v.rational]);
+      // A vertex no other chunk can emit (chunk_sharing.h) is new, and the
+      // index neither looks it up nor keeps it; one a later chunk can emit
+      // stays until that chunk is merged.
       const std::uint8_t s = c.sharing[i];
-      if (s == private_to_chunk) {
-        mesh_.vertex_origin.push_back({v.origin.kind, case_map[v.origin.case_index]});
-        to_mesh[i] = next;
-        continue;
-      }
-      std::pair<std::uint32_t, bool> r;
+      std::pair<std::uint32_t, bool> r{id, true};
       if (s & shared_after) {
-        r = index_.insert(next);
+        r = index_.insert(id);
         const std::uint32_t last = c.last_chunk[after++];
-        if (r.second && last != Chunk_sharing::never) drops_[last].push_back(next);
-      } else {
-        r = index_.find(next);
+        if (r.second && last != Chunk_sharing::never) drops_[last].push_back(id);
+      } else if (s & shared_before) {
+        r = index_.find(id);
       }
       if (r.second) {
-        mesh_.vertex_origin.push_back({v.origin.kind, case_map[v.origin.case_index]});
+        mesh_.vertex_origin[id] = {v.origin.kind, p.case_map[v.origin.case_index]};
       } else {
-        mesh_.vertices.pop_back();
+        mesh_.vertices.unset(id);
+        ++found;
         if (v.origin.kind < mesh_.vertex_origin[r.first].kind) mesh_.vertex_origin[r.first].kind = v.origin.kind;
       }
-      to_mesh[i] = r.first;
+      c.to_mesh[i] = r.first;
+    }
+    mesh_.vertices.resize(base + local - found);
+    mesh_.vertex_origin.resize(base + local - found);
+    mesh_.triangles.resize(first_triangle + triangles);
+    mesh_.triangle_case.resize(first_triangle + triangles);
+    mesh_.triangle_level.resize(first_triangle + triangles);
+    for (std::uint32_t id : drops_[index]) index_.erase(id);
+    std::vector<std::uint32_t>().swap(drops_[index]);
+    p.first_vertex = std::uint32_t(base);
+    p.slots = mesh_.vertices.grid_slots() + base;
+    p.origins = mesh_.vertex_origin.data() + base;
+    p.triangles = mesh_.triangles.data() + first_triangle;
+    p.triangle_case = mesh_.triangle_case.data() + first_triangle;
+    p.triangle_level = mesh_.triangle_level.data() + first_triangle;
+    copying_.fetch_add(1, std::memory_order_relaxed);
+    return p;
+  }
+
+  /// The rest of chunk c after resolve(c) gave p; any thread. Consumes the
+  /// chunk (its buffers are released).
+  void copy(Leaf_chunk& c, const Placement& p) {
+    std::size_t found = 0, k = 0;  // k: into c.special
+    for (std::size_t i = 0; i < c.vertices.size(); ++i) {
+      if (k < c.special.size() && c.special[k] == i) {
+        found += c.to_mesh[i] < p.first_vertex;
+        ++k;
+        continue;
+      }
+      const Leaf_chunk::Vertex& v = c.vertices[i];
+      const std::size_t j = i - found;
+      p.slots[j] = v.g;
+      p.origins[j] = {v.origin.kind, p.case_map[v.origin.case_index]};
+      c.to_mesh[i] = std::uint32_t(p.first_vertex + j);
     }
     for (std::size_t t = 0; t < c.triangles.size(); ++t) {
       const auto& f = c.triangles[t];
-      mesh_.triangles.push_back({to_mesh[f[0]], to_mesh[f[1]], to_mesh[f[2]]});
-      mesh_.triangle_case.push_back(case_map[c.triangle_case[t]]);
+      p.triangles[t] = {c.to_mesh[f[0]], c.to_mesh[f[1]], c.to_mesh[f[2]]};
+      p.triangle_case[t] = p.case_map[c.triangle_case[t]];
     }
-    mesh_.triangle_level.insert(mesh_.triangle_level.end(), c.triangle_level.begin(), c.triangle_level.end());
+    std::copy(c.triangle_level.begin(), c.triangle_level.end(), p.triangle_level);
     c = Leaf_chunk();
-    for (std::uint32_t id : drops_[index]) index_.erase(id);
-    std::vector<std::uint32_t>().swap(drops_[index]);
+    copying_.fetch_sub(1, std::memory_order_release);
   }
 
  private:
@@ -365,6 +439,7 @@ class Chunk_merger {
   /// Per chunk: the vertices to erase from the index once it is merged.
   std::vector<std::vector<std::uint32_t>> drops_;
   std::map<std::string, std::uint16_t> case_index_;
+  std::atomic<std::size_t> copying_{0};  ///< resolved chunks not copied yet
 };
 
 }  // namespace internal

@@ -146,10 +146,7 @@ class Mesh_vertices {
     return integral_origin_;
   }
 
-  void push_grid(Grid_point g) {
-    if (is_tag(g.x) || is_tag(g.y)) push_back(world_of(g));  // tag values: the form push_back gives them
-    else grid_.push_back(g);
-  }
+  void push_grid(Grid_point g) { grid_.push_back(grid_slot(g)); }
   /// Any world point; stored as a grid point when it is one exactly.
   void push_back(const Rational_point& w) { grid_.push_back(slot_of(grid_units(w.x, x0_), grid_units(w.y, y0_), &w)); }
   /// A point given in grid units (the frame's integer coordinates, here any rationals).
@@ -219,7 +216,30 @@ class Mesh_vertices {
                mix(std::uint64_t(uy >> 64) ^ mix(f.dx ^ mix(f.dy))))));
   }
   void pop_back() {
-    const Grid_point g = grid_.back();
+    drop_entry(grid_.back());
+    grid_.pop_back();
+  }
+
+  // Writing vertices in place, for the chunk merge (leaf_chunk.h): after
+  // resize(n), set_* stores vertex i as push_* would, a non-grid point's
+  // entry at the end of its store (so the set_* calls come in vertex order),
+  // and a grid point stored as itself (stored_as_itself) may instead be
+  // written into grid_slots()[i] by any thread, while no call grows the
+  // store past capacity().
+  void set_grid(std::size_t i, Grid_point g) { grid_[i] = grid_slot(g); }
+  void set_fixed_width(std::size_t i, const internal::Fixed_width_point& c) { grid_[i] = fixed_width_slot(c); }
+  void set_grid_units(std::size_t i, const Rational_point& q) { grid_[i] = slot_of(q.x, q.y, nullptr); }
+  /// Undoes the last set_* (of vertex i): its entry goes, it is (0, 0) again.
+  void unset(std::size_t i) {
+    drop_entry(grid_[i]);
+    grid_[i] = Grid_point{0, 0};
+  }
+  static bool stored_as_itself(Grid_point g) { return !is_tag(g.x) && !is_tag(g.y); }
+  Grid_point* grid_slots() { return grid_.data(); }
+
+ private:
+  /// Removes the entry of slot g when it is the last one of its store.
+  void drop_entry(Grid_point g) {
     if (is_tag(g.x)) {  // its entry goes too when it is the last one of its store
       const std::size_t j = index_of(g.x) + 1;
       const std::uint64_t form = form_of(g.x);
@@ -228,8 +248,15 @@ class Mesh_vertices {
       if ((form & small_bit) && j == small_crossing_.size()) small_crossing_.pop_back();
       if (form == gmp_form && j == rational_.size()) rational_.pop_back();
     }
-    grid_.pop_back();
   }
+  /// The slot of grid point g: itself, or for tag values the form push_back gives them.
+  Grid_point grid_slot(Grid_point g) {
+    if (!is_tag(g.x) && !is_tag(g.y)) return g;
+    const Rational_point w = world_of(g);
+    return slot_of(grid_units(w.x, x0_), grid_units(w.y, y0_), &w);
+  }
+
+ public:
 
   const Rational& origin_x() const { return x0_; }
   const Rational& origin_y() const { return y0_; }
@@ -477,15 +504,17 @@ class Mesh_vertices {
   /// A point in grid units given in the fixed-width form (each coordinate
   /// n / d in lowest terms, |n| < 2^126, 0 < d < 2^64): stored as push_grid_units
   /// would store it, without GMP.
-  void push_fixed_width(const Fixed_width_point& c) {
+  void push_fixed_width(const Fixed_width_point& c) { grid_.push_back(fixed_width_slot(c)); }
+
+ private:
+  Grid_point fixed_width_slot(const Fixed_width_point& c) {
     auto int64 = [](Int128 n) {
       return n >= std::numeric_limits<std::int64_t>::min() && n <= std::numeric_limits<std::int64_t>::max();
     };
     if (c.dx == 1 && c.dy == 1 && int64(c.nx) && int64(c.ny) && !is_tag(std::int64_t(c.nx)) &&
         !is_tag(std::int64_t(c.ny)))
-      grid_.push_back({std::int64_t(c.nx), std::int64_t(c.ny)});
-    else
-      grid_.push_back(slot_of_fixed(c));
+      return {std::int64_t(c.nx), std::int64_t(c.ny)};
+    return slot_of_fixed(c);
   }
 };
 
