@@ -69,9 +69,15 @@ struct Recorder : Mesher_visitor {
 }  // namespace
 
 TEST_CASE("issue 9: 1, 2 and 3 threads give the same mesh, checked exactly", "[parallel][mesh]") {
-  // Several chunks of 1024 leaves each, interior and boundary leaves, rational crossings.
+  // Several chunks of 1024 leaves each, interior and boundary leaves, rational
+  // crossings; burkardt_double_hex has more vertices and triangles a leaf
+  // than the mesher reserves (1.77 and 3.24), so its arrays grow while
+  // chunks are merged on the other threads.
   for (const auto& [file, precision] : std::vector<std::pair<std::string, int>>{
-           {"triangle_A.poly", 16}, {"burkardt_p08_pie_notch.poly", 16}, {"cgshop_simple_polygon_250.poly", 0}}) {
+           {"triangle_A.poly", 16},
+           {"burkardt_p08_pie_notch.poly", 16},
+           {"cgshop_simple_polygon_250.poly", 0},
+           {"burkardt_double_hex.poly", 16}}) {
     INFO(file);
     const Polygonal_domain_2<> d = shared(file, precision);
     Mesher_options one;
@@ -282,6 +288,40 @@ TEST_CASE("issue 9: 128-bit triangle classes agree with exact rationals", "[para
   REQUIRE_FALSE(internal::to_integer_triangle(Rational_point{ratio(1, 1000003), ratio(1, 1000033)},
                                               Rational_point{ratio(1, 999983), ratio(1, 1000037)},
                                               Rational_point{Rational(0), Rational(1)}, t));
+}
+
+TEST_CASE("issue 9: without keeping the quadtree, the same mesh; the hook sees the final tree once", "[parallel][mesh]") {
+  // cgal_lettre_A_2: three chunks, and two-edge leaves, which the hook reads from the tree.
+  const Polygonal_domain_2<> d = shared("cgal_lettre_A_2.poly", 16);
+  Mesher_options keep;
+  keep.threads = 2;
+  const Quadtree_mesher_2 kept(d, keep);
+  std::size_t calls = 0, two_edge_leaves = 0;
+  Mesher_options drop = keep;
+  drop.keep_quadtree = false;
+  drop.quadtree_done = [&](const Quadtree_2& qt) {
+    ++calls;
+    REQUIRE(qt.statistics().leaves == kept.quadtree().statistics().leaves);
+    for (const std::int32_t n : qt.leaves())
+      two_edge_leaves += qt.node(n).in_domain() && qt.node(n).kind == Boundary_kind::two_edge_case;
+  };
+  const Quadtree_mesher_2 freed(d, drop);
+  REQUIRE(calls == 1);
+  REQUIRE(two_edge_leaves > 0);
+  REQUIRE(two_edge_leaves == kept.quadtree().statistics().two_edge);
+  const Mesh_check_result r = check_mesh(freed.mesh(), freed.rings());
+  INFO(r.why);
+  REQUIRE(r.ok);
+  require_same(kept.mesh(), freed.mesh());
+  REQUIRE(freed.statistics().cases == kept.statistics().cases);
+  REQUIRE(freed.statistics().max_depth == kept.statistics().max_depth);
+  const Quadtree_statistics &a = kept.quadtree_statistics(), &b = freed.quadtree_statistics();
+  REQUIRE(&a == &kept.quadtree().statistics());
+  REQUIRE(b.leaves == a.leaves);
+  REQUIRE(b.leaves_per_level == a.leaves_per_level);
+  REQUIRE(b.max_depth == a.max_depth);
+  REQUIRE(b.two_edge == a.two_edge);
+  REQUIRE_THROWS_AS(freed.quadtree(), Error);
 }
 
 TEST_CASE("issue 9: the visitor sees every stage in order, from the constructing thread", "[parallel][mesh]") {
