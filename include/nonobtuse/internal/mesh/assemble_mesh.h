@@ -14,17 +14,46 @@
 #include <nonobtuse/internal/mesh/leaf_chunk.h>
 #include <nonobtuse/internal/mesh/parallel_chunks.h>
 #include <nonobtuse/internal/mesh/rounding.h>
+#include <nonobtuse/internal/quadtree/node_store.h>
 
 #include <algorithm>
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
 
 namespace nonobtuse {
+namespace internal {
+
+/// Offers the whole 2 MiB pages inside an array's reserve to transparent
+/// huge pages (advice, Linux only): the merge's first writes then fault a
+/// huge page at a time, not 4 KiB (on a VM a fault is dear).
+inline void advise_huge_pages(const void* p, std::size_t bytes) {
+#if defined(__linux__)
+  const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(p);
+  const std::uintptr_t b = (a + huge_page_bytes - 1) & ~std::uintptr_t(huge_page_bytes - 1);
+  const std::uintptr_t e = (a + bytes) & ~std::uintptr_t(huge_page_bytes - 1);
+  if (b < e) madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
+/// Gives back the pages of a vector's capacity past its size: the rest of
+/// the last huge page written (the whole 4 KiB pages only: the block's
+/// last page may be shared with the heap).
+template <class T>
+void release_unused_capacity(T* data, std::size_t size, std::size_t capacity) {
+  const std::uintptr_t end = reinterpret_cast<std::uintptr_t>(data + capacity) & ~std::uintptr_t(4095);
+  release_unused_pages(data + size, reinterpret_cast<void*>(end));
+}
+
+}  // namespace internal
 
 /// Section 5 on every in-domain leaf, in parallel chunks of consecutive
 /// leaves (leaf_chunk.h), then the ordered merge. The quadtree is only
@@ -69,6 +98,11 @@ void Quadtree_mesher_2<Traits>::triangulate() {
   mesh_.triangles.reserve(reserved_triangles);
   mesh_.triangle_case.reserve(reserved_triangles);
   mesh_.triangle_level.reserve(reserved_triangles);
+  internal::advise_huge_pages(mesh_.vertices.grid_slots(), mesh_.vertices.capacity() * sizeof(Grid_point));
+  internal::advise_huge_pages(mesh_.vertex_origin.data(), mesh_.vertex_origin.capacity() * sizeof(Vertex_origin));
+  internal::advise_huge_pages(mesh_.triangles.data(), mesh_.triangles.capacity() * sizeof(mesh_.triangles[0]));
+  internal::advise_huge_pages(mesh_.triangle_case.data(), mesh_.triangle_case.capacity() * sizeof(std::uint16_t));
+  internal::advise_huge_pages(mesh_.triangle_level.data(), mesh_.triangle_level.capacity());
   std::mutex merge_lock;
   std::size_t resolved = 0;  // chunks merged or being copied (under merge_lock)
   bool merge_broken = false;  // a resolve threw: the mesh is lost, merge no more
@@ -139,14 +173,17 @@ void Quadtree_mesher_2<Traits>::triangulate() {
   // the copy is the smaller cost. A reserve larger than the mesh stays:
   // shrinking it would copy the array for nothing, and that copy was the
   // peak of the merge (p2t_debug2: 240 MB of triangles held twice).
-  auto shrink = [](auto& v, std::size_t reserved) {
+  // (A huge page is resident whole once written: what the mesh does not
+  // use of the last one goes back.)
+  auto shrink = [](auto& v, auto* data, std::size_t reserved) {
     if (v.capacity() > reserved && v.capacity() > v.size() + v.size() / 2) v.shrink_to_fit();
+    else internal::release_unused_capacity(data, v.size(), v.capacity());
   };
-  shrink(mesh_.vertices, reserved_vertices);
-  shrink(mesh_.vertex_origin, reserved_vertices);
-  shrink(mesh_.triangles, reserved_triangles);
-  shrink(mesh_.triangle_case, reserved_triangles);
-  shrink(mesh_.triangle_level, reserved_triangles);
+  shrink(mesh_.vertices, mesh_.vertices.grid_slots(), reserved_vertices);
+  shrink(mesh_.vertex_origin, mesh_.vertex_origin.data(), reserved_vertices);
+  shrink(mesh_.triangles, mesh_.triangles.data(), reserved_triangles);
+  shrink(mesh_.triangle_case, mesh_.triangle_case.data(), reserved_triangles);
+  shrink(mesh_.triangle_level, mesh_.triangle_level.data(), reserved_triangles);
   stats_.assemble_ms = merge_ms + ms_since(t1);
   visitor_->stage_end(Mesher_stage::assemble, stats_.assemble_ms,
                       std::to_string(mesh_.triangles.size()) + " triangles");
