@@ -271,3 +271,49 @@ TEST_CASE("Mesh_vertices: int64 coordinates in the slots' tag range read back ex
   CHECK(w[w.size() - 1] == world(Rational(2), Rational(1) / 9));
   CHECK(w[w.size() - 2] == world(fractions[2], Rational(-4)));
 }
+
+TEST_CASE("Mesh_vertices: vertices written in place are stored as pushed ones; unset gives the entry back", "[mesh][vertices]") {
+  // The chunk merge (leaf_chunk.h) sizes the store first, then writes the
+  // non-grid points in vertex order with set_*, a grid point straight into
+  // its slot, and undoes a vertex it finds already in the mesh.
+  const Rational third = Rational(1) / 3;
+  const Mesh_vertices::Fixed_width_point crossing{Int128(7), Int128(2), 3, 1}, compact{Int128(1), Int128(5), 3, 7};
+  const Rational_point gmp{Rational(1) / (big(64) + 1), third};  // in grid units: no fixed-width form
+  const std::int64_t low = std::numeric_limits<std::int64_t>::min();
+  Mesh_vertices pushed(origin_x, origin_y, unit), placed(origin_x, origin_y, unit);
+  pushed.push_grid({4, 5});
+  pushed.push_fixed_width(crossing);
+  pushed.push_grid({low, 1});  // a tag value: not stored as itself
+  pushed.push_grid_units(gmp);
+  pushed.push_fixed_width(compact);
+  pushed.push_grid({6, 7});
+
+  placed.resize(7);
+  placed.grid_slots()[0] = Grid_point{4, 5};
+  REQUIRE(Mesh_vertices::stored_as_itself({4, 5}));
+  REQUIRE_FALSE(Mesh_vertices::stored_as_itself({low, 1}));
+  placed.set_fixed_width(1, crossing);
+  placed.set_grid(2, {low, 1});
+  placed.set_grid_units(3, gmp);
+  placed.set_fixed_width(4, compact);
+  // The same point again, as a merge meets one found in the mesh: given
+  // back, and the next vertex takes its place.
+  const std::size_t compact_before = placed.number_of_compact_points();
+  placed.set_fixed_width(5, compact);
+  REQUIRE(placed.number_of_compact_points() == compact_before + 1);
+  placed.unset(5);
+  REQUIRE(placed.number_of_compact_points() == compact_before);
+  REQUIRE(placed[5] == Rational_point{origin_x, origin_y});  // (0, 0) again
+  placed.grid_slots()[5] = Grid_point{6, 7};
+  placed.resize(6);
+
+  REQUIRE(placed == pushed);
+  REQUIRE(placed.number_of_compact_points() == pushed.number_of_compact_points());
+  REQUIRE(placed.number_of_gmp_points() == pushed.number_of_gmp_points());
+  for (std::size_t i = 0; i < pushed.size(); ++i) {
+    CHECK(placed.is_grid(i) == pushed.is_grid(i));
+    CHECK(placed.stored_hash(i) == pushed.stored_hash(i));
+  }
+  CHECK(placed[1] == world(Rational(7) / 3, Rational(2)));
+  CHECK(placed[2] == world(Rational(static_cast<long>(low)), Rational(1)));
+}
