@@ -56,7 +56,8 @@ void release_unused_capacity(T* data, std::size_t size, std::size_t capacity) {
 }  // namespace internal
 
 /// Section 5 on every in-domain leaf, in parallel chunks of consecutive
-/// leaves (leaf_chunk.h), then the ordered merge. The quadtree is only
+/// leaves (leaf_chunk.h), each merged as soon as the chunks before it are
+/// (Chunk_merger: the ordered step, then the copy). The quadtree is only
 /// read here; a failing leaf stops its chunk, and the lowest failing leaf
 /// (the one a sequential loop meets first) is deepened by run().
 template <class Traits>
