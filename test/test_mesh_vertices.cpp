@@ -272,7 +272,7 @@ TEST_CASE("Mesh_vertices: int64 coordinates in the slots' tag range read back ex
   CHECK(w[w.size() - 2] == world(fractions[2], Rational(-4)));
 }
 
-TEST_CASE("Mesh_vertices: vertices written in place are stored as pushed ones; unset gives the entry back", "[mesh][vertices]") {
+TEST_CASE("Mesh_vertices: vertices written in place are stored as pushed ones, and unset gives the entry back", "[mesh][vertices]") {
   // The chunk merge (leaf_chunk.h) sizes the store first, then writes the
   // non-grid points in vertex order with set_*, a grid point straight into
   // its slot, and undoes a vertex it finds already in the mesh.

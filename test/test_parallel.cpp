@@ -290,7 +290,7 @@ TEST_CASE("issue 9: 128-bit triangle classes agree with exact rationals", "[para
                                               Rational_point{Rational(0), Rational(1)}, t));
 }
 
-TEST_CASE("issue 9: without keeping the quadtree, the same mesh; the hook sees the final tree once", "[parallel][mesh]") {
+TEST_CASE("issue 9: without keeping the quadtree, the same mesh, and the hook sees the final tree once", "[parallel][mesh]") {
   // cgal_lettre_A_2: three chunks, and two-edge leaves, which the hook reads from the tree.
   const Polygonal_domain_2<> d = shared("cgal_lettre_A_2.poly", 16);
   Mesher_options keep;
