@@ -130,6 +130,7 @@ std::vector<double> run_ours(const std::string& path, int nthreads) {
   Stage_times times;
   Mesher_options mo;  // verify on: the default run, every leaf and the whole mesh checked exactly
   mo.threads = nthreads;
+  mo.keep_quadtree = false;  // as nonobtuse-mesh without --svg: the tree is freed before the check
   mo.visitor = &times;
   const auto t0 = std::chrono::steady_clock::now();
   const Quadtree_mesher_2<> mesher(domain, mo);

@@ -11,10 +11,10 @@
 #define NONOBTUSE_INTERNAL_MESH_ASSEMBLE_MESH_H
 
 #include <nonobtuse/internal/cases/leaf_dispatch.h>
+#include <nonobtuse/internal/huge_pages.h>
 #include <nonobtuse/internal/mesh/leaf_chunk.h>
 #include <nonobtuse/internal/mesh/parallel_chunks.h>
 #include <nonobtuse/internal/mesh/rounding.h>
-#include <nonobtuse/internal/quadtree/node_store.h>
 
 #include <algorithm>
 #include <array>
@@ -27,33 +27,6 @@
 #include <vector>
 
 namespace nonobtuse {
-namespace internal {
-
-/// Offers the whole 2 MiB pages inside an array's reserve to transparent
-/// huge pages (advice, Linux only): the merge's first writes then fault a
-/// huge page at a time, not 4 KiB (on a VM a fault is dear).
-inline void advise_huge_pages(const void* p, std::size_t bytes) {
-#if defined(__linux__)
-  const std::uintptr_t a = reinterpret_cast<std::uintptr_t>(p);
-  const std::uintptr_t b = (a + huge_page_bytes - 1) & ~std::uintptr_t(huge_page_bytes - 1);
-  const std::uintptr_t e = (a + bytes) & ~std::uintptr_t(huge_page_bytes - 1);
-  if (b < e) madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
-#else
-  (void)p;
-  (void)bytes;
-#endif
-}
-
-/// Gives back the pages of a vector's capacity past its size: the rest of
-/// the last huge page written (the whole 4 KiB pages only: the block's
-/// last page may be shared with the heap).
-template <class T>
-void release_unused_capacity(T* data, std::size_t size, std::size_t capacity) {
-  const std::uintptr_t end = reinterpret_cast<std::uintptr_t>(data + capacity) & ~std::uintptr_t(4095);
-  release_unused_pages(data + size, reinterpret_cast<void*>(end));
-}
-
-}  // namespace internal
 
 /// Section 5 on every in-domain leaf, in parallel chunks of consecutive
 /// leaves (leaf_chunk.h), each merged as soon as the chunks before it are

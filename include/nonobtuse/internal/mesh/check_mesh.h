@@ -345,7 +345,7 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
     const std::size_t passes = counts.size();
     // The passes' edge arrays, handed from one pass to the next (at most one
     // per thread at a time): a fresh array a pass faulted in its pages again
-    // (a fault costs about 10 us here: huge_pages.h), on two threads twice
+    // (a fault costs about 10 us here: internal/huge_pages.h), on two threads twice
     // as many, as each thread's heap keeps its own.
     const std::size_t most = counts.empty() ? 0 : *std::max_element(counts.begin(), counts.end());
     std::mutex spare_guard;

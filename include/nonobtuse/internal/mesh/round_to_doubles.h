@@ -62,7 +62,7 @@
 #include <nonobtuse/internal/input/rational.h>
 #include <nonobtuse/internal/mesh/classify_mesh_triangle.h>
 #include <nonobtuse/internal/mesh/double_conversion.h>
-#include <nonobtuse/internal/mesh/huge_pages.h>
+#include <nonobtuse/internal/huge_pages.h>
 #include <nonobtuse/internal/mesh/parallel_chunks.h>
 #include <nonobtuse/internal/mesh/rounding_candidates.h>
 #include <nonobtuse/internal/geometry/integer_triangle.h>

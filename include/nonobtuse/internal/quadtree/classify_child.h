@@ -95,10 +95,12 @@ void classify_child(const Grid_domain& d, const Node_of& node, std::int32_t pare
   const Quad_node& p = node(parent);
   proper.clear();
   touching.clear();
-  const std::uint8_t* contact = contacts.data() + q.cell().child_index();
+  // contacts holds four entries per parent edge, child by child (an index, not
+  // a pointer: with no edges the array is empty and its data() may be null).
+  std::size_t contact = q.cell().child_index();
   for (std::int32_t e : p.edges) {
-    if (*contact == 2) proper.push_back(e);
-    else if (*contact == 1) touching.push_back(e);
+    if (contacts[contact] == 2) proper.push_back(e);
+    else if (contacts[contact] == 1) touching.push_back(e);
     contact += 4;
   }
   q.proper_edges = std::int32_t(proper.size());

@@ -13,6 +13,8 @@
 #ifndef NONOBTUSE_INTERNAL_QUADTREE_NODE_STORE_H
 #define NONOBTUSE_INTERNAL_QUADTREE_NODE_STORE_H
 
+#include <nonobtuse/internal/huge_pages.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -29,7 +31,6 @@ namespace internal {
 
 /// A slab of `bytes` (a multiple of huge_page_bytes), aligned to a huge page
 /// and offered to the kernel for transparent huge pages where there are any.
-constexpr std::size_t huge_page_bytes = std::size_t(1) << 21;
 
 inline void* allocate_slab(std::size_t bytes) {
 #if defined(__linux__)
@@ -44,21 +45,6 @@ inline void* allocate_slab(std::size_t bytes) {
   return reinterpret_cast<void*>(aligned);
 #else
   return ::operator new(bytes);
-#endif
-}
-
-/// Gives the pages of [begin, end) back (their contents are lost): the part
-/// of a slab that holds no chunk yet, so that a partly used huge page costs
-/// only the 4 KiB pages in use.
-inline void release_unused_pages(void* begin, void* end) {
-#if defined(__linux__)
-  constexpr std::uintptr_t page = 4096;
-  const std::uintptr_t b = (reinterpret_cast<std::uintptr_t>(begin) + page - 1) & ~(page - 1);
-  const std::uintptr_t e = reinterpret_cast<std::uintptr_t>(end);
-  if (b < e) madvise(reinterpret_cast<void*>(b), e - b, MADV_DONTNEED);
-#else
-  (void)begin;
-  (void)end;
 #endif
 }
 
