@@ -207,6 +207,100 @@ TEST_CASE("graded lemma: a rectangle absorbs one side vertex iff w^2 >= (b-a)(c-
   }
 }
 
+TEST_CASE("graded strip halving lemma: a strip half as wide as its incoming side keeps every other vertex",
+          "[cases][two-edge][graded]") {
+  // doc/cases_two_edge.md, "Towards a proved count": adjacent gaps a, b of the
+  // incoming side satisfy a + b <= u_m - u_0 <= 2 w, so ab <= ((a + b)/2)^2 <=
+  // w^2 and every absorption test of graded_strip passes: of the m + 1
+  // incoming vertices it keeps at most ceil(m/2) + 1. Strip coordinates (v
+  // across, u along) are drawn at (x, y) = (u, v), which undoes emit_st's
+  // mirror; every strip is checked exactly (angles, counter-clockwise, tiling
+  // of its pentagon with the incoming side's vertices fixed).
+  using two_edge_detail::graded_strip;
+  std::mt19937_64 rng(20261224);
+  auto run = [&](const std::vector<Rational>& u, const Rational& w, const Rational& u_end) {
+    const std::size_t m = u.size() - 1;
+    auto in = [&](std::size_t k) { return pt(u[k], w); };
+    auto out = [&](const Rational& t) { return pt(t, Rational(0)); };
+    std::vector<Exact_triangle> tri;
+    const std::vector<Rational> kept = graded_strip(u, w * w, u_end, in, out, pt(u_end, Rational(0)), tri);
+    for (const Exact_triangle& t : tri) REQUIRE(check_triangle(t, nullptr) == Triangle_verdict::ok);
+    std::vector<Boundary_segment> boundary{{pt(u[0], Rational(0)), pt(u_end, Rational(0)), true},
+                                           {pt(u_end, Rational(0)), pt(u[m], w), false}};
+    for (std::size_t k = m; k > 0; --k) boundary.push_back({pt(u[k], w), pt(u[k - 1], w), false});
+    boundary.push_back({pt(u[0], w), pt(u[0], Rational(0)), false});
+    const Tiling_result tiles = check_tiling(tri, boundary);
+    INFO(tiles.why);
+    REQUIRE(tiles.ok);
+    return kept.size();
+  };
+  int strips = 0;
+  for (std::size_t m = 1; m <= 40; ++m)
+    for (int rep = 0; rep < 6; ++rep) {
+      std::vector<Rational> u{Rational(0)};
+      for (std::size_t k = 1; k < m; ++k) u.push_back(Rational(0));
+      u.push_back(Rational(1));
+      // m - 1 distinct inner positions, from uniform to clustered at one end.
+      std::vector<Rational> inner;
+      while (inner.size() + 1 < m) {
+        Rational x = dyadic_between(rng, Rational(0), Rational(1), 12 + 3 * rep);
+        if (rep % 3 == 2) x = x * x * x;  // clustered at u_0
+        if (x > 0 && x < 1 && std::find(inner.begin(), inner.end(), x) == inner.end()) inner.push_back(x);
+      }
+      std::sort(inner.begin(), inner.end());
+      std::copy(inner.begin(), inner.end(), u.begin() + 1);
+      const Rational u_end = 1 + dyadic_between(rng, Rational(0), Rational(2), 10);
+      for (const Rational& w : {ratio(1, 2), ratio(3, 4), Rational(3)}) {
+        REQUIRE(run(u, w, u_end) <= (m + 1) / 2 + 1);
+        ++strips;
+      }
+    }
+  CHECK(strips == 40 * 6 * 3);
+  // The width matters: uniform gaps g with w < g absorb nothing (and the
+  // slanted end with u_end - u_m = g keeps u_m as well).
+  for (std::size_t m = 2; m <= 40; ++m) {
+    std::vector<Rational> u;
+    for (std::size_t k = 0; k <= m; ++k) u.push_back(ratio(long(k), long(m)));
+    REQUIRE(run(u, ratio(1, long(m)) - ratio(1, 1L << 20), 1 + ratio(1, long(m))) == m + 1);
+  }
+}
+
+TEST_CASE("banded right end: a Thales end ties the band's height to the last gap within a factor tau^2 + 1",
+          "[cases][two-edge][banded]") {
+  // doc/cases_two_edge.md, "Towards a proved count": the row at height Y ends
+  // at x_k, then c2e2 at X(Y) = x2 - Y/tau, gap g = X(Y) - x_k. A band of
+  // height H whose right end is (x_k, X(Y), A), A = (X(Y + H), Y + H) on c2e2,
+  // and (x_k, A, top of x_k) (right at the top of x_k) is non-obtuse iff
+  // H/tau < g <= H (tau + 1/tau): the angle at A has dot H ((x_k - X(Y + H))/tau
+  // + H). The banded fill's end H = tau g is the top of that range.
+  int inside = 0, outside = 0;
+  for (const Rational& x2 : {Rational(2), ratio(15, 8), Rational(1), ratio(1, 2)}) {
+    const Rational tau = 2 / x2;
+    auto X = [&](const Rational& y) { return x2 - y / tau; };
+    for (const Rational& Y : {Rational(0), x2 / 8}) {
+      const Rational xk = X(Y) - x2 / 16;  // g = x2 / 16
+      const Rational g = X(Y) - xk;
+      for (long k = 1; k <= 128; ++k) {
+        const Rational H = tau * g * ratio(k, 128);  // (0, tau g]
+        const Point P = pt(xk, Y), R = pt(X(Y), Y), A = pt(X(Y + H), Y + H), Q = pt(xk, Y + H);
+        const bool end_ok = check_triangle(Exact_triangle{{P, R, A}, false}, nullptr) == Triangle_verdict::ok;
+        if (k == 128) {  // A is the top of x_k: the single right triangle of the banded fill
+          int rights = 0;
+          REQUIRE(check_triangle(Exact_triangle{{P, R, A}, true}, &rights) == Triangle_verdict::ok);
+          REQUIRE(rights == 1);
+          continue;
+        }
+        const bool top_ok = check_triangle(Exact_triangle{{P, A, Q}, true}, nullptr) == Triangle_verdict::ok;
+        const bool lemma = H / tau < g && g <= H * (tau + 1 / tau);
+        REQUIRE((end_ok && top_ok) == lemma);
+        (lemma ? inside : outside)++;
+      }
+    }
+  }
+  CHECK(inside > 50);
+  CHECK(outside > 50);
+}
+
 TEST_CASE("banded right end: one vertex under the slant", "[cases][two-edge][banded]") {
   // doc/cases_two_edge.md, "What is left for O(n) on every placement": a
   // band's right end over x_j < x_k < x2 with H = tau (x2 - x_j) (so c2e2 meets
