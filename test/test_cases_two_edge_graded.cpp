@@ -265,6 +265,39 @@ TEST_CASE("graded strip halving lemma: a strip half as wide as its incoming side
   }
 }
 
+TEST_CASE("left part: a band between two altitude vertices is two triangles iff the vertices are far enough apart",
+          "[cases][two-edge][graded]") {
+  // doc/cases_two_edge.md, "Towards a proved count": left of the altitude e1 f
+  // the parallel to c2e2 through A(l) = f + l (e1 - f) meets c2e1 at W(l) = c2 +
+  // l (e1 - c2). The band between levels a < b is (A_a, W_b, A_b), right at
+  // A_b, and (A_a, W_a, W_b), whose angle at W_b has dot proportional to
+  // (b - a) - k (1 - b), k = |c2 f|^2 / |f e1|^2: two triangles iff 1 - a >=
+  // (1 + k)(1 - b), so altitude vertices whose distances to e1 shrink by the
+  // factor 1 + k need only 2 triangles a band (graded_left_part: k^2 in all).
+  int two = 0, not_two = 0;
+  for (const auto& xs : {std::pair<Rational, Rational>{ratio(1, 4), Rational(2)}, {ratio(1, 2), ratio(15, 8)},
+                         {Rational(1), ratio(9, 8)}, {ratio(1, 16), ratio(1, 8)}}) {
+    const Point c2 = pt(Rational(0), Rational(2)), e1 = B(xs.first), e2 = B(xs.second);
+    const Rational dx = e2.x - c2.x, dy = e2.y - c2.y;
+    const Rational s = ((e1.x - c2.x) * dx + (e1.y - c2.y) * dy) / (dx * dx + dy * dy);
+    const Point f = pt(c2.x + s * dx, c2.y + s * dy);
+    auto sq = [](const Point& p, const Point& q) { return (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y); };
+    const Rational k = sq(c2, f) / sq(f, e1);
+    auto A = [&](const Rational& l) { return pt(f.x + l * (e1.x - f.x), f.y + l * (e1.y - f.y)); };
+    auto W = [&](const Rational& l) { return pt(c2.x + l * (e1.x - c2.x), c2.y + l * (e1.y - c2.y)); };
+    for (long a = 0; a < 64; ++a)
+      for (long b = a + 1; b < 64; ++b) {
+        const Rational la = ratio(a, 64), lb = ratio(b, 64);
+        REQUIRE(check_triangle(Exact_triangle{{A(la), W(lb), A(lb)}, true}, nullptr) == Triangle_verdict::ok);
+        const bool ok = check_triangle(Exact_triangle{{A(la), W(la), W(lb)}, false}, nullptr) == Triangle_verdict::ok;
+        REQUIRE(ok == (lb - la >= k * (1 - lb)));
+        (ok ? two : not_two)++;
+      }
+  }
+  CHECK(two > 100);
+  CHECK(not_two > 100);
+}
+
 TEST_CASE("banded right end: a Thales end ties the band's height to the last gap within a factor tau^2 + 1",
           "[cases][two-edge][banded]") {
   // doc/cases_two_edge.md, "Towards a proved count": the row at height Y ends
