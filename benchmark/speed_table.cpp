@@ -14,7 +14,10 @@
 // itself, so the peak resident size (VmHWM of /proc/self/status) of one run
 // does not mix with another's or with the parent's. Printed values are
 // medians over --runs runs (default 3). Ours: wall time of the
-// Quadtree_mesher_2 constructor, split by stage (Mesher_visitor); reading and
+// Quadtree_mesher_2 constructor (measured around it: statistics and verify
+// overlap on more than one thread, so the stages do not add up to it),
+// split by stage (Mesher_visitor), and the wall time of statistics and
+// verify together (Mesh_statistics::verify_and_statistics_ms); reading and
 // snapping the domain are outside it, as for CGAL, whose time is the CDT
 // with the constraints plus the mesher call (compare_with_cgal.h). The size
 // bound is searched once (compare_with_cgal.h's bracketing and bisection),
@@ -122,7 +125,7 @@ nonobtuse::Polygonal_domain_2<> load(const std::string& path) {
 }
 
 // Fields of one run of ours.
-enum { q_ms, t_ms, a_ms, s_ms, v_ms, total_ms, triangles, vertices, peak, threads, fields };
+enum { q_ms, t_ms, a_ms, s_ms, v_ms, vs_ms, total_ms, triangles, vertices, peak, threads, fields };
 
 std::vector<double> run_ours(const std::string& path, int nthreads) {
   using namespace nonobtuse;
@@ -141,6 +144,7 @@ std::vector<double> run_ours(const std::string& path, int nthreads) {
   v[a_ms] = times[Mesher_stage::assemble];
   v[s_ms] = times[Mesher_stage::statistics];
   v[v_ms] = times[Mesher_stage::verify];
+  v[vs_ms] = mesher.statistics().verify_and_statistics_ms;  // (the two overlap on more than one thread)
   v[total_ms] = ms;
   v[triangles] = double(mesher.mesh().number_of_triangles());
   v[vertices] = double(mesher.mesh().number_of_vertices());
@@ -256,14 +260,14 @@ int main(int argc, char** argv) {
   }
 
   const std::vector<std::string> head = {"domain",      "triangles", "threads", "quadtree", "triangulate",
-                                         "assemble",    "statistics", "verify", "ours_ms", "cgal_ms",
+                                         "assemble",    "statistics", "verify", "stats+verify", "ours_ms", "cgal_ms",
                                          "cgal/ours",   "peak_MB",   "B/tri",   "cgal_vertices", "cgal_peak_MB"};
   std::vector<std::vector<std::string>> cells{head};
   for (const Row& r : rows) {
     const auto& o = r.ours;
     cells.push_back({r.name, std::to_string(std::size_t(o[triangles])), std::to_string(int(o[threads])),
                      fixed(o[q_ms], 0), fixed(o[t_ms], 0), fixed(o[a_ms], 0), fixed(o[s_ms], 0), fixed(o[v_ms], 0),
-                     fixed(o[total_ms], 0), fixed(r.cgal_ms, 0), fixed(r.cgal_ms / std::max(o[total_ms], 1e-9), 2),
+                     fixed(o[vs_ms], 0), fixed(o[total_ms], 0), fixed(r.cgal_ms, 0), fixed(r.cgal_ms / std::max(o[total_ms], 1e-9), 2),
                      fixed(o[peak] / 1048576.0, 0), fixed(o[peak] / std::max(o[triangles], 1.0), 0),
                      std::to_string(std::size_t(r.cgal_vertices)), fixed(r.cgal_peak / 1048576.0, 0)});
   }
@@ -271,8 +275,9 @@ int main(int argc, char** argv) {
   for (const auto& line : cells)
     for (std::size_t i = 0; i < line.size(); ++i) w[i] = std::max(w[i], line[i].size());
   std::cout << "median of " << runs << " run(s); ms are wall times; ours = verify on (every leaf and the whole mesh "
-               "checked exactly); cgal = refine_Delaunay_mesh_2 (Epick) sized to our vertex count; cgal/ours > 1: "
-               "we are faster\n";
+               "checked exactly); statistics and verify run at the same time on 2+ threads: stats+verify is their wall "
+               "time together, ours_ms the whole constructor's (not a sum of stages); cgal = refine_Delaunay_mesh_2 "
+               "(Epick) sized to our vertex count; cgal/ours > 1: we are faster\n";
   for (const auto& line : cells) {
     for (std::size_t i = 0; i < line.size(); ++i) {
       if (i == 0) std::cout << std::left << std::setw(int(w[i])) << line[i];

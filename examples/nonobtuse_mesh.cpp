@@ -270,7 +270,8 @@ int main(int argc, char** argv) {
            << ", \"triangles_at_max_side_points\": " << two_edge.triangles_at_max
            << ", \"max_triangles\": " << two_edge.max_triangles;
         os << "},\n  \"time_ms_mesh\": {\"triangulate\": " << m.triangulate_ms << ", \"assemble\": " << m.assemble_ms
-           << ", \"statistics\": " << m.statistics_ms << ", \"verify\": " << m.verify_ms << "},\n";
+           << ", \"statistics\": " << m.statistics_ms << ", \"verify\": " << m.verify_ms
+           << ", \"verify_and_statistics\": " << m.verify_and_statistics_ms << "},\n";
       }
       os << "  \"leaves_per_level\": [";
       for (std::size_t l = 0; l < s.leaves_per_level.size(); ++l) os << (l ? ", " : "") << s.leaves_per_level[l];

@@ -1,7 +1,9 @@
 // Issue 9: leaves triangulated on several threads give the same mesh, byte
 // for byte, as one thread; the task runner stops where a sequential loop
 // would; the 128-bit fast path of the triangle predicates agrees with exact
-// rationals; the visitor sees every stage in order.
+// rationals; the visitor sees every stage in order; concurrent calls of the
+// runner share its helper threads; a mesh that fails the whole-mesh check
+// throws the check's message on any number of threads.
 #include "support/domain_table.h"
 
 #include <nonobtuse/Mesher_visitor.h>
@@ -12,11 +14,15 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <numeric>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -310,6 +316,125 @@ TEST_CASE("issue 9: the task runner's shared helper threads serve nested and con
   REQUIRE(b == 10 * expected(30));
 }
 
+TEST_CASE("issue 9: concurrent calls share the pool's helpers, each task once, each call's own lowest error",
+          "[parallel]") {
+  // Two threads call the runner at the same time, over and over (as the
+  // mesher's check and statistics do): every task of every call runs
+  // exactly once, a call's result and exception are its own, and the
+  // tasks run on the two callers and the pool's helpers only (no call
+  // starts threads of its own when the pool is serving another).
+  using internal::parallel_chunks_detail::Helper_pool;
+  struct Outcome {
+    bool every_task_once = true;
+    std::size_t stopped = 0;
+    std::string error;
+    std::vector<std::thread::id> ran_on;
+  };
+  // tasks 0..39; `fail` (if below 40) throws, and so does fail + 7: only the lower one's exception comes back.
+  auto call = [](std::size_t fail) {
+    std::vector<std::atomic<int>> runs(40);
+    for (auto& r : runs) r = 0;
+    std::vector<std::thread::id> by(40);
+    Outcome o;
+    try {
+      o.stopped = internal::run_tasks(
+          40, 2,
+          [&](std::size_t i) {
+            ++runs[i];
+            by[i] = std::this_thread::get_id();
+            std::this_thread::sleep_for(std::chrono::microseconds(100));
+            if (i == fail || i == fail + 7) throw std::runtime_error("task " + std::to_string(i));
+            return true;
+          },
+          [](std::size_t) {});
+    } catch (const std::runtime_error& e) {
+      o.error = e.what();
+    }
+    for (std::size_t i = 0; i < 40; ++i) {
+      // Below the failing task every one ran once; above it at most once.
+      if (runs[i] > 1 || (i <= fail && runs[i] != 1)) o.every_task_once = false;
+      if (runs[i] == 1) o.ran_on.push_back(by[i]);
+    }
+    return o;
+  };
+  std::vector<Outcome> a, b;
+  const std::thread::id main_id = std::this_thread::get_id();
+  std::thread::id other_id;
+  std::thread other([&] {
+    other_id = std::this_thread::get_id();
+    for (std::size_t k = 0; k < 30; ++k) a.push_back(call(k % 3 == 0 ? 40 : 10 + k % 20));
+  });
+  for (std::size_t k = 0; k < 30; ++k) b.push_back(call(k % 2 == 0 ? 40 : 3 + k % 25));
+  other.join();
+  std::vector<std::thread::id> helpers;
+  for (const auto* side : {&a, &b})
+    for (std::size_t k = 0; k < 30; ++k) {
+      const Outcome& o = (*side)[k];
+      const std::size_t fail = side == &a ? (k % 3 == 0 ? 40 : 10 + k % 20) : (k % 2 == 0 ? 40 : 3 + k % 25);
+      INFO((side == &a ? "other thread, call " : "main thread, call ") << k);
+      REQUIRE(o.every_task_once);
+      if (fail < 40) REQUIRE(o.error == "task " + std::to_string(fail));  // (the runner threw: no count)
+      else REQUIRE((o.error.empty() && o.stopped == 40));
+      for (const std::thread::id t : o.ran_on)
+        if (t != main_id && t != other_id && std::find(helpers.begin(), helpers.end(), t) == helpers.end())
+          helpers.push_back(t);
+    }
+  // 60 calls, each wanting one helper, half of them at the same time as
+  // another: served by the pool's threads alone.
+  REQUIRE(helpers.size() <= Helper_pool::instance().threads_started());
+}
+
+TEST_CASE("issue 9: two calls inside one call of 2 threads run on 2 threads, not 4", "[parallel]") {
+  // The mesher's check and statistics: an outer call of 2 tasks, each
+  // making calls of 2 threads. In a forked child, whose pool is fresh (the
+  // parent's has grown to the most threads any test asked for): the child
+  // exits with the most tasks that ran at once, or 100 if a task ran twice
+  // or was lost.
+  std::cout.flush();
+  std::cerr.flush();
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    std::atomic<int> running{0}, most{0};
+    std::vector<std::atomic<int>> runs(2 * 3 * 30);
+    for (auto& r : runs) r = 0;
+    std::atomic<bool> lost{false};
+    auto inner = [&](std::size_t outer_task, std::size_t k) {
+      const std::size_t stopped = internal::run_tasks(
+          30, 2,
+          [&](std::size_t i) {
+            const int now = ++running;
+            int m = most.load();
+            while (now > m && !most.compare_exchange_weak(m, now)) {
+            }
+            ++runs[(outer_task * 3 + k) * 30 + i];
+            std::this_thread::sleep_for(std::chrono::microseconds(300));
+            --running;
+            return true;
+          },
+          [](std::size_t) {});
+      if (stopped != 30) lost = true;
+    };
+    internal::run_tasks(
+        2, 2,
+        [&](std::size_t t) {
+          for (std::size_t k = 0; k < 3; ++k) inner(t, k);  // sequential phases, as a stage has
+          return true;
+        },
+        [](std::size_t) {});
+    for (auto& r : runs)
+      if (r != 1) lost = true;
+    _exit(lost ? 100 : most.load());
+  }
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  REQUIRE(WIFEXITED(status));
+  const int most = WEXITSTATUS(status);
+  REQUIRE(most != 100);
+  REQUIRE(most >= 1);
+  REQUIRE(most <= 2);
+}
+
 TEST_CASE("issue 9: 128-bit triangle classes agree with exact rationals", "[parallel][exact]") {
   std::mt19937_64 rng(9);
   auto rational = [&](int den_bits) {
@@ -396,12 +521,89 @@ TEST_CASE("issue 9: the visitor sees every stage in order, from the constructing
   o.visitor = &rec;
   const Quadtree_mesher_2 m(d, o);
   REQUIRE(check_mesh(m.mesh(), m.rings()).ok);
+  // On 2 threads the check and the statistics run at the same time: both
+  // begin, then both end (from this thread all the same).
   const std::vector<std::string> expected = {"begin quadtree",   "end quadtree", "begin triangulate",
                                              "end triangulate",  "begin assemble", "end assemble",
-                                             "begin verify",     "end verify",   "begin statistics",
+                                             "begin verify",     "begin statistics", "end verify",
                                              "end statistics"};
   REQUIRE(rec.events == expected);
   REQUIRE(rec.progress_calls > 0);
   REQUIRE_FALSE(rec.other_thread);
   REQUIRE(rec.total == m.quadtree().statistics().leaves);
+  // Each stage's own wall time lies within their wall time together.
+  const Mesh_statistics& s = m.statistics();
+  REQUIRE(s.verify_and_statistics_ms >= std::max(s.verify_ms, s.statistics_ms));
+  // One thread: the check first, then the statistics.
+  Recorder one_rec;
+  o.threads = 1;
+  o.visitor = &one_rec;
+  const Quadtree_mesher_2 m1(d, o);
+  const std::vector<std::string> sequential = {"begin quadtree",   "end quadtree", "begin triangulate",
+                                               "end triangulate",  "begin assemble", "end assemble",
+                                               "begin verify",     "end verify",   "begin statistics",
+                                               "end statistics"};
+  REQUIRE(one_rec.events == sequential);
+  REQUIRE(m1.statistics().verify_and_statistics_ms >= m1.statistics().verify_ms + m1.statistics().statistics_ms);
+}
+
+TEST_CASE("issue 9: the progress printer says which stages ran at the same time", "[parallel][mesh]") {
+  std::ostringstream os;
+  Progress_printer p(os);
+  p.stage_begin(Mesher_stage::verify);
+  p.stage_begin(Mesher_stage::statistics);
+  p.stage_end(Mesher_stage::verify, 1500, "mesh checked exactly");
+  p.stage_end(Mesher_stage::statistics, 1200, "statistics and doubles for the writers");
+  p.stage_begin(Mesher_stage::verify);  // alone now
+  p.stage_end(Mesher_stage::verify, 1000, "mesh checked exactly");
+  REQUIRE(os.str() ==
+          "nonobtuse: verify: mesh checked exactly in 1.5 s, beside statistics\n"
+          "nonobtuse: statistics: statistics and doubles for the writers in 1.2 s, beside verify\n"
+          "nonobtuse: verify: mesh checked exactly in 1.0 s\n");
+}
+
+TEST_CASE("issue 9: a mesh that fails the whole-mesh check throws the check's message on any number of threads",
+          "[parallel][mesh]") {
+  // The seam spoils the assembled mesh before the check (the leaf checks
+  // passed): on 2 and 3 threads the statistics run beside the check, on
+  // the spoiled mesh too, and what they made of it is discarded.
+  const Polygonal_domain_2<> d = shared("triangle_A.poly", 16);
+  struct Seam {
+    explicit Seam(void (*f)(Exact_mesh_2&)) { internal::tamper_mesh_for_tests = f; }
+    ~Seam() { internal::tamper_mesh_for_tests = nullptr; }
+  };
+  auto message = [&](void (*spoil)(Exact_mesh_2&), int threads) {
+    const Seam seam(spoil);
+    Mesher_options o;
+    o.threads = threads;
+    try {
+      const Quadtree_mesher_2 m(d, o);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  using Spoil = void (*)(Exact_mesh_2&);
+  const std::vector<std::pair<Spoil, std::string>> spoils = {
+      // A triangle turned clockwise.
+      {[](Exact_mesh_2& m) { std::swap(m.triangles[m.triangles.size() / 2][1], m.triangles[m.triangles.size() / 2][2]); },
+       "triangle"},
+      // A triangle naming a vertex the mesh lacks (the statistics must not read it).
+      {[](Exact_mesh_2& m) { m.triangles[m.triangles.size() / 3][0] = std::uint32_t(m.vertices.size() + 7); },
+       "triangle"},
+      // A vertex given twice (every triangle still names existing vertices).
+      {[](Exact_mesh_2& m) {
+         m.vertices.push_back(m.vertices[5]);
+         m.vertex_origin.push_back(m.vertex_origin[5]);
+       },
+       "vertices 5 and "}};
+  for (const auto& [spoil, start] : spoils) {
+    const std::string one = message(spoil, 1);
+    INFO(one);
+    REQUIRE_THAT(one, Catch::StartsWith("mesh check failed: " + start));
+    REQUIRE(message(spoil, 2) == one);
+    REQUIRE(message(spoil, 3) == one);
+  }
+  // Without the seam the same domain passes.
+  REQUIRE(message(nullptr, 2) == "no error");
 }

@@ -70,6 +70,10 @@ struct Mesh_statistics {
   std::map<std::string, std::size_t> cases;  ///< case name -> number of leaves
   /// Wall times of the stages (Mesher_visitor.h names them).
   double quadtree_ms = 0, triangulate_ms = 0, assemble_ms = 0, verify_ms = 0, statistics_ms = 0;
+  /// Wall time of verify and statistics together: with verify on and more
+  /// than one thread they run at the same time, and this is less than
+  /// their sum (the stages' times then overlap; do not add them).
+  double verify_and_statistics_ms = 0;
   unsigned threads = 1;  ///< threads the leaves were triangulated on
 };
 

@@ -20,10 +20,14 @@ namespace nonobtuse {
 /// all threads: leaf cases, per-leaf exact checks, chunk-local vertex
 /// sharing); `assemble` merges the chunks into one mesh in leaf order;
 /// `verify` is the whole-mesh exact check; `statistics` classifies the
-/// triangles and chooses the writers' doubles. They run in that order:
-/// quadtree, triangulate, assemble, verify, statistics (the check needs no
-/// doubles, so running it first keeps them out of its peak); the
-/// enumerators keep their older order, which callers may index by.
+/// triangles and chooses the writers' doubles. They run in the order
+/// quadtree, triangulate, assemble, verify, statistics, except that with
+/// verify on and more than one thread verify and statistics run at the
+/// same time: both begin, then both end, each with its own wall time
+/// (Mesh_statistics::verify_and_statistics_ms is their wall time
+/// together). On one thread the check runs first: it needs no doubles, so
+/// running it first keeps them out of its peak. The enumerators keep
+/// their older order, which callers may index by.
 enum class Mesher_stage { quadtree, triangulate, assemble, statistics, verify };
 
 inline const char* to_string(Mesher_stage s) {
@@ -51,16 +55,25 @@ class Mesher_visitor {
 };
 
 /// Prints a line per stage that took a second or more and the leaves
-/// triangulated every five seconds: nothing for small domains.
+/// triangulated every five seconds: nothing for small domains. A stage that
+/// ran beside another says so ("verify: mesh checked exactly in 15.9 s,
+/// beside statistics"), so that its time is not read as its own share.
 class Progress_printer : public Mesher_visitor {
  public:
   explicit Progress_printer(std::ostream& os) : os_(os) {}
   void stage_begin(Mesher_stage s) override {
     if (s == Mesher_stage::triangulate) last_ = start_ = std::chrono::steady_clock::now();
+    beside_[int(s)] = -1;
+    for (int o = 0; o < stages; ++o)
+      if (open_[o]) beside_[o] = int(s), beside_[int(s)] = o;
+    open_[int(s)] = true;
   }
   void stage_end(Mesher_stage s, double ms, const std::string& what) override {
+    open_[int(s)] = false;
     if (ms < 1000) return;
-    os_ << "nonobtuse: " << to_string(s) << ": " << what << (what.empty() ? "" : " in ") << seconds(ms) << std::endl;
+    os_ << "nonobtuse: " << to_string(s) << ": " << what << (what.empty() ? "" : " in ") << seconds(ms);
+    if (beside_[int(s)] >= 0) os_ << ", beside " << to_string(Mesher_stage(beside_[int(s)]));
+    os_ << std::endl;
   }
   void leaves_done(std::size_t done, std::size_t total) override {
     const auto now = std::chrono::steady_clock::now();
@@ -77,8 +90,11 @@ class Progress_printer : public Mesher_visitor {
     os << std::fixed << std::setprecision(1) << ms / 1000 << " s";
     return os.str();
   }
+  static constexpr int stages = 5;
   std::ostream& os_;
   std::chrono::steady_clock::time_point start_{}, last_{};
+  bool open_[stages] = {};                      // begun and not ended
+  int beside_[stages] = {-1, -1, -1, -1, -1};  // a stage that ran at the same time, or -1
 };
 
 }  // namespace nonobtuse

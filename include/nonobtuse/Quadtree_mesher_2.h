@@ -124,6 +124,8 @@ class Quadtree_mesher_2 {
   // The pipeline after the quadtree: leaves, fallbacks, statistics, check
   // (internal/mesh/run_mesher.h).
   void run();
+  // The check and the statistics at the same time (threads > 1, verify on).
+  void check_beside_statistics(unsigned threads);
 
   struct Leaf_failure : Error {
     Leaf_failure(const std::string& w, std::int32_t n) : Error(w), leaf(n) {}

@@ -11,11 +11,18 @@
 // on first use, grown to the largest number asked for) instead of started
 // and joined per call: a run calls the runner a dozen times and more (every
 // sweep of the rounding, every stage of the check), and a thread start and
-// join costs about 0.3 ms on an idle VM, more under load. A call that
-// finds the pool busy (another thread's run) starts its own threads, as
-// before. A helper joins a call only while tasks are left; once the calling
-// thread has run out of tasks it waits only for the helpers that joined,
-// not for one that has not been scheduled yet.
+// join costs about 0.3 ms on an idle VM, more under load. Calls made at the
+// same time (the mesher's check and statistics, or two meshers) share the
+// pool: each open call is a job in a queue, and an idle helper joins the
+// oldest one that still has tasks and room (at most `threads` - 1 helpers a
+// call), so two calls of 2 threads on 2 cores run 2 threads, not 4. A
+// helper joins a call only while tasks are left; once the calling thread
+// has run out of tasks it waits only for the helpers that joined, not for
+// one that has not been scheduled yet, and while it waits it runs tasks of
+// the calls those helpers' tasks opened (its call cannot end before them):
+// so the thread that finished its half of two concurrent calls helps with
+// the other half's parallel phases instead of sleeping. It runs no task of
+// an unrelated call, so a call never waits behind another caller's work.
 //
 // Determinism: tasks may run in any order on any thread; whoever merges
 // their buffers does so in task order, so nothing of the schedule shows in
@@ -65,9 +72,17 @@ inline unsigned resolve_threads(int requested) {
 
 namespace parallel_chunks_detail {
 
-/// The helper threads run_tasks shares (see the top of this file). One job
-/// at a time: `job` is the loop of the call that holds the pool, open to
-/// helpers until that call has run out of tasks.
+/// One call of run_tasks as the pool sees it, in the calling thread's frame
+/// (it outlives every helper that joined: close() waits for them).
+struct Job {
+  const std::function<void()>* loop = nullptr;  // runs the call's tasks until none is left
+  const Job* parent = nullptr;  // the call whose task opened this one (none: called from outside a task)
+  unsigned wanted = 0;          // helpers that may still join
+  unsigned busy = 0;            // helpers (and waiting callers) inside it
+};
+
+/// The helper threads run_tasks shares (see the top of this file): the
+/// open calls in a queue, oldest first.
 class Helper_pool {
  public:
   /// The process's pool. Never destroyed: helpers sleep on a condition
@@ -82,31 +97,46 @@ class Helper_pool {
     return *pool;
   }
 
-  /// Makes `job` available to up to `helpers` pool threads; false if the
-  /// pool is running another call's job (the caller then starts threads).
-  bool open(const std::function<void()>* job, unsigned helpers) {
+  /// The job whose tasks this thread is running (null outside any): the
+  /// parent of the calls those tasks make.
+  static const Job*& current() {
+    static thread_local const Job* job = nullptr;
+    return job;
+  }
+
+  /// Queues `job` for up to job.wanted helpers, starting pool threads up
+  /// to that many.
+  void open(Job& job) {
     std::unique_lock<std::mutex> lock(m_);
-    if (job_ != nullptr || busy_ != 0) return false;
-    while (started_ < helpers) {
+    while (started_ < job.wanted) {
       try {
         std::thread([this] { serve(); }).detach();
         ++started_;
       } catch (...) {
-        break;  // no more threads to be had: the ones there and the caller do the work
+        break;  // no more threads to be had: the ones there and the callers do the work
       }
     }
-    job_ = job;
-    wanted_ = helpers;
+    job.parent = current();
+    open_.push_back(&job);
     lock.unlock();
-    wake_.notify_all();
-    return true;
+    changed_.notify_all();
   }
 
-  /// No helper joins the job any more; returns once those that joined have left it.
-  void close() {
+  /// No helper joins `job` any more; returns once those that joined have
+  /// left it, running meanwhile the open calls that their tasks opened.
+  void close(Job& job) {
     std::unique_lock<std::mutex> lock(m_);
-    job_ = nullptr;
-    left_.wait(lock, [&] { return busy_ == 0; });
+    open_.erase(std::find(open_.begin(), open_.end(), &job));
+    while (job.busy != 0) {
+      if (Job* j = first_open([&](const Job* o) { return descends_from(o, &job); })) run(*j, lock);
+      else changed_.wait(lock);
+    }
+  }
+
+  /// Pool threads started so far (they are never stopped).
+  unsigned threads_started() {
+    const std::lock_guard<std::mutex> lock(m_);
+    return started_;
   }
 
  private:
@@ -118,25 +148,46 @@ class Helper_pool {
 #endif
   }
 
+  static bool descends_from(const Job* j, const Job* ancestor) {
+    for (j = j->parent; j != nullptr; j = j->parent)
+      if (j == ancestor) return true;
+    return false;
+  }
+
+  /// The oldest open job with room that `eligible` accepts (under m_).
+  template <class Eligible>
+  Job* first_open(Eligible&& eligible) const {
+    for (Job* j : open_)
+      if (j->wanted > 0 && eligible(j)) return j;
+    return nullptr;
+  }
+
+  /// Runs `j`'s loop on this thread (m_ held on entry and on return).
+  void run(Job& j, std::unique_lock<std::mutex>& lock) {
+    --j.wanted, ++j.busy;
+    lock.unlock();
+    const Job* const outer = current();
+    current() = &j;
+    (*j.loop)();  // (the loop catches the tasks' exceptions)
+    current() = outer;
+    lock.lock();
+    j.wanted = 0;  // its tasks have run out: nobody else need join
+    if (--j.busy == 0) changed_.notify_all();
+  }
+
   void serve() {
     std::unique_lock<std::mutex> lock(m_);
     for (;;) {
-      wake_.wait(lock, [&] { return job_ != nullptr && wanted_ > 0; });
-      const std::function<void()>* job = job_;
-      --wanted_, ++busy_;
-      lock.unlock();
-      (*job)();  // (the loop catches the tasks' exceptions)
-      lock.lock();
-      if (--busy_ == 0) left_.notify_all();
+      Job* j = nullptr;
+      changed_.wait(lock, [&] { return (j = first_open([](const Job*) { return true; })) != nullptr; });
+      run(*j, lock);
     }
   }
 
   std::mutex m_;
-  std::condition_variable wake_, left_;
-  unsigned started_ = 0;                         // helpers started (detached)
-  const std::function<void()>* job_ = nullptr;  // the open job, or none
-  unsigned wanted_ = 0;                          // helpers the open job may still take
-  unsigned busy_ = 0;                            // helpers inside a job
+  std::condition_variable changed_;  // a job opened, or the last helper left one
+  unsigned started_ = 0;             // helpers started (detached)
+  std::vector<Job*> open_;           // the open jobs, oldest first
   long owner_ = process_id();
 };
 
@@ -187,23 +238,21 @@ std::size_t run_tasks(std::size_t tasks, unsigned threads, Work&& work, Progress
   if (threads > 1) {
     const std::function<void()> helper_loop = [&] { loop(false); };
     parallel_chunks_detail::Helper_pool& pool = parallel_chunks_detail::Helper_pool::instance();
-    if (pool.open(&helper_loop, threads - 1)) {
-      struct Close {  // (also when on_progress throws: the helpers use this frame)
-        parallel_chunks_detail::Helper_pool& pool;
-        ~Close() { pool.close(); }
-      } close{pool};
-      loop(true);
-    } else {
-      std::vector<std::thread> own;
-      own.reserve(threads - 1);
-      try {
-        for (unsigned t = 1; t < threads; ++t) own.emplace_back(loop, false);
-      } catch (...) {
-        // No more threads to be had: the ones started and this one do the work.
+    parallel_chunks_detail::Job job;
+    job.loop = &helper_loop;
+    job.wanted = threads - 1;
+    pool.open(job);
+    struct Close {  // (also when on_progress throws: the helpers use this frame)
+      parallel_chunks_detail::Helper_pool& pool;
+      parallel_chunks_detail::Job& job;
+      const parallel_chunks_detail::Job* outer = parallel_chunks_detail::Helper_pool::current();
+      ~Close() {
+        parallel_chunks_detail::Helper_pool::current() = outer;
+        pool.close(job);
       }
-      loop(true);
-      for (std::thread& t : own) t.join();
-    }
+    } close{pool, job};
+    parallel_chunks_detail::Helper_pool::current() = &job;  // calls from these tasks are the job's children
+    loop(true);
   } else {
     loop(true);
   }
