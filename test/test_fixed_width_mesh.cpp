@@ -219,13 +219,31 @@ TEST_CASE("fixed width: doubles of fractions and of mesh vertices agree with MPF
   CHECK(declined < 10000);
 
   // Vertices of a mesher's frame, the default one, one whose origin is not
-  // integral in grid units and one whose origin o makes o d + n overflow
-  // 128 bits: the stored form, or MPFR on the rational for GMP points.
+  // integral in grid units, one whose origin o makes o d + n overflow
+  // 128 bits, earcut_eberly6's (root corner (128, -16), side 32: the
+  // origin is 2^64 grid units, an integer only in 128 bits) and one whose
+  // origin does not fit 126 bits: the stored form, or MPFR on the rational
+  // for GMP points.
   const Rational far = -(internal::power_of_two(63) - 1);
+  const Mesh_vertices eberly6(Rational(128), Rational(-16), 5 - grid_bits);
+  {
+    std::int64_t o64 = 0;
+    Int128 o128 = 0;
+    REQUIRE(!eberly6.integral_origin(0, o64));
+    REQUIRE(eberly6.integral_origin(0, o128));
+    REQUIRE(o128 == Int128(1) << 64);
+  }
   for (const Mesh_vertices& frame : {Mesh_vertices(Rational(-256), Rational(5) / 8, 9 - grid_bits), Mesh_vertices(),
-                                     Mesh_vertices(Rational(1) / 3, Rational(0), -20), Mesh_vertices(far, far, 0)}) {
+                                     Mesh_vertices(Rational(1) / 3, Rational(0), -20), Mesh_vertices(far, far, 0), eberly6,
+                                     Mesh_vertices(internal::power_of_two(127), Rational(0), 0)}) {
     Mesh_vertices v = frame.empty_copy();
     for (int i = 0; i < 3000; ++i) v.push_grid_units({random_grid_coordinate(rng), random_grid_coordinate(rng)});
+    if (frame.unit_exponent() == 5 - grid_bits) {  // eberly6's: every grid vertex in integers, no GMP
+      Int128 s;
+      std::uint64_t d;
+      for (std::size_t i = 0; i < v.size(); ++i)
+        if (v.is_grid(i)) REQUIRE((internal::exact_world_fraction(v, i, 0, s, d) && internal::exact_world_fraction(v, i, 1, s, d)));
+    }
     const internal::Vertex_doubles all = internal::vertex_doubles(v);
     for (std::size_t i = 0; i < v.size(); ++i) {
       const Rational_point p = v[i];
@@ -244,9 +262,11 @@ TEST_CASE("fixed width: rounding candidates ranked in integers in the rationals'
   internal::Candidate_scratch scratch;
   std::vector<internal::Double_pair> in_integers, in_rationals;
   std::size_t ranked = 0, declined = 0, ties = 0;
-  // A mesher's frame, the default one, and one at 2^-1100 (subnormal candidates).
+  // A mesher's frame, the default one, one at 2^-1100 (subnormal
+  // candidates) and earcut_eberly6's (a 128-bit origin).
   for (const Mesh_vertices& frame : {Mesh_vertices(Rational(-256), Rational(5) / 8, 9 - grid_bits), Mesh_vertices(),
-                                     Mesh_vertices(Rational(0), Rational(0), -1100)}) {
+                                     Mesh_vertices(Rational(0), Rational(0), -1100),
+                                     Mesh_vertices(Rational(128), Rational(-16), 5 - grid_bits)}) {
     Mesh_vertices v = frame.empty_copy();
     const bool default_frame = frame.unit_exponent() == 0;
     for (int i = 0; i < 2000; ++i) v.push_grid_units({random_grid_coordinate(rng), random_grid_coordinate(rng)});

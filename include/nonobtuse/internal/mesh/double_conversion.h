@@ -140,10 +140,12 @@ struct Vertex_doubles {
 /// Coordinate k of vertex i in world units as s / d * 2^unit_exponent(),
 /// when it has a fixed-width form, the frame's origin is integral in grid
 /// units and o d + n fits: world = (o + n / d) 2^e = (o d + n) / d 2^e.
+/// (The 128-bit origin: a root square far from the world origin, as
+/// earcut_eberly6's at x = 128, side 32, has none in an int64.)
 inline bool exact_world_fraction(const Mesh_vertices& v, std::size_t i, int k, Int128& s, std::uint64_t& d) {
-  Int128 n;
-  std::int64_t o;
-  return v.integral_origin(k, o) && v.fixed_coordinate(i, k, n, d) && !__builtin_add_overflow(Int128(o) * Int128(d), n, &s);
+  Int128 n, o, od;
+  return v.integral_origin(k, o) && v.fixed_coordinate(i, k, n, d) &&
+         (d == 1 ? (od = o, true) : !__builtin_mul_overflow(o, Int128(d), &od)) && !__builtin_add_overflow(od, n, &s);
 }
 
 /// The two coordinates of vertex i: from its stored form in integers

@@ -114,12 +114,13 @@ inline bool exactly_double(Int128 x) {
 /// difference (correct rounding of an exact result), and the angle values,
 /// computed after scaling to unit size, are a function of its grid shape.
 inline bool exact_double_grid_vertex(const Mesh_vertices& v, std::size_t i) {
-  std::int64_t ox, oy;
+  Int128 ox, oy, x, y;
   if (!v.is_grid(i) || !v.integral_origin(0, ox) || !v.integral_origin(1, oy)) return false;
   const long e = v.unit_exponent();
   if (e < -900 || e > 900) return false;
   const Grid_point g = v.grid_point(i);
-  return exactly_double(Int128(ox) + g.x) && exactly_double(Int128(oy) + g.y);
+  return !__builtin_add_overflow(ox, Int128(g.x), &x) && !__builtin_add_overflow(oy, Int128(g.y), &y) &&
+         exactly_double(x) && exactly_double(y);
 }
 
 }  // namespace mesh_statistics_detail

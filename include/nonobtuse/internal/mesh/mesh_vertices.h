@@ -55,7 +55,8 @@ class Mesh_vertices {
   /// world = (x0, y0) + g * 2^unit_exponent for a grid point g.
   Mesh_vertices(Rational x0, Rational y0, long unit_exponent)
       : x0_(std::move(x0)), y0_(std::move(y0)), e_(unit_exponent) {
-    integral_origin_ = integer_of(grid_units(x0_, 0), ox_) && integer_of(grid_units(y0_, 0), oy_);
+    std::uint64_t dx = 0, dy = 0;
+    integral_origin_ = fixed_width(grid_units(x0_, 0), ox_, dx) && dx == 1 && fixed_width(grid_units(y0_, 0), oy_, dy) && dy == 1;
   }
   Mesh_vertices(std::initializer_list<Rational_point> points) { assign(points.begin(), points.end()); }
   Mesh_vertices(const std::vector<Rational_point>& points) { assign(points.begin(), points.end()); }
@@ -140,8 +141,17 @@ class Mesh_vertices {
   /// The origin's coordinate k in grid units (world = (o + g) * 2^e), when
   /// it is an int64: then every fixed-width vertex has exact world
   /// coordinates (o d + n) / d * 2^e without GMP. A mesher's frame has its
-  /// origin at grid point (0, 0) scaled, so this holds there.
+  /// origin at the root corner, an integer in grid units: an int64 unless
+  /// the root square is far from the world origin (then the 128-bit form).
   bool integral_origin(int k, std::int64_t& o) const {
+    const Int128 w = k == 0 ? ox_ : oy_;
+    o = std::int64_t(w);
+    return integral_origin_ && w == Int128(o);
+  }
+  /// The same as a 128-bit integer (|o| < 2^126): a root square far from
+  /// the world origin (a corner at 128 with side 32: 2^64 grid units) has
+  /// no int64 origin but still this one.
+  bool integral_origin(int k, Int128& o) const {
     o = k == 0 ? ox_ : oy_;
     return integral_origin_;
   }
@@ -492,7 +502,7 @@ class Mesh_vertices {
   std::deque<Rational_point> rational_;
   Rational x0_ = 0, y0_ = 0;
   long e_ = 0;
-  std::int64_t ox_ = 0, oy_ = 0;  // the origin in grid units, if integral_origin_
+  Int128 ox_ = 0, oy_ = 0;  // the origin in grid units, if integral_origin_
   bool integral_origin_ = true;
 
  public:
