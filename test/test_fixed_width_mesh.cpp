@@ -18,7 +18,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -254,6 +257,115 @@ TEST_CASE("fixed width: doubles of fractions and of mesh vertices agree with MPF
       REQUIRE(bool(all.exact[i]) == (c[0].exact && c[1].exact));
     }
   }
+}
+
+TEST_CASE("fixed width: exact grid vertices to doubles without division equal the general path and MPFR", "[mesh][fixed_width][rounding]") {
+  std::mt19937_64 rng(41);
+  internal::Double_converter mpfr;
+  std::size_t fast = 0, declined = 0;
+  // Grid units from 2^-1100 (subnormal and below) to 2^1000 (overflow
+  // beyond 2^1024), integral origins at 0, at 2^64 grid units (a 128-bit
+  // one) and negative: the fast path must agree with fraction_to_double
+  // and MPFR wherever it answers, and decline where the value is not an
+  // exact normal double.
+  for (long e : {-1100L, -1074L, -1060L, -1022L, -100L, -57L, 0L, 900L, 960L, 970L}) {
+    for (const Rational& origin : {Rational(0), Rational(internal::power_of_two(64 + e)), Rational(-internal::power_of_two(62 + e) * 3)}) {
+      Mesh_vertices v(origin, -origin, e);
+      for (int n = 0; n < 3000; ++n) {
+        // Grid coordinates of up to 62 bits, some with many trailing zeros
+        // (few significant bits), some just past 53 significant bits.
+        auto coordinate = [&]() -> std::int64_t {
+          std::int64_t g = std::int64_t(random_magnitude(rng, 62));
+          if (rng() % 3 == 0) g &= ~((std::int64_t(1) << (rng() % 62)) - 1);
+          if (rng() % 7 == 0) g = (std::int64_t(1) << 53) + std::int64_t(rng() % 3) - 1;
+          return g;
+        };
+        v.push_grid({coordinate(), coordinate()});
+      }
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        std::array<internal::Double_coordinate, 2> c;
+        if (!internal::exact_grid_vertex_coordinates(v, i, c)) {
+          ++declined;
+          continue;
+        }
+        ++fast;
+        const Rational_point p = v[i];
+        for (int k = 0; k < 2; ++k) {
+          const internal::Double_coordinate& x = c[std::size_t(k)];
+          const internal::Double_coordinate ref = mpfr(k == 0 ? p.x : p.y);
+          REQUIRE(x.exact);
+          REQUIRE(Rational(x.nearest) == (k == 0 ? p.x : p.y));  // the exact coordinate
+          REQUIRE((ref.exact && ref.nearest == x.nearest && ref.down == x.down));
+          REQUIRE(std::signbit(x.nearest) == std::signbit(ref.nearest));
+          Int128 num = 0;
+          std::uint64_t d = 1;
+          internal::Double_coordinate general{0.0, 0.0, false};
+          REQUIRE(internal::exact_world_fraction(v, i, k, num, d));
+          REQUIRE(internal::fraction_to_double(num < 0, num < 0 ? -static_cast<U128>(num) : static_cast<U128>(num), d,
+                                               e, general));
+          REQUIRE((general.exact && general.nearest == x.nearest && general.down == x.down));
+        }
+      }
+    }
+  }
+  CHECK(fast > 15000);
+  CHECK(declined > 1000);  // over 53 bits, subnormal, overflowing
+}
+
+TEST_CASE("fixed width: doubles to integer triangles from their bits equal the frexp decomposition", "[mesh][fixed_width]") {
+  // The reference: d = f 2^k by frexp, the 53-bit integer f 2^53 by ldexp,
+  // trailing zeros stripped, all over 2^(smallest exponent).
+  auto reference = [](const std::array<double, 6>& d, internal::Integer_triangle& out) {
+    std::array<std::int64_t, 6> m{};
+    std::array<int, 6> e{};
+    int emin = 1 << 20;
+    for (std::size_t i = 0; i < 6; ++i) {
+      if (d[i] == 0) continue;
+      if (!std::isfinite(d[i])) return false;
+      int k = 0;
+      const double f = std::frexp(d[i], &k);
+      std::int64_t mi = std::int64_t(std::ldexp(f, 53));
+      int ei = k - 53;
+      const int tz = __builtin_ctzll(std::uint64_t(mi < 0 ? -mi : mi));
+      m[i] = mi >> tz, e[i] = ei + tz;
+      emin = std::min(emin, e[i]);
+    }
+    for (std::size_t i = 0; i < 6; ++i) {
+      if (m[i] == 0) {
+        out[i] = 0;
+        continue;
+      }
+      const int shift = e[i] - emin;
+      const std::uint64_t mag = std::uint64_t(m[i] < 0 ? -m[i] : m[i]);
+      if (64 - __builtin_clzll(mag) + shift > 60) return false;
+      out[i] = m[i] * (std::int64_t(1) << shift);
+    }
+    return true;
+  };
+  std::mt19937_64 rng(43);
+  std::size_t agreed = 0, refused = 0;
+  for (int n = 0; n < 200000; ++n) {
+    std::array<double, 6> d;
+    // Around a random binade (normal, subnormal, zero, infinities), so that
+    // most triangles fit 61 bits and some do not.
+    const int base = int(rng() % 2200) - 1100;
+    for (double& x : d) {
+      switch (rng() % 9) {
+        case 0: x = 0.0; break;
+        case 1: x = -0.0; break;
+        case 2: x = std::numeric_limits<double>::denorm_min() * double(rng() % 1000); break;
+        case 3: x = rng() % 50 == 0 ? std::numeric_limits<double>::infinity() : 1.0; break;
+        default: x = std::ldexp(double(std::int64_t(rng() >> 11)) * (rng() % 2 ? 1 : -1), base + int(rng() % 8) - 53);
+      }
+    }
+    internal::Integer_triangle a{}, b{};
+    const bool fa = internal::to_integer_triangle(d, a), fb = reference(d, b);
+    REQUIRE(fa == fb);
+    if (fa) REQUIRE(a == b);
+    fa ? ++agreed : ++refused;
+  }
+  CHECK(agreed > 20000);
+  CHECK(refused > 20000);
 }
 
 TEST_CASE("fixed width: rounding candidates ranked in integers in the rationals' order", "[mesh][fixed_width][rounding]") {

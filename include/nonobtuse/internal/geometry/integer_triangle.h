@@ -27,6 +27,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <numeric>
 
 namespace nonobtuse {
@@ -115,10 +116,14 @@ inline bool to_integer_triangle(const std::array<double, 6>& d, Integer_triangle
   for (std::size_t i = 0; i < 6; ++i) {
     if (d[i] == 0) continue;
     if (!std::isfinite(d[i])) return false;
-    int k = 0;
-    const double f = std::frexp(d[i], &k);          // d = f * 2^k, 0.5 <= |f| < 1: exact
-    std::int64_t mi = std::int64_t(std::ldexp(f, 53));  // an integer of at most 53 bits: exact
-    int ei = k - 53;
+    // d = mi 2^ei from its bits (no libm call): the significand with the
+    // implicit bit, or the subnormal fraction.
+    std::uint64_t b;
+    std::memcpy(&b, &d[i], sizeof b);
+    const int field = int((b >> 52) & 0x7ff);
+    std::int64_t mi = std::int64_t(b & ((std::uint64_t(1) << 52) - 1)) | (field != 0 ? std::int64_t(1) << 52 : 0);
+    int ei = field != 0 ? field - 1075 : -1074;
+    if (b >> 63) mi = -mi;
     const int tz = __builtin_ctzll(std::uint64_t(mi < 0 ? -mi : mi));
     mi >>= tz;  // exact: the low tz bits are zero (an arithmetic shift keeps the sign)
     ei += tz;

@@ -148,12 +148,47 @@ inline bool exact_world_fraction(const Mesh_vertices& v, std::size_t i, int k, I
          (d == 1 ? (od = o, true) : !__builtin_mul_overflow(o, Int128(d), &od)) && !__builtin_add_overflow(od, n, &s);
 }
 
+/// The coordinates of grid vertex i when they are exactly normal doubles
+/// (or zero): (o + g) 2^e with o + g of at most 53 significant bits, as
+/// most vertices of a quadtree mesh are. Then each is the integer o + g
+/// times a power of two, exact, without fraction_to_double's division and
+/// rounding (which give the same doubles for them); false for the others.
+inline bool exact_grid_vertex_coordinates(const Mesh_vertices& v, std::size_t i, std::array<Double_coordinate, 2>& c) {
+  if (!v.is_grid(i)) return false;
+  const Grid_point g = v.grid_point(i);
+  const long e = v.unit_exponent();
+  for (int k = 0; k < 2; ++k) {
+    Int128 o, s;
+    if (!v.integral_origin(k, o) || __builtin_add_overflow(o, Int128(k == 0 ? g.x : g.y), &s)) return false;
+    Double_coordinate& x = c[std::size_t(k)];
+    x.exact = true;
+    if (s == 0) {
+      x.nearest = x.down = 0.0;
+      continue;
+    }
+    unsigned __int128 m = s < 0 ? -static_cast<unsigned __int128>(s) : static_cast<unsigned __int128>(s);
+    const std::uint64_t lo = std::uint64_t(m);
+    const int zeros = lo != 0 ? __builtin_ctzll(lo) : 64 + __builtin_ctzll(std::uint64_t(m >> 64));
+    m >>= zeros;
+    if (m >= (static_cast<unsigned __int128>(1) << 53)) return false;
+    const long low = e + zeros, top = low + 63 - __builtin_clzll(std::uint64_t(m));  // |value| = m 2^low < 2^(top + 1)
+    // A normal product of a normal power of two: exact. (Below 2^1023, as
+    // fraction_to_double asks: the same vertices answered here or there.)
+    if (low < -1022 || top > 1022) return false;
+    const double magnitude = double(std::uint64_t(m)) * double_power_of_two(int(low));
+    x.nearest = x.down = s < 0 ? -magnitude : magnitude;
+  }
+  return true;
+}
+
 /// The two coordinates of vertex i: from its stored form in integers
-/// (fraction_to_double) when it has a fixed-width form and the frame's
-/// origin is integral in grid units, else by MPFR on the rational.
+/// (exact_grid_vertex_coordinates, else fraction_to_double) when it has a
+/// fixed-width form and the frame's origin is integral in grid units, else
+/// by MPFR on the rational.
 inline std::array<Double_coordinate, 2> vertex_double_coordinates(const Mesh_vertices& v, std::size_t i,
                                                                    Double_converter& conv) {
   std::array<Double_coordinate, 2> c;
+  if (exact_grid_vertex_coordinates(v, i, c)) return c;
   bool done = true;
   for (int k = 0; k < 2 && done; ++k) {
     Int128 s;

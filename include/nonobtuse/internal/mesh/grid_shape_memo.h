@@ -30,7 +30,8 @@ class Grid_shape_memo {
   const Value& get(const Integer_triangle& t, Compute&& compute) {
     const Key k = {t[2], t[3], t[4], t[5]};
     Entry& e = table_[slot(k)];
-    if (!e.used || e.key != k) {
+    // (compared word by word: std::array's != calls memcmp, a libc call per lookup)
+    if (!e.used || e.key[0] != k[0] || e.key[1] != k[1] || e.key[2] != k[2] || e.key[3] != k[3]) {
       e.value = compute(t);
       e.key = k;
       e.used = true;

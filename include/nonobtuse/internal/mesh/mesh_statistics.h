@@ -100,7 +100,7 @@ inline Triangle_report report_triangle(const Mesh_vertices& v, const std::array<
 
 /// Whether the integer x is exactly a double (at most 53 significant bits).
 inline bool exactly_double(Int128 x) {
-  if (x == 0) return true;
+  if (x < (Int128(1) << 53) && x > -(Int128(1) << 53)) return true;  // (most: no bit count)
   unsigned __int128 m = x < 0 ? -static_cast<unsigned __int128>(x) : static_cast<unsigned __int128>(x);
   const std::uint64_t lo = std::uint64_t(m);
   m >>= lo != 0 ? __builtin_ctzll(lo) : 64 + __builtin_ctzll(std::uint64_t(m >> 64));
