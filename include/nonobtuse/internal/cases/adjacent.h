@@ -29,21 +29,28 @@ inline Adjacent_family adjacent_family(const Rational& yl, const Rational& xb) {
   return Adjacent_family::above_right;
 }
 
-/// Chord endpoints on the open left side (x = 0) and the open bottom side (y = 0), either direction.
-inline Case_result triangulate_adjacent(const One_edge_leaf& leaf) {
+/// Chord endpoints on the open left side (x = 0) and the open bottom side
+/// (y = 0), either direction; the triangles then moved by `back` (the
+/// caller's way back to its own frame), in one pass with the reflection
+/// taken here: the same exact points and vertex order as a pass for each.
+inline Case_result triangulate_adjacent(const One_edge_leaf& leaf, const Square_symmetry& back) {
   const Point& L = leaf.e1.x == 0 ? leaf.e1 : leaf.e2;
   const Point& B = leaf.e1.x == 0 ? leaf.e2 : leaf.e1;
   if (L.y > B.x) {
     const Square_symmetry s = Square_symmetry::diagonal_reflection();
-    Case_result r = triangulate_adjacent(s(leaf));
-    s.inverse().apply(r);
-    return r;
+    return triangulate_adjacent(s(leaf), back.after(s.inverse()));
   }
+  Case_result r;
   switch (adjacent_family(L.y, B.x)) {
-    case Adjacent_family::below_left: return triangulate_BL(leaf);
-    case Adjacent_family::below_right: return triangulate_BR(leaf);
-    default: return triangulate_AR(leaf);
+    case Adjacent_family::below_left: r = triangulate_BL(leaf); break;
+    case Adjacent_family::below_right: r = triangulate_BR(leaf); break;
+    default: r = triangulate_AR(leaf);
   }
+  back.apply(r);
+  return r;
+}
+inline Case_result triangulate_adjacent(const One_edge_leaf& leaf) {
+  return triangulate_adjacent(leaf, Square_symmetry::identity());
 }
 
 }  // namespace cases

@@ -151,8 +151,11 @@ inline void border_stretch(const Point& a, const Point& b, const std::vector<Poi
   };
   const Place end = place(b);
   const Point corners[4] = {c1(), c4(), c3(), c2()};
-  std::vector<Place> pts;
-  pts.reserve(4 + extra.size());
+  // Kept by each thread from one call to the next (every boundary leaf's
+  // check takes one): no allocation per leaf. Not reentrant, and nothing
+  // below calls border_stretch.
+  static thread_local std::vector<Place> pts;
+  pts.clear();
   auto add = [&](const Point& p) {
     const Place t = place(p);
     if (order(t, end) < 0) pts.push_back(t);
@@ -170,24 +173,34 @@ inline void border_stretch(const Point& a, const Point& b, const std::vector<Poi
   out.push_back({*at, b, false});
 }
 
-/// Region of a one-edge leaf: the chord (free) and the border from e2 back to e1 (fixed).
-inline std::vector<Boundary_segment> region_boundary(const One_edge_leaf& leaf) {
-  std::vector<Boundary_segment> out;
-  out.reserve(10);  // the chord, up to 4 corners and 4 midpoints, the last piece
+/// Region of a one-edge leaf: the chord (free) and the border from e2 back
+/// to e1 (fixed), into `out` (cleared first; its storage is reused).
+inline void region_boundary(const One_edge_leaf& leaf, std::vector<Boundary_segment>& out) {
+  out.clear();
   out.push_back({leaf.e1, leaf.e2, true});
-  std::vector<Point> mids;
+  static thread_local std::vector<Point> mids;  // storage kept from leaf to leaf
+  mids.clear();
   for (int i = 0; i < 4; ++i)
     if (leaf.midpoint[std::size_t(i)]) mids.push_back(midpoint(i));
   border_stretch(leaf.e2, leaf.e1, mids, out);
+}
+inline std::vector<Boundary_segment> region_boundary(const One_edge_leaf& leaf) {
+  std::vector<Boundary_segment> out;
+  out.reserve(10);  // the chord, up to 4 corners and 4 midpoints, the last piece
+  region_boundary(leaf, out);
   return out;
 }
 
 /// Region of a two-edge leaf: edges c2 -> e1 and e2 -> c2 (free), border from e1 to e2 (fixed).
-inline std::vector<Boundary_segment> region_boundary(const Two_edge_leaf& leaf) {
-  std::vector<Boundary_segment> out;
+inline void region_boundary(const Two_edge_leaf& leaf, std::vector<Boundary_segment>& out) {
+  out.clear();
   out.push_back({c2(), leaf.e1, true});
   border_stretch(leaf.e1, leaf.e2, leaf.side_points, out);
   out.push_back({leaf.e2, c2(), true});
+}
+inline std::vector<Boundary_segment> region_boundary(const Two_edge_leaf& leaf) {
+  std::vector<Boundary_segment> out;
+  region_boundary(leaf, out);
   return out;
 }
 
@@ -205,7 +218,9 @@ Tiling_result check_case(const Leaf& leaf, const Case_result& r) {
       return out;
     }
   }
-  out = check_tiling(r.triangles, region_boundary(leaf));
+  static thread_local std::vector<Boundary_segment> boundary;  // storage kept from leaf to leaf
+  region_boundary(leaf, boundary);
+  out = check_tiling(r.triangles, boundary);
   if (!out.ok) out.why = r.name + ": " + out.why;
   return out;
 }

@@ -53,9 +53,8 @@ inline Case_result triangulate_one_edge(const One_edge_leaf& leaf) {
     else if (k == c4()) turns = 3;
     s = Square_symmetry::rotation(turns);
   }
-  Case_result r = opposite_family ? triangulate_opposite(s(leaf)) : triangulate_adjacent(s(leaf));
-  s.inverse().apply(r);
-  return r;
+  // The way back, s^-1, is applied by the family in the same pass as its own.
+  return opposite_family ? triangulate_opposite(s(leaf), s.inverse()) : triangulate_adjacent(s(leaf), s.inverse());
 }
 
 /// Clears midpoint flags that coincide with e1/e2 or lie outside the closed region.
@@ -287,12 +286,43 @@ class Leaf_mapper {
     }
     if (less(t1, t0)) throw Error("internal: an input edge of a leaf misses its cell");
     auto at = [&](const T& t) {
-      const I128 den = t.b * (I128(1) << k_);
-      return Point{from_small(Small_rational::fraction128(I128(p.x - ix0_) * t.b + t.a * d[0], den)),
-                   from_small(Small_rational::fraction128(I128(p.y - iy0_) * t.b + t.a * d[1], den))};
+      return Point{from_small(frame_coordinate(I128(p.x - ix0_) * t.b + t.a * d[0], std::uint64_t(t.b))),
+                   from_small(frame_coordinate(I128(p.y - iy0_) * t.b + t.a * d[1], std::uint64_t(t.b)))};
     };
     return {at(t0), at(t1)};
   }
+  /// n / (b 2^k) in lowest terms, for |n| < 2^125 and 0 < b <= 2^62 (a
+  /// Liang-Barsky denominator, see chord()). With b = b' 2^e (b' odd) the
+  /// common factor is gcd(n, b') 2^min(ctz n, k + e): b' is odd, so the two
+  /// parts are coprime, and gcd(n, b') = gcd(n mod b', b') is a 64-bit gcd
+  /// (fraction128's 128-bit one, and its two 128-bit divisions, were most of
+  /// the chord's cost). The quotients are exact. When the result does not
+  /// fit two int64 words, fraction128 makes the same (big) value.
+  static Small_rational frame_coordinate(__int128 n, std::uint64_t b, unsigned k) {
+    using I128 = __int128;
+    using U128 = unsigned __int128;
+    if (n == 0) return Small_rational(0);
+    const unsigned e = unsigned(__builtin_ctzll(b));
+    const std::uint64_t b_odd = b >> e;
+    U128 m = n < 0 ? U128(0) - U128(n) : U128(n);
+    std::uint64_t g = 1;
+    if (b_odd != 1) {
+      g = small_rational_detail::gcd64(std::uint64_t(m % b_odd), b_odd);
+      if (g != 1) m /= g;  // exact: g divides n
+    }
+    const std::uint64_t lo = std::uint64_t(m);
+    const unsigned tz = lo != 0 ? unsigned(__builtin_ctzll(lo)) : 64 + unsigned(__builtin_ctzll(std::uint64_t(m >> 64)));
+    const unsigned twos = k + e, j = tz < twos ? tz : twos, shift = twos - j;
+    m >>= j;  // exact: the low j bits are zero
+    const std::uint64_t d_odd = b_odd / g;  // below 2^62
+    const U128 limit = U128(small_rational_detail::limit);
+    if (m <= limit && shift < 63 && (U128(d_odd) << shift) <= limit)
+      return Small_rational::from_lowest_terms(n < 0 ? -std::int64_t(m) : std::int64_t(m),
+                                               std::int64_t(d_odd << shift));
+    return Small_rational::fraction128(n, I128(b) * (I128(1) << k));
+  }
+  Small_rational frame_coordinate(__int128 n, std::uint64_t b) const { return frame_coordinate(n, b, k_); }
+
   /// In the cases' number type: grid points stay small integers.
   Point to_grid(const Point& f) const { return Point{Rational(up(f.x) + x0_), Rational(up(f.y) + y0_)}; }
   /// to_grid(f) in the mesh's fixed-width form (each coordinate n / d in
@@ -367,14 +397,19 @@ struct Frame_chord {
   Point entry, exit;
 };
 
-inline std::vector<Frame_chord> frame_chords(const Quadtree_2& qt, std::int32_t n, const Leaf_mapper& map) {
-  std::vector<Frame_chord> out;
+/// Into `out` (cleared first; its storage is reused).
+inline void frame_chords(const Quadtree_2& qt, std::int32_t n, const Leaf_mapper& map, std::vector<Frame_chord>& out) {
+  out.clear();
   const Quad_node& q = qt.node(n);
   for (std::int32_t k = 0; k < q.proper_edges; ++k) {
     const Grid_edge& g = qt.domain().edges[std::size_t(q.edges[std::size_t(k)])];
     auto [entry, exit] = map.chord(g.source, g.target);
     out.push_back({q.edges[std::size_t(k)], std::move(entry), std::move(exit)});
   }
+}
+inline std::vector<Frame_chord> frame_chords(const Quadtree_2& qt, std::int32_t n, const Leaf_mapper& map) {
+  std::vector<Frame_chord> out;
+  frame_chords(qt, n, map, out);
   return out;
 }
 
@@ -418,6 +453,8 @@ inline void triangulate_leaf_in_frame(const Quadtree_2& qt, std::int32_t n, bool
   };
   static thread_local std::vector<Case_result> pieces;
   pieces.clear();
+  static thread_local std::vector<Frame_chord> chords;  // the leaf's input edges in the frame
+
   if (q.cls == Quad_class::interior) {
     const std::array<bool, 4> mids = midpoint_flags();
     pieces.push_back(triangulate_interior(mids));
@@ -426,7 +463,7 @@ inline void triangulate_leaf_in_frame(const Quadtree_2& qt, std::int32_t n, bool
       if (!why.empty()) fail(pieces[0].name, why);
     }
   } else if (q.kind == Boundary_kind::two_edge_case) {
-    const auto chords = frame_chords(qt, n, map);
+    frame_chords(qt, n, map, chords);
     // The shared corner: the incoming edge ends there, the outgoing one starts there.
     const Shared_vertex sv = shared_vertex(qt.domain(), std::size_t(chords[0].edge), std::size_t(chords[1].edge));
     const Frame_chord& in = chords[0].edge == std::int32_t(sv.in) ? chords[0] : chords[1];
@@ -449,7 +486,8 @@ inline void triangulate_leaf_in_frame(const Quadtree_2& qt, std::int32_t n, bool
     // One edge (case 1) or two edges with separate domain sides (case 2a,
     // section 5.4): each chord's side is triangulated on its own.
     const std::array<bool, 4> mids = midpoint_flags();
-    for (const Frame_chord& c : frame_chords(qt, n, map)) {
+    frame_chords(qt, n, map, chords);
+    for (const Frame_chord& c : chords) {
       One_edge_leaf leaf;
       leaf.e1 = c.entry;
       leaf.e2 = c.exit;

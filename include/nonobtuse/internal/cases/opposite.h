@@ -403,12 +403,18 @@ inline Case_result triangulate_opposite_normal_form(const Opposite_normal_form& 
 }
 
 /// Section 5.3 entry: a one-edge leaf whose chord joins the left and right
-/// sides (see the contract at the top of this file).
-inline Case_result triangulate_opposite(const One_edge_leaf& leaf) {
+/// sides (see the contract at the top of this file), its triangles then
+/// moved by `back` (the caller's way back to its own frame): one pass over
+/// the triangles for both symmetries, the same exact points and vertex
+/// order as two passes.
+inline Case_result triangulate_opposite(const One_edge_leaf& leaf, const Square_symmetry& back) {
   const auto [f, s] = opposite_normal_form(leaf);
   Case_result r = triangulate_opposite_normal_form(f);
-  s.inverse().apply(r);
+  back.after(s.inverse()).apply(r);
   return r;
+}
+inline Case_result triangulate_opposite(const One_edge_leaf& leaf) {
+  return triangulate_opposite(leaf, Square_symmetry::identity());
 }
 
 }  // namespace cases

@@ -214,6 +214,16 @@ class Small_rational {
     return r;
   }
 
+  /// n / d already in lowest terms: 0 < d, gcd(|n|, d) = 1 (d = 1 when n = 0)
+  /// and both of magnitude at most 2^63 - 1. For a caller that has
+  /// cancelled the common factors itself (Leaf_mapper::chord), which costs
+  /// less than the gcd of fraction().
+  static Small_rational from_lowest_terms(std::int64_t n, std::int64_t d) {
+    Small_rational r;
+    r.num_ = n, r.den_ = d;
+    return r;
+  }
+
   bool is_small() const { return den_ != 0; }
   /// The numerator and denominator of a small value.
   std::int64_t small_num() const { return num_; }

@@ -172,6 +172,9 @@ bool Quadtree_mesher_2<Traits>::fill_chunk(internal::Leaf_chunk& c, const std::v
   std::array<std::uint16_t, 16> pattern_case{};
   std::array<bool, 16> pattern_seen{};
   internal::cases::Basic_leaf_triangulation<internal::cases::Point> lt;  // storage kept from leaf to leaf
+  std::vector<std::pair<const internal::cases::Point*, std::uint32_t>> seen;  // a boundary leaf's points so far
+  constexpr std::size_t max_seen = 16;
+  seen.reserve(max_seen);
   for (std::size_t k = b; k < e; ++k) {
     const std::int32_t n = leaf_list[k];
     const Quad_node& q = qt_->node(n);
@@ -202,10 +205,24 @@ bool Quadtree_mesher_2<Traits>::fill_chunk(internal::Leaf_chunk& c, const std::v
       const std::uint16_t ci = out.case_of_leaf(lt.case_name);
       // Each vertex to grid units in fixed-width integers when it fits, as
       // the chunk keeps it; otherwise through the cases' numbers (GMP).
-      auto vertex = [&](const internal::cases::Point& p) {
+      auto map_vertex = [&](const internal::cases::Point& p) {
         internal::Leaf_chunk::Fixed_point g;
         if (map.to_grid_fixed_width(p, g.nx, g.dx, g.ny, g.dy)) return out.vertex(g, origin_of, ci);
         return out.vertex(map.to_grid(p), origin_of, ci);
+      };
+      // A leaf's triangles meet at its vertices (each is in about three of
+      // them): each distinct frame point is mapped and looked up once, the
+      // repeats found by exact equality among the leaf's first points (a
+      // Small_point compares as four integers; a longer scan would cost more
+      // than the lookup it saves). The ids are those the lookups would give:
+      // the same point of the same leaf has the same origin and case.
+      seen.clear();
+      auto vertex = [&](const internal::cases::Point& p) {
+        for (const auto& s : seen)
+          if (*s.first == p) return s.second;
+        const std::uint32_t id = map_vertex(p);
+        if (seen.size() < max_seen) seen.push_back({&p, id});
+        return id;
       };
       for (const auto& t : lt.triangles) out.triangle({vertex(t.v[0]), vertex(t.v[1]), vertex(t.v[2])}, ci, q.cell().level);
     } catch (const Error& err) {
