@@ -18,6 +18,7 @@
 #include <nonobtuse/internal/cases/opposite.h>
 #include <nonobtuse/internal/cases/square_symmetry.h>
 #include <nonobtuse/internal/cases/two_edge.h>
+#include <nonobtuse/internal/geometry/scaled_point.h>
 
 #include <algorithm>
 #include <array>
@@ -413,6 +414,44 @@ inline std::vector<Frame_chord> frame_chords(const Quadtree_2& qt, std::int32_t 
   return out;
 }
 
+/// check_case's verdict on the leaf's points brought to integers by their
+/// common denominator (geometry/scaled_point.h: a positive scaling, the same
+/// tiling and the same angle classes, every predicate in 128-bit integers)
+/// when they fit; check_case itself otherwise, and on a failure, so that the
+/// message is its own. Every triangle is still checked exactly.
+template <class Leaf>
+Tiling_result check_case_in_integers(const Leaf& leaf, const Case_result& r) {
+#ifdef NONOBTUSE_CASES_USE_MPQ
+  return check_case(leaf, r);
+#else
+  // Storage each thread keeps from one leaf to the next.
+  static thread_local std::vector<Boundary_segment> boundary;
+  static thread_local std::vector<Basic_exact_triangle<Scaled_point>> triangles;
+  static thread_local std::vector<Basic_boundary_segment<Scaled_point>> scaled_boundary;
+  region_boundary(leaf, boundary);
+  Common_denominator common;
+  for (const auto& t : r.triangles)
+    for (const Point& p : t.v)
+      if (!common.add(p)) return check_case(leaf, r);
+  for (const auto& b : boundary)
+    if (!common.add(b.a) || !common.add(b.b)) return check_case(leaf, r);
+  triangles.resize(r.triangles.size());
+  for (std::size_t i = 0; i < r.triangles.size(); ++i)
+    for (std::size_t k = 0; k < 3; ++k)
+      if (!common.scale(r.triangles[i].v[k], triangles[i].v[k])) return check_case(leaf, r);
+  scaled_boundary.resize(boundary.size());
+  for (std::size_t i = 0; i < boundary.size(); ++i) {
+    if (!common.scale(boundary[i].a, scaled_boundary[i].a) || !common.scale(boundary[i].b, scaled_boundary[i].b))
+      return check_case(leaf, r);
+    scaled_boundary[i].may_subdivide = boundary[i].may_subdivide;
+  }
+  for (const auto& t : triangles)
+    if (check_triangle(t) != Triangle_verdict::ok) return check_case(leaf, r);
+  if (!check_tiling(triangles, scaled_boundary).ok) return check_case(leaf, r);
+  return Tiling_result{};
+#endif
+}
+
 /// Test seam for the safety net (test/test_cases_safety_net.cpp): when set,
 /// called on every piece a boundary leaf's construction returns, before the
 /// leaf check, so that a test can inject a failing construction. Null in
@@ -496,7 +535,7 @@ inline void triangulate_leaf_in_frame(const Quadtree_2& qt, std::int32_t n, bool
       pieces.push_back(triangulate_one_edge(leaf));
       if (tamper_piece_for_tests) tamper_piece_for_tests(pieces.back());
       if (verify) {
-        const Tiling_result tr = check_case(leaf, pieces.back());
+        const Tiling_result tr = check_case_in_integers(leaf, pieces.back());
         if (!tr.ok) fail(pieces.back().name, tr.why);
       }
     }

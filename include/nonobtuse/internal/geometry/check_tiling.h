@@ -180,14 +180,21 @@ Tiling_result check_tiling(const std::vector<Basic_exact_triangle<Point>>& trian
   std::vector<std::uint8_t>& used = scratch.used;
   used.assign(rest.size(), 0);
   std::size_t left = rest.size();
+  // A region's boundary is a closed chain (each segment starts where the
+  // one before ended): the end found for one segment is the start of the
+  // next, looked up again only when the chain is broken.
+  const Point* last_b = nullptr;
+  int last_end = -1;
   for (const auto& s : boundary) {
     if (s.a == s.b) {  // nothing to cover; a fixed one must still be one edge
       if (!s.may_subdivide)
         return fail("fixed boundary segment " + show(s.a) + " -> " + show(s.b) + " is split into 0 edges");
       continue;
     }
-    int at = pts.find(s.a, false);
+    int at = last_b != nullptr && *last_b == s.a ? last_end : pts.find(s.a, false);
     const int end = pts.find(s.b, false);
+    last_b = &s.b;
+    last_end = end;
     int steps = 0;
     if (at < 0) return fail("boundary segment " + show(s.a) + " -> " + show(s.b) + " is not covered from " + show(s.a));
     while (at != end) {
