@@ -74,6 +74,115 @@ TEST_CASE("dispatch: random one-edge chords in every position", "[cases][dispatc
   for (int i = 0; i < 20000; ++i) check_one_edge(border_point(rnd()), border_point(rnd()), int(rng() % 16));
 }
 
+TEST_CASE("check_case_in_integers: check_case's verdict and message, in integers where the points allow",
+          "[cases][dispatch]") {
+  // Chords with dyadic, small odd and large odd denominators (the leaf's
+  // common denominator then fits 2^60 or not, both counted), every midpoint
+  // set; each case's own triangles (a tiling) and three broken versions: a
+  // triangle missing (a gap), one turned clockwise, one vertex moved off
+  // its place (a T-junction or overlap). The integer check must say what
+  // check_case says, with the same message.
+  std::mt19937_64 rng(404);
+  auto rnd = [&]() -> Rational {
+    switch (rng() % 3) {
+      case 0: return ratio(long(rng() % 8192), 1024);  // dyadic
+      case 1: {
+        const long q = long(rng() % 999) + 1;
+        return Rational(long(rng() % (8 * q))) / Rational(q);
+      }
+      default: {
+        const long q = long(rng() % (long(1) << 40)) | 1;  // odd, up to 2^40: the multiple may pass 2^60
+        return Rational(long(rng() % std::uint64_t(8 * q))) / Rational(q);
+      }
+    }
+  };
+  int integers = 0, rationals = 0, failures = 0;
+  auto same = [&](const One_edge_leaf& leaf, const Case_result& r) {
+    const Tiling_result want = check_case(leaf, r);
+    const Tiling_result got = check_case_in_integers(leaf, r);
+    INFO(r.name << ": " << want.why);
+    REQUIRE(got.ok == want.ok);
+    REQUIRE(got.why == want.why);
+    failures += !want.ok;
+  };
+  for (int i = 0; i < 20000; ++i) {
+    const Point e1 = border_point(rnd()), e2 = border_point(rnd());
+    if (e1 == e2 || on_one_side_line(e1, e2)) continue;
+    const One_edge_leaf leaf = one_edge_leaf(e1, e2, int(rng() % 16));
+    Case_result r = triangulate_one_edge(leaf);
+#ifndef NONOBTUSE_CASES_USE_MPQ
+    nonobtuse::internal::Common_denominator common;
+    bool fits = true;
+    for (const auto& t : r.triangles)
+      for (const Point& p : t.v) fits = common.add(p) && fits;
+    for (const auto& b : region_boundary(leaf)) fits = common.add(b.a) && common.add(b.b) && fits;
+    (fits ? integers : rationals) += 1;
+#endif
+    same(leaf, r);
+    if (r.triangles.size() > 1) {
+      Case_result gap = r;
+      gap.triangles.erase(gap.triangles.begin() + long(rng() % gap.triangles.size()));
+      same(leaf, gap);
+    }
+    Case_result turned = r;
+    std::swap(turned.triangles[0].v[1], turned.triangles[0].v[2]);
+    same(leaf, turned);
+    Case_result moved = r;
+    Point& v = moved.triangles[rng() % moved.triangles.size()].v[rng() % 3];
+    v = Point{v.x + ratio(1, 1 << 20), v.y};
+    same(leaf, moved);
+  }
+#ifndef NONOBTUSE_CASES_USE_MPQ
+  CHECK(integers > 10000);
+  CHECK(rationals > 500);  // the rational check is taken where the multiple does not fit
+#endif
+  CHECK(failures > 20000);
+}
+
+TEST_CASE("Common_denominator: scaled points give the rational points' orientations and angle classes",
+          "[cases][dispatch]") {
+  // Triples of points whose coordinates have denominators up to the bound
+  // (products of powers of two and odd factors whose multiple stays below
+  // 2^60, and some beyond it), values in [-2, 2].
+#ifndef NONOBTUSE_CASES_USE_MPQ
+  using nonobtuse::internal::Common_denominator;
+  using nonobtuse::internal::Scaled_point;
+  std::mt19937_64 rng(61);
+  int scaled = 0, declined = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const std::int64_t dens[3] = {std::int64_t(1) << (rng() % 59), std::int64_t(rng() % (std::uint64_t(1) << 30)) | 1,
+                                  (std::int64_t(rng() % 1000) | 1) << (rng() % 20)};
+    auto coordinate = [&]() {
+      const std::int64_t d = dens[rng() % 3];
+      // |n| <= 2 d: the value lies in [-2, 2]
+      const std::int64_t n = std::int64_t(rng() % (2 * std::uint64_t(d) + 1)) * ((rng() & 1) ? 1 : -1);
+      return Rational::fraction(n, d);
+    };
+    std::array<Point, 3> p;
+    for (Point& q : p) q = Point{coordinate(), coordinate()};
+    if (i % 4 == 0) p[2] = Point{p[0].x + (p[1].y - p[0].y), p[0].y - (p[1].x - p[0].x)};  // a right angle at p0
+    if (i % 7 == 0) p[2] = p[1];                                                        // degenerate
+    Common_denominator common;
+    bool fits = true;
+    for (const Point& q : p) fits = common.add(q) && fits;
+    std::array<Scaled_point, 3> s;
+    if (fits) fits = common.scale(p[0], s[0]) && common.scale(p[1], s[1]) && common.scale(p[2], s[2]);
+    if (!fits) {
+      ++declined;
+      continue;
+    }
+    ++scaled;
+    REQUIRE(nonobtuse::internal::orientation(s[0], s[1], s[2]) == internal::orientation(p[0], p[1], p[2]));
+    for (int k = 0; k < 3; ++k)
+      REQUIRE(nonobtuse::internal::angle_kind(s[std::size_t(k)], s[std::size_t((k + 1) % 3)], s[std::size_t((k + 2) % 3)]) ==
+              internal::angle_kind(p[std::size_t(k)], p[std::size_t((k + 1) % 3)], p[std::size_t((k + 2) % 3)]));
+    REQUIRE((s[1] == s[2]) == (p[1] == p[2]));
+  }
+  CHECK(scaled > 30000);
+  CHECK(declined > 10000);
+#endif
+}
+
 TEST_CASE("dispatch: two-edge wedges at every corner, with many side points", "[cases][dispatch][two-edge]") {
   std::mt19937_64 rng(7);
   std::size_t checked = 0;
@@ -162,6 +271,56 @@ TEST_CASE("Leaf_mapper::chord: Quadtree_2's clipped edge mapped into the frame, 
     ++tested;
   }
   CHECK(tested > 19000);
+}
+
+TEST_CASE("Leaf_mapper::frame_coordinate: n / (b 2^k) in lowest terms without a 128-bit gcd, as fraction128",
+          "[cases][dispatch]") {
+  // Every bound of its comment is reached: |n| up to 2^125 - 1, b up to
+  // 2^62, k up to 61; b odd, a power of two, or with both parts; n sharing
+  // odd factors and powers of two with b (so that the cancellation is
+  // exercised), and n = 0. The fast path gives a small value exactly when
+  // the lowest terms fit two int64 words; otherwise fraction128 makes it
+  // (big): both are counted.
+  using nonobtuse::internal::Small_rational;
+  using I128 = __int128;
+  std::mt19937_64 g(23);
+  auto bits = [&](unsigned n) {  // a random value below 2^n (n <= 125)
+    unsigned __int128 v = (static_cast<unsigned __int128>(g()) << 64) | g();
+    return n == 0 ? I128(0) : I128(v >> (128 - n));
+  };
+  int small = 0, big = 0, cancelled = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const unsigned k = unsigned(g() % 62);
+    std::uint64_t b = 1;
+    switch (g() % 5) {
+      case 0: b = std::uint64_t(1) << (g() % 63); break;                      // a power of two, up to 2^62
+      case 1: b = (std::uint64_t(bits(62)) | 1); break;                        // odd
+      case 2: b = std::uint64_t(1) + std::uint64_t(bits(unsigned(1 + g() % 62))); break;  // any size
+      case 3: b = std::uint64_t(1) << 62; break;                              // the largest
+      default: b = std::uint64_t(3 + 2 * (g() % 50)) << (g() % 20); break;    // small odd part, shifted
+    }
+    I128 n = bits(unsigned(g() % 126));
+    if (i % 3 == 0) n = (n >> 64) * I128(b >> __builtin_ctzll(b));  // shares b's odd part
+    if (i % 5 == 0) n = n >> (g() % 70) << (g() % 70);                // trailing zeros
+    if (i % 17 == 0) n = (I128(1) << 125) - 1;                       // the largest
+    if (i % 19 == 0) n = 0;
+    if (g() & 1) n = -n;
+    const Small_rational got = Leaf_mapper::frame_coordinate(n, b, k);
+    const Small_rational want = Small_rational::fraction128(n, I128(b) * (I128(1) << k));
+    INFO("n / (b 2^k) with b = " << b << ", k = " << k);
+    REQUIRE(got == want);
+    REQUIRE(got.to_mpq() == want.to_mpq());
+    REQUIRE(got.is_small() == want.is_small());  // the representation is canonical: small iff it fits
+    if (got.is_small()) {
+      ++small;
+      cancelled += I128(got.small_den()) != (I128(b) << k) || I128(got.small_num()) != n;
+    } else {
+      ++big;
+    }
+  }
+  CHECK(small > 50000);
+  CHECK(big > 20000);      // the fallback is taken
+  CHECK(cancelled > 20000);  // and common factors are cancelled on the fast path
 }
 
 TEST_CASE("Leaf_mapper::to_grid_fixed_width: to_grid's point in the mesh's fixed-width form, without GMP",
