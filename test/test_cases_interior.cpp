@@ -8,7 +8,11 @@
 
 #include "support/case_tests.h"
 
+#include <array>
+#include <cstdint>
+#include <random>
 #include <set>
+#include <vector>
 
 using namespace nonobtuse;
 using namespace nonobtuse::internal::cases;
@@ -91,6 +95,78 @@ TEST_CASE("square symmetries: the eight maps are exact, invertible, and keep tri
   CHECK(Square_symmetry::antidiagonal_reflection()(m3()) == m4());
   CHECK(Square_symmetry::diagonal_reflection().reverses_orientation());
   CHECK_FALSE(Square_symmetry::rotation(3).reverses_orientation());
+}
+
+TEST_CASE("check_tiling: the bit-mask walk (up to 64 points) succeeds exactly when the sorted walk does",
+          "[cases][interior]") {
+  // tiles_by_masks is check_tiling's shortcut for a success; on its false
+  // check_tiling runs the sorted walk. Both must agree on every input:
+  // grids of 1 to 7 squares a side (4 to 64 points), valid, with a diagonal
+  // flipped (valid), a triangle missing, one doubled, a side point added
+  // on the border (valid only where the side may be split), and against
+  // boundaries with free or fixed sides.
+  using nonobtuse::internal::check_tiling;
+  using namespace nonobtuse::internal::check_tiling_detail;
+  std::mt19937_64 rng(8);
+  auto grid = [](int n) {
+    Case_triangles t;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        t.push_back({{{pt(i, j), pt(i + 1, j), pt(i + 1, j + 1)}}});
+        t.push_back({{{pt(i, j), pt(i + 1, j + 1), pt(i, j + 1)}}});
+      }
+    return t;
+  };
+  auto square = [](int n, bool fixed) {
+    std::vector<Boundary_segment> b;
+    for (int k = 0; k < n; ++k) b.push_back({pt(k, 0), pt(k + 1, 0), !fixed});
+    const std::array<Point, 3> c{{pt(n, 0), pt(n, n), pt(0, n)}};
+    for (std::size_t k = 0; k < 3; ++k) b.push_back({c[k], c[(k + 1) % 3], true});
+    b.push_back({pt(0, n), pt(0, 0), true});
+    return b;
+  };
+  int agreed_ok = 0, agreed_not = 0;
+  for (int round = 0; round < 2000; ++round) {
+    const int n = 1 + int(rng() % 7);
+    Case_triangles t = grid(n);
+    const std::size_t k = std::size_t(rng() % t.size());
+    switch (rng() % 5) {
+      case 0: break;
+      case 1: {  // flip the diagonal of square k / 2
+        const std::size_t q = k & ~std::size_t(1);
+        const Point a = t[q].v[0], b = t[q].v[1], c = t[q].v[2], d = t[q + 1].v[2];
+        t[q] = {{{a, b, d}}};
+        t[q + 1] = {{{b, c, d}}};
+        break;
+      }
+      case 2: t.erase(t.begin() + long(k)); break;
+      case 3: t.push_back(t[k]); break;
+      default: {  // split a bottom-row triangle's bottom edge at its midpoint
+        const std::size_t q = std::size_t(rng() % std::size_t(n)) * std::size_t(n) * 2;  // square (i, 0), lower triangle
+        const Point a = t[q].v[0], b = t[q].v[1], c = t[q].v[2];
+        const Point m{(a.x + b.x) / 2, a.y};
+        t[q] = {{{a, m, c}}};
+        t.push_back({{{m, b, c}}});
+        break;
+      }
+    }
+    const auto boundary = square(n, rng() % 2 == 0);
+    Point_table<Point> pts(3 * t.size());
+    std::vector<std::uint64_t> edges;
+    for (const auto& tr : t) {
+      std::array<std::uint32_t, 3> id{};
+      for (std::size_t i = 0; i < 3; ++i) id[i] = std::uint32_t(pts.find(tr.v[i], true));
+      for (std::size_t i = 0; i < 3; ++i) edges.push_back(key(id[i], id[(i + 1) % 3]));
+    }
+    REQUIRE(pts.size() <= 64);
+    const bool masks = tiles_by_masks(pts, edges, boundary);
+    const bool sorted = check_tiling(t, boundary, false).ok;
+    REQUIRE(check_tiling(t, boundary).ok == sorted);
+    REQUIRE(masks == sorted);
+    (sorted ? agreed_ok : agreed_not) += 1;
+  }
+  CHECK(agreed_ok > 500);
+  CHECK(agreed_not > 500);
 }
 
 }  // namespace case_tests

@@ -113,6 +113,7 @@ class Point_table {
     return slot_[i];
   }
   const Point& operator[](int k) const { return *points_[std::size_t(k)]; }
+  std::size_t size() const { return points_.size(); }
 
  private:
   std::vector<int> slot_;
@@ -142,14 +143,84 @@ struct Tiling_scratch {
   static constexpr std::size_t max_kept = 1 << 12;  ///< triangles
 };
 
+/// Does the step from `from` to w run along boundary segment s: w on the
+/// segment's line, strictly beyond `from` towards s.b, not beyond s.b?
+/// (Angle classes rather than dot products: the sign of the same dot
+/// product, with the 128-bit fast path where the coordinates allow.)
+template <class Point>
+bool steps_along(const Basic_boundary_segment<Point>& s, const Point& from, const Point& w) {
+  if (orientation(s.a, s.b, w) != 0) return false;
+  if (angle_kind(from, w, s.b) >= 0) return false;  // not towards b
+  return angle_kind(w, from, s.b) >= 0;             // not beyond b
+}
+
+/// check_tiling's walk for at most 64 points (every leaf's check), on bit
+/// masks instead of sorted keys: out[u] has bit v for each edge u -> v. The
+/// candidates from a point are tried in increasing end index, the order of
+/// the sorted keys, so the walk takes the same steps and succeeds exactly
+/// when the general one does. True when the triangles tile the region; false
+/// when not (the caller then runs the general walk, which says why).
+template <class Point>
+bool tiles_by_masks(Point_table<Point>& pts, const std::vector<std::uint64_t>& edges,
+                    const std::vector<Basic_boundary_segment<Point>>& boundary) {
+  const std::size_t n = pts.size();
+  std::array<std::uint64_t, 64> out{}, in{};
+  for (std::uint64_t e : edges) {
+    const std::uint32_t u = std::uint32_t(e >> 32), v = std::uint32_t(e & 0xffffffffu);
+    const std::uint64_t bit = std::uint64_t(1) << v;
+    if (out[u] & bit) return false;  // a directed edge twice
+    out[u] |= bit;
+    in[v] |= std::uint64_t(1) << u;
+  }
+  // The triangles' boundary: edges whose reverse is absent.
+  std::size_t left = 0;
+  for (std::size_t u = 0; u < n; ++u) {
+    out[u] &= ~in[u];
+    left += std::size_t(__builtin_popcountll(out[u]));
+  }
+  const Point* last_b = nullptr;
+  int last_end = -1;
+  for (const auto& s : boundary) {
+    if (s.a == s.b) {
+      if (!s.may_subdivide) return false;
+      continue;
+    }
+    int at = last_b != nullptr && *last_b == s.a ? last_end : pts.find(s.a, false);
+    const int end = pts.find(s.b, false);
+    last_b = &s.b;
+    last_end = end;
+    if (at < 0) return false;
+    int steps = 0;
+    while (at != end) {
+      int found = -1;
+      for (std::uint64_t c = out[std::size_t(at)]; c != 0; c &= c - 1) {
+        const int w = __builtin_ctzll(c);
+        if (w == end || steps_along(s, pts[at], pts[w])) {
+          found = w;
+          break;
+        }
+      }
+      if (found < 0) return false;
+      out[std::size_t(at)] &= ~(std::uint64_t(1) << found);  // used
+      --left;
+      at = found;
+      ++steps;
+    }
+    if (!s.may_subdivide && steps != 1) return false;
+  }
+  return left == 0;
+}
+
 }  // namespace check_tiling_detail
 
 /// Checks `triangles` (which must all be counter-clockwise: check_triangle first)
 /// against the boundary. Points get small indices (exact equality), edges
-/// become 64-bit keys, sorted: O(n log n) with no rational copied.
+/// become 64-bit keys, sorted: O(n log n) with no rational copied. Up to 64
+/// points, a success is found on bit masks first (tiles_by_masks, the same
+/// walk); `shortcut` false skips that (for its test).
 template <class Point>
 Tiling_result check_tiling(const std::vector<Basic_exact_triangle<Point>>& triangles,
-                           const std::vector<Basic_boundary_segment<Point>>& boundary) {
+                           const std::vector<Basic_boundary_segment<Point>>& boundary, bool shortcut = true) {
   using namespace check_tiling_detail;
   Tiling_result r;
   auto fail = [&](std::string why) {
@@ -166,6 +237,7 @@ Tiling_result check_tiling(const std::vector<Basic_exact_triangle<Point>>& trian
     for (std::size_t i = 0; i < 3; ++i) k[i] = std::uint32_t(pts.find(t.v[i], true));
     for (std::size_t i = 0; i < 3; ++i) edges.push_back(key(k[i], k[(i + 1) % 3]));
   }
+  if (shortcut && pts.size() <= 64 && tiles_by_masks(pts, edges, boundary)) return r;
   std::sort(edges.begin(), edges.end());
   // A directed edge twice: two counter-clockwise triangles on the same side of it.
   for (std::size_t i = 1; i < edges.size(); ++i)
@@ -208,13 +280,7 @@ Tiling_result check_tiling(const std::vector<Basic_exact_triangle<Point>>& trian
           found = j;
           break;
         }
-        const Point& w = pts[wi];
-        // w must lie on the segment, strictly beyond `at` towards b.
-        if (orientation(s.a, s.b, w) != 0) continue;
-        // (Angle classes rather than dot products: the sign of the same dot
-        // product, with the 128-bit fast path where the coordinates allow.)
-        if (angle_kind(pts[at], w, s.b) >= 0) continue;  // not towards b
-        if (angle_kind(w, pts[at], s.b) < 0) continue;                // beyond b
+        if (!steps_along(s, pts[at], pts[wi])) continue;
         found = j;
         break;
       }
