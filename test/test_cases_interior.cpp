@@ -36,6 +36,16 @@ nonobtuse::Tiling_result check_interior(const std::array<bool, 4>& m, const Case
     }
   return nonobtuse::internal::check_tiling(r.triangles, b);
 }
+/// The square [0, n]^2 of unit squares, each split into two right triangles.
+Case_triangles grid(int n) {
+  Case_triangles t;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      t.push_back({{{pt(i, j), pt(i + 1, j), pt(i + 1, j + 1)}}});
+      t.push_back({{{pt(i, j), pt(i + 1, j + 1), pt(i, j + 1)}}});
+    }
+  return t;
+}
 }  // namespace
 
 TEST_CASE("section 5.1: every midpoint configuration of an interior quad is tiled by non-obtuse triangles",
@@ -108,15 +118,6 @@ TEST_CASE("check_tiling: the bit-mask walk (up to 64 points) succeeds exactly wh
   using nonobtuse::internal::check_tiling;
   using namespace nonobtuse::internal::check_tiling_detail;
   std::mt19937_64 rng(8);
-  auto grid = [](int n) {
-    Case_triangles t;
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) {
-        t.push_back({{{pt(i, j), pt(i + 1, j), pt(i + 1, j + 1)}}});
-        t.push_back({{{pt(i, j), pt(i + 1, j + 1), pt(i, j + 1)}}});
-      }
-    return t;
-  };
   auto square = [](int n, bool fixed) {
     std::vector<Boundary_segment> b;
     for (int k = 0; k < n; ++k) b.push_back({pt(k, 0), pt(k + 1, 0), !fixed});
@@ -180,16 +181,6 @@ namespace case_tests {
 TEST_CASE("check_tiling: verdicts independent of the previous calls, large and small, valid and broken",
           "[cases][interior]") {
   using nonobtuse::internal::check_tiling;
-  // The square [0, n]^2 of unit squares, each split into two right triangles.
-  auto grid = [](int n) {
-    Case_triangles t;
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) {
-        t.push_back({{{pt(i, j), pt(i + 1, j), pt(i + 1, j + 1)}}});
-        t.push_back({{{pt(i, j), pt(i + 1, j + 1), pt(i, j + 1)}}});
-      }
-    return t;
-  };
   auto square = [](int n, bool fixed) {
     std::vector<Boundary_segment> b;
     const std::array<Point, 4> c{{pt(0, 0), pt(n, 0), pt(n, n), pt(0, n)}};

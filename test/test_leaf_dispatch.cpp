@@ -139,6 +139,51 @@ TEST_CASE("check_case_in_integers: check_case's verdict and message, in integers
   CHECK(failures > 20000);
 }
 
+TEST_CASE("restrict_midpoints: the chord scaled to integers once gives each midpoint's own orientation test",
+          "[cases][dispatch]") {
+  // The reference is the test restrict_midpoints made before: orientation on
+  // the frame points for each midpoint. Chords with dyadic, odd and large
+  // odd denominators (the common one then passes 2^60: the per-test path),
+  // through midpoints and corners too, every mask.
+  std::mt19937_64 rng(12);
+  auto rnd = [&]() -> Rational {
+    switch (rng() % 4) {
+      case 0: return ratio(long(rng() % 32), 4);  // corners, midpoints, quarters
+      case 1: return ratio(long(rng() % 8192), 1024);
+      case 2: {
+        const long q = long(rng() % 999) + 1;
+        return Rational(long(rng() % (8 * q))) / Rational(q);
+      }
+      default: {
+        const long q = long(rng() % (long(1) << 40)) | 1;
+        return Rational(long(rng() % std::uint64_t(8 * q))) / Rational(q);
+      }
+    }
+  };
+  int cleared = 0, kept = 0;
+  for (int i = 0; i < 100000; ++i) {
+    One_edge_leaf leaf;
+    leaf.e1 = border_point(rnd());
+    leaf.e2 = border_point(rnd());
+    if (leaf.e1 == leaf.e2) continue;
+    const int mask = int(rng() % 16);
+    for (int k = 0; k < 4; ++k) leaf.midpoint[std::size_t(k)] = (mask >> k) & 1;
+    std::array<bool, 4> want = leaf.midpoint;
+    for (int k = 0; k < 4; ++k) {
+      const Point m = midpoint(k);
+      if (m == leaf.e1 || m == leaf.e2 || internal::orientation(leaf.e1, leaf.e2, m) < 0) want[std::size_t(k)] = false;
+    }
+    const std::array<bool, 4> given = leaf.midpoint;
+    restrict_midpoints(leaf);
+    INFO("chord " << to_string(leaf.e1) << " -> " << to_string(leaf.e2) << " mask " << mask);
+    REQUIRE(leaf.midpoint == want);
+    for (int k = 0; k < 4; ++k)
+      if (given[std::size_t(k)]) (want[std::size_t(k)] ? kept : cleared) += 1;
+  }
+  CHECK(cleared > 20000);
+  CHECK(kept > 20000);
+}
+
 TEST_CASE("Common_denominator: scaled points give the rational points' orientations and angle classes",
           "[cases][dispatch]") {
   // Triples of points whose coordinates have denominators up to the bound

@@ -60,10 +60,27 @@ inline Case_result triangulate_one_edge(const One_edge_leaf& leaf) {
 
 /// Clears midpoint flags that coincide with e1/e2 or lie outside the closed region.
 inline void restrict_midpoints(One_edge_leaf& leaf) {
+#ifdef NONOBTUSE_CASES_USE_MPQ
   for (int i = 0; i < 4; ++i) {
     const Point m = midpoint(i);
     if (m == leaf.e1 || m == leaf.e2 || orientation(leaf.e1, leaf.e2, m) < 0) leaf.midpoint[std::size_t(i)] = false;
   }
+#else
+  // The four orientations share the chord: its endpoints are brought to
+  // integers by their common denominator once (geometry/scaled_point.h, a
+  // positive scaling: the same signs), not once per test; the midpoints are
+  // integers. Where they do not fit, each test takes its own fast path.
+  Common_denominator common;
+  Scaled_point a, b;
+  const bool scaled = common.add(leaf.e1) && common.add(leaf.e2) && common.scale(leaf.e1, a) && common.scale(leaf.e2, b);
+  for (int i = 0; i < 4; ++i) {
+    const Point m = midpoint(i);
+    Scaled_point sm;
+    if (m == leaf.e1 || m == leaf.e2 ||
+        (scaled && common.scale(m, sm) ? orientation(a, b, sm) : orientation(leaf.e1, leaf.e2, m)) < 0)
+      leaf.midpoint[std::size_t(i)] = false;
+  }
+#endif
 }
 
 /// A two-edge leaf in the 2x2 frame: vertex corner v, chords v -> q (outgoing
