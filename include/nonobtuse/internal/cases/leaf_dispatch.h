@@ -18,6 +18,7 @@
 #include <nonobtuse/internal/cases/opposite.h>
 #include <nonobtuse/internal/cases/square_symmetry.h>
 #include <nonobtuse/internal/cases/two_edge.h>
+#include <nonobtuse/internal/geometry/scaled_point.h>
 
 #include <algorithm>
 #include <array>
@@ -53,17 +54,33 @@ inline Case_result triangulate_one_edge(const One_edge_leaf& leaf) {
     else if (k == c4()) turns = 3;
     s = Square_symmetry::rotation(turns);
   }
-  Case_result r = opposite_family ? triangulate_opposite(s(leaf)) : triangulate_adjacent(s(leaf));
-  s.inverse().apply(r);
-  return r;
+  // The way back, s^-1, is applied by the family in the same pass as its own.
+  return opposite_family ? triangulate_opposite(s(leaf), s.inverse()) : triangulate_adjacent(s(leaf), s.inverse());
 }
 
 /// Clears midpoint flags that coincide with e1/e2 or lie outside the closed region.
 inline void restrict_midpoints(One_edge_leaf& leaf) {
+#ifdef NONOBTUSE_CASES_USE_MPQ
   for (int i = 0; i < 4; ++i) {
     const Point m = midpoint(i);
     if (m == leaf.e1 || m == leaf.e2 || orientation(leaf.e1, leaf.e2, m) < 0) leaf.midpoint[std::size_t(i)] = false;
   }
+#else
+  // The four orientations share the chord: its endpoints are brought to
+  // integers by their common denominator once (geometry/scaled_point.h, a
+  // positive scaling: the same signs), not once per test; the midpoints are
+  // integers. Where they do not fit, each test takes its own fast path.
+  Common_denominator common;
+  Scaled_point a, b;
+  const bool scaled = common.add(leaf.e1) && common.add(leaf.e2) && common.scale(leaf.e1, a) && common.scale(leaf.e2, b);
+  for (int i = 0; i < 4; ++i) {
+    const Point m = midpoint(i);
+    Scaled_point sm;
+    if (m == leaf.e1 || m == leaf.e2 ||
+        (scaled && common.scale(m, sm) ? orientation(a, b, sm) : orientation(leaf.e1, leaf.e2, m)) < 0)
+      leaf.midpoint[std::size_t(i)] = false;
+  }
+#endif
 }
 
 /// A two-edge leaf in the 2x2 frame: vertex corner v, chords v -> q (outgoing
@@ -287,12 +304,43 @@ class Leaf_mapper {
     }
     if (less(t1, t0)) throw Error("internal: an input edge of a leaf misses its cell");
     auto at = [&](const T& t) {
-      const I128 den = t.b * (I128(1) << k_);
-      return Point{from_small(Small_rational::fraction128(I128(p.x - ix0_) * t.b + t.a * d[0], den)),
-                   from_small(Small_rational::fraction128(I128(p.y - iy0_) * t.b + t.a * d[1], den))};
+      return Point{from_small(frame_coordinate(I128(p.x - ix0_) * t.b + t.a * d[0], std::uint64_t(t.b))),
+                   from_small(frame_coordinate(I128(p.y - iy0_) * t.b + t.a * d[1], std::uint64_t(t.b)))};
     };
     return {at(t0), at(t1)};
   }
+  /// n / (b 2^k) in lowest terms, for |n| < 2^125 and 0 < b <= 2^62 (a
+  /// Liang-Barsky denominator, see chord()). With b = b' 2^e (b' odd) the
+  /// common factor is gcd(n, b') 2^min(ctz n, k + e): b' is odd, so the two
+  /// parts are coprime, and gcd(n, b') = gcd(n mod b', b') is a 64-bit gcd
+  /// (fraction128's 128-bit one, and its two 128-bit divisions, were most of
+  /// the chord's cost). The quotients are exact. When the result does not
+  /// fit two int64 words, fraction128 makes the same (big) value.
+  static Small_rational frame_coordinate(__int128 n, std::uint64_t b, unsigned k) {
+    using I128 = __int128;
+    using U128 = unsigned __int128;
+    if (n == 0) return Small_rational(0);
+    const unsigned e = unsigned(__builtin_ctzll(b));
+    const std::uint64_t b_odd = b >> e;
+    U128 m = n < 0 ? U128(0) - U128(n) : U128(n);
+    std::uint64_t g = 1;
+    if (b_odd != 1) {
+      g = small_rational_detail::gcd64(std::uint64_t(m % b_odd), b_odd);
+      if (g != 1) m /= g;  // exact: g divides n
+    }
+    const std::uint64_t lo = std::uint64_t(m);
+    const unsigned tz = lo != 0 ? unsigned(__builtin_ctzll(lo)) : 64 + unsigned(__builtin_ctzll(std::uint64_t(m >> 64)));
+    const unsigned twos = k + e, j = tz < twos ? tz : twos, shift = twos - j;
+    m >>= j;  // exact: the low j bits are zero
+    const std::uint64_t d_odd = b_odd / g;  // below 2^62
+    const U128 limit = U128(small_rational_detail::limit);
+    if (m <= limit && shift < 63 && (U128(d_odd) << shift) <= limit)
+      return Small_rational::from_lowest_terms(n < 0 ? -std::int64_t(m) : std::int64_t(m),
+                                               std::int64_t(d_odd << shift));
+    return Small_rational::fraction128(n, I128(b) * (I128(1) << k));
+  }
+  Small_rational frame_coordinate(__int128 n, std::uint64_t b) const { return frame_coordinate(n, b, k_); }
+
   /// In the cases' number type: grid points stay small integers.
   Point to_grid(const Point& f) const { return Point{Rational(up(f.x) + x0_), Rational(up(f.y) + y0_)}; }
   /// to_grid(f) in the mesh's fixed-width form (each coordinate n / d in
@@ -367,15 +415,58 @@ struct Frame_chord {
   Point entry, exit;
 };
 
-inline std::vector<Frame_chord> frame_chords(const Quadtree_2& qt, std::int32_t n, const Leaf_mapper& map) {
-  std::vector<Frame_chord> out;
+/// Into `out` (cleared first; its storage is reused).
+inline void frame_chords(const Quadtree_2& qt, std::int32_t n, const Leaf_mapper& map, std::vector<Frame_chord>& out) {
+  out.clear();
   const Quad_node& q = qt.node(n);
   for (std::int32_t k = 0; k < q.proper_edges; ++k) {
     const Grid_edge& g = qt.domain().edges[std::size_t(q.edges[std::size_t(k)])];
     auto [entry, exit] = map.chord(g.source, g.target);
     out.push_back({q.edges[std::size_t(k)], std::move(entry), std::move(exit)});
   }
+}
+inline std::vector<Frame_chord> frame_chords(const Quadtree_2& qt, std::int32_t n, const Leaf_mapper& map) {
+  std::vector<Frame_chord> out;
+  frame_chords(qt, n, map, out);
   return out;
+}
+
+/// check_case's verdict on the leaf's points brought to integers by their
+/// common denominator (geometry/scaled_point.h: a positive scaling, the same
+/// tiling and the same angle classes, every predicate in 128-bit integers)
+/// when they fit; check_case itself otherwise, and on a failure, so that the
+/// message is its own. Every triangle is still checked exactly.
+template <class Leaf>
+Tiling_result check_case_in_integers(const Leaf& leaf, const Case_result& r) {
+#ifdef NONOBTUSE_CASES_USE_MPQ
+  return check_case(leaf, r);
+#else
+  // Storage each thread keeps from one leaf to the next.
+  static thread_local std::vector<Boundary_segment> boundary;
+  static thread_local std::vector<Basic_exact_triangle<Scaled_point>> triangles;
+  static thread_local std::vector<Basic_boundary_segment<Scaled_point>> scaled_boundary;
+  region_boundary(leaf, boundary);
+  Common_denominator common;
+  for (const auto& t : r.triangles)
+    for (const Point& p : t.v)
+      if (!common.add(p)) return check_case(leaf, r);
+  for (const auto& b : boundary)
+    if (!common.add(b.a) || !common.add(b.b)) return check_case(leaf, r);
+  triangles.resize(r.triangles.size());
+  for (std::size_t i = 0; i < r.triangles.size(); ++i)
+    for (std::size_t k = 0; k < 3; ++k)
+      if (!common.scale(r.triangles[i].v[k], triangles[i].v[k])) return check_case(leaf, r);
+  scaled_boundary.resize(boundary.size());
+  for (std::size_t i = 0; i < boundary.size(); ++i) {
+    if (!common.scale(boundary[i].a, scaled_boundary[i].a) || !common.scale(boundary[i].b, scaled_boundary[i].b))
+      return check_case(leaf, r);
+    scaled_boundary[i].may_subdivide = boundary[i].may_subdivide;
+  }
+  for (const auto& t : triangles)
+    if (check_triangle(t) != Triangle_verdict::ok) return check_case(leaf, r);
+  if (!check_tiling(triangles, scaled_boundary).ok) return check_case(leaf, r);
+  return Tiling_result{};
+#endif
 }
 
 /// Test seam for the safety net (test/test_cases_safety_net.cpp): when set,
@@ -418,6 +509,8 @@ inline void triangulate_leaf_in_frame(const Quadtree_2& qt, std::int32_t n, bool
   };
   static thread_local std::vector<Case_result> pieces;
   pieces.clear();
+  static thread_local std::vector<Frame_chord> chords;  // the leaf's input edges in the frame
+
   if (q.cls == Quad_class::interior) {
     const std::array<bool, 4> mids = midpoint_flags();
     pieces.push_back(triangulate_interior(mids));
@@ -426,7 +519,7 @@ inline void triangulate_leaf_in_frame(const Quadtree_2& qt, std::int32_t n, bool
       if (!why.empty()) fail(pieces[0].name, why);
     }
   } else if (q.kind == Boundary_kind::two_edge_case) {
-    const auto chords = frame_chords(qt, n, map);
+    frame_chords(qt, n, map, chords);
     // The shared corner: the incoming edge ends there, the outgoing one starts there.
     const Shared_vertex sv = shared_vertex(qt.domain(), std::size_t(chords[0].edge), std::size_t(chords[1].edge));
     const Frame_chord& in = chords[0].edge == std::int32_t(sv.in) ? chords[0] : chords[1];
@@ -449,7 +542,8 @@ inline void triangulate_leaf_in_frame(const Quadtree_2& qt, std::int32_t n, bool
     // One edge (case 1) or two edges with separate domain sides (case 2a,
     // section 5.4): each chord's side is triangulated on its own.
     const std::array<bool, 4> mids = midpoint_flags();
-    for (const Frame_chord& c : frame_chords(qt, n, map)) {
+    frame_chords(qt, n, map, chords);
+    for (const Frame_chord& c : chords) {
       One_edge_leaf leaf;
       leaf.e1 = c.entry;
       leaf.e2 = c.exit;
@@ -458,7 +552,7 @@ inline void triangulate_leaf_in_frame(const Quadtree_2& qt, std::int32_t n, bool
       pieces.push_back(triangulate_one_edge(leaf));
       if (tamper_piece_for_tests) tamper_piece_for_tests(pieces.back());
       if (verify) {
-        const Tiling_result tr = check_case(leaf, pieces.back());
+        const Tiling_result tr = check_case_in_integers(leaf, pieces.back());
         if (!tr.ok) fail(pieces.back().name, tr.why);
       }
     }
