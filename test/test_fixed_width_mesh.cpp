@@ -124,6 +124,20 @@ TEST_CASE("fixed width: vertex predicates and triangle classes agree with ration
       add({a.x + t * dx, a.y + t * dy});          // on the line through the last two
       add({a.x + dx - t * dy, a.y + dy + t * dx});  // a right angle at a + (dx, dy)
     }
+    // Axis-parallel legs (a crossing and a vertex on one grid line, a quad
+    // side): differences with a zero part, whose signs Vertex_difference
+    // takes from the numerators alone; right angles at a, collinear
+    // triples, both orientations.
+    const std::uint32_t axis_begin = std::uint32_t(v.size());
+    for (int i = 0; i < 200; ++i) {
+      const Rational x = Rational(long(rng() >> 8)) / (i % 3 ? 1 : 7), y = Rational(long(rng() >> 8)) / (i % 2 ? 3 : 1);
+      const Rational dx = Rational(long(rng() % 2001) - 1000) / 5, dy = Rational(long(rng() % 2001) - 1000) / 9;
+      add({x, y});
+      add({x, y + dy});      // the same x
+      add({x + dx, y});      // the same y
+      add({x, y - dy / 2});  // on the line of the first two, beyond the first
+    }
+    const std::uint32_t axis_end = std::uint32_t(v.size());
     std::size_t fixed = 0, fallback = 0;
     auto reference_classes = [&](const std::array<std::uint32_t, 3>& f) {
       const Rational_point &a = grid_units[f[0]], &b = grid_units[f[1]], &c = grid_units[f[2]];
@@ -165,6 +179,11 @@ TEST_CASE("fixed width: vertex predicates and triangle classes agree with ration
       check({i, i + 1, i + 3});  // right at i + 1
       check({i + 3, i, i + 1});
     }
+    for (std::uint32_t i = axis_begin; i + 3 < axis_end; i += 4)
+      for (const std::array<std::uint32_t, 3>& f : {std::array<std::uint32_t, 3>{i, i + 2, i + 1},
+                                                    {i, i + 1, i + 2}, {i + 1, i + 2, i}, {i + 3, i + 2, i + 1},
+                                                    {i + 3, i, i + 1}, {i, i + 3, i + 2}})
+        check(f);
     for (int n = 0; n < 10000; ++n) {
       const std::uint32_t a = std::uint32_t(rng() % v.size()), b = std::uint32_t(rng() % v.size()),
                           c = std::uint32_t(rng() % v.size());

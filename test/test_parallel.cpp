@@ -128,6 +128,18 @@ const Quadtree_mesher_2<>& unchecked_mesh_of_simple_polygon_250() {
   return mesher;
 }
 
+/// The vertices by a plain comparison sort in the check's order (ties by index).
+std::vector<std::uint32_t> reference_order(const Mesh_vertices& V,
+                                           const internal::check_mesh_detail::Vertex_order& order_of) {
+  std::vector<std::uint32_t> reference(V.size());
+  std::iota(reference.begin(), reference.end(), std::uint32_t(0));
+  std::sort(reference.begin(), reference.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const int c = order_of.compare(a, b);
+    return c != 0 ? c < 0 : a < b;
+  });
+  return reference;
+}
+
 }  // namespace
 
 TEST_CASE("issue 9: the check reports the same first defect on 1, 2 and 3 threads", "[parallel][checker]") {
@@ -137,7 +149,7 @@ TEST_CASE("issue 9: the check reports the same first defect on 1, 2 and 3 thread
   const Exact_mesh_2& good = mesher.mesh();
   const std::size_t nt = good.triangles.size();
   REQUIRE(nt > 2 * internal::check_mesh_detail::triangles_per_task);
-  REQUIRE(3 * nt > 2 * (std::size_t(1) << 16));  // edges: more than two passes of at most 2^16 (or 3 nt / 8)
+  REQUIRE(3 * nt > 2 * (std::size_t(1) << 16));  // edges: more than two passes of at most 2^16 (or 3 nt / 4)
   auto same_on_threads = [&](const Exact_mesh_2& m) {
     const Mesh_check_result r1 = check_mesh(m, mesher.rings(), internal::Vertex_doubles(), 1);
     for (unsigned t : {2u, 3u}) {
@@ -197,12 +209,7 @@ TEST_CASE("issue 9: the check's vertex order is the exact order, with floors fir
   REQUIRE(non_grid.size() > 1000);
   const internal::Vertex_doubles none;
   const internal::check_mesh_detail::Vertex_order order_of(V, none);
-  std::vector<std::uint32_t> reference(V.size());
-  std::iota(reference.begin(), reference.end(), std::uint32_t(0));
-  std::sort(reference.begin(), reference.end(), [&](std::uint32_t a, std::uint32_t b) {
-    const int c = order_of.compare(a, b);
-    return c != 0 ? c < 0 : a < b;
-  });
+  const std::vector<std::uint32_t> reference = reference_order(V, order_of);
   for (unsigned t : {1u, 2u, 3u})
     REQUIRE(internal::check_mesh_detail::sorted_vertices(V, order_of, false, t) == reference);
   // A copy of a non-grid vertex (crossings share a grid line, so their floors
@@ -216,6 +223,41 @@ TEST_CASE("issue 9: the check's vertex order is the exact order, with floors fir
       REQUIRE_FALSE(r.ok);
       CHECK_THAT(r.why, Catch::StartsWith("vertices " + std::to_string(v) + " and " +
                                           std::to_string(m.vertices.size() - 1) + " coincide"));
+    }
+  }
+}
+
+TEST_CASE("issue 9: the check's vertex order by packed grid keys, and by comparisons where they do not fit", "[parallel][checker]") {
+  // Grid vertices whose coordinates share their low bits (the packed keys
+  // drop them) or span the whole 62 bits (x, y and index beyond 128 bits:
+  // the comparison sort), with coincident ones, and fractions among them
+  // (on a grid line, at a grid vertex's x, and off the lines).
+  std::mt19937_64 rng(99);
+  for (int shape = 0; shape < 3; ++shape) {
+    INFO(shape);
+    Mesh_vertices V;
+    for (int i = 0; i < 3000; ++i) {
+      const std::uint64_t range = shape == 2 ? std::uint64_t(1) << 62 : std::uint64_t(1) << 20;
+      const int shift = shape == 1 ? 30 : 0;
+      const Grid_point g{std::int64_t((rng() % range) << shift) - (shape == 2 ? std::int64_t(1) << 61 : 0),
+                         std::int64_t((rng() % range) << shift)};
+      V.push_grid(g);
+      if (i % 500 == 7) V.push_grid(g);                   // coincident
+      if (i % 3 == 0) V.push_grid_units({Rational(long(g.x)), Rational(long(g.y)) + ratio(1, 3)});
+      if (i % 5 == 0) V.push_grid_units({Rational(long(g.x)) + ratio(2, 7), Rational(long(g.y))});
+    }
+    REQUIRE(V.number_of_compact_points() > 1000);
+    const internal::Vertex_doubles none;
+    const internal::check_mesh_detail::Vertex_order order_of(V, none);
+    const std::vector<std::uint32_t> reference = reference_order(V, order_of);
+    std::size_t reference_tie = V.size();
+    for (std::size_t i = 1; i < V.size() && reference_tie == V.size(); ++i)
+      if (order_of.compare(reference[i - 1], reference[i]) == 0) reference_tie = i;
+    REQUIRE(reference_tie < V.size());
+    for (unsigned t : {1u, 2u}) {
+      std::size_t tie = 0;
+      REQUIRE(internal::check_mesh_detail::sorted_vertices(V, order_of, false, t, &tie) == reference);
+      REQUIRE(tie == reference_tie);
     }
   }
 }

@@ -10,11 +10,15 @@
 // It works on vertex indices, so that a mesh of tens of millions of
 // triangles is checked in a few bytes per edge: once the vertices are known
 // to be pairwise distinct, two edges are the same segment exactly when their
-// index pairs are equal. Directed edges are grouped by their smaller end
-// (a counting sort) and then by the other end, so that an edge meets its
-// reverse; a directed edge present twice is an overlap (two
-// counter-clockwise triangles on the same side of it); the edges whose
-// reverse is absent are the triangles' boundary, walked along each ring
+// index pairs are equal. The vertices are sorted exactly without a
+// comparison sort's indirections: grid vertices as packed integer keys,
+// the others by the floors of their coordinates (exact fractions only
+// where two share a unit interval), the two runs merged. Directed edges
+// are grouped by their smaller end (a counting sort) and then by the other
+// end, so that an edge meets its reverse; a directed edge present twice is
+// an overlap (two counter-clockwise triangles on the same side of it); the
+// edges whose reverse is absent are the triangles' boundary (counting
+// sorted by start vertex), walked along each ring
 // segment with exact predicates on the vertices' stored forms
 // (mesh_vertex_predicates.h; rationals for GMP points). Triangles and edge
 // passes run on several threads with the same verdict and message for any
@@ -27,6 +31,7 @@
 #include <nonobtuse/Exact_mesh_2.h>
 #include <nonobtuse/internal/geometry/check_tiling.h>
 #include <nonobtuse/internal/geometry/exact_triangle.h>
+#include <nonobtuse/internal/huge_pages.h>
 #include <nonobtuse/internal/mesh/classify_mesh_triangle.h>
 #include <nonobtuse/internal/mesh/double_conversion.h>
 #include <nonobtuse/internal/mesh/mesh_vertex_predicates.h>
@@ -111,82 +116,252 @@ void sort_on_threads(It first, It last, Less less, unsigned threads) {
 
 /// The floor of coordinate k of vertex i in grid units, clamped to int64
 /// (floor and clamp are monotone, so a < b implies floor(a) <= floor(b)),
-/// if vertex i has a fixed-width form.
-inline bool coordinate_floor(const Mesh_vertices& v, std::uint32_t i, int k, std::int64_t& f) {
+/// and whether the coordinate is that integer, if vertex i has a
+/// fixed-width form.
+inline bool coordinate_floor(const Mesh_vertices& v, std::uint32_t i, int k, std::int64_t& f, bool& integral) {
   Int128 n;
   std::uint64_t d;
   if (!v.fixed_coordinate(i, k, n, d)) return false;
   Int128 q = n / Int128(d);
-  if (n % Int128(d) != 0 && n < 0) --q;
+  integral = n % Int128(d) == 0;
+  if (!integral && n < 0) --q;
   const Int128 lo = std::numeric_limits<std::int64_t>::min(), hi = std::numeric_limits<std::int64_t>::max();
+  integral = integral && q >= lo && q <= hi;
   f = std::int64_t(q < lo ? lo : q > hi ? hi : q);
   return true;
 }
 
-/// Sorts the non-grid vertices [first, last) by `exact_less` (the exact
-/// order, ties by index). The exact comparison reads two fixed-width
-/// fractions a coordinate (128-bit products); most pairs already differ in
-/// the floor of a coordinate, so each vertex's two floors are taken once and
-/// compared first, the exact order only where they tie: x's floor, then x,
-/// then y's floor, then y, then the index is the exact order (the floor is
-/// monotone). Costs 24 bytes a non-grid vertex while it runs; a GMP point
-/// (no fixed-width form) sends the run to `exact_less` alone.
-template <class It, class Less>
-void sort_non_grid_vertices(const Mesh_vertices& v, It first, It last, Less exact_less, unsigned threads) {
-  struct Keyed {
-    std::int64_t fx, fy;
-    std::uint32_t i;
-  };
-  std::vector<Keyed> keyed;
+/// A vertex with the floors of its coordinates and whether each coordinate
+/// is its floor (a grid vertex's are its coordinates). Most pairs differ in
+/// a floor, or tie with one of the two coordinates an integer (crossings on
+/// a grid line, grid vertices): then the integer is the smaller or they are
+/// equal, and only two non-integers in one unit interval are compared
+/// exactly. x's floor, then x, then y's floor, then y, then the index is the
+/// exact order (the floor is monotone).
+struct Floored_vertex {
+  std::int64_t fx, fy;
+  std::uint32_t i;
+  bool x_integral, y_integral;
+};
+/// Exact order of coordinate k of a and b, whose floors are equal.
+inline int compare_in_unit(const Mesh_vertices& v, const Floored_vertex& a, const Floored_vertex& b, int k) {
+  const bool ia = k == 0 ? a.x_integral : a.y_integral, ib = k == 0 ? b.x_integral : b.y_integral;
+  // The integer is the floor, below any other value in the unit (unless
+  // the floor is the clamp of values below int64).
+  if ((ia || ib) && (k == 0 ? a.fx : a.fy) != std::numeric_limits<std::int64_t>::min()) return int(ib) - int(ia);
+  return v.compare_coordinate(a.i, b.i, k);
+}
+inline bool floored_less(const Mesh_vertices& v, const Floored_vertex& a, const Floored_vertex& b) {
+  if (a.fx != b.fx) return a.fx < b.fx;
+  if (const int c = compare_in_unit(v, a, b, 0)) return c < 0;
+  if (a.fy != b.fy) return a.fy < b.fy;
+  if (const int c = compare_in_unit(v, a, b, 1)) return c < 0;
+  return a.i < b.i;
+}
+/// Whether a and b are the same point.
+inline bool floored_same(const Mesh_vertices& v, const Floored_vertex& a, const Floored_vertex& b) {
+  return a.fx == b.fx && a.fy == b.fy && compare_in_unit(v, a, b, 0) == 0 && compare_in_unit(v, a, b, 1) == 0;
+}
+
+/// The non-grid vertices [first, last) with their floors, sorted by
+/// floored_less (the exact order, ties by index); false, with nothing
+/// sorted, if one is a GMP point (no fixed-width form). Costs 24 bytes a
+/// non-grid vertex while it runs.
+template <class It>
+bool sort_non_grid_vertices(const Mesh_vertices& v, It first, It last, unsigned threads,
+                            std::vector<Floored_vertex>& keyed) {
+  keyed.clear();
   keyed.reserve(std::size_t(last - first));
   for (It p = first; p != last; ++p) {
-    Keyed k{0, 0, *p};
-    if (!coordinate_floor(v, k.i, 0, k.fx) || !coordinate_floor(v, k.i, 1, k.fy)) {
-      sort_on_threads(first, last, exact_less, threads);
-      return;
-    }
+    Floored_vertex k{0, 0, *p, false, false};
+    if (!coordinate_floor(v, k.i, 0, k.fx, k.x_integral) || !coordinate_floor(v, k.i, 1, k.fy, k.y_integral))
+      return false;
     keyed.push_back(k);
   }
   sort_on_threads(
-      keyed.begin(), keyed.end(),
-      [&](const Keyed& a, const Keyed& b) {
-        if (a.fx != b.fx) return a.fx < b.fx;
-        if (const int c = v.compare_coordinate(a.i, b.i, 0)) return c < 0;
-        if (a.fy != b.fy) return a.fy < b.fy;
-        if (const int c = v.compare_coordinate(a.i, b.i, 1)) return c < 0;
-        return a.i < b.i;
-      },
+      keyed.begin(), keyed.end(), [&](const Floored_vertex& a, const Floored_vertex& b) { return floored_less(v, a, b); },
       threads);
-  for (std::size_t j = 0; j < keyed.size(); ++j) first[std::ptrdiff_t(j)] = keyed[j].i;
+  return true;
 }
 
-/// The vertices in Vertex_order, ties (coincident vertices) by index. With
-/// doubles, by Vertex_order itself; without them, the grid vertices by their
-/// int64 pairs (a few instructions a comparison) and the others by the
-/// exact order, then the two runs merged by the exact order.
+/// The grid vertices in (x, y, index) order as 128-bit keys x' << (by +
+/// bi) | y' << bi | index (x', y': offsets from the smallest coordinate
+/// without the low zero bits all share, of bx and by bits; bi bits an
+/// index): no indirection through the vertex array while sorting, and each
+/// comparison one integer comparison. Sorted
+/// by their top 16 bits (one counting pass), then each bucket by
+/// std::sort, the buckets on `threads` threads (a sorted array of distinct
+/// keys is unique: the threads do not show). False, with nothing done,
+/// when bx + by + bi exceed 128 bits. 16 bytes a grid vertex while it runs.
+struct Packed_grid_order {
+  using Key = unsigned __int128;
+  std::vector<Key> keys;
+  std::int64_t x0 = 0, y0 = 0;
+  int tz = 0, by = 0, bi = 0;
+  std::uint32_t index(Key k) const { return std::uint32_t(std::uint64_t(k) & ((std::uint64_t(1) << bi) - 1)); }
+  Floored_vertex vertex(Key k) const {
+    const std::uint64_t y_mask = by == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << by) - 1;
+    return {std::int64_t(std::uint64_t(x0) + (std::uint64_t(k >> (by + bi)) << tz)),
+            std::int64_t(std::uint64_t(y0) + ((std::uint64_t(k >> bi) & y_mask) << tz)), index(k), true, true};
+  }
+};
+inline int bits_of(std::uint64_t x) { return x == 0 ? 0 : 64 - __builtin_clzll(x); }
+inline bool sorted_grid_keys(const Mesh_vertices& v, unsigned threads, Packed_grid_order& out) {
+  using Key = Packed_grid_order::Key;
+  const std::size_t nv = v.size();
+  std::int64_t x0 = std::numeric_limits<std::int64_t>::max(), y0 = x0, x1 = std::numeric_limits<std::int64_t>::min(),
+               y1 = x1;
+  std::size_t grid = 0;
+  // The low bits every grid coordinate shares (the grid is 62-bit, the
+  // quadtree's levels far fewer): the differences to one grid vertex, ORed.
+  std::uint64_t differences = 0;
+  Grid_point first{0, 0};
+  for (std::size_t i = 0; i < nv; ++i)
+    if (v.is_grid(i)) {
+      const Grid_point g = v.grid_point(i);
+      if (grid++ == 0) first = g;
+      x0 = std::min(x0, g.x), x1 = std::max(x1, g.x), y0 = std::min(y0, g.y), y1 = std::max(y1, g.y);
+      differences |= (std::uint64_t(g.x) - std::uint64_t(first.x)) | (std::uint64_t(g.y) - std::uint64_t(first.y));
+    }
+  if (grid == 0) return false;
+  const int tz = differences == 0 ? 0 : __builtin_ctzll(differences);
+  const int bx = bits_of((std::uint64_t(x1) - std::uint64_t(x0)) >> tz),
+            by = bits_of((std::uint64_t(y1) - std::uint64_t(y0)) >> tz), bi = std::max(1, bits_of(std::uint64_t(nv - 1)));
+  const int width = bx + by + bi;
+  if (width > 128) return false;
+  out.x0 = x0, out.y0 = y0, out.tz = tz, out.by = by, out.bi = bi;
+  constexpr int digit = 16;
+  const int shift = std::max(0, width - digit);
+  auto key_of = [&](std::size_t i) {
+    const Grid_point g = v.grid_point(i);
+    return Key((std::uint64_t(g.x) - std::uint64_t(x0)) >> tz) << (by + bi) |
+           Key((std::uint64_t(g.y) - std::uint64_t(y0)) >> tz) << bi | Key(i);
+  };
+  // Counted, then placed by their top 16 bits straight from the vertices
+  // (one array: its pages fault once, on huge pages).
+  std::vector<std::uint32_t> start((std::size_t(1) << digit) + 1, 0);
+  for (std::size_t i = 0; i < nv; ++i)
+    if (v.is_grid(i)) ++start[std::size_t(key_of(i) >> shift) + 1];
+  for (std::size_t d = 1; d < start.size(); ++d) start[d] += start[d - 1];
+  resize_on_huge_pages(out.keys, grid);
+  {
+    std::vector<std::uint32_t> at(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < nv; ++i)
+      if (v.is_grid(i)) {
+        const Key k = key_of(i);
+        out.keys[at[std::size_t(k >> shift)]++] = k;
+      }
+  }
+  // Buckets in tasks of about 2^14 keys.
+  std::vector<std::size_t> task_begin{0};
+  for (std::size_t d = 1; d + 1 < start.size(); ++d)
+    if (start[d] - start[task_begin.back()] >= (std::uint32_t(1) << 14)) task_begin.push_back(d);
+  task_begin.push_back(start.size() - 1);
+  run_tasks(
+      task_begin.size() - 1, threads,
+      [&](std::size_t t) {
+        for (std::size_t d = task_begin[t]; d < task_begin[t + 1]; ++d)
+          if (start[d + 1] - start[d] > 1)
+            std::sort(out.keys.begin() + std::ptrdiff_t(start[d]), out.keys.begin() + std::ptrdiff_t(start[d + 1]));
+        return true;
+      },
+      [](std::size_t) {});
+  return true;
+}
+
+/// The vertices in Vertex_order, ties (coincident vertices) by index; if
+/// `first_tie` is given, it is set to the first position i with order[i - 1]
+/// and order[i] at the same point, or to the size if there is none. With
+/// doubles, by Vertex_order itself; without them, the grid vertices by a
+/// radix sort of their int64 pairs and the others by floored_less, then the
+/// two runs merged by it.
 inline std::vector<std::uint32_t> sorted_vertices(const Mesh_vertices& v, const Vertex_order& order_of, bool by_doubles,
-                                                  unsigned threads) {
+                                                  unsigned threads, std::size_t* first_tie = nullptr) {
+  const std::size_t nv = v.size();
   auto less = [&](std::uint32_t a, std::uint32_t b) {
     const int c = order_of.compare(a, b);
     return c != 0 ? c < 0 : a < b;
   };
-  std::vector<std::uint32_t> order(v.size());
-  std::iota(order.begin(), order.end(), std::uint32_t(0));
-  if (by_doubles) {
-    sort_on_threads(order.begin(), order.end(), less, threads);
+  // The first tie of an order of indices, by Vertex_order.
+  auto tie_of = [&](const std::vector<std::uint32_t>& order) {
+    if (first_tie) {
+      *first_tie = nv;
+      for (std::size_t i = 1; i < nv; ++i)
+        if (order_of.compare(order[i - 1], order[i]) == 0) return void(*first_tie = i);
+    }
+  };
+  auto grid_less = [&](std::uint32_t a, std::uint32_t b) {
+    const Grid_point p = v.grid_point(a), q = v.grid_point(b);
+    return p.x != q.x ? p.x < q.x : p.y != q.y ? p.y < q.y : a < b;
+  };
+  std::vector<std::uint32_t> order;  // the grid run, unless sorted_grid_keys took it
+  Packed_grid_order packed;
+  const bool keyed_grid = !by_doubles && sorted_grid_keys(v, threads, packed);
+  std::vector<std::uint32_t> non_grid;
+  if (!keyed_grid) {
+    order.resize(nv);
+    std::iota(order.begin(), order.end(), std::uint32_t(0));
+    if (by_doubles) {
+      sort_on_threads(order.begin(), order.end(), less, threads);
+      tie_of(order);
+      return order;
+    }
+    const auto grid_end = std::stable_partition(order.begin(), order.end(), [&](std::uint32_t i) { return v.is_grid(i); });
+    non_grid.assign(grid_end, order.end());
+    order.erase(grid_end, order.end());
+  } else {
+    non_grid.reserve(nv - packed.keys.size());
+    for (std::uint32_t i = 0; i < nv; ++i)
+      if (!v.is_grid(i)) non_grid.push_back(i);
+  }
+  std::vector<Floored_vertex> keyed;
+  if (!sort_non_grid_vertices(v, non_grid.begin(), non_grid.end(), threads, keyed)) {
+    // A GMP point: comparison sorts and an in-place merge by Vertex_order.
+    // Its pages, already faulted in, serve the arrays by vertex below.
+  std::vector<std::uint32_t> by_vertex = std::move(order);
+    order.reserve(nv);
+    if (keyed_grid)
+      for (const Packed_grid_order::Key k : packed.keys) order.push_back(packed.index(k));
+    else
+      sort_on_threads(order.begin(), order.end(), grid_less, threads);
+    const std::size_t grid = order.size();
+    order.insert(order.end(), non_grid.begin(), non_grid.end());
+    sort_on_threads(order.begin() + std::ptrdiff_t(grid), order.end(), less, threads);
+    std::inplace_merge(order.begin(), order.begin() + std::ptrdiff_t(grid), order.end(), less);
+    tie_of(order);
     return order;
   }
-  const auto grid_end = std::stable_partition(order.begin(), order.end(), [&](std::uint32_t i) { return v.is_grid(i); });
-  sort_on_threads(
-      order.begin(), grid_end,
-      [&](std::uint32_t a, std::uint32_t b) {
-        const Grid_point p = v.grid_point(a), q = v.grid_point(b);
-        return p.x != q.x ? p.x < q.x : p.y != q.y ? p.y < q.y : a < b;
-      },
-      threads);
-  sort_non_grid_vertices(v, grid_end, order.end(), less, threads);
-  std::inplace_merge(order.begin(), grid_end, order.end(), less);
-  return order;
+  std::vector<std::uint32_t>().swap(non_grid);
+  if (!keyed_grid) sort_on_threads(order.begin(), order.end(), grid_less, threads);
+  const std::size_t grid = keyed_grid ? packed.keys.size() : order.size();
+  auto grid_vertex = [&](std::size_t j) -> Floored_vertex {
+    if (keyed_grid) return packed.vertex(packed.keys[j]);
+    const Grid_point g = v.grid_point(order[j]);
+    return {g.x, g.y, order[j], true, true};
+  };
+  // The merge, into a new array (the grid run may live in `order`), and the
+  // first tie: equal points are next to each other in the merged order.
+  std::vector<std::uint32_t> merged;
+  merged.reserve(nv + 2);  // (check_mesh reuses it for its arrays by vertex: their pages fault once)
+  merged.resize(nv);
+  if (first_tie) *first_tie = nv;
+  Floored_vertex last{0, 0, 0, true, true};
+  for (std::size_t a = 0, b = 0, k = 0; k < nv; ++k) {
+    Floored_vertex next;
+    if (b == keyed.size()) {
+      next = grid_vertex(a++);
+    } else if (a == grid) {
+      next = keyed[b++];
+    } else {
+      const Floored_vertex g = grid_vertex(a);
+      if (floored_less(v, g, keyed[b])) next = g, ++a;
+      else next = keyed[b++];
+    }
+    if (first_tie && k > 0 && *first_tie == nv && floored_same(v, last, next)) *first_tie = k;
+    merged[k] = next.i;
+    last = next;
+  }
+  return merged;
 }
 
 }  // namespace check_mesh_detail
@@ -217,11 +392,11 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
 
   // 1. Pairwise distinct vertices.
   const Vertex_order order_of(V, d);
-  std::vector<std::uint32_t> order = sorted_vertices(V, order_of, !d.xy.empty(), threads);
-  for (std::size_t i = 1; i < nv; ++i)
-    if (order_of.compare(order[i - 1], order[i]) == 0)
-      return fail("vertices " + std::to_string(order[i - 1]) + " and " + std::to_string(order[i]) + " coincide at " +
-                  to_string(V[order[i]]));
+  std::size_t tie = nv;
+  std::vector<std::uint32_t> order = sorted_vertices(V, order_of, !d.xy.empty(), threads, &tie);
+  if (tie < nv)
+    return fail("vertices " + std::to_string(order[tie - 1]) + " and " + std::to_string(order[tie]) + " coincide at " +
+                to_string(V[order[tie]]));
 
   // 2. Every triangle counter-clockwise, no obtuse angle: in chunks on
   // `threads` threads, each with its own count of right angles; the defect
@@ -309,30 +484,37 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
         },
         [](std::size_t) {});
   }
-  std::vector<std::uint32_t>().swap(order);
+  // Its pages, already faulted in, serve the arrays by vertex below.
+  std::vector<std::uint32_t> by_vertex = std::move(order);
 
   // 3. Tiling. Directed edges, grouped by their smaller end; a repeated one
   // is an overlap. An edge and its reverse have the same smaller end, so the
   // edges are handled in a few passes, each over the edges whose smaller end
-  // lies in a range of vertices: the passes hold an eighth of the 3 x 8
-  // bytes a triangle that all edges at once would (they were the peak of a
-  // run), for a few more reads of the triangle array. In a pass the edges
-  // are placed by smaller end (counting sort: the counts are known), and
-  // each vertex's few edges sorted by their other end, so that an edge and
-  // its reverse, or a repeated edge, lie side by side. Passes run on
-  // `threads` threads; the overlap reported is the smallest repeated edge
-  // of the first pass that has one, as one sorted pass after another found.
+  // lies in a range of vertices: the passes hold about 3 bytes a triangle
+  // (a quarter of all edges at once, which were the peak of a run), for a
+  // few more reads of the triangle array. In a pass an edge is stored at
+  // its smaller end m as other << 1 | (1 if it runs other -> m): 4 bytes
+  // (8 for 2^31 vertices or more), and the order of these numbers is by the
+  // other end, then m -> other first. The edges are placed by smaller end
+  // (counting sort: the counts are known), and each vertex's few edges
+  // sorted, so that an edge and its reverse, or a repeated edge, lie side
+  // by side. Passes run on `threads` threads; the overlap reported is the
+  // smallest repeated edge of the first pass that has one, as one sorted
+  // pass after another found.
   const std::string not_tiled = "the triangles do not tile the domain: ";
   std::vector<std::uint64_t> rest;  // the triangles' boundary: edges whose reverse is absent
-  {
+  auto tiling_passes = [&](auto entry_type) -> bool {
+    using Entry = decltype(entry_type);
     auto low = [](std::uint32_t a, std::uint32_t b) { return a < b ? a : b; };
     // The passes: ranges [lo, hi) of smaller ends, each with at most
     // per_pass edges (or a single vertex), and their edge counts.
-    const std::size_t per_pass = std::max<std::size_t>(std::size_t(1) << 16, 3 * mesh.triangles.size() / 8 + 1);
+    const std::size_t per_pass =
+        std::max<std::size_t>((std::size_t(1) << 18) / sizeof(Entry), 3 * mesh.triangles.size() / sizeof(Entry) + 1);
     std::vector<std::size_t> bounds{0}, counts;
     // Edges per smaller end, then (in each pass's range) the end of its
     // edges in the pass's array.
-    std::vector<std::uint32_t> slot(nv + 1, 0);
+    std::vector<std::uint32_t>& slot = by_vertex;
+    slot.assign(nv + 1, 0);
     for (const auto& f : mesh.triangles)
       for (std::size_t i = 0; i < 3; ++i) ++slot[low(f[i], f[(i + 1) % 3]) + 1];
     for (std::size_t lo = 0; lo < nv;) {
@@ -349,7 +531,7 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
     // as many, as each thread's heap keeps its own.
     const std::size_t most = counts.empty() ? 0 : *std::max_element(counts.begin(), counts.end());
     std::mutex spare_guard;
-    std::vector<std::vector<std::uint64_t>> spare;
+    std::vector<std::vector<Entry>> spare;
     std::vector<std::vector<std::uint64_t>> rest_of(passes);
     std::vector<std::uint64_t> overlap_of(passes, std::numeric_limits<std::uint64_t>::max());
     const std::size_t stop = internal::run_tasks(
@@ -363,35 +545,37 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
             slot[m + 1] = start;
             start += c;
           }
-          std::vector<std::uint64_t> edges;
+          std::vector<Entry> edges;
           {
             std::lock_guard<std::mutex> lock(spare_guard);
             if (!spare.empty()) edges.swap(spare.back()), spare.pop_back();
           }
           edges.reserve(most);
-          edges.assign(counts[pass], 0);
+          edges.resize(counts[pass]);  // (every entry is written below)
           for (const auto& f : mesh.triangles)
             for (std::size_t i = 0; i < 3; ++i) {
-              const std::uint32_t u = f[i], v = f[(i + 1) % 3], m = low(u, v);
-              if (m >= lo && m < hi) edges[slot[m + 1]++] = key(u, v);
+              const std::uint32_t u = f[i], v = f[(i + 1) % 3];
+              if (u < v) {
+                if (u >= lo && u < hi) edges[slot[u + 1]++] = Entry(v) << 1;
+              } else if (v >= lo && v < hi) {
+                edges[slot[v + 1]++] = Entry(u) << 1 | 1;
+              }
             }
-          // Within one smaller end m: by the other end, then m -> other first.
-          auto other_first = [](std::uint32_t m, std::uint64_t e) {
-            return from(e) == m ? std::uint64_t(to(e)) << 1 : (std::uint64_t(from(e)) << 1) | 1;
+          auto edge_of = [](std::uint32_t m, Entry e) {
+            return e & 1 ? key(std::uint32_t(e >> 1), m) : key(m, std::uint32_t(e >> 1));
           };
           // (stored once at the end: the passes' slots share cache lines)
           std::vector<std::uint64_t> boundary;
           std::uint64_t overlap = std::numeric_limits<std::uint64_t>::max();
           for (std::size_t m = lo, b = 0; m < hi; b = slot[++m]) {
             const std::size_t e = slot[m + 1];
-            auto by_other = [&](std::uint64_t x, std::uint64_t y) { return other_first(std::uint32_t(m), x) < other_first(std::uint32_t(m), y); };
-            std::sort(edges.begin() + std::ptrdiff_t(b), edges.begin() + std::ptrdiff_t(e), by_other);
+            std::sort(edges.begin() + std::ptrdiff_t(b), edges.begin() + std::ptrdiff_t(e));
             for (std::size_t i = b; i < e;) {
               std::size_t j = i + 1;  // [i, j): the edges between m and one other end
-              while (j < e && other_first(std::uint32_t(m), edges[j]) >> 1 == other_first(std::uint32_t(m), edges[i]) >> 1) ++j;
+              while (j < e && edges[j] >> 1 == edges[i] >> 1) ++j;
               for (std::size_t k = i + 1; k < j; ++k)
-                if (edges[k] == edges[k - 1]) overlap = std::min(overlap, edges[k]);
-              if (j - i == 1) boundary.push_back(edges[i]);
+                if (edges[k] == edges[k - 1]) overlap = std::min(overlap, edge_of(std::uint32_t(m), edges[k]));
+              if (j - i == 1) boundary.push_back(edge_of(std::uint32_t(m), edges[i]));
               i = j;
             }
           }
@@ -404,18 +588,36 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
           return overlap == std::numeric_limits<std::uint64_t>::max();
         },
         [](std::size_t) {});
-    std::vector<std::vector<std::uint64_t>>().swap(spare);
+    std::vector<std::vector<Entry>>().swap(spare);
     if (stop < passes) {
       const std::uint64_t e = overlap_of[stop];
-      return fail(not_tiled + "edge " + internal::show(V[from(e)]) + " -> " + internal::show(V[to(e)]) +
-                  " is used twice in the same direction (overlapping triangles)");
+      fail(not_tiled + "edge " + internal::show(V[from(e)]) + " -> " + internal::show(V[to(e)]) +
+           " is used twice in the same direction (overlapping triangles)");
+      return false;
     }
     for (auto& b : rest_of) {
       rest.insert(rest.end(), b.begin(), b.end());
       std::vector<std::uint64_t>().swap(b);
     }
+    return true;
+  };
+  if (!(nv < (std::size_t(1) << 31) ? tiling_passes(std::uint32_t()) : tiling_passes(std::uint64_t()))) return r;
+  // The boundary edges by start vertex, then end (a counting sort: the
+  // start vertices are dense indices; a vertex starts one or two of them):
+  // rest_of_vertex[u] .. rest_of_vertex[u + 1] are u's.
+  std::vector<std::uint32_t>& rest_of_vertex = by_vertex;
+  rest_of_vertex.assign(nv + 2, 0);
+  {
+    std::vector<std::uint64_t> by_start(rest.size());
+    for (std::uint64_t e : rest) ++rest_of_vertex[from(e) + 2];
+    for (std::size_t u = 2; u < nv + 2; ++u) rest_of_vertex[u] += rest_of_vertex[u - 1];
+    for (std::uint64_t e : rest) by_start[rest_of_vertex[from(e) + 1]++] = e;
+    rest.swap(by_start);
+    rest_of_vertex.pop_back();
+    for (std::size_t u = 0; u < nv; ++u)
+      if (rest_of_vertex[u + 1] - rest_of_vertex[u] > 1)
+        std::sort(rest.begin() + std::ptrdiff_t(rest_of_vertex[u]), rest.begin() + std::ptrdiff_t(rest_of_vertex[u + 1]));
   }
-  std::sort(rest.begin(), rest.end());  // by start vertex
   std::vector<std::uint8_t> used(rest.size(), 0);
   // Whether vertex w lies on segment ab (the ring points, vertices `start`
   // and `end` when they are ones), strictly beyond vertex `at` towards b and
@@ -444,11 +646,9 @@ inline Mesh_check_result check_mesh(const Exact_mesh_2& mesh, const std::vector<
                     " is not covered from " + internal::show(a) + ": no mesh vertex there");
       while (at != end) {
         std::size_t found = rest.size();
-        auto lo = std::lower_bound(rest.begin(), rest.end(), key(std::uint32_t(at), 0));
-        for (auto it = lo; it != rest.end() && from(*it) == at; ++it) {
-          const std::size_t j = std::size_t(it - rest.begin());
+        for (std::size_t j = rest_of_vertex[at]; j < rest_of_vertex[at + 1]; ++j) {
           if (used[j]) continue;
-          if (!advances(a, b, start, end, at, to(*it))) continue;
+          if (!advances(a, b, start, end, at, to(rest[j]))) continue;
           found = j;
           break;
         }

@@ -112,7 +112,22 @@ class Vertex_difference {
   /// Sign of this x other (cross) or this . other.
   int sign_with(Vertex_difference& other, bool cross) {
     int s = 0;
-    if (narrow_fits_ && other.narrow_fits_ && narrow_sign(narrow_, other.narrow_, cross, s)) return s;
+    if (narrow_fits_ && other.narrow_fits_) {
+      // A zero part (an axis-parallel edge: a crossing and a vertex on one
+      // grid line, two grid vertices of a quad side) leaves one product of
+      // the two, whose sign is that of its numerators (denominators are
+      // positive): no multiplication.
+      const Narrow_vector &u = narrow_, &v = other.narrow_;
+      auto sign = [](Int128 x) { return (x > 0) - (x < 0); };
+      if (cross) {  // ux vy - uy vx
+        if (u.n[0] == 0 || v.n[1] == 0) return -sign(u.n[1]) * sign(v.n[0]);
+        if (u.n[1] == 0 || v.n[0] == 0) return sign(u.n[0]) * sign(v.n[1]);
+      } else {  // ux vx + uy vy
+        if (u.n[0] == 0 || v.n[0] == 0) return sign(u.n[1]) * sign(v.n[1]);
+        if (u.n[1] == 0 || v.n[1] == 0) return sign(u.n[0]) * sign(v.n[0]);
+      }
+      if (narrow_sign(narrow_, other.narrow_, cross, s)) return s;
+    }
     return wide_sign(wide(), other.wide(), cross);
   }
 
