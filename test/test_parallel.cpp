@@ -231,9 +231,10 @@ TEST_CASE("issue 9: the check's vertex order by packed grid keys, and by compari
   // Grid vertices whose coordinates share their low bits (the packed keys
   // drop them) or span the whole 62 bits (x, y and index beyond 128 bits:
   // the comparison sort), with coincident ones, and fractions among them
-  // (on a grid line, at a grid vertex's x, and off the lines).
+  // (on a grid line, at a grid vertex's x, and off the lines); shape 3: a
+  // GMP point among them (the comparison sorts by Vertex_order).
   std::mt19937_64 rng(99);
-  for (int shape = 0; shape < 3; ++shape) {
+  for (int shape = 0; shape < 4; ++shape) {
     INFO(shape);
     Mesh_vertices V;
     for (int i = 0; i < 3000; ++i) {
@@ -245,7 +246,9 @@ TEST_CASE("issue 9: the check's vertex order by packed grid keys, and by compari
       if (i % 500 == 7) V.push_grid(g);                   // coincident
       if (i % 3 == 0) V.push_grid_units({Rational(long(g.x)), Rational(long(g.y)) + ratio(1, 3)});
       if (i % 5 == 0) V.push_grid_units({Rational(long(g.x)) + ratio(2, 7), Rational(long(g.y))});
+      if (shape == 3 && i % 1000 == 0) V.push_grid_units({internal::power_of_two(130) / 3, Rational(long(g.y))});
     }
+    REQUIRE(V.number_of_gmp_points() == (shape == 3 ? 3u : 0u));
     REQUIRE(V.number_of_compact_points() > 1000);
     const internal::Vertex_doubles none;
     const internal::check_mesh_detail::Vertex_order order_of(V, none);
