@@ -121,8 +121,8 @@ TEST_CASE("check_tiling: the bit-mask walk (up to 64 points) succeeds exactly wh
   auto square = [](int n, bool fixed) {
     std::vector<Boundary_segment> b;
     for (int k = 0; k < n; ++k) b.push_back({pt(k, 0), pt(k + 1, 0), !fixed});
-    const std::array<Point, 3> c{{pt(n, 0), pt(n, n), pt(0, n)}};
-    for (std::size_t k = 0; k < 3; ++k) b.push_back({c[k], c[(k + 1) % 3], true});
+    b.push_back({pt(n, 0), pt(n, n), true});  // the other sides free: chains of unit edges
+    b.push_back({pt(n, n), pt(0, n), true});
     b.push_back({pt(0, n), pt(0, 0), true});
     return b;
   };
@@ -131,7 +131,9 @@ TEST_CASE("check_tiling: the bit-mask walk (up to 64 points) succeeds exactly wh
     const int n = 1 + int(rng() % 7);
     Case_triangles t = grid(n);
     const std::size_t k = std::size_t(rng() % t.size());
-    switch (rng() % 5) {
+    std::uint64_t change = rng() % 5;
+    if (n == 7 && change == 4) change = 0;  // 64 points already: a side point would make 65
+    switch (change) {
       case 0: break;
       case 1: {  // flip the diagonal of square k / 2
         const std::size_t q = k & ~std::size_t(1);
