@@ -1103,3 +1103,38 @@ TEST_CASE("domain: 300 random domains build, keep every vertex and are oriented"
     CHECK(same_grid(g, Domain(unknown).grid()));
   }
 }
+
+TEST_CASE("hole points: the int64 y filter of the point-in-ring test equals testing every edge in rationals",
+          "[domain]") {
+  using nonobtuse::internal::rational_point_in_ring;
+  std::mt19937_64 rng(77);
+  std::size_t on_ring = 0, inside = 0, outside = 0;
+  for (int k = 0; k < 3000; ++k) {
+    // Rings on a coarse lattice (so points hit vertex heights, edges and vertices), at the grid's top end
+    // half of the time; any ring, simple or not: both tests count the same crossings.
+    const std::int64_t step = (k % 2 == 0) ? 1 : (std::int64_t(1) << 58);
+    const std::int64_t origin = (k % 4 < 2) ? nonobtuse::grid_size - 16 * step : 0;
+    const std::size_t n = 3 + std::size_t(rng() % 8);
+    std::vector<Grid_point> ring;
+    for (std::size_t i = 0; i < n; ++i)
+      ring.push_back({origin + std::int64_t(rng() % 17) * step, origin + std::int64_t(rng() % 17) * step});
+    for (int t = 0; t < 20; ++t) {
+      // Half-lattice and third-lattice points, and some far outside int64 (the filter is then off).
+      const long den = 1 + long(rng() % 3);
+      auto coordinate = [&] {
+        Rational c = Rational(long(rng() % (17 * std::uint64_t(den) + 1))) / Rational(den) * Rational(step) +
+                     Rational(origin);
+        if (rng() % 16 == 0) c *= nonobtuse::internal::power_of_two(70);
+        if (rng() % 16 == 0) c = -c;
+        return c;
+      };
+      const Rational px = coordinate(), py = coordinate();
+      const int filtered = rational_point_in_ring(px, py, ring);
+      REQUIRE(filtered == rational_point_in_ring(px, py, ring, false));
+      (filtered < 0 ? on_ring : filtered > 0 ? inside : outside)++;
+    }
+  }
+  CHECK(on_ring > 100);
+  CHECK(inside > 1000);
+  CHECK(outside > 1000);
+}

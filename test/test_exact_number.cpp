@@ -5,6 +5,7 @@
 #include <nonobtuse/io/exact_number.h>
 
 #include <cfloat>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -119,4 +120,76 @@ TEST_CASE("exact_number: try_parse accepts and sets what parse accepts", "[io]")
   REQUIRE(value == Rational(-5, 2));
   REQUIRE(try_parse_exact_number("1/3", value));
   REQUIRE(value == Rational(1, 3));
+}
+
+namespace {
+
+/// A random decimal token "[+-]digits[.digits]", long enough to overflow 64
+/// bits sometimes, with runs of 9s, 0s and 5s so that the limits of the
+/// 64-bit path (mantissa 2^64 - 1, denominator 2^a 5^b < 2^64) are reached
+/// from both sides.
+std::string random_decimal(std::mt19937_64& rng) {
+  static const char* pool[] = {"0123456789", "9", "0", "5", "1"};
+  std::string t;
+  const int sign = int(rng() % 3);
+  if (sign == 1) t += '-';
+  if (sign == 2) t += '+';
+  const int len = 1 + int(rng() % 24);
+  const char* digits = pool[rng() % 5];
+  const std::size_t nd = std::char_traits<char>::length(digits);
+  for (int i = 0; i < len; ++i) t += digits[rng() % nd];
+  if (rng() % 4 != 0) t.insert(t.size() - std::size_t(rng() % (std::size_t(len) + 1)), ".");
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("exact_number: the 64-bit decimal path equals the GMP path, and refuses what it cannot hold", "[io]") {
+  using nonobtuse::internal::parse_exact_number_general;
+  using nonobtuse::internal::parse_small_decimal;
+  std::mt19937_64 rng(20261224);
+  std::size_t fast = 0, fallback = 0;
+  for (int k = 0; k < 200000; ++k) {
+    const std::string t = random_decimal(rng);
+    INFO(t);
+    Rational general, small;
+    REQUIRE(parse_exact_number_general(t, general).empty());
+    if (parse_small_decimal(t, small)) {
+      ++fast;
+      REQUIRE(small == general);
+      // Canonical as GMP keeps it: same numerator and denominator.
+      REQUIRE(mpz_cmp(small.get_num_mpz_t(), general.get_num_mpz_t()) == 0);
+      REQUIRE(mpz_cmp(small.get_den_mpz_t(), general.get_den_mpz_t()) == 0);
+    } else {
+      ++fallback;
+    }
+    REQUIRE(parse(t) == general);
+  }
+  CHECK(fast > 50000);
+  CHECK(fallback > 10000);
+
+  Rational v;
+  // The largest mantissa and the first beyond it.
+  CHECK(parse_small_decimal("18446744073709551615", v));
+  CHECK(v == Rational("18446744073709551615"));
+  CHECK(!parse_small_decimal("18446744073709551616", v));
+  CHECK(parse("18446744073709551616") == Rational("18446744073709551616"));
+  CHECK(parse_small_decimal("-1844674407370955161.5", v));
+  CHECK(v == Rational("-3689348814741910323/2"));
+  // Denominators: 5^27 < 2^64 < 5^28; factors of 2 and 5 cancel first.
+  CHECK(parse_small_decimal("0.000000000000000000134217728", v));  // 2^27 / 10^27 = 1 / 5^27
+  CHECK(v == Rational(1) / Rational("7450580596923828125"));
+  CHECK(!parse_small_decimal("0.0000000000000000000268435456", v));  // 1 / 5^28
+  CHECK(parse("0.0000000000000000000268435456") == Rational(1) / Rational("37252902984619140625"));
+  CHECK(parse("0.0000000000000000000000000001") == Rational(1) / ten_to(28));
+  CHECK(!parse_small_decimal("1e3", v));
+  CHECK(!parse_small_decimal("1/3", v));
+  CHECK(!parse_small_decimal(".", v));
+  CHECK(!parse_small_decimal("-", v));
+  CHECK(!parse_small_decimal("1.2.3", v));
+  CHECK(!parse_small_decimal("", v));
+  CHECK(parse_small_decimal("-0.000", v));
+  CHECK(v == 0);
+  // What the fast path refuses still gets the general path's message.
+  CHECK_THROWS_WITH(parse("1.2.3"), "t.poly:23: invalid number \"1.2.3\": unexpected character '.' at position 4");
 }

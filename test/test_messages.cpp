@@ -9,6 +9,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <climits>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -125,4 +127,48 @@ TEST_CASE("messages: a coordinate written 1e999 is printed 1e999, not inf", "[do
   CHECK(m ==
         "t.poly: vertex 2 (line 3) at (1e999, 0) needs quadtree depth 2320 to sit on a quad corner, above the "
         "depth limit 48; raise --max-depth (at most 61) or snap with --precision");
+}
+
+TEST_CASE("number text: the 128-bit decimal path equals the GMP path, and leaves what it cannot hold to GMP",
+          "[io][messages]") {
+  using nonobtuse::internal::general_exact_text;
+  using nonobtuse::internal::small_exact_text;
+  std::mt19937_64 rng(9);
+  std::size_t fast = 0, fallback = 0;
+  auto check = [&](const Rational& q) {
+    INFO(nonobtuse::to_string(q));
+    const std::string general = general_exact_text(q.get_mpq_t());
+    const std::string small = small_exact_text(q.get_mpq_t());
+    if (small.empty()) ++fallback;
+    else {
+      ++fast;
+      REQUIRE(small == general);
+    }
+    REQUIRE(exact(q) == general);
+  };
+  const long extremes[] = {1, -1, 7, 10, -100, LONG_MAX, LONG_MIN, LONG_MAX - 1, LONG_MIN + 1, 999999999999999999L};
+  for (int k = 0; k < 100000; ++k) {
+    // n / (2^a 5^b [* 3]), with 64-bit numerators (extremes included) and exponents that
+    // cross both the 64-bit denominator and the 128-bit |q| 10^k limits.
+    const long n = (k % 7 == 0) ? extremes[std::size_t(k / 7) % 10] : long(rng() >> (rng() % 64));
+    if (n == 0) continue;
+    Rational den = power_of_ten(0);
+    const unsigned a = unsigned(rng() % 70), b = unsigned(rng() % 32);
+    for (unsigned j = 0; j < a; ++j) den *= 2;
+    for (unsigned j = 0; j < b; ++j) den *= 5;
+    if (rng() % 10 == 0) den *= 3;
+    Rational q(n);
+    q /= den;
+    check(q);
+    if (rng() % 4 == 0) check(q * power_of_ten(int(rng() % 25)));  // numerators beyond 64 bits
+  }
+  CHECK(fast > 30000);
+  CHECK(fallback > 10000);
+  // The limits: 2^63 - 1 over 2^63 needs 5^63 (beyond 2^128); over 5^27 it fits, over 5^28 (> 2^64) not.
+  CHECK(small_exact_text(Rational(Rational(LONG_MAX) / power_of_ten(0) / Rational("9223372036854775808")).get_mpq_t())
+            .empty());
+  CHECK(small_exact_text(Rational(Rational(1) / Rational("7450580596923828125")).get_mpq_t()) ==
+        "1.34217728e-19");
+  CHECK(small_exact_text(Rational(Rational(1) / Rational("37252902984619140625")).get_mpq_t()).empty());
+  CHECK(exact(Rational(1) / Rational("37252902984619140625")) == "2.68435456e-20");
 }

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <unistd.h>
@@ -276,4 +277,59 @@ TEST_CASE("read_poly: read_domain_file reads .poly by extension, in any letter c
   REQUIRE(d.rings.size() == 1);
   CHECK(d.rings[0].points == poly(unit_square_1).rings[0].points);
   CHECK(d.source == file.string());
+}
+
+TEST_CASE("read_poly: every field's message, named only when it fails, is the text main gave", "[io]") {
+  // Each message below is what nonobtuse-mesh printed (after "nonobtuse-mesh: ") before the field
+  // names were made lazily and the numbers read in 64 bits.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"3 2 0 0\n1 0 0\n2 1 0\n",
+       "t.poly:3: unexpected end of file, expected vertex 3 of 3"},
+      {"3 2 0 0\n1 0 0\n2 1\n",
+       "t.poly:3: vertex 2: 2 fields, expected 3"},
+      {"3 2 0 0\n1 0\n",
+       "t.poly:2: the first vertex: 2 fields, expected 3"},
+      {"3 2 0 0\n1 0 0\n2 1 x\n",
+       "t.poly:3: invalid number \"x\" for y of vertex 2: unexpected character 'x' at position 1"},
+      {"3 2 0 0\n1 0 0\n2 1e 0\n",
+       "t.poly:3: invalid number \"1e\" for x of vertex 2: exponent has no digits"},
+      {"3 2 1 1\n1 0 0 0.5 1\n2 1 0 z 1\n",
+       "t.poly:3: invalid number \"z\" for attribute of vertex 2: unexpected character 'z' at position 1"},
+      {"3 2 1 1\n1 0 0 0.5 1\n2 1 0 0.5 1.5\n",
+       "t.poly:3: \"1.5\" for boundary marker of vertex 2 is not an integer"},
+      {"3 2 1 1\n1 0 0 0.5 1\n2 1 0 0.5 99999999999\n",
+       "t.poly:3: \"99999999999\" for boundary marker of vertex 2 is too large"},
+      {"3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n3 0\n1 1 2\n2 2 3\n",
+       "t.poly:7: unexpected end of file, expected segment 3 of 3"},
+      {"3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n3 0\n1 1 2\n2 2\n",
+       "t.poly:7: segment 2: 2 fields, expected 3"},
+      {"3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n3 0\n1 1 2\n2 2 q\n",
+       "t.poly:7: invalid number \"q\" for an endpoint of segment 2: unexpected character 'q' at position 1"},
+      {"3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n3 0\n1 1 2\n2 2 7\n",
+       "t.poly:7: segment 2 refers to vertex 7, but vertex ids run from 1 to 3"},
+      {"3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n3 1\n1 1 2 0\n2 2 3 -0.5\n",
+       "t.poly:7: \"-0.5\" for boundary marker of segment 2 is not an integer"},
+      {"3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n3 0\n1 1 2\n2 2 2\n3 3 1\n0\n",
+       "t.poly:7: zero-length segment: segment 2 joins vertex 2 to itself"},
+      {"3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n3 0\n1 1 2\n2 2 1\n3 3 1\n0\n",
+       "t.poly:7: duplicate segment: segment 2 joins vertex 2 and vertex 1 like segment 1 (line 6)"},
+      {"-3 2 0 0\n",
+       "t.poly:1: the vertex count is negative"},
+      {"3 2 0 0\n1 0 0\n3 1 0\n",
+       "t.poly:3: vertex id 3, expected 2 (ids must be consecutive)"},
+      {"3 2 0 0\n1 0 0\n2 +1 -.0\n3 0 1/0\n",
+       "t.poly:4: invalid number \"1/0\" for y of vertex 3: zero denominator"},
+      {"3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n3 0\n1 1 2\n2 2 3\n3 3 1e1\n0\n",
+       "t.poly:8: segment 3 refers to vertex 10, but vertex ids run from 1 to 3"},
+  };
+  for (const auto& [text, message] : cases) {
+    INFO(text);
+    std::string got;
+    try {
+      poly(text);
+    } catch (const nonobtuse::Error& e) { got = e.what(); }
+    CHECK(got == message);
+  }
+  // Signs and integral decimals are ids and markers too.
+  CHECK(poly("3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n3 0\n1 1 2\n+2 2 3\n3 3 1.0\n0\n").rings.size() == 1);
 }

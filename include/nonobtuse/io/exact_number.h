@@ -17,6 +17,7 @@
 #include <nonobtuse/internal/input/rational.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -58,9 +59,55 @@ inline std::string unexpected_character(std::string_view s, std::size_t i) {
   return "unexpected character '" + shown + "' at position " + std::to_string(i + 1);
 }
 
-/// Parses `s` into `value`. Returns an empty string on success, else why not
-/// (the reason ends up in the Parse_error message).
-inline std::string parse_exact_number_impl(std::string_view s, Rational& value) {
+/// The common case in 64-bit integers: a decimal "[+-]digits[.digits]" (no
+/// exponent, no '/') whose mantissa fits 64 bits and whose value, reduced,
+/// has a numerator and a denominator 2^a 5^b below 2^64. Sets `value` to the
+/// same canonical rational the GMP path gives and returns true; returns false
+/// (value untouched) for anything else, which the GMP path then reads or refuses.
+inline bool parse_small_decimal(std::string_view s, Rational& value) {
+  const std::size_t n = s.size();
+  std::size_t i = 0;
+  bool negative = false;
+  if (i < n && (s[i] == '+' || s[i] == '-')) negative = (s[i++] == '-');
+  std::uint64_t mantissa = 0;
+  std::size_t digits = 0, frac_digits = 0;
+  bool seen_point = false;
+  for (; i < n; ++i) {
+    const char c = s[i];
+    if (c == '.' && !seen_point) {
+      seen_point = true;
+      continue;
+    }
+    if (!is_ascii_digit(c)) return false;
+    const unsigned d = unsigned(c - '0');
+    if (mantissa > (UINT64_MAX - d) / 10) return false;
+    mantissa = mantissa * 10 + d;
+    ++digits;
+    if (seen_point) ++frac_digits;
+  }
+  if (digits == 0) return false;
+  // mantissa / 10^frac_digits, reduced: only the factors 2 and 5 can be common.
+  std::size_t twos = frac_digits, fives = frac_digits;
+  if (mantissa == 0) twos = fives = 0;
+  while (twos > 0 && mantissa % 2 == 0) mantissa /= 2, --twos;
+  while (fives > 0 && mantissa % 5 == 0) mantissa /= 5, --fives;
+  unsigned __int128 den = 1;
+  for (std::size_t k = 0; k < twos; ++k) {
+    den *= 2;
+    if (den > UINT64_MAX) return false;
+  }
+  for (std::size_t k = 0; k < fives; ++k) {
+    den *= 5;
+    if (den > UINT64_MAX) return false;
+  }
+  static_assert(sizeof(unsigned long) == 8, "mpq_set_ui needs a 64-bit unsigned long");
+  mpq_set_ui(value.get_mpq_t(), static_cast<unsigned long>(mantissa), static_cast<unsigned long>(den));
+  if (negative) mpq_neg(value.get_mpq_t(), value.get_mpq_t());
+  return true;
+}
+
+/// Every accepted form, in GMP: returns an empty string on success, else why not.
+inline std::string parse_exact_number_general(std::string_view s, Rational& value) {
   const std::size_t n = s.size();
   if (n == 0) return "empty token";
   std::size_t i = 0;
@@ -131,6 +178,13 @@ inline std::string parse_exact_number_impl(std::string_view s, Rational& value) 
   }
   if (negative) value = -value;
   return {};
+}
+
+/// Parses `s` into `value`. Returns an empty string on success, else why not
+/// (the reason ends up in the Parse_error message).
+inline std::string parse_exact_number_impl(std::string_view s, Rational& value) {
+  if (parse_small_decimal(s, value)) return {};
+  return parse_exact_number_general(s, value);
 }
 
 /// The token as shown in messages: long tokens are cut, since the point is

@@ -27,8 +27,10 @@
 #include <fstream>
 #include <istream>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -60,12 +62,21 @@ class Poly_record_reader {
     return false;
   }
 
+  /// A field's name for messages, `what`: a string, or a callable that makes one. Records are
+  /// read by the thousand and almost never fail, so their names are made only for a message.
+  template <class What>
+  static std::string text_of(const What& what) {
+    if constexpr (std::is_invocable_v<const What&>) return what();
+    else return std::string(what);
+  }
+
   /// Reads the next record or fails naming what was expected.
-  void expect(const std::string& what) {
+  template <class What>
+  void expect(const What& what) {
     // An empty file still reports line 1: editors count lines from 1.
     if (!next())
       throw Parse_error(source_ + ":" + std::to_string(std::max<std::size_t>(line_, 1)) +
-                        ": unexpected end of file, expected " + what);
+                        ": unexpected end of file, expected " + text_of(what));
   }
 
   std::size_t size() const { return tokens_.size(); }
@@ -75,32 +86,54 @@ class Poly_record_reader {
   [[noreturn]] void fail(const std::string& message) const { throw Parse_error(where() + ": " + message); }
 
   /// Requires between `min` and `max` fields on the current record.
-  void require_fields(std::size_t min, std::size_t max, const std::string& what) const {
+  template <class What>
+  void require_fields(std::size_t min, std::size_t max, const What& what) const {
     if (size() < min || size() > max)
-      fail(what + ": " + std::to_string(size()) + " fields, expected " +
+      fail(text_of(what) + ": " + std::to_string(size()) + " fields, expected " +
            (min == max ? std::to_string(min) : std::to_string(min) + " to " + std::to_string(max)));
   }
 
-  Rational number(std::size_t k, const std::string& what) const {
-    return parse_exact_number(tokens_[k], where(), what);
+  template <class What>
+  Rational number(std::size_t k, const What& what) const {
+    Rational value;
+    if (parse_exact_number_impl(tokens_[k], value).empty()) return value;
+    return parse_exact_number(tokens_[k], where(), text_of(what));  // throws, naming the field
   }
 
   /// An integer field (id, count, marker), |value| < 10^10.
-  long integer(std::size_t k, const std::string& what) const {
+  template <class What>
+  long integer(std::size_t k, const What& what) const {
+    if (const std::optional<long> small = small_integer(tokens_[k])) return *small;
     const std::string text = to_string(number(k, what));
     if (text.find('/') != std::string::npos)
-      fail("\"" + std::string(tokens_[k]) + "\" for " + what + " is not an integer");
-    if (text.size() > 10 + (text[0] == '-')) fail("\"" + std::string(tokens_[k]) + "\" for " + what + " is too large");
+      fail("\"" + std::string(tokens_[k]) + "\" for " + text_of(what) + " is not an integer");
+    if (text.size() > 10 + (text[0] == '-'))
+      fail("\"" + std::string(tokens_[k]) + "\" for " + text_of(what) + " is too large");
     return std::stol(text);
   }
 
-  long count(std::size_t k, const std::string& what) const {
+  template <class What>
+  long count(std::size_t k, const What& what) const {
     const long c = integer(k, what);
-    if (c < 0) fail(what + " is negative");
+    if (c < 0) fail(text_of(what) + " is negative");
     return c;
   }
 
  private:
+  /// "[+-]digits" below 10^10 in magnitude, the common case of integer(), read
+  /// without GMP; nullopt for anything else (the exact path reads or refuses it).
+  static std::optional<long> small_integer(std::string_view t) {
+    std::size_t i = (!t.empty() && (t[0] == '+' || t[0] == '-')) ? 1 : 0;
+    if (i == t.size() || t.size() - i > 18) return std::nullopt;
+    long v = 0;
+    for (std::size_t j = i; j < t.size(); ++j) {
+      if (!is_ascii_digit(t[j])) return std::nullopt;
+      v = v * 10 + (t[j] - '0');
+    }
+    if (v >= 10000000000L) return std::nullopt;
+    return t[0] == '-' ? -v : v;
+  }
+
   static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
   std::istream& is_;
@@ -149,11 +182,14 @@ inline Raw_domain read_poly(std::istream& is, const std::string& source_name) {
   if (nmarkers > 1) in.fail("boundary marker count must be 0 or 1");
 
   std::vector<Rational_point> points;
+  // Rational_point's move may throw (mpq_init allocates), so a growing vector copies every rational:
+  // reserve, within reason for a header that may lie.
+  points.reserve(std::size_t(std::min(nvertices, 1L << 20)));
   std::vector<std::size_t> vertex_lines;
   long base = 0;
   for (long i = 0; i < nvertices; ++i) {
-    const std::string name = i == 0 ? std::string("the first vertex") : "vertex " + std::to_string(base + i);
-    in.expect(name + " of " + std::to_string(nvertices));
+    const auto name = [&] { return i == 0 ? std::string("the first vertex") : "vertex " + std::to_string(base + i); };
+    in.expect([&] { return name() + " of " + std::to_string(nvertices); });
     in.require_fields(3, 3 + std::size_t(nattributes + nmarkers), name);
     const long id = in.integer(0, "the vertex id");
     if (i == 0) {
@@ -163,11 +199,13 @@ inline Raw_domain read_poly(std::istream& is, const std::string& source_name) {
       in.fail("vertex id " + std::to_string(id) + ", expected " + std::to_string(base + i) +
               " (ids must be consecutive)");
     }
-    const std::string id_name = "vertex " + std::to_string(id);
-    points.push_back({in.number(1, "x of " + id_name), in.number(2, "y of " + id_name)});
+    const auto of_vertex = [&](const char* field) {
+      return [=] { return field + (" of vertex " + std::to_string(id)); };
+    };
+    points.push_back({in.number(1, of_vertex("x")), in.number(2, of_vertex("y"))});
     for (std::size_t k = 3; k < in.size(); ++k) {
-      if (k < 3 + std::size_t(nattributes)) in.number(k, "attribute of " + id_name);  // validated, unused
-      else in.integer(k, "boundary marker of " + id_name);
+      if (k < 3 + std::size_t(nattributes)) in.number(k, of_vertex("attribute"));  // validated, unused
+      else in.integer(k, of_vertex("boundary marker"));
     }
     vertex_lines.push_back(in.line());
   }
@@ -179,8 +217,8 @@ inline Raw_domain read_poly(std::istream& is, const std::string& source_name) {
   if (nsegment_markers > 1) in.fail("segment marker count must be 0 or 1");
   std::vector<internal::Poly_segment> segments;
   for (long i = 0; i < nsegments; ++i) {
-    const std::string name = "segment " + std::to_string(base + i);
-    in.expect(name + " of " + std::to_string(nsegments));
+    const auto name = [&] { return "segment " + std::to_string(base + i); };
+    in.expect([&] { return name() + " of " + std::to_string(nsegments); });
     in.require_fields(3, 3 + std::size_t(nsegment_markers), name);
     const long id = in.integer(0, "the segment id");
     if (id != base + i)
@@ -188,13 +226,13 @@ inline Raw_domain read_poly(std::istream& is, const std::string& source_name) {
               " (ids must be consecutive)");
     std::size_t ends[2];
     for (int e = 0; e < 2; ++e) {
-      const long v = in.integer(1 + e, "an endpoint of " + name);
+      const long v = in.integer(1 + e, [&] { return "an endpoint of " + name(); });
       if (v < base || v >= base + nvertices)
-        in.fail(name + " refers to vertex " + std::to_string(v) + ", but vertex ids run from " + std::to_string(base) +
+        in.fail(name() + " refers to vertex " + std::to_string(v) + ", but vertex ids run from " + std::to_string(base) +
                 " to " + std::to_string(base + nvertices - 1));
       ends[e] = std::size_t(v - base);
     }
-    if (in.size() > 3) in.integer(3, "boundary marker of " + name);
+    if (in.size() > 3) in.integer(3, [&] { return "boundary marker of " + name(); });
     segments.push_back({ends[0], ends[1], in.line()});
   }
 
@@ -222,12 +260,12 @@ inline Raw_domain read_poly(std::istream& is, const std::string& source_name) {
   std::vector<std::vector<std::size_t>> incident(points.size());
   for (std::size_t s = 0; s < segments.size(); ++s) {
     const internal::Poly_segment& seg = segments[s];
-    const std::string name = "segment " + std::to_string(long(s) + base);
+    const auto name = [&] { return "segment " + std::to_string(long(s) + base); };
     if (seg.a == seg.b)
-      fail_at(seg.line, "zero-length segment: " + name + " joins " + vertex_name(seg.a) + " to itself");
+      fail_at(seg.line, "zero-length segment: " + name() + " joins " + vertex_name(seg.a) + " to itself");
     const auto inserted = seen.emplace(std::minmax(seg.a, seg.b), s);
     if (!inserted.second)
-      fail_at(seg.line, "duplicate segment: " + name + " joins " + vertex_name(seg.a) + " and " + vertex_name(seg.b) +
+      fail_at(seg.line, "duplicate segment: " + name() + " joins " + vertex_name(seg.a) + " and " + vertex_name(seg.b) +
                             " like segment " + std::to_string(long(inserted.first->second) + base) + " (line " +
                             std::to_string(segments[inserted.first->second].line) + ")");
     incident[seg.a].push_back(s);
@@ -246,16 +284,22 @@ inline Raw_domain read_poly(std::istream& is, const std::string& source_name) {
   std::vector<bool> visited(points.size(), false);
   for (std::size_t start = 0; start < points.size(); ++start) {
     if (visited[start]) continue;
-    Raw_ring ring;
+    std::vector<std::size_t> cycle;
     std::size_t v = start, via = incident[start][0];  // the segment first in the file
     do {
       visited[v] = true;
-      ring.points.push_back(points[v]);
-      ring.labels.push_back(vertex_name(v) + " (line " + std::to_string(vertex_lines[v]) + ")");
+      cycle.push_back(v);
       const internal::Poly_segment& seg = segments[via];
       v = (seg.a == v) ? seg.b : seg.a;
       via = (incident[v][0] == via) ? incident[v][1] : incident[v][0];
     } while (v != start);
+    Raw_ring ring;
+    ring.points.reserve(cycle.size());
+    ring.labels.reserve(cycle.size());
+    for (const std::size_t u : cycle) {
+      ring.points.push_back(std::move(points[u]));  // each vertex is on one ring
+      ring.labels.push_back(vertex_name(u) + " (line " + std::to_string(vertex_lines[u]) + ")");
+    }
     domain.rings.push_back(std::move(ring));
   }
   return domain;

@@ -30,11 +30,17 @@ namespace nonobtuse {
 
 namespace internal {
 
+/// r * 2^e in place, for any integer e: a shift of the numerator or the
+/// denominator (GMP cancels the common twos), no multiplication by 2^e.
+inline void scale_by_power_of_two(Rational& r, long e) {
+  if (e >= 0) mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(e));
+  else mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
+}
+
 /// 2^e as an exact rational, for any integer e.
 inline Rational power_of_two(long e) {
   Rational r(1);
-  if (e >= 0) mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(e));
-  else mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
+  scale_by_power_of_two(r, e);
   return r;
 }
 
@@ -112,8 +118,8 @@ class Grid_frame {
   Rational side() const { return internal::power_of_two(side_exponent_); }
 
   /// Position of v relative to the root, in units of the side: (v - x0) / side.
-  Rational relative_x(const Rational& v) const { return (v - x0_) * internal::power_of_two(-side_exponent_); }
-  Rational relative_y(const Rational& v) const { return (v - y0_) * internal::power_of_two(-side_exponent_); }
+  Rational relative_x(const Rational& v) const { return relative_coordinate(v, x0_); }
+  Rational relative_y(const Rational& v) const { return relative_coordinate(v, y0_); }
 
   /// Depth at which v lies on a quad corner (0 = root corner), or -1 if v is
   /// not dyadic relative to the root.
@@ -127,23 +133,40 @@ class Grid_frame {
   /// Round a relative value to the 2^-bits grid: floor(relative * 2^bits + 1/2)
   /// (ties go up, i.e. towards +infinity), returned in grid units.
   static std::int64_t snap_relative(const Rational& relative, int bits) {
-    const Rational scaled = relative * internal::power_of_two(bits) + ratio(1, 2);
-    return internal::to_int64(internal::floor_rational(scaled) * internal::power_of_two(grid_bits - bits));
+    // floor(p/q + 1/2) = floor((2p + q) / 2q) with p/q = relative * 2^bits, in integers.
+    Rational twice = relative;
+    internal::scale_by_power_of_two(twice, bits + 1);
+    internal::Mpz n, d;
+    mpz_add(n.v, mpq_numref(twice.get_mpq_t()), mpq_denref(twice.get_mpq_t()));
+    mpz_mul_2exp(d.v, mpq_denref(twice.get_mpq_t()), 1);
+    mpz_fdiv_q(n.v, n.v, d.v);
+    mpz_mul_2exp(n.v, n.v, static_cast<mp_bitcnt_t>(grid_bits - bits));
+    assert(mpz_sgn(n.v) >= 0 && mpz_sizeinbase(n.v, 2) <= 63);
+    return std::int64_t(mpz_get_si(n.v));
   }
 
   /// World coordinates of a grid point, exact.
-  Rational world_x(std::int64_t gx) const {
-    return x0_ + Rational(gx) * internal::power_of_two(side_exponent_ - grid_bits);
-  }
-  Rational world_y(std::int64_t gy) const {
-    return y0_ + Rational(gy) * internal::power_of_two(side_exponent_ - grid_bits);
-  }
+  Rational world_x(std::int64_t gx) const { return world_coordinate(gx, x0_); }
+  Rational world_y(std::int64_t gy) const { return world_coordinate(gy, y0_); }
   Rational_point world(Grid_point g) const { return {world_x(g.x), world_y(g.y)}; }
   /// World coordinates of a rational grid-unit value.
   Rational world_x(const Rational& gx) const { return x0_ + gx * internal::power_of_two(side_exponent_ - grid_bits); }
   Rational world_y(const Rational& gy) const { return y0_ + gy * internal::power_of_two(side_exponent_ - grid_bits); }
 
  private:
+  Rational relative_coordinate(const Rational& v, const Rational& corner) const {
+    Rational r = v - corner;
+    internal::scale_by_power_of_two(r, -side_exponent_);
+    return r;
+  }
+  Rational world_coordinate(std::int64_t g, const Rational& corner) const {
+    static_assert(sizeof(long) == 8, "nonobtuse needs a 64-bit long");
+    Rational w(static_cast<long>(g));
+    internal::scale_by_power_of_two(w, side_exponent_ - grid_bits);
+    w += corner;
+    return w;
+  }
+
   Rational x0_ = 0, y0_ = 0;
   long side_exponent_ = 0;
 };

@@ -110,8 +110,45 @@ inline std::string approximate_text(mpq_srcptr q) {
   return sign_text(q) + decimal_text(d, e);
 }
 
-/// The exact value of q (canonical), as a short decimal when it has one, else p/q with the decimal beside.
-inline std::string exact_text(mpq_srcptr q) {
+/// exact_text's decimal for the common case in 128-bit integers: q = n / (2^a 5^b)
+/// with n and the denominator in 64 bits and |q| * 10^max(a, b) below 2^128.
+/// Empty when q is not such a value or its decimal is too long: exact_text's GMP path decides then.
+inline std::string small_exact_text(mpq_srcptr q) {
+  if (!mpz_fits_slong_p(mpq_numref(q)) || !mpz_fits_ulong_p(mpq_denref(q))) return {};
+  const long n = mpz_get_si(mpq_numref(q));
+  unsigned long rest = mpz_get_ui(mpq_denref(q));
+  unsigned a = 0, b = 0;
+  while (rest % 2 == 0) rest /= 2, ++a;
+  while (rest % 5 == 0) rest /= 5, ++b;
+  if (rest != 1) return {};
+  // m = |n| * 10^k / den = |n| * 2^(k - a) * 5^(k - b), k = max(a, b): one of the two factors is 1.
+  using U128 = unsigned __int128;
+  const U128 limit = ~U128(0);
+  U128 m = n < 0 ? U128(-(n + 1)) + 1 : U128(n);
+  const unsigned k = a > b ? a : b;
+  for (unsigned j = a; j < k; ++j) {
+    if (m > limit / 2) return {};
+    m *= 2;
+  }
+  for (unsigned j = b; j < k; ++j) {
+    if (m > limit / 5) return {};
+    m *= 5;
+  }
+  char buffer[40];
+  char* end = buffer + sizeof buffer;
+  char* p = end;
+  do {
+    *--p = char('0' + unsigned(m % 10));
+    m /= 10;
+  } while (m != 0);
+  long exponent = -long(k);
+  while (end - p > 1 && end[-1] == '0') --end, ++exponent;
+  if (std::size_t(end - p) > max_exact_digits) return {};
+  return (n < 0 ? "-" : "") + decimal_text(std::string(p, end), exponent);
+}
+
+/// exact_text for any q, in GMP.
+inline std::string general_exact_text(mpq_srcptr q) {
   if (mpq_sgn(q) == 0) return "0";
   // A terminating decimal iff the denominator is 2^a 5^b: then r = m / 10^k with k = max(a, b).
   Mpz rest, five, m, scale;
@@ -144,6 +181,13 @@ inline std::string exact_text(mpq_srcptr q) {
   fraction.resize(std::char_traits<char>::length(fraction.c_str()));
   if (fraction.size() <= max_fraction_chars) return fraction + " (about " + approximate_text(q) + ")";
   return "about " + approximate_text(q);
+}
+
+/// The exact value of q (canonical), as a short decimal when it has one, else p/q with the decimal beside.
+inline std::string exact_text(mpq_srcptr q) {
+  if (mpq_sgn(q) == 0) return "0";
+  std::string small = small_exact_text(q);
+  return small.empty() ? general_exact_text(q) : small;
 }
 
 }  // namespace internal

@@ -11,6 +11,7 @@
 #include <nonobtuse/internal/input/validate_rings.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,11 +50,24 @@ struct Prepared_domain {
 namespace internal {
 
 /// Even-odd test of a rational point (grid units) against a grid ring; -1 if on the ring.
-inline int rational_point_in_ring(const Rational& px, const Rational& py, const std::vector<Grid_point>& ring) {
+/// `skip_by_y` false tests every edge in rationals (the reference the filter is tested against).
+inline int rational_point_in_ring(const Rational& px, const Rational& py, const std::vector<Grid_point>& ring,
+                                  bool skip_by_y = true) {
+  // An edge whose y range misses py can neither hold the point nor cross its
+  // ray. With the integers floor(py) and ceil(py), "py < m" is floor(py) < m
+  // and "py > m" is ceil(py) > m for every integer m, so most edges are
+  // skipped in int64 without a rational; the rest take the exact test below.
+  // (If floor or ceil does not fit int64, no edge is skipped.)
+  Mpz fy, cy;
+  mpz_fdiv_q(fy.v, mpq_numref(py.get_mpq_t()), mpq_denref(py.get_mpq_t()));
+  mpz_cdiv_q(cy.v, mpq_numref(py.get_mpq_t()), mpq_denref(py.get_mpq_t()));
+  const bool filter = skip_by_y && mpz_fits_slong_p(fy.v) && mpz_fits_slong_p(cy.v);
+  const std::int64_t floor_py = filter ? mpz_get_si(fy.v) : 0, ceil_py = filter ? mpz_get_si(cy.v) : 0;
   bool inside = false;
   const std::size_t n = ring.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Grid_point a = ring[i], b = ring[(i + 1) % n];
+    if (filter && (floor_py < std::min(a.y, b.y) || ceil_py > std::max(a.y, b.y))) continue;
     const Rational ax(a.x), ay(a.y), bx(b.x), by(b.y);
     const Rational cross = (bx - ax) * (py - ay) - (by - ay) * (px - ax);
     if (cross == 0 && std::min(ax, bx) <= px && px <= std::max(ax, bx) && std::min(ay, by) <= py &&
@@ -87,11 +101,18 @@ inline Prepared_domain prepare_domain(const Raw_domain& raw, const Domain_option
       throw Domain_error(where + "ring " + std::to_string(r) + " has " + std::to_string(raw.rings[r].points.size()) +
                          " vertices; a ring needs at least 3");
 
-  std::vector<Rational_point> all;
-  for (const auto& r : raw.rings) all.insert(all.end(), r.points.begin(), r.points.end());
+  // The root rule reads only the bounding box: hand it the two corners, not a copy of every point.
+  const Rational *xmin = &raw.rings[0].points[0].x, *xmax = xmin, *ymin = &raw.rings[0].points[0].y, *ymax = ymin;
+  for (const auto& r : raw.rings)
+    for (const Rational_point& p : r.points) {
+      if (p.x < *xmin) xmin = &p.x;
+      if (p.x > *xmax) xmax = &p.x;
+      if (p.y < *ymin) ymin = &p.y;
+      if (p.y > *ymax) ymax = &p.y;
+    }
 
   Prepared_domain out;
-  out.frame = Grid_frame::containing(all);
+  out.frame = Grid_frame::containing({{*xmin, *ymin}, {*xmax, *ymax}});
   const Grid_frame& f = out.frame;
 
   auto label = [&](std::size_t r, std::size_t i) {
