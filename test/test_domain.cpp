@@ -1138,3 +1138,25 @@ TEST_CASE("hole points: the int64 y filter of the point-in-ring test equals test
   CHECK(inside > 1000);
   CHECK(outside > 1000);
 }
+
+TEST_CASE("grid frame: snapping and the world map by shifts equal the rational formulas", "[domain]") {
+  using nonobtuse::internal::floor_rational;
+  using nonobtuse::internal::power_of_two;
+  std::mt19937_64 rng(5);
+  for (int k = 0; k < 20000; ++k) {
+    // relative in [0, 1]: p / q with decimal, dyadic and odd denominators, the ends included.
+    const long q = long(1 + rng() % 1000000) * ((k % 3 == 0) ? 1024 : 1);
+    const long p = (k % 50 == 0) ? 0 : (k % 50 == 1) ? q : long(rng() % std::uint64_t(q + 1));
+    Rational relative(p);
+    relative /= Rational(q);
+    const int bits = 1 + int(rng() % 61);
+    const Rational formula =
+        floor_rational(relative * power_of_two(bits) + nonobtuse::ratio(1, 2)) * power_of_two(grid_bits - bits);
+    REQUIRE(Rational(long(Grid_frame::snap_relative(relative, bits))) == formula);
+
+    const Grid_frame f(Rational(long(rng() % 2001) - 1000) / Rational(8), Rational(-3), long(rng() % 41) - 20);
+    const std::int64_t g = std::int64_t(rng() % std::uint64_t(nonobtuse::grid_size + 1));
+    REQUIRE(f.world_x(g) == f.x0() + Rational(long(g)) * power_of_two(f.side_exponent() - grid_bits));
+    REQUIRE(f.relative_x(f.world_x(g)) == Rational(long(g)) * power_of_two(-grid_bits));
+  }
+}
