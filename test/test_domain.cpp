@@ -1103,3 +1103,60 @@ TEST_CASE("domain: 300 random domains build, keep every vertex and are oriented"
     CHECK(same_grid(g, Domain(unknown).grid()));
   }
 }
+
+TEST_CASE("hole points: the int64 y filter of the point-in-ring test equals testing every edge in rationals",
+          "[domain]") {
+  using nonobtuse::internal::rational_point_in_ring;
+  std::mt19937_64 rng(77);
+  std::size_t on_ring = 0, inside = 0, outside = 0;
+  for (int k = 0; k < 3000; ++k) {
+    // Rings on a coarse lattice (so points hit vertex heights, edges and vertices), at the grid's top end
+    // half of the time; any ring, simple or not: both tests count the same crossings.
+    const std::int64_t step = (k % 2 == 0) ? 1 : (std::int64_t(1) << 58);
+    const std::int64_t origin = (k % 4 < 2) ? nonobtuse::grid_size - 16 * step : 0;
+    const std::size_t n = 3 + std::size_t(rng() % 8);
+    std::vector<Grid_point> ring;
+    for (std::size_t i = 0; i < n; ++i)
+      ring.push_back({origin + std::int64_t(rng() % 17) * step, origin + std::int64_t(rng() % 17) * step});
+    for (int t = 0; t < 20; ++t) {
+      // Half-lattice and third-lattice points, and some far outside int64 (the filter is then off).
+      const long den = 1 + long(rng() % 3);
+      auto coordinate = [&] {
+        Rational c = Rational(long(rng() % (17 * std::uint64_t(den) + 1))) / Rational(den) * Rational(step) +
+                     Rational(origin);
+        if (rng() % 16 == 0) c *= nonobtuse::internal::power_of_two(70);
+        if (rng() % 16 == 0) c = -c;
+        return c;
+      };
+      const Rational px = coordinate(), py = coordinate();
+      const int filtered = rational_point_in_ring(px, py, ring);
+      REQUIRE(filtered == rational_point_in_ring(px, py, ring, false));
+      (filtered < 0 ? on_ring : filtered > 0 ? inside : outside)++;
+    }
+  }
+  CHECK(on_ring > 100);
+  CHECK(inside > 1000);
+  CHECK(outside > 1000);
+}
+
+TEST_CASE("grid frame: snapping and the world map by shifts equal the rational formulas", "[domain]") {
+  using nonobtuse::internal::floor_rational;
+  using nonobtuse::internal::power_of_two;
+  std::mt19937_64 rng(5);
+  for (int k = 0; k < 20000; ++k) {
+    // relative in [0, 1]: p / q with decimal, dyadic and odd denominators, the ends included.
+    const long q = long(1 + rng() % 1000000) * ((k % 3 == 0) ? 1024 : 1);
+    const long p = (k % 50 == 0) ? 0 : (k % 50 == 1) ? q : long(rng() % std::uint64_t(q + 1));
+    Rational relative(p);
+    relative /= Rational(q);
+    const int bits = 1 + int(rng() % 61);
+    const Rational formula =
+        floor_rational(relative * power_of_two(bits) + nonobtuse::ratio(1, 2)) * power_of_two(grid_bits - bits);
+    REQUIRE(Rational(long(Grid_frame::snap_relative(relative, bits))) == formula);
+
+    const Grid_frame f(Rational(long(rng() % 2001) - 1000) / Rational(8), Rational(-3), long(rng() % 41) - 20);
+    const std::int64_t g = std::int64_t(rng() % std::uint64_t(nonobtuse::grid_size + 1));
+    REQUIRE(f.world_x(g) == f.x0() + Rational(long(g)) * power_of_two(f.side_exponent() - grid_bits));
+    REQUIRE(f.relative_x(f.world_x(g)) == Rational(long(g)) * power_of_two(-grid_bits));
+  }
+}
