@@ -103,7 +103,7 @@ nonobtuse_test(test_cases SLOW
   test_cases_interior.cpp test_cases_BL.cpp test_cases_BR_AR.cpp test_cases_opposite.cpp test_cases_two_edge.cpp
   test_leaf_dispatch.cpp test_cases_separate.cpp test_cases_safety_net.cpp test_small_rational.cpp)
 nonobtuse_test(test_mesh test_mesh_domains.cpp test_mesh_checker.cpp test_formats.cpp test_rounding.cpp
-  test_mesh_vertices.cpp test_fixed_width_mesh.cpp)
+  test_mesh_vertices.cpp test_fixed_width_mesh.cpp test_mesh_statistics.cpp)
 nonobtuse_test(test_cgal SLOW test_cgal_triangulation.cpp test_make_mesh.cpp)
 nonobtuse_test(test_fem_formats test_fem_formats.cpp)
 nonobtuse_test(test_compare test_compare_smoke.cpp)

@@ -112,7 +112,9 @@ inline bool exactly_double(Int128 x) {
 /// range. Then, for a triangle of such vertices whose coordinate
 /// differences are exactly doubles too, each double difference is the exact
 /// difference (correct rounding of an exact result), and the angle values,
-/// computed after scaling to unit size, are a function of its grid shape.
+/// computed after scaling to unit size, are a function of its grid shape,
+/// the same for the shape scaled by a power of two (the differences scale
+/// exactly, and the scaling to unit size undoes it): grid_shape_memo.h's key.
 inline bool exact_double_grid_vertex(const Mesh_vertices& v, std::size_t i) {
   Int128 ox, oy, x, y;
   if (!v.is_grid(i) || !v.integral_origin(0, ox) || !v.integral_origin(1, oy)) return false;
