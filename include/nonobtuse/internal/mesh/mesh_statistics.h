@@ -183,7 +183,13 @@ inline void compute_mesh_statistics(Exact_mesh_2& mesh, Mesh_statistics& s, unsi
     double min_angle = 180, max_angle = 0;
   };
   const std::size_t nt = mesh.triangles.size();
-  std::vector<Chunk_result> results((nt + round_to_doubles_detail::chunk_items - 1) / round_to_doubles_detail::chunk_items);
+  // Four tasks a thread (at least chunk_items triangles each): each task's
+  // memo starts empty, and on ne50_afroeurasia 49 tasks of 2^14 triangles
+  // computed 51k reports for about 3.5k shapes; the results are the same
+  // for any chunking (see above).
+  const std::size_t tasks = 4 * std::size_t(std::max(1u, threads));
+  const std::size_t chunk = std::max(round_to_doubles_detail::chunk_items, (nt + tasks - 1) / tasks);
+  std::vector<Chunk_result> results((nt + chunk - 1) / chunk);
   round_to_doubles_detail::for_chunks(nt, threads, [&](std::size_t begin, std::size_t end, std::size_t task) {
     Chunk_result r;  // (stored once at the end: the tasks' slots share cache lines)
     Grid_shape_memo<Triangle_report> memo;  // (each task its own)
@@ -199,7 +205,7 @@ inline void compute_mesh_statistics(Exact_mesh_2& mesh, Mesh_statistics& s, unsi
       r.max_angle = std::max(r.max_angle, q.max_angle);
     }
     results[task] = r;
-  });
+  }, chunk);
   for (const Chunk_result& r : results) {
     s.right_triangles += r.right_triangles;
     s.min_angle = std::min(s.min_angle, r.min_angle);
