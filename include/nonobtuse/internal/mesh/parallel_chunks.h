@@ -15,7 +15,11 @@
 // same time (the mesher's check and statistics, or two meshers) share the
 // pool: each open call is a job in a queue, and an idle helper joins the
 // oldest one that still has tasks and room (at most `threads` - 1 helpers a
-// call), so two calls of 2 threads on 2 cores run 2 threads, not 4. A
+// call): the mesher's check and statistics, two calls of 2 threads made
+// from the two tasks of one such call, run on 2 threads, not 4 (two calls
+// from two outside threads: those 2 and 1 helper). (A pool grown by an
+// earlier call of more threads lends each call up to its own number, so
+// calls inside calls may then run on more threads than asked.) A
 // helper joins a call only while tasks are left; once the calling thread
 // has run out of tasks it waits only for the helpers that joined, not for
 // one that has not been scheduled yet, and while it waits it runs tasks of
