@@ -42,7 +42,7 @@ struct Summary {
 };
 
 void usage() {
-  std::cerr << "usage: prove-cases [--family SUBSTRING] [--text] [--max-level N] [--budget SECONDS] [--chart-budget N] [--two-edge-max N] [--graded-max N] [--banded N] [--merged N] [--out DIR]\n"
+  std::cerr << "usage: prove-cases [--family SUBSTRING] [--text] [--max-level N] [--max-paths N] [--budget SECONDS] [--chart-budget N] [--two-edge-max N] [--graded-max N] [--banded N] [--merged N] [--out DIR]\n"
                "       prove-cases --check DIR [--family SUBSTRING] [--skip SUBSTRING] [--allow-open]\n"
                "       prove-cases --text-table DIR\n";
 }
@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   std::vector<int> banded;  // the banded 5.5.1* fill alone with these numbers of bottom points
   std::vector<int> merged;  // the merged 5.5.1* fill alone, the same
   int max_level = 12;
+  std::size_t max_paths = 0;  // 0: Search_limits' default (paths per box before it is halved)
   double budget = 1e9;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -74,6 +75,7 @@ int main(int argc, char** argv) {
     else if (a == "--budget" && i + 1 < argc) budget = std::atof(argv[++i]);
     else if (a == "--chart-budget" && i + 1 < argc) chart_budget() = std::atoi(argv[++i]);
     else if (a == "--max-level" && i + 1 < argc) max_level = std::atoi(argv[++i]);
+    else if (a == "--max-paths" && i + 1 < argc) max_paths = std::size_t(std::atol(argv[++i]));
     else {
       usage();
       return 2;
@@ -202,6 +204,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> order;
   Search_limits lim;
   lim.max_level = max_level;
+  if (max_paths) lim.max_paths = max_paths;
   lim.seconds = budget;
   for (const Checked_family& cf : fams) {
     if (!filter.empty() && cf.fam.name.find(filter) == std::string::npos) continue;

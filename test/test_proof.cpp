@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <fstream>
 #include <set>
+#include <stdexcept>
 #include <tuple>
 
 using namespace nonobtuse::internal::proof;
@@ -354,4 +355,34 @@ TEST_CASE("cases proof: a stored certificate's verdicts are read per case, names
   CHECK(cases["C [text, split 1]"].counterexample == std::vector<Q>{q_ratio(9, 16), q_ratio(31, 128)});
   CHECK(!read_stored_cases("no such certificate.cert", 2, cases));
   CHECK(certificate_file_name("text BL-2.6 split yl >= 0.2343") == "text_BL-2.6_split_yl____0.2343.cert");
+}
+
+TEST_CASE("cases proof: a fifth parameter is a variable (two-edge leaves with three side points)", "[cases][proof]") {
+  // Poly::max_vars was 4 while the three-point 5.5.1 families have five
+  // parameters: x_4 was written outside the exponent array and read back as
+  // the constant 1, so those runs never saw x2.
+  const Poly x4 = Poly::var(4);
+  CHECK(!x4.is_constant());
+  CHECK(x4.degree(4) == 1);
+  CHECK(x4.eval({Q(0), Q(0), Q(0), Q(0), Q(3)}) == 3);
+  // x0 - x4 on [0, 1] x .. x [2, 3]: negative, certified by Bernstein bounds on five dimensions.
+  const Poly d = Poly::var(0) - x4;
+  const Box b{{Q(0), Q(0), Q(0), Q(0), Q(2)}, {Q(1), Q(1), Q(1), Q(1), Q(3)}};
+  CHECK(sign_bound(d, b).neg);
+  CHECK(!sign_bound(d, Box{{Q(0), Q(0), Q(0), Q(0), Q(0)}, {Q(1), Q(1), Q(1), Q(1), Q(3)}}).neg);
+  // Beyond max_vars a parameter is refused, not silently constant.
+  CHECK_THROWS_AS(Poly::var(Poly::max_vars), std::out_of_range);
+  // The merged three-point family's x2 reaches the code: its parameter list and a run at one point.
+  const Checked_family f = merged_two_edge_family(3);
+  REQUIRE(f.fam.params.size() == 5);
+  CHECK(f.fam.params.back() == "x2");
+  const std::vector<Q> x{q_ratio(1, 4), q_ratio(1, 2), q_ratio(3, 4), Q(1), q_ratio(3, 2)};
+  CHECK(f.confirm(x).empty());
+  // On the point box the symbolic run takes one path, and e2 = (x2, 0) = (3/2, 0) is a vertex of it.
+  const std::vector<Path> paths = explore(f.fam, Box{x, x}, 8);
+  REQUIRE(paths.size() == 1);
+  bool e2_seen = false;
+  for (const auto& t : paths[0].out.triangles)
+    for (const auto& v : t.v) e2_seen |= v.x.eval(x) == q_ratio(3, 2) && v.y.eval(x) == 0;
+  CHECK(e2_seen);
 }

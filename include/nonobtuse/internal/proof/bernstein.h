@@ -87,6 +87,7 @@ struct Bernstein {
 
 inline Bernstein bernstein(const Poly& p, const Box& box) {
   const std::size_t k = box.dim();
+  if (k > std::size_t(Poly::max_vars)) throw std::logic_error("bernstein: more box dimensions than Poly::max_vars");
   Bernstein r;
   r.deg.resize(k);
   for (std::size_t i = 0; i < k; ++i) r.deg[i] = p.degree(int(i));

@@ -17,6 +17,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,7 +37,10 @@ inline Q q_ratio(long n, long d) {
 
 class Poly {
  public:
-  static constexpr int max_vars = 4;
+  /// Five for the two-edge families with three side points (x1, three
+  /// points, x2 or y2), six for four. An exponent is one byte per variable,
+  /// so the array fits the padding before the coefficient either way.
+  static constexpr int max_vars = 6;
   using Exponent = std::array<std::uint8_t, max_vars>;
   struct Term {
     Exponent e;
@@ -49,6 +53,9 @@ class Poly {
   }
   /// The polynomial x_i.
   static Poly var(int i) {
+    // Beyond max_vars the exponent would be written outside its array (and
+    // read back as nothing: x_i would be the constant 1).
+    if (i < 0 || i >= max_vars) throw std::out_of_range("Poly::var: parameter index beyond Poly::max_vars");
     Poly p;
     Exponent e{};
     e[std::size_t(i)] = 1;

@@ -30,6 +30,7 @@
 #include "sym/geometry/exact_triangle.h"
 
 #include <chrono>
+#include <ctime>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
@@ -380,6 +381,61 @@ inline void record_box(Family_result& res, const std::vector<Path>& paths, const
   for (const auto& n : seen_names) ++res.cases[n].boxes;
 }
 
+/// One line per box on stderr (PROVE_CASES_TRACE set): level and position,
+/// the paths, the CPU seconds of the symbolic run and of the verdicts, and
+/// for a box that is halved the first condition left undecided (case and
+/// condition) or "paths" (too many paths). Where the search spends its time.
+inline void trace_box(const Box_id& id, const std::vector<Path>& paths, const Search_limits& lim, std::clock_t c0,
+                      std::clock_t c1, bool subdivide, const std::set<std::string>& refuted) {
+  auto total_degree = [](const Poly& q) {
+    int d = 0;
+    for (const auto& t : q.terms()) {
+      int s = 0;
+      for (int i = 0; i < Poly::max_vars; ++i) s += t.e[std::size_t(i)];
+      d = std::max(d, s);
+    }
+    return d;
+  };
+  std::ostringstream os;
+  os << "trace level " << id.level << " box";
+  for (long i : id.idx) os << ' ' << i;
+  os << " paths " << paths.size() << " run " << double(c1 - c0) / CLOCKS_PER_SEC << " s verdict "
+     << double(std::clock() - c1) / CLOCKS_PER_SEC << " s";
+  if (!subdivide) {
+    os << " certified";
+  } else if (paths.size() > lim.max_paths) {
+    os << " halved: paths";
+  } else {
+    os << " halved:";
+    for (const Path& p : paths) {
+      if (refuted.count(p.out.name) || !p.out.delegated.empty()) continue;
+      if (!p.unsupported.empty() || !p.error.empty()) {
+        os << " [" << p.out.name << " throws]";
+        break;
+      }
+      Reduced_path rp{p.box, p.constraints, {}};
+      if (!simplify_path(rp)) continue;
+      const std::string tf = tiling_failure(p.out.triangles, p.out.boundary, &rp);
+      if (!tf.empty()) {
+        os << " [" << p.out.name << " tiling]";
+        break;
+      }
+      bool found = false;
+      for (const Condition& c : p.conditions) {
+        const char v = certify(c.f, c.want, rp);
+        if (v == '?' || v == 'V') {
+          os << " [" << p.out.name << " " << v << " " << c.what << " degree " << total_degree(c.f.num()) << "/"
+             << total_degree(c.f.den()) << " constraints " << p.constraints.size() << "]";
+          found = true;
+          break;
+        }
+      }
+      if (found) break;
+    }
+  }
+  std::cerr << os.str() << std::endl;
+}
+
 /// The search. Cases named in `res.cases` as refuted are not re-examined.
 inline Family_result prove_family(const Family& fam, const Search_limits& lim) {
   Family_result res;
@@ -399,7 +455,9 @@ inline Family_result prove_family(const Family& fam, const Search_limits& lim) {
       continue;
     }
     const Box box = box_of(fam.root, id);
+    const std::clock_t c0 = std::clock();
     std::vector<Path> paths = explore(fam, box, lim.max_paths);
+    const std::clock_t c1 = std::clock();
     bool subdivide = paths.size() > lim.max_paths;
     bool all_ok = false;
     std::vector<std::pair<std::size_t, std::string>> failing;
@@ -436,6 +494,7 @@ inline Family_result prove_family(const Family& fam, const Search_limits& lim) {
         if (!all_ok) subdivide = true;
       }
     }
+    if (std::getenv("PROVE_CASES_TRACE")) trace_box(id, paths, lim, c0, c1, subdivide, refuted);
     if (!subdivide || (id.level >= lim.max_level) || res.boxes >= lim.max_boxes) {
       std::set<std::string> names;
       for (const Path& p : paths) names.insert(p.out.name);
