@@ -370,6 +370,13 @@ TEST_CASE("cases proof: a fifth parameter is a variable (two-edge leaves with th
   const Box b{{Q(0), Q(0), Q(0), Q(0), Q(2)}, {Q(1), Q(1), Q(1), Q(1), Q(3)}};
   CHECK(sign_bound(d, b).neg);
   CHECK(!sign_bound(d, Box{{Q(0), Q(0), Q(0), Q(0), Q(0)}, {Q(1), Q(1), Q(1), Q(1), Q(3)}}).neg);
+  // Exact division in five parameters: (x0 - x4)(x1 x3 + 2 x2^2 - 1/3) / (x0 - x4), and not by x0 - x3.
+  const Poly q = Poly::var(1) * Poly::var(3) + Q(2) * Poly::var(2) * Poly::var(2) - Poly(q_ratio(1, 3));
+  REQUIRE(bool((d * q).divided_by(d)));
+  CHECK(*(d * q).divided_by(d) == q);
+  CHECK(!(d * q + Poly(Q(1))).divided_by(d));
+  CHECK(!(d * q).divided_by(Poly::var(0) - Poly::var(3)));
+  CHECK(!(d * q).divided_by(d * d));
   // Beyond max_vars a parameter is refused, not silently constant.
   CHECK_THROWS_AS(Poly::var(Poly::max_vars), std::out_of_range);
   // The merged three-point family's x2 reaches the code: its parameter list and a run at one point.

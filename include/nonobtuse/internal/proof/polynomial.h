@@ -16,6 +16,8 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -145,19 +147,37 @@ class Poly {
   /// q with *this == g * q, if g divides *this exactly.
   std::optional<Poly> divided_by(const Poly& g) const {
     if (g.is_zero()) return std::nullopt;
-    Poly rem = *this, quo;
+    if (is_zero()) return Poly();
+    // Necessary conditions, cheap: g's degree in each parameter at most
+    // ours, and (the lex-smallest term of a product being the product of
+    // the smallest terms) our smallest term a multiple of g's.
+    const Term& sg = g.terms_.back();
+    const Term& sp = terms_.back();
+    for (int i = 0; i < max_vars; ++i)
+      if (g.degree(i) > degree(i) || sp.e[std::size_t(i)] < sg.e[std::size_t(i)]) return std::nullopt;
+    // The lex division, the remainder kept in a map so that a step costs
+    // g's size (not the remainder's): the same quotient as term-by-term
+    // subtraction of whole polynomials, in the same (decreasing) order.
+    std::map<Exponent, Q, std::greater<Exponent>> rem;
+    for (const Term& t : terms_) rem.emplace(t.e, t.c);
+    Poly quo;
     const Term& lg = g.leading();
-    while (!rem.is_zero()) {
-      const Term& lr = rem.leading();
+    while (!rem.empty()) {
+      const auto lr = rem.begin();
       Exponent e;
       for (int i = 0; i < max_vars; ++i) {
-        if (lr.e[std::size_t(i)] < lg.e[std::size_t(i)]) return std::nullopt;
-        e[std::size_t(i)] = std::uint8_t(lr.e[std::size_t(i)] - lg.e[std::size_t(i)]);
+        if (lr->first[std::size_t(i)] < lg.e[std::size_t(i)]) return std::nullopt;
+        e[std::size_t(i)] = std::uint8_t(lr->first[std::size_t(i)] - lg.e[std::size_t(i)]);
       }
-      Poly m;
-      m.terms_.push_back({e, lr.c / lg.c});
-      quo = quo + m;
-      rem = rem - m * g;
+      const Q c = lr->second / lg.c;
+      for (const Term& t : g.terms_) {
+        Exponent f;
+        for (int i = 0; i < max_vars; ++i) f[std::size_t(i)] = std::uint8_t(t.e[std::size_t(i)] + e[std::size_t(i)]);
+        auto it = rem.emplace(f, Q(0)).first;
+        it->second -= c * t.c;
+        if (it->second == 0) rem.erase(it);
+      }
+      quo.terms_.push_back({e, c});
     }
     return quo;
   }
