@@ -314,7 +314,7 @@ inline int& shear_budget() {
 /// most shear_budget() times); the result is true if every sub-box is
 /// settled or outside the path.
 template <class Settled>
-bool settled_after_shear(const Reduced_path& rp, Settled settled) {
+bool settled_after_shear_within(const Reduced_path& rp, Settled& settled, int halvings) {
   const Box& box = rp.box;
   for (const Constraint& c : rp.cs) {
     if (c.key.is_constant()) continue;
@@ -338,7 +338,7 @@ bool settled_after_shear(const Reduced_path& rp, Settled settled) {
       cs.push_back({(L - Poly(box.lo[std::size_t(v)])).sign_key(), POS | ZERO});
       cs.push_back({(Poly(box.hi[std::size_t(v)]) - L).sign_key(), POS | ZERO});
       std::vector<Box> todo{b};
-      int budget = shear_budget();
+      int budget = halvings;
       bool done = true;
       while (!todo.empty() && done) {
         const Box sb = todo.back();
@@ -370,6 +370,16 @@ bool settled_after_shear(const Reduced_path& rp, Settled settled) {
     }
   }
   return false;
+}
+
+/// The shears of settled_after_shear_within, first every one without
+/// halving, then with up to shear_budget() halvings each: the same verdict
+/// (some shear settles within the budget) as the second pass alone, but a
+/// shear that settles at once is found before an earlier one is halved in
+/// vain (on a five-parameter box each halving makes 32 pieces).
+template <class Settled>
+bool settled_after_shear(const Reduced_path& rp, Settled settled) {
+  return settled_after_shear_within(rp, settled, 0) || settled_after_shear_within(rp, settled, shear_budget());
 }
 
 /// p's sign polynomial with a denominator of certified sign dropped.
