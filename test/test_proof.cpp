@@ -393,3 +393,20 @@ TEST_CASE("cases proof: a fifth parameter is a variable (two-edge leaves with th
     for (const auto& v : t.v) e2_seen |= v.x.eval(x) == q_ratio(3, 2) && v.y.eval(x) == 0;
   CHECK(e2_seen);
 }
+
+TEST_CASE("cases proof: a path whose constraint is a monomial multiple of another plus a positive rest is empty",
+          "[cases][proof]") {
+  // The band of the merged fill keeps b1 on its top row iff b1 > x1 b3 / x2:
+  // the other branch, b1 x2 - x1 b3 <= 0, is empty under x1 > 0, b1 > x1,
+  // x2 > b3 (b1 x2 - x1 b3 = x2 (b1 - x1) + x1 (x2 - b3)), on the whole box.
+  const Poly x1 = Poly::var(0), b1 = Poly::var(1), b3 = Poly::var(3), x2 = Poly::var(4);
+  const Box box{std::vector<Q>(5, Q(0)), std::vector<Q>(5, Q(2))};
+  std::vector<Constraint> cs{{x1, POS}, {b1 - x1, POS}, {x2 - b3, POS}, {(b1 * x2 - x1 * b3).sign_key(), NEG | ZERO}};
+  CHECK(path_empty_by_multiples(Reduced_path{box, cs, {}}));
+  // The branch taken, b1 x2 - x1 b3 > 0, is not empty; nor is the other one without b1 > x1.
+  cs.back().mask = POS;
+  CHECK(!path_empty_by_multiples(Reduced_path{box, cs, {}}));
+  cs.back().mask = NEG | ZERO;
+  cs.erase(cs.begin() + 1);
+  CHECK(!path_empty_by_multiples(Reduced_path{box, cs, {}}));
+}

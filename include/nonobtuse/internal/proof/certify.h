@@ -403,6 +403,62 @@ inline bool path_empty_after_shear(const Reduced_path& rp) {
   });
 }
 
+/// Is the path empty on its box because some constraint's polynomial p is a
+/// monomial multiple of another, definite one plus a rest of certified sign:
+/// p = c x^mu K + r with K >= 0 (or > 0) a constraint, c > 0, x^mu >= 0 on
+/// the box (its parameters' lower bounds >= 0) and r > 0 (or >= 0 with K and
+/// x^mu strictly positive), so p > 0 against a recorded p <= 0 (and
+/// symmetrically)? E.g. b x2 <= x1 b3 against b > x1 > 0, x2 > b3: b x2 - x1
+/// b3 = x2 (b - x1) + x1 (x2 - b3). Only for small constraints (the search
+/// asks it for failing paths only, so no certified verdict changes).
+inline bool path_empty_by_multiples(const Reduced_path& rp) {
+  const Box& box = rp.box;
+  auto monomial_sign = [&](const Poly::Exponent& mu) {  // POS, POS | ZERO, or 0 (not definite)
+    int m = POS;
+    for (std::size_t i = 0; i < box.dim(); ++i)
+      if (mu[i]) {
+        if (box.lo[i] < 0) return 0;
+        if (box.lo[i] == 0) m = POS | ZERO;
+      }
+    for (std::size_t i = box.dim(); i < std::size_t(Poly::max_vars); ++i)
+      if (mu[i]) return 0;
+    return m;
+  };
+  for (const Constraint& c : rp.cs) {
+    if (c.key.is_constant() || c.key.terms().size() > 16) continue;
+    for (const Constraint& d : rp.cs) {
+      if (&d == &c || d.key.is_constant() || d.key.terms().size() > 8) continue;
+      const bool nonneg = (d.mask & NEG) == 0, nonpos = (d.mask & POS) == 0;
+      if (!nonneg && !nonpos) continue;
+      const Poly K = nonneg ? d.key : -d.key;
+      const bool strict = (d.mask & ZERO) == 0;
+      for (const auto& t : K.terms())
+        for (const auto& u : c.key.terms()) {
+          Poly::Exponent mu{};
+          bool divides = true;
+          for (int i = 0; i < Poly::max_vars; ++i) {
+            if (u.e[std::size_t(i)] < t.e[std::size_t(i)]) divides = false;
+            else mu[std::size_t(i)] = std::uint8_t(u.e[std::size_t(i)] - t.e[std::size_t(i)]);
+          }
+          if (!divides) continue;
+          const int ms = monomial_sign(mu);
+          if (!ms) continue;
+          Poly lambda(Q(u.c / t.c));
+          for (int i = 0; i < Poly::max_vars; ++i)
+            for (int k = 0; k < mu[std::size_t(i)]; ++k) lambda = lambda * Poly::var(i);
+          const int mr = possible_signs(c.key - lambda * K, box, rp.cs);
+          const bool pos_lambda = u.c / t.c > 0;
+          const bool term_pos = strict && ms == POS;  // lambda K > 0 (for lambda's sign)
+          int derived = ANY;
+          if (pos_lambda && (mr & NEG) == 0) derived = (term_pos || mr == POS) ? POS : (POS | ZERO);
+          if (!pos_lambda && (mr & POS) == 0) derived = (term_pos || mr == NEG) ? NEG : (NEG | ZERO);
+          if ((derived & c.mask) == 0) return true;
+        }
+    }
+  }
+  return false;
+}
+
 /// Verdict code of the condition "sign of f in want" (see the file comment).
 inline char certify(const Sym& f, int want, const Reduced_path& rp) {
   const Box& box = rp.box;

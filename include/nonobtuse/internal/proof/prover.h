@@ -328,7 +328,7 @@ inline std::string box_verdict(const std::vector<Path>& paths, const std::set<st
       if (v == '?' || v == 'V') ok = false;
       if (!ok && stop_early) break;
     }
-    if (!ok && path_empty_after_shear(rp)) {
+    if (!ok && (path_empty_by_multiples(rp) || path_empty_after_shear(rp))) {
       // the path's constraints have no common point in the box (shown after a shear)
       parts.push_back(p.out.name + ":X");
       continue;
