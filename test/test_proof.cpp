@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <fstream>
 #include <set>
+#include <stdexcept>
 #include <tuple>
 
 using namespace nonobtuse::internal::proof;
@@ -354,4 +355,58 @@ TEST_CASE("cases proof: a stored certificate's verdicts are read per case, names
   CHECK(cases["C [text, split 1]"].counterexample == std::vector<Q>{q_ratio(9, 16), q_ratio(31, 128)});
   CHECK(!read_stored_cases("no such certificate.cert", 2, cases));
   CHECK(certificate_file_name("text BL-2.6 split yl >= 0.2343") == "text_BL-2.6_split_yl____0.2343.cert");
+}
+
+TEST_CASE("cases proof: a fifth parameter is a variable (two-edge leaves with three side points)", "[cases][proof]") {
+  // Poly::max_vars was 4 while the three-point 5.5.1 families have five
+  // parameters: x_4 was written outside the exponent array and read back as
+  // the constant 1, so those runs never saw x2.
+  const Poly x4 = Poly::var(4);
+  CHECK(!x4.is_constant());
+  CHECK(x4.degree(4) == 1);
+  CHECK(x4.eval({Q(0), Q(0), Q(0), Q(0), Q(3)}) == 3);
+  // x0 - x4 on [0, 1] x .. x [2, 3]: negative, certified by Bernstein bounds on five dimensions.
+  const Poly d = Poly::var(0) - x4;
+  const Box b{{Q(0), Q(0), Q(0), Q(0), Q(2)}, {Q(1), Q(1), Q(1), Q(1), Q(3)}};
+  CHECK(sign_bound(d, b).neg);
+  CHECK(!sign_bound(d, Box{{Q(0), Q(0), Q(0), Q(0), Q(0)}, {Q(1), Q(1), Q(1), Q(1), Q(3)}}).neg);
+  // Exact division in five parameters: (x0 - x4)(x1 x3 + 2 x2^2 - 1/3) / (x0 - x4), and not by x0 - x3.
+  const Poly q = Poly::var(1) * Poly::var(3) + Q(2) * Poly::var(2) * Poly::var(2) - Poly(q_ratio(1, 3));
+  REQUIRE(bool((d * q).divided_by(d)));
+  CHECK(*(d * q).divided_by(d) == q);
+  CHECK(!(d * q + Poly(Q(1))).divided_by(d));
+  CHECK(!(d * q).divided_by(Poly::var(0) - Poly::var(3)));
+  CHECK(!(d * q).divided_by(d * d));
+  // Beyond max_vars a parameter is refused, not silently constant.
+  CHECK_THROWS_AS(Poly::var(Poly::max_vars), std::out_of_range);
+  // The merged three-point family's x2 reaches the code: its parameter list and a run at one point.
+  const Checked_family f = merged_two_edge_family(3);
+  REQUIRE(f.fam.params.size() == 5);
+  CHECK(f.fam.params.back() == "x2");
+  const std::vector<Q> x{q_ratio(1, 4), q_ratio(1, 2), q_ratio(3, 4), Q(1), q_ratio(3, 2)};
+  CHECK(f.confirm(x).empty());
+  // On the point box the symbolic run takes one path, and e2 = (x2, 0) = (3/2, 0) is a vertex of it.
+  const std::vector<Path> paths = explore(f.fam, Box{x, x}, 8);
+  REQUIRE(paths.size() == 1);
+  bool e2_seen = false;
+  for (const auto& t : paths[0].out.triangles)
+    for (const auto& v : t.v) e2_seen |= v.x.eval(x) == q_ratio(3, 2) && v.y.eval(x) == 0;
+  CHECK(e2_seen);
+}
+
+TEST_CASE("cases proof: a path whose constraint is a monomial multiple of another plus a positive rest is empty",
+          "[cases][proof]") {
+  // The band of the merged fill keeps b1 on its top row iff b1 > x1 b3 / x2:
+  // the other branch, b1 x2 - x1 b3 <= 0, is empty under x1 > 0, b1 > x1,
+  // x2 > b3 (b1 x2 - x1 b3 = x2 (b1 - x1) + x1 (x2 - b3)), on the whole box.
+  const Poly x1 = Poly::var(0), b1 = Poly::var(1), b3 = Poly::var(3), x2 = Poly::var(4);
+  const Box box{std::vector<Q>(5, Q(0)), std::vector<Q>(5, Q(2))};
+  std::vector<Constraint> cs{{x1, POS}, {b1 - x1, POS}, {x2 - b3, POS}, {(b1 * x2 - x1 * b3).sign_key(), NEG | ZERO}};
+  CHECK(path_empty_by_multiples(Reduced_path{box, cs, {}}));
+  // The branch taken, b1 x2 - x1 b3 > 0, is not empty; nor is the other one without b1 > x1.
+  cs.back().mask = POS;
+  CHECK(!path_empty_by_multiples(Reduced_path{box, cs, {}}));
+  cs.back().mask = NEG | ZERO;
+  cs.erase(cs.begin() + 1);
+  CHECK(!path_empty_by_multiples(Reduced_path{box, cs, {}}));
 }

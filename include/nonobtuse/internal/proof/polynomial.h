@@ -16,7 +16,10 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,7 +39,10 @@ inline Q q_ratio(long n, long d) {
 
 class Poly {
  public:
-  static constexpr int max_vars = 4;
+  /// Five for the two-edge families with three side points (x1, three
+  /// points, x2 or y2), six for four. An exponent is one byte per variable,
+  /// so the array fits the padding before the coefficient either way.
+  static constexpr int max_vars = 6;
   using Exponent = std::array<std::uint8_t, max_vars>;
   struct Term {
     Exponent e;
@@ -49,6 +55,9 @@ class Poly {
   }
   /// The polynomial x_i.
   static Poly var(int i) {
+    // Beyond max_vars the exponent would be written outside its array (and
+    // read back as nothing: x_i would be the constant 1).
+    if (i < 0 || i >= max_vars) throw std::out_of_range("Poly::var: parameter index beyond Poly::max_vars");
     Poly p;
     Exponent e{};
     e[std::size_t(i)] = 1;
@@ -138,19 +147,37 @@ class Poly {
   /// q with *this == g * q, if g divides *this exactly.
   std::optional<Poly> divided_by(const Poly& g) const {
     if (g.is_zero()) return std::nullopt;
-    Poly rem = *this, quo;
+    if (is_zero()) return Poly();
+    // Necessary conditions, cheap: g's degree in each parameter at most
+    // ours, and (the lex-smallest term of a product being the product of
+    // the smallest terms) our smallest term a multiple of g's.
+    const Term& sg = g.terms_.back();
+    const Term& sp = terms_.back();
+    for (int i = 0; i < max_vars; ++i)
+      if (g.degree(i) > degree(i) || sp.e[std::size_t(i)] < sg.e[std::size_t(i)]) return std::nullopt;
+    // The lex division, the remainder kept in a map so that a step costs
+    // g's size (not the remainder's): the same quotient as term-by-term
+    // subtraction of whole polynomials, in the same (decreasing) order.
+    std::map<Exponent, Q, std::greater<Exponent>> rem;
+    for (const Term& t : terms_) rem.emplace(t.e, t.c);
+    Poly quo;
     const Term& lg = g.leading();
-    while (!rem.is_zero()) {
-      const Term& lr = rem.leading();
+    while (!rem.empty()) {
+      const auto lr = rem.begin();
       Exponent e;
       for (int i = 0; i < max_vars; ++i) {
-        if (lr.e[std::size_t(i)] < lg.e[std::size_t(i)]) return std::nullopt;
-        e[std::size_t(i)] = std::uint8_t(lr.e[std::size_t(i)] - lg.e[std::size_t(i)]);
+        if (lr->first[std::size_t(i)] < lg.e[std::size_t(i)]) return std::nullopt;
+        e[std::size_t(i)] = std::uint8_t(lr->first[std::size_t(i)] - lg.e[std::size_t(i)]);
       }
-      Poly m;
-      m.terms_.push_back({e, lr.c / lg.c});
-      quo = quo + m;
-      rem = rem - m * g;
+      const Q c = lr->second / lg.c;
+      for (const Term& t : g.terms_) {
+        Exponent f;
+        for (int i = 0; i < max_vars; ++i) f[std::size_t(i)] = std::uint8_t(t.e[std::size_t(i)] + e[std::size_t(i)]);
+        auto it = rem.emplace(f, Q(0)).first;
+        it->second -= c * t.c;
+        if (it->second == 0) rem.erase(it);
+      }
+      quo.terms_.push_back({e, c});
     }
     return quo;
   }
