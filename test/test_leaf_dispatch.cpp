@@ -346,7 +346,10 @@ TEST_CASE("Leaf_mapper::frame_coordinate: n / (b 2^k) in lowest terms without a 
     }
     I128 n = bits(unsigned(g() % 126));
     if (i % 3 == 0) n = (n >> 64) * I128(b >> __builtin_ctzll(b));  // shares b's odd part
-    if (i % 5 == 0) n = n >> (g() % 70) << (g() % 70);                // trailing zeros
+    if (i % 5 == 0) {  // trailing zeros (n >= 0 here, so the shifts stay in range)
+      const unsigned s = unsigned(g() % 70);
+      n = n >> s << s;
+    }
     if (i % 17 == 0) n = (I128(1) << 125) - 1;                       // the largest
     if (i % 19 == 0) n = 0;
     if (g() & 1) n = -n;
