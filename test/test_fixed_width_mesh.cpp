@@ -332,34 +332,15 @@ TEST_CASE("fixed width: exact grid vertices to doubles without division equal th
 }
 
 TEST_CASE("fixed width: doubles to integer triangles from their bits equal the frexp decomposition", "[mesh][fixed_width]") {
-  // The reference: d = f 2^k by frexp, the 53-bit integer f 2^53 by ldexp,
-  // trailing zeros stripped, all over 2^(smallest exponent).
-  auto reference = [](const std::array<double, 6>& d, internal::Integer_triangle& out) {
-    std::array<std::int64_t, 6> m{};
-    std::array<int, 6> e{};
-    int emin = 1 << 20;
-    for (std::size_t i = 0; i < 6; ++i) {
-      if (d[i] == 0) continue;
-      if (!std::isfinite(d[i])) return false;
-      int k = 0;
-      const double f = std::frexp(d[i], &k);
-      std::int64_t mi = std::int64_t(std::ldexp(f, 53));
-      int ei = k - 53;
-      const int tz = __builtin_ctzll(std::uint64_t(mi < 0 ? -mi : mi));
-      m[i] = mi >> tz, e[i] = ei + tz;
-      emin = std::min(emin, e[i]);
-    }
-    for (std::size_t i = 0; i < 6; ++i) {
-      if (m[i] == 0) {
-        out[i] = 0;
-        continue;
-      }
-      const int shift = e[i] - emin;
-      const std::uint64_t mag = std::uint64_t(m[i] < 0 ? -m[i] : m[i]);
-      if (64 - __builtin_clzll(mag) + shift > 60) return false;
-      out[i] = m[i] * (std::int64_t(1) << shift);
-    }
-    return true;
+  // The reference decomposition: d = f 2^k by frexp, the 53-bit integer
+  // f 2^53 by ldexp, trailing zeros stripped.
+  auto reference = [](double x, std::int64_t& m, int& e) {
+    int k = 0;
+    const double f = std::frexp(x, &k);
+    m = std::int64_t(std::ldexp(f, 53));
+    e = k - 53;
+    const int tz = __builtin_ctzll(std::uint64_t(m < 0 ? -m : m));
+    m >>= tz, e += tz;
   };
   std::mt19937_64 rng(43);
   std::size_t agreed = 0, refused = 0;
@@ -377,10 +358,31 @@ TEST_CASE("fixed width: doubles to integer triangles from their bits equal the f
         default: x = std::ldexp(double(std::int64_t(rng() >> 11)) * (rng() % 2 ? 1 : -1), base + int(rng() % 8) - 53);
       }
     }
-    internal::Integer_triangle a{}, b{};
-    const bool fa = internal::to_integer_triangle(d, a), fb = reference(d, b);
-    REQUIRE(fa == fb);
-    if (fa) REQUIRE(a == b);
+    // What the triangle must be, from the reference decomposition: every
+    // value over 2^(smallest exponent), refused when one is not finite or
+    // needs more than 60 bits there.
+    bool fits = true;
+    int emin = 1 << 20;
+    std::array<std::int64_t, 6> m{};
+    std::array<int, 6> e{};
+    for (std::size_t i = 0; i < 6; ++i) {
+      if (!std::isfinite(d[i])) fits = false;
+      if (d[i] == 0 || !std::isfinite(d[i])) continue;
+      reference(d[i], m[i], e[i]);
+      std::int64_t bm = 0;
+      int be = 0;
+      internal::odd_significand_and_exponent(d[i], bm, be);
+      REQUIRE(bm == m[i]);
+      REQUIRE(be == e[i]);
+      emin = std::min(emin, e[i]);
+    }
+    for (std::size_t i = 0; i < 6; ++i)
+      if (m[i] != 0 && 64 - __builtin_clzll(std::uint64_t(m[i] < 0 ? -m[i] : m[i])) + (e[i] - emin) > 60) fits = false;
+    internal::Integer_triangle a{};
+    const bool fa = internal::to_integer_triangle(d, a);
+    REQUIRE(fa == fits);
+    if (fa)  // a[i] is m[i] shifted, at most 53 significant bits: exact as a double
+      for (std::size_t i = 0; i < 6; ++i) REQUIRE(std::ldexp(double(a[i]), emin) == d[i]);
     fa ? ++agreed : ++refused;
   }
   CHECK(agreed > 20000);

@@ -107,6 +107,21 @@ inline bool to_integer_triangle(const Rational_point& a, const Rational_point& b
   return to_integer_triangle({&a.x, &a.y, &b.x, &b.y, &c.x, &c.y}, out);
 }
 
+/// A finite, non-zero double as m 2^e with m odd, read from its bits (no
+/// libm call): the significand with the implicit bit, or the subnormal
+/// fraction, its trailing zeros moved into the exponent.
+inline void odd_significand_and_exponent(double d, std::int64_t& m, int& e) {
+  std::uint64_t b;
+  std::memcpy(&b, &d, sizeof b);
+  const int field = int((b >> 52) & 0x7ff);
+  std::int64_t mi = std::int64_t(b & ((std::uint64_t(1) << 52) - 1)) | (field != 0 ? std::int64_t(1) << 52 : 0);
+  int ei = field != 0 ? field - 1075 : -1074;
+  if (b >> 63) mi = -mi;
+  const int tz = __builtin_ctzll(std::uint64_t(mi < 0 ? -mi : mi));
+  m = mi >> tz;  // exact: the low tz bits are zero (an arithmetic shift keeps the sign)
+  e = ei + tz;
+}
+
 /// Doubles (each exactly m * 2^e) to integers over 2^(smallest e); false
 /// when the exponents are too far apart for 61 bits, or a value is not finite.
 inline bool to_integer_triangle(const std::array<double, 6>& d, Integer_triangle& out) {
@@ -116,20 +131,8 @@ inline bool to_integer_triangle(const std::array<double, 6>& d, Integer_triangle
   for (std::size_t i = 0; i < 6; ++i) {
     if (d[i] == 0) continue;
     if (!std::isfinite(d[i])) return false;
-    // d = mi 2^ei from its bits (no libm call): the significand with the
-    // implicit bit, or the subnormal fraction.
-    std::uint64_t b;
-    std::memcpy(&b, &d[i], sizeof b);
-    const int field = int((b >> 52) & 0x7ff);
-    std::int64_t mi = std::int64_t(b & ((std::uint64_t(1) << 52) - 1)) | (field != 0 ? std::int64_t(1) << 52 : 0);
-    int ei = field != 0 ? field - 1075 : -1074;
-    if (b >> 63) mi = -mi;
-    const int tz = __builtin_ctzll(std::uint64_t(mi < 0 ? -mi : mi));
-    mi >>= tz;  // exact: the low tz bits are zero (an arithmetic shift keeps the sign)
-    ei += tz;
-    m[i] = mi;
-    e[i] = ei;
-    if (ei < emin) emin = ei;
+    odd_significand_and_exponent(d[i], m[i], e[i]);
+    if (e[i] < emin) emin = e[i];
   }
   for (std::size_t i = 0; i < 6; ++i) {
     if (m[i] == 0) {
