@@ -170,14 +170,16 @@ if(TARGET prove-cases AND EXISTS ${CMAKE_SOURCE_DIR}/doc/proofs/certificates)
   set_tests_properties(cases_certificates_recheck_opposite PROPERTIES LABELS "fast;proof-heavy;cases;proof"
                        TIMEOUT ${NONOBTUSE_FAST_TIMEOUT})
   # The merged 5.5.1* fill with three bottom points (doc/proofs.md, "Three
-  # bottom points"): one box of 240 paths, minutes of CPU to re-check, so
-  # label long (out of the default run) and proof-heavy.
+  # bottom points"): one box of 240 paths, about a minute of CPU to re-check.
+  # In the default run too (label fast), so that CI re-checks every
+  # committed certificate; proof-heavy marks it as one of the long ones.
   set(merged3_cert "${CMAKE_SOURCE_DIR}/doc/proofs/certificates/5.5_two-edge_merged_5.5.1__bottom_points_3.cert")
   if(EXISTS ${merged3_cert})
     add_test(NAME cases_certificates_recheck_merged3
       COMMAND $<TARGET_FILE:prove-cases> --check ${CMAKE_SOURCE_DIR}/doc/proofs/certificates --merged 3
               --family "merged 5.5.1* bottom points 3")
-    set_tests_properties(cases_certificates_recheck_merged3 PROPERTIES LABELS "long;proof-heavy;cases;proof" TIMEOUT 3600)
+    set_tests_properties(cases_certificates_recheck_merged3 PROPERTIES LABELS "fast;proof-heavy;cases;proof"
+                         TIMEOUT ${NONOBTUSE_FAST_TIMEOUT})
   endif()
   # The "text held?" table of doc/cases.md, from the registry and the
   # certificates (read, not re-checked: the two tests above re-check them).
