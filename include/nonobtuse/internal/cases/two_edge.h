@@ -427,7 +427,7 @@ inline const std::array<Case_entry<Two_edge_frame, Two_edge_leaf>, 4>& two_edge_
        triangulate_two_edge_text_5_5_1,
        [] { return Two_edge_leaf{pt(ratio(1, 2), Rational(0)), c4(), {pt(1, 0)}}; },
        text_completed("text 5.5.1 ", "the text names too few lines for rectangles and right triangles right of the altitude: the trapezoids A'_k V_k V_k+1 D'_k need a diagonal, A'V_k+1 is the only one that can work; the library uses the completed text only where every band passes h^2 >= c(b - c)")},
-      {"5.5.1*", "graded strips: right triangles, and vertices absorbed where w^2 >= (b - a)(c - b) (Thales)",
+      {"5.5.1*", "merged fill (bands, then graded strips merged in blocks): right triangles; a vertex absorbed where w^2 >= (b - a)(c - b) (Thales, in strips and bands); a column ended where (t - p)^2 >= (r0 - rm)(rm - r1)",
        "otherwise", 0u, nullptr, triangulate_two_edge_5_5_1_star,
        [] {
          return Two_edge_leaf{pt(ratio(1, 4), Rational(0)), pt(ratio(15, 8), Rational(0)),
