@@ -67,7 +67,11 @@ TEST_CASE("formats: .eoff printed from the stored forms is GMP's text, byte for 
     Rational unit = 1;
     if (e >= 0) mpq_mul_2exp(unit.get_mpq_t(), unit.get_mpq_t(), mp_bitcnt_t(e));
     else mpq_div_2exp(unit.get_mpq_t(), unit.get_mpq_t(), mp_bitcnt_t(-e));
-    for (long origin : {0L, -3L, 12345L}) {
+    // Origins past int64 too (earcut_eberly6's frame: 2^64 grid units), where
+    // o d overflows 128 bits for the largest denominators (GMP's text then).
+    const mpz_class two64 = mpz_class(1) << 64;
+    for (const mpz_class& origin : {mpz_class(0), mpz_class(-3), mpz_class(12345), two64, mpz_class(-two64 - 3),
+                                    mpz_class((mpz_class(1) << 100) + 5)}) {
       Exact_mesh_2 m;
       m.vertices = Mesh_vertices(Rational(origin) * unit, Rational(-origin) * unit, e);
       auto q = [](const mpz_class& n, const mpz_class& d) {

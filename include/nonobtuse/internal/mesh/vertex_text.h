@@ -95,9 +95,9 @@ inline void append_coordinate_text(const Mesh_vertices& v, std::size_t i, int k,
   using U128 = unsigned __int128;
   Int128 n, num;
   std::uint64_t d;
-  std::int64_t o;
+  Int128 o;  // 128 bits: earcut_eberly6's origin is 2^64 grid units
   if (!v.integral_origin(k, o) || !v.fixed_coordinate(i, k, n, d) ||
-      __builtin_add_overflow(Int128(o) * Int128(d), n, &num)) {  // |o d| < 2^127
+      __builtin_mul_overflow(o, Int128(d), &num) || __builtin_add_overflow(num, n, &num)) {
     const Rational_point p = v[i];
     std::ostringstream os;
     os << (k == 0 ? p.x : p.y);
