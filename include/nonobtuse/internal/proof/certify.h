@@ -14,7 +14,9 @@
 //  'Z' f identically zero (a right angle by construction);
 //  'C' a zero at an excluded box corner, decided in its blow-up charts;
 //  'S' f with a denominator of certified sign dropped, or after a shear
-//      along a path constraint (settled_after_shear below).
+//      along a path constraint (settled_after_shear below);
+//  'O' f in the path's order chart: ordered parameters replaced by their
+//      gaps (order_chart below).
 // 'V' means the possible signs are all unwanted: violated wherever the path
 // is feasible; '?' undecided (the driver subdivides).
 #ifndef NONOBTUSE_INTERNAL_PROOF_CERTIFY_H
@@ -301,6 +303,39 @@ inline int& shear_budget() {
   return b;
 }
 
+/// Is `settled(sub)` true on every piece of box `b` (with constraints `cs`)
+/// that the path meets, halving `b` in every non-degenerate parameter at
+/// most `halvings` times? The sub-box loop of the shears and order charts.
+template <class Settled>
+bool settled_on_pieces(const Box& b, const std::vector<Constraint>& cs, int halvings, Settled settled) {
+  std::vector<Box> todo{b};
+  int budget = halvings;
+  while (!todo.empty()) {
+    const Box sb = todo.back();
+    todo.pop_back();
+    Reduced_path sub{sb, cs, {}};
+    if (!simplify_path(sub)) continue;
+    if (settled(sub)) continue;
+    if (--budget < 0) return false;
+    const std::size_t k = sb.dim();
+    for (std::size_t code = 0; code < (std::size_t(1) << k); ++code) {
+      Box cb = sb;
+      bool dup = false;
+      for (std::size_t i = 0; i < k; ++i) {
+        if (sb.lo[i] == sb.hi[i]) {
+          if ((code >> i) & 1) dup = true;
+          continue;
+        }
+        const Q mid = (sb.lo[i] + sb.hi[i]) / 2;
+        if (((code >> i) & 1) == 0) cb.hi[i] = mid;
+        else cb.lo[i] = mid;
+      }
+      if (!dup) todo.push_back(cb);
+    }
+  }
+  return true;
+}
+
 /// The shear along a path constraint K = a x_v + g, where x_v occurs only in
 /// the term a x_v (a a constant) and K has a definite sign (K > 0, K >= 0,
 /// ...): the new parameter k = K replaces x_v (x_v = (k - g) / a), so the
@@ -337,36 +372,7 @@ bool settled_after_shear_within(const Reduced_path& rp, Settled& settled, int ha
       for (const Constraint& d : rp.cs) cs.push_back({compose(d.key, v, L).sign_key(), d.mask});
       cs.push_back({(L - Poly(box.lo[std::size_t(v)])).sign_key(), POS | ZERO});
       cs.push_back({(Poly(box.hi[std::size_t(v)]) - L).sign_key(), POS | ZERO});
-      std::vector<Box> todo{b};
-      int budget = halvings;
-      bool done = true;
-      while (!todo.empty() && done) {
-        const Box sb = todo.back();
-        todo.pop_back();
-        Reduced_path sub{sb, cs, {}};
-        if (!simplify_path(sub)) continue;
-        if (settled(sub, v, L)) continue;
-        if (--budget < 0) {
-          done = false;
-          break;
-        }
-        const std::size_t k = sb.dim();
-        for (std::size_t code = 0; code < (std::size_t(1) << k); ++code) {
-          Box cb = sb;
-          bool dup = false;
-          for (std::size_t i = 0; i < k; ++i) {
-            if (sb.lo[i] == sb.hi[i]) {
-              if ((code >> i) & 1) dup = true;
-              continue;
-            }
-            const Q mid = (sb.lo[i] + sb.hi[i]) / 2;
-            if (((code >> i) & 1) == 0) cb.hi[i] = mid;
-            else cb.lo[i] = mid;
-          }
-          if (!dup) todo.push_back(cb);
-        }
-      }
-      if (done) return true;
+      if (settled_on_pieces(b, cs, halvings, [&](const Reduced_path& sub) { return settled(sub, v, L); })) return true;
     }
   }
   return false;
@@ -380,6 +386,96 @@ bool settled_after_shear_within(const Reduced_path& rp, Settled& settled, int ha
 template <class Settled>
 bool settled_after_shear(const Reduced_path& rp, Settled settled) {
   return settled_after_shear_within(rp, settled, 0) || settled_after_shear_within(rp, settled, shear_budget());
+}
+
+/// The order chart of a path (doc/proofs.md, verdict 'O'): its order
+/// constraints x_j >= x_i (or >), the ordered points of a two-edge leaf,
+/// become coordinates all at once. Each parameter x_j with a lower
+/// neighbour in the order is replaced by the gap k_j = x_j - x_i to the
+/// neighbour i that is itself highest in the order (x1 < b1 < b2: b1 = x1
+/// + k1, b2 = b1 + k2 = x1 + k1 + k2). Where the points run together onto
+/// a corner of the box, a condition that is a product of gaps is positive
+/// on the ordered part of the box but not on the box (Bernstein bounds do
+/// not see the order): in the gaps its coefficients have a sign. One shear
+/// (settled_after_shear) makes one gap a coordinate; this makes the whole
+/// chain. `substitute` receives the chart (p in the new coordinates).
+struct Order_chart {
+  Box box;                                    ///< x_j's slot holds the gap k_j's range
+  std::vector<Constraint> cs;                 ///< the path's constraints, and x_j's bounds, in the chart
+  std::vector<std::pair<int, Poly>> steps;    ///< x_j := x_i + k_j, applied in this order
+  Poly apply(const Poly& p) const {
+    Poly r = p;
+    for (const auto& [v, L] : steps) r = compose(r, v, L);
+    return r;
+  }
+};
+
+/// The order chart of `rp`; false if the path has no order constraint, or
+/// misses the box (then `empty` is set).
+inline bool order_chart(const Reduced_path& rp, Order_chart& chart, bool& empty) {
+  const Box& box = rp.box;
+  const int n = int(box.dim());
+  empty = false;
+  // below[j]: the i with x_j >= x_i recorded (a constraint a (x_j - x_i), definite sign)
+  std::vector<std::vector<int>> below(static_cast<std::size_t>(n));
+  for (const Constraint& c : rp.cs) {
+    if (c.key.terms().size() != 2) continue;
+    const bool nonneg = (c.mask & NEG) == 0, nonpos = (c.mask & POS) == 0;
+    if (!nonneg && !nonpos) continue;
+    int up = -1, down = -1;
+    Q a(0);
+    for (const auto& t : c.key.terms()) {
+      int v = -1, deg = 0;
+      for (int i = 0; i < Poly::max_vars; ++i)
+        if (t.e[std::size_t(i)]) v = i, deg += t.e[std::size_t(i)];
+      if (deg != 1 || v >= n) up = down = -2;
+      else if (up == -1 && down == -1) a = t.c, (t.c > 0 ? up : down) = v;
+      else if (t.c == -a) (t.c > 0 ? up : down) = v;
+    }
+    if (up < 0 || down < 0 || up == down) continue;
+    if (nonpos) std::swap(up, down);
+    if (box.lo[std::size_t(up)] == box.hi[std::size_t(up)]) continue;
+    below[std::size_t(up)].push_back(down);
+  }
+  // height in the order (a chain of constraints below it); a cycle (x_i =
+  // x_j allowed both ways) is cut by the depth bound
+  std::vector<int> height(static_cast<std::size_t>(n), 0);
+  for (int round = 0; round < n; ++round)
+    for (int j = 0; j < n; ++j)
+      for (int i : below[std::size_t(j)]) height[std::size_t(j)] = std::max(height[std::size_t(j)], std::min(n, height[std::size_t(i)] + 1));
+  std::vector<int> order;
+  for (int j = 0; j < n; ++j)
+    if (!below[std::size_t(j)].empty()) order.push_back(j);
+  if (order.empty()) return false;
+  // successors first: x_i in x_j's step is replaced by x_i's own step later
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return height[std::size_t(a)] > height[std::size_t(b)]; });
+  chart.box = box;
+  chart.steps.clear();
+  for (int j : order) {
+    int i = below[std::size_t(j)][0];
+    for (int c : below[std::size_t(j)])
+      if (height[std::size_t(c)] > height[std::size_t(i)]) i = c;
+    if (height[std::size_t(i)] >= height[std::size_t(j)]) return false;  // a cycle: no chart
+    Q lo = box.lo[std::size_t(j)] - box.hi[std::size_t(i)], hi = box.hi[std::size_t(j)] - box.lo[std::size_t(i)];
+    if (lo < 0) lo = 0;
+    if (lo > hi) return empty = true, false;
+    chart.box.lo[std::size_t(j)] = lo, chart.box.hi[std::size_t(j)] = hi;
+    chart.steps.push_back({j, Poly::var(i) + Poly::var(j)});
+  }
+  chart.cs.clear();
+  for (const Constraint& c : rp.cs) chart.cs.push_back({chart.apply(c.key).sign_key(), c.mask});
+  for (int j : order) {
+    const Poly x = chart.apply(Poly::var(j));
+    chart.cs.push_back({(x - Poly(box.lo[std::size_t(j)])).sign_key(), POS | ZERO});
+    chart.cs.push_back({(Poly(box.hi[std::size_t(j)]) - x).sign_key(), POS | ZERO});
+  }
+  return true;
+}
+
+/// Halvings allowed in the order chart (doc/proofs.md, verdict 'O').
+inline int& order_chart_budget() {
+  static int b = 16;
+  return b;
 }
 
 /// p's sign polynomial with a denominator of certified sign dropped.
@@ -479,6 +575,19 @@ inline char certify(const Sym& f, int want, const Reduced_path& rp) {
         return (possible_signs_factored(sub.reduce(compose(p2, v, L)), sub.box, sub.cs, 2, nullptr) & ~want) == 0;
       }))
     return 'S';
+  // The ordered points as gaps ('O'): a product of gaps vanishing where the
+  // points run together.
+  {
+    Order_chart chart;
+    bool empty = false;
+    if (order_chart(rp, chart, empty)) {
+      const Poly q = chart.apply(p2);
+      if (settled_on_pieces(chart.box, chart.cs, order_chart_budget(), [&](const Reduced_path& sub) {
+            return (possible_signs_factored(sub.reduce(q), sub.box, sub.cs, 2, nullptr) & ~want) == 0;
+          }))
+        return 'O';
+    }
+  }
   // A zero at an excluded vertex of a 2-parameter box: blow it up ('C').
   // (only on small boxes: on big ones halving is cheaper than the charts)
   if (box.dim() == 2 && box.lo[0] != box.hi[0] && box.lo[1] != box.hi[1] && box.hi[0] - box.lo[0] <= q_ratio(1, 2) &&
