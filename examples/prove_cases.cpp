@@ -52,12 +52,12 @@ void usage() {
 int main(int argc, char** argv) {
   std::string out_dir, check_dir, table_dir, filter, skip;  // skip: leave out the families whose name contains it
   bool text = false, allow_open = false;
-  int two_edge_max = 1;  // two-edge leaves with n <= this many side points (doc/proofs.md)
+  int two_edge_max = 2;  // two-edge leaves with n <= this many side points (doc/proofs.md)
   int graded_max = 2;    // the graded 5.5.1* fill alone with n <= this many bottom points
   std::vector<int> banded;  // the banded 5.5.1* fill alone with these numbers of bottom points
   std::vector<int> merged;  // the merged 5.5.1* fill alone, the same
   int max_level = 12;
-  std::size_t max_paths = 0;  // 0: Search_limits' default (paths per box before it is halved)
+  std::size_t max_paths = 0;  // 0: each family's own limit, else Search_limits' default (paths per box before it is halved)
   double budget = 1e9;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -204,7 +204,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> order;
   Search_limits lim;
   lim.max_level = max_level;
-  if (max_paths) lim.max_paths = max_paths;
+  if (max_paths) lim.max_paths = max_paths, lim.family_max_paths = false;  // the flag overrides every family's own limit
   lim.seconds = budget;
   for (const Checked_family& cf : fams) {
     if (!filter.empty() && cf.fam.name.find(filter) == std::string::npos) continue;

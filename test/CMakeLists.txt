@@ -158,8 +158,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_proof.cpp)
   add_dependencies(test_proof nonobtuse_sym_headers)
 endif()
 if(TARGET prove-cases AND EXISTS ${CMAKE_SOURCE_DIR}/doc/proofs/certificates)
-  # Every family but 5.3 (about 35 s), BR-2.1b's chart families included:
-  # every dispatcher case is proved, so no --allow-open.
+  # Every family but 5.3 (about 20 s of CPU), BR-2.1b's chart families and
+  # the two-edge families with n <= 2 side points included: every dispatcher
+  # case is proved, so no --allow-open.
   add_test(NAME cases_certificates_recheck
     COMMAND $<TARGET_FILE:prove-cases> --check ${CMAKE_SOURCE_DIR}/doc/proofs/certificates --skip "5.3 opposite")
   set_tests_properties(cases_certificates_recheck PROPERTIES LABELS "fast;cases;proof" TIMEOUT 300)
@@ -170,7 +171,9 @@ if(TARGET prove-cases AND EXISTS ${CMAKE_SOURCE_DIR}/doc/proofs/certificates)
   set_tests_properties(cases_certificates_recheck_opposite PROPERTIES LABELS "fast;proof-heavy;cases;proof"
                        TIMEOUT ${NONOBTUSE_FAST_TIMEOUT})
   # The merged 5.5.1* fill with three bottom points (doc/proofs.md, "Three
-  # bottom points"): one box of 240 paths, about a minute of CPU to re-check.
+  # bottom points"): one box of 240 paths, about a minute of CPU to re-check
+  # (the family carries its path limit, so neither the search nor this
+  # re-check needs --max-paths).
   # In the default run too (label fast), so that CI re-checks every
   # committed certificate; proof-heavy marks it as one of the long ones.
   set(merged3_cert "${CMAKE_SOURCE_DIR}/doc/proofs/certificates/5.5_two-edge_merged_5.5.1__bottom_points_3.cert")

@@ -410,3 +410,90 @@ TEST_CASE("cases proof: a path whose constraint is a monomial multiple of anothe
   cs.erase(cs.begin() + 1);
   CHECK(!path_empty_by_multiples(Reduced_path{box, cs, {}}));
 }
+
+TEST_CASE("cases proof: the order chart decides a product of gaps at the corner where ordered points meet, and "
+          "nothing that fails there",
+          "[cases][proof]") {
+  // 5.5.2 with two bottom points (doc/proofs.md, "The order chart"): x0 = x1
+  // (e1), x1 = b1, x2 = b2, x3 = y2, u = 2 - y2. The angle at A' of the
+  // Corollary 1 triangle of the band (b1, b2) is 4 (b1 - L)(b2 - L)/(4 + u^2),
+  // L = x1 u / 2: zero where e1, b1, b2 run together onto the corner c1 and
+  // non-negative only because x1 < b1 < b2, which Bernstein bounds do not see.
+  const Poly x0 = Poly::var(0), x1 = Poly::var(1), x2 = Poly::var(2), x3 = Poly::var(3);
+  const Poly u = Poly(Q(2)) - x3;
+  const Box box{{Q(0), Q(0), Q(0), q_ratio(15, 8)}, {q_ratio(1, 4), q_ratio(1, 4), q_ratio(1, 4), Q(2)}};
+  const std::vector<Constraint> cs{{x0, POS}, {x1 - x0, POS}, {x2 - x1, POS}, {(x3 - Poly(Q(2))).sign_key(), NEG}};
+  Reduced_path rp{box, cs, {}};
+  REQUIRE(simplify_path(rp));
+  const Poly good = (u * x0 - Q(2) * x1) * (u * x0 - Q(2) * x2);
+  CHECK(!sign_bound(good, box).nonneg);
+  CHECK(certify(Sym(good, u * u + Poly(Q(4))), POS | ZERO, rp) == 'O');
+  // The chart itself: b1 = x1 + k1, b2 = x1 + k1 + k2, each gap's range from the box.
+  Order_chart chart;
+  bool empty = true;
+  REQUIRE(order_chart(rp, chart, empty));
+  CHECK(!empty);
+  CHECK(chart.apply(x2) == x0 + x1 + x2);
+  CHECK(chart.box.lo[2] == 0);
+  CHECK(chart.box.hi[2] == q_ratio(1, 4));
+  // Without the order it is not decided: the same condition with b2 > b1 dropped.
+  Reduced_path unordered{box, {cs[0], cs[1], cs[3]}, {}};
+  REQUIRE(simplify_path(unordered));
+  CHECK(certify(Sym(good, Poly(Q(1))), POS | ZERO, unordered) == '?');
+  // A wrong condition vanishing at the same corner, (b1 - e1) - (b2 - b1) >= 0
+  // (gaps growing towards e1): not certified, and refuted by an exact
+  // feasible point of the box.
+  const Poly bad = Q(2) * x1 - x0 - x2;
+  CHECK(certify(Sym(bad, Poly(Q(1))), POS | ZERO, rp) == '?');
+  Path p;
+  p.box = box;
+  p.constraints = cs;
+  p.conditions.push_back({"gaps", Sym(bad, Poly(Q(1))), POS | ZERO});
+  std::vector<Q> x;
+  std::string why;
+  REQUIRE(find_counterexample(p, false, x, why));
+  CHECK(why == "gaps");
+  CHECK(x[0] > 0);
+  CHECK(x[1] > x[0]);
+  CHECK(x[2] > x[1]);
+  CHECK(bad.eval(x) < 0);
+}
+
+TEST_CASE("cases proof: 5.5.2 with two bottom points is proved on one box through the order chart, and its "
+          "certificate with one verdict changed is refused",
+          "[cases][proof]") {
+  const Checked_family f = two_edge_family(false, 2, 0);
+  const Family_result r = prove_family(f.fam, Search_limits{});
+  REQUIRE(r.complete);
+  for (const auto& [name, rec] : r.cases) {
+    INFO(name);
+    CHECK(!rec.refuted);
+  }
+  REQUIRE(r.certificate.size() == 1);
+  const std::size_t o = r.certificate[0].find('O', r.certificate[0].find(" | "));
+  REQUIRE(o != std::string::npos);  // the angle at A' of the band (b1, b2): 'O'
+  CHECK(check_family(f.fam, r.certificate, {}).empty());
+  std::vector<std::string> forged = r.certificate;
+  forged[0][o] = 'B';
+  CHECK(!check_family(f.fam, forged, {}).empty());
+}
+
+TEST_CASE("cases proof: a family's own path limit replaces the search's default, and --max-paths overrides it",
+          "[cases][proof]") {
+  // 5.5.1 with two bottom points through the entry: the root box has 49
+  // paths, one more than the default limit, at every scale towards the
+  // corner where every parameter approaches 2.
+  const Checked_family f = two_edge_family(true, 2, 0);
+  CHECK(f.fam.max_paths == 1000);
+  CHECK(two_edge_family(true, 1, 0).fam.max_paths == 0);
+  Search_limits lim;
+  lim.max_level = 0;  // the root box only
+  const Family_result own = prove_family(f.fam, lim);
+  CHECK(own.complete);
+  CHECK(own.certificate.size() == 1);
+  lim.family_max_paths = false;  // prove-cases --max-paths 48
+  const Family_result fixed = prove_family(f.fam, lim);
+  CHECK(!fixed.complete);
+  REQUIRE(fixed.certificate.size() == 1);
+  CHECK(fixed.certificate[0].find("UNDECIDED") != std::string::npos);
+}

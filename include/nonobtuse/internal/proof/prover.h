@@ -68,6 +68,11 @@ struct Family {
   /// The families this one's 'W' paths are delegated to (Run_output::delegated):
   /// its proof holds only together with theirs (prove-cases checks both).
   std::vector<std::string> delegates_to;
+  /// Paths per box before the search halves it, if this family needs more
+  /// than Search_limits::max_paths (0: that default). A box around a corner
+  /// where the code compares gaps with gaps has as many paths at every
+  /// scale (the two-edge fills, doc/proofs.md): halving cannot help there.
+  std::size_t max_paths = 0;
 };
 
 struct Condition {
@@ -281,6 +286,7 @@ struct Search_limits {
   int max_level = 14;
   long max_boxes = 200000;
   std::size_t max_paths = 48;
+  bool family_max_paths = true;  ///< a family's own Family::max_paths replaces max_paths (false: prove-cases --max-paths)
   double seconds = 1e9;  ///< wall-clock budget per family; then the rest stays undecided
 };
 
@@ -437,7 +443,9 @@ inline void trace_box(const Box_id& id, const std::vector<Path>& paths, const Se
 }
 
 /// The search. Cases named in `res.cases` as refuted are not re-examined.
-inline Family_result prove_family(const Family& fam, const Search_limits& lim) {
+inline Family_result prove_family(const Family& fam, const Search_limits& given) {
+  Search_limits lim = given;
+  if (lim.family_max_paths && fam.max_paths) lim.max_paths = fam.max_paths;
   Family_result res;
   std::vector<Box_id> stack{Box_id{0, std::vector<long>(fam.root.dim(), 0)}};
   std::set<std::string> refuted;

@@ -54,6 +54,11 @@ inline Checked_family two_edge_family(bool e2_on_bottom, int nb, int nr, Two_edg
   c.fam.params.push_back(e2_on_bottom ? "x2" : "y2");
   const std::size_t k = c.fam.params.size();
   c.fam.root = Box{std::vector<Q>(k, Q(0)), std::vector<Q>(k, Q(2))};
+  // From two side points on, the fills compare gaps with gaps: the box at the
+  // corner where every parameter approaches 2 has as many paths at every
+  // level (49 for 5.5.1 with two bottom points, 240 at the merged fill's root
+  // with three), so the root is certified with all of them.
+  if (nb + nr >= 2) c.fam.max_paths = 1000;
   c.fam.run = [=]() {
     Run_output out;
     const Sym x1 = Sym::param(0);
