@@ -398,7 +398,7 @@ bool settled_after_shear(const Reduced_path& rp, Settled settled) {
 /// on the ordered part of the box but not on the box (Bernstein bounds do
 /// not see the order): in the gaps its coefficients have a sign. One shear
 /// (settled_after_shear) makes one gap a coordinate; this makes the whole
-/// chain. `substitute` receives the chart (p in the new coordinates).
+/// chain. apply() writes a polynomial of the path in the chart's coordinates.
 struct Order_chart {
   Box box;                                    ///< x_j's slot holds the gap k_j's range
   std::vector<Constraint> cs;                 ///< the path's constraints, and x_j's bounds, in the chart
