@@ -184,6 +184,15 @@ if(TARGET prove-cases AND EXISTS ${CMAKE_SOURCE_DIR}/doc/proofs/certificates)
     set_tests_properties(cases_certificates_recheck_merged3 PROPERTIES LABELS "fast;proof-heavy;cases;proof"
                          TIMEOUT ${NONOBTUSE_FAST_TIMEOUT})
   endif()
+  # 5.5.2 with three side points (doc/proofs.md, "Two-edge leaves"): not in
+  # prove-cases' default set (5.5.1 with three bottom points does not close
+  # through the entry), so re-checked here with --two-edge-max 3; the filter
+  # takes the n <= 2 5.5.2 families too (about 5 of the 24 s of CPU).
+  add_test(NAME cases_certificates_recheck_two_edge3
+    COMMAND $<TARGET_FILE:prove-cases> --check ${CMAKE_SOURCE_DIR}/doc/proofs/certificates --two-edge-max 3
+            --family "5.5 two-edge 5.5.2")
+  set_tests_properties(cases_certificates_recheck_two_edge3 PROPERTIES LABELS "fast;proof-heavy;cases;proof"
+                       TIMEOUT ${NONOBTUSE_FAST_TIMEOUT})
   # The "text held?" table of doc/cases.md, from the registry and the
   # certificates (read, not re-checked: the two tests above re-check them).
   add_test(NAME cases_text_table_is_current
