@@ -251,3 +251,6 @@ endforeach()
 nonobtuse_test(test_cases_two_edge_graded test_cases_two_edge_graded.cpp)
 add_test(NAME cases_two_edge_graded_long COMMAND test_cases_two_edge_graded "[long]")
 set_tests_properties(cases_two_edge_graded_long PROPERTIES LABELS "long" TIMEOUT 3600)
+# Towards a proved O(n) count for 5.5.1*: the projection lemma on every fill
+# (doc/cases_two_edge.md, "Towards a proved count (branch issue11linear3)").
+nonobtuse_test(test_cases_two_edge_linear test_cases_two_edge_linear.cpp)
