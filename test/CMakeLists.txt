@@ -251,3 +251,7 @@ endforeach()
 nonobtuse_test(test_cases_two_edge_graded test_cases_two_edge_graded.cpp)
 add_test(NAME cases_two_edge_graded_long COMMAND test_cases_two_edge_graded "[long]")
 set_tests_properties(cases_two_edge_graded_long PROPERTIES LABELS "long" TIMEOUT 3600)
+
+# 5.5.1* merged is not O(n): a quadratic placement and the exact facts behind
+# it (doc/cases_two_edge.md, "Third attempt").
+nonobtuse_test(test_cases_two_edge_merged test_cases_two_edge_merged.cpp)
