@@ -266,3 +266,7 @@ set_tests_properties(cases_two_edge_graded_long PROPERTIES LABELS "long" TIMEOUT
 # Towards a proved O(n) count for 5.5.1*: the projection lemma on every fill
 # (doc/cases_two_edge.md, "Towards a proved count (branch issue11linear3)").
 nonobtuse_test(test_cases_two_edge_linear test_cases_two_edge_linear.cpp)
+
+# 5.5.1* merged is not O(n): a quadratic placement and the exact facts behind
+# it (doc/cases_two_edge.md, "Fourth attempt").
+nonobtuse_test(test_cases_two_edge_merged test_cases_two_edge_merged.cpp)
