@@ -430,9 +430,7 @@ TEST_CASE("cases proof: the order chart decides a product of gaps at the corner 
   CHECK(certify(Sym(good, u * u + Poly(Q(4))), POS | ZERO, rp) == 'O');
   // The chart itself: b1 = x1 + k1, b2 = x1 + k1 + k2, each gap's range from the box.
   Order_chart chart;
-  bool empty = true;
-  REQUIRE(order_chart(rp, chart, empty));
-  CHECK(!empty);
+  REQUIRE(order_chart(rp, chart));
   CHECK(chart.apply(x2) == x0 + x1 + x2);
   CHECK(chart.box.lo[2] == 0);
   CHECK(chart.box.hi[2] == q_ratio(1, 4));

@@ -410,12 +410,11 @@ struct Order_chart {
   }
 };
 
-/// The order chart of `rp`; false if the path has no order constraint, or
-/// misses the box (then `empty` is set).
-inline bool order_chart(const Reduced_path& rp, Order_chart& chart, bool& empty) {
+/// The order chart of `rp`; false if the path has no order constraint or
+/// its order cannot hold on the box (simplify_path discards such paths first).
+inline bool order_chart(const Reduced_path& rp, Order_chart& chart) {
   const Box& box = rp.box;
   const int n = int(box.dim());
-  empty = false;
   // below[j]: the i with x_j >= x_i recorded (a constraint a (x_j - x_i), definite sign)
   std::vector<std::vector<int>> below(static_cast<std::size_t>(n));
   for (const Constraint& c : rp.cs) {
@@ -458,7 +457,7 @@ inline bool order_chart(const Reduced_path& rp, Order_chart& chart, bool& empty)
     if (height[std::size_t(i)] >= height[std::size_t(j)]) return false;  // a cycle: no chart
     Q lo = box.lo[std::size_t(j)] - box.hi[std::size_t(i)], hi = box.hi[std::size_t(j)] - box.lo[std::size_t(i)];
     if (lo < 0) lo = 0;
-    if (lo > hi) return empty = true, false;
+    if (lo > hi) return false;
     chart.box.lo[std::size_t(j)] = lo, chart.box.hi[std::size_t(j)] = hi;
     chart.steps.push_back({j, Poly::var(i) + Poly::var(j)});
   }
@@ -579,8 +578,7 @@ inline char certify(const Sym& f, int want, const Reduced_path& rp) {
   // points run together.
   {
     Order_chart chart;
-    bool empty = false;
-    if (order_chart(rp, chart, empty)) {
+    if (order_chart(rp, chart)) {
       const Poly q = chart.apply(p2);
       if (settled_on_pieces(chart.box, chart.cs, order_chart_budget(), [&](const Reduced_path& sub) {
             return (possible_signs_factored(sub.reduce(q), sub.box, sub.cs, 2, nullptr) & ~want) == 0;
